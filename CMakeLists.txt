@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because LLVM's CMake config (find_package(Clang)) needs it.
+project(bondc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BONDC_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+option(BONDC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(BONDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BONDC_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(BondcWarnings)
+
+if(BONDC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(compiler)
+# Robot runtime and Simbody validation (issue 4) plug in when present.
+foreach(dir runtime validation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(BONDC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BONDC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

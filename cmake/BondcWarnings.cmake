@@ -1,0 +1,10 @@
+# Warnings are errors in bondc's own code, for g++ and clang++ alike.
+# bondc_target_warnings(TARGET) applies them to one target, so that
+# third-party headers (included as SYSTEM) stay out of scope.
+function(bondc_target_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor
+    -Wold-style-cast -Wcast-align -Woverloaded-virtual
+    -Wnull-dereference -Wdouble-promotion -Wformat=2
+    -Wimplicit-fallthrough)
+endfunction()

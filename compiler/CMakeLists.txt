@@ -1,0 +1,26 @@
+# The bondc compiler: one library with every stage (linked by the driver,
+# the tests, the benchmarks and the fuzzer) and the command-line tool.
+add_library(bondc_frontend STATIC
+  support/source_manager.cpp
+  support/diagnostics.cpp
+  support/units.cpp
+  support/spelling.cpp
+  parse/lexer.cpp
+  parse/parser.cpp
+  parse/module_loader.cpp
+  ir/expr.cpp
+  ir/graph.cpp
+  ir/elaborate.cpp
+  analysis/unit_check.cpp
+  analysis/causality.cpp
+  emit/json.cpp
+  emit/causality_report.cpp
+  emit/dot_writer.cpp
+  driver/pipeline.cpp
+)
+target_include_directories(bondc_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bondc_target_warnings(bondc_frontend)
+
+add_executable(bondc driver/main.cpp)
+target_link_libraries(bondc PRIVATE bondc_frontend)
+bondc_target_warnings(bondc)

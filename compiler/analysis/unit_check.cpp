@@ -1,0 +1,533 @@
+#include "analysis/unit_check.h"
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+namespace bondc {
+namespace {
+
+using ir::ElementKind;
+using ir::Expr;
+
+// The shape of an expression's value.
+struct Shape {
+  int rows = 1;  // vector: rows = n, cols = 1; matrix: rows x cols
+  int cols = 1;
+  bool matrix = false;
+  bool scalar() const { return !matrix && rows == 1; }
+  bool operator==(const Shape&) const = default;
+  std::string str() const {
+    if (scalar()) return "a scalar";
+    if (!matrix) return "a " + std::to_string(rows) + "-vector";
+    return "a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix";
+  }
+  static Shape vector(int n) { return {n, 1, false}; }
+};
+
+// The unit of an expression as c * X^k, where X is the (possibly unknown)
+// unit of the one port variable a resistor law reads.
+struct Monomial {
+  Unit c;
+  Rational k;
+  bool operator==(const Monomial&) const = default;
+  Unit at(const Unit& x) const { return c * x.pow(k); }
+};
+
+struct Typed {
+  Monomial unit;
+  Shape shape;
+};
+
+// Weighted union-find: E_x = off[x] * E_parent^sign[x].
+class UnitSolver {
+ public:
+  explicit UnitSolver(std::size_t n) : parent_(n), sign_(n, 1), off_(n), size_(n, 1), known_(n), origin_(n, -1) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<int>(i);
+  }
+
+  struct Rel {
+    int root;
+    int sign;
+    Unit off;
+  };
+
+  Rel find(int x) {
+    auto ux = static_cast<std::size_t>(x);
+    if (parent_[ux] == x) return {x, 1, Unit{}};
+    Rel p = find(parent_[ux]);  // depth is O(log n) by union by size
+    off_[ux] = off_[ux] * p.off.pow({sign_[ux], 1});
+    sign_[ux] = sign_[ux] * p.sign;
+    parent_[ux] = p.root;
+    return {p.root, sign_[ux], off_[ux]};
+  }
+
+  std::optional<Unit> value(int x) {
+    Rel r = find(x);
+    const auto& k = known_[static_cast<std::size_t>(r.root)];
+    if (!k) return std::nullopt;
+    return r.off * k->pow({r.sign, 1});
+  }
+  int origin(int x) { return origin_[static_cast<std::size_t>(find(x).root)]; }
+
+  /// E_x = u. Returns false (and leaves the old value) on a conflict.
+  bool set(int x, const Unit& u, int element) {
+    Rel r = find(x);
+    // u = off * E_r^s  =>  E_r = (u / off)^s
+    Unit root_value = (u / r.off).pow({r.sign, 1});
+    auto& k = known_[static_cast<std::size_t>(r.root)];
+    if (k) return *k == root_value;
+    k = root_value;
+    origin_[static_cast<std::size_t>(r.root)] = element;
+    return true;
+  }
+
+  /// E_x = c * E_y^s. Returns false on a conflict.
+  bool relate(int x, int y, const Unit& c, int s, int element) {
+    Rel rx = find(x), ry = find(y);
+    // E_rx = (c * oy^s / ox)^sx * E_ry^(sx * s * sy)
+    Unit o = (c * ry.off.pow({s, 1}) / rx.off).pow({rx.sign, 1});
+    int sg = rx.sign * s * ry.sign;
+    if (rx.root == ry.root) {
+      if (sg == 1) return o.is_dimensionless();
+      // E_r = o / E_r  =>  E_r = o^(1/2)
+      return set(rx.root, o.pow({1, 2}), element);
+    }
+    auto ux = static_cast<std::size_t>(rx.root), uy = static_cast<std::size_t>(ry.root);
+    std::optional<Unit> kx = known_[ux], ky = known_[uy];
+    if (kx && ky) return *kx == o * ky->pow({sg, 1});
+    int child = rx.root, par = ry.root;
+    Unit off = o;
+    if (size_[ux] > size_[uy]) {  // hang the smaller tree: E_ry = (E_rx / o)^sg
+      std::swap(child, par);
+      off = o.pow({-sg, 1});
+    }
+    auto uc = static_cast<std::size_t>(child), up = static_cast<std::size_t>(par);
+    std::optional<Unit> child_known = known_[uc];
+    int child_origin = origin_[uc];
+    parent_[uc] = par;
+    sign_[uc] = sg;
+    off_[uc] = off;
+    size_[up] += size_[uc];
+    if (child_known && !known_[up]) {
+      known_[up] = (*child_known / off).pow({sg, 1});
+      origin_[up] = child_origin;
+    }
+    return true;
+  }
+
+ private:
+  std::vector<int> parent_;
+  std::vector<int> sign_;
+  std::vector<Unit> off_;
+  std::vector<int> size_;
+  std::vector<std::optional<Unit>> known_;
+  std::vector<int> origin_;
+};
+
+class UnitChecker {
+ public:
+  UnitChecker(ir::Graph& g, DiagnosticEngine& diags) : g_(g), diags_(diags), solver_(g.bonds.size()) {}
+
+  void run() {
+    for (std::size_t e = 0; e < g_.elements.size(); ++e) constrain(static_cast<int>(e));
+    solve_resistors();
+    for (std::size_t b = 0; b < g_.bonds.size(); ++b) {
+      if (auto u = solver_.value(static_cast<int>(b))) {
+        g_.bonds[b].effort_unit = *u;
+        g_.bonds[b].flow_unit = Unit::watt() / *u;
+      }
+    }
+  }
+
+ private:
+  ir::Element& el(int e) { return g_.elements[static_cast<std::size_t>(e)]; }
+
+  // --- expressions -----------------------------------------------------------
+  Shape shape_of_symbol(int element) { return dim_shape(el(element).dim); }
+  static Shape dim_shape(int dim) { return dim <= 1 ? Shape{} : Shape::vector(dim); }
+
+  std::optional<Typed> type(const Expr& e, int self) {
+    using K = Expr::Kind;
+    switch (e.kind) {
+      case K::kNumber: return Typed{{}, {}};
+      case K::kParam: return Typed{{g_.params[static_cast<std::size_t>(e.index)].unit, {}}, {}};
+      case K::kInput: return Typed{{g_.inputs[static_cast<std::size_t>(e.index)].unit, {}}, {}};
+      case K::kTime: return Typed{{Unit::second(), {}}, {}};
+      case K::kState: {
+        const ir::Element& s = el(e.index);
+        return Typed{{s.state ? s.state->unit : Unit{}, {}}, shape_of_symbol(e.index)};
+      }
+      case K::kEffort:
+      case K::kFlow: return Typed{{Unit{}, {1, 1}}, shape_of_symbol(self)};
+      case K::kUnary: return type(e.args[0], self);
+      case K::kBinary: return binary(e, self);
+      case K::kIndex: return index(e, self);
+      case K::kList: return list(e, self);
+      case K::kCall: return call(e, self);
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Typed> binary(const Expr& e, int self) {
+    auto a = type(e.args[0], self);
+    auto b = type(e.args[1], self);
+    if (!a || !b) return std::nullopt;
+    switch (e.op) {
+      case '+':
+      case '-': {
+        if (!(a->unit == b->unit)) {
+          diags_.error("unit-mismatch", e.range,
+                       std::string("cannot ") + (e.op == '+' ? "add" : "subtract") + " '" + show(a->unit) +
+                           "' and '" + show(b->unit) + "'");
+          return std::nullopt;
+        }
+        auto s = broadcast(a->shape, b->shape, e);
+        if (!s) return std::nullopt;
+        return Typed{a->unit, *s};
+      }
+      case '*':
+      case '/': {
+        Monomial m = e.op == '*' ? Monomial{a->unit.c * b->unit.c, a->unit.k + b->unit.k}
+                                 : Monomial{a->unit.c / b->unit.c, a->unit.k - b->unit.k};
+        std::optional<Shape> s;
+        if (e.op == '/' && !b->shape.scalar()) {
+          diags_.error("shape-mismatch", e.args[1].range, "cannot divide by " + b->shape.str());
+          return std::nullopt;
+        }
+        if (a->shape.scalar()) s = b->shape;
+        else if (b->shape.scalar()) s = a->shape;
+        else if (a->shape.matrix && a->shape.cols == b->shape.rows)
+          s = b->shape.matrix ? Shape{a->shape.rows, b->shape.cols, true} : Shape::vector(a->shape.rows);
+        if (!s) {
+          diags_.error("shape-mismatch", e.range,
+                       "cannot multiply " + a->shape.str() + " by " + b->shape.str())
+              .note("for the inner product of two vectors write dot(a, b)");
+          return std::nullopt;
+        }
+        return Typed{m, *s};
+      }
+      case '^': {
+        if (!(b->unit == Monomial{}) || !b->shape.scalar()) {
+          diags_.error("unit-mismatch", e.args[1].range, "an exponent must be a dimensionless scalar");
+          return std::nullopt;
+        }
+        if (a->unit == Monomial{}) return a;
+        auto p = constant(e.args[1]);
+        if (!p) {
+          diags_.error("unit-mismatch", e.args[1].range,
+                       "the exponent of a quantity with unit '" + show(a->unit) + "' must be a constant number");
+          return std::nullopt;
+        }
+        Rational r = Rational::of(std::lround(*p * 12.0), 12);
+        return Typed{{a->unit.c.pow(r), a->unit.k * r}, a->shape};
+      }
+      default: return std::nullopt;
+    }
+  }
+
+  std::optional<Shape> broadcast(const Shape& a, const Shape& b, const Expr& e) {
+    if (a == b) return a;
+    if (a.scalar()) return b;
+    if (b.scalar()) return a;
+    diags_.error("shape-mismatch", e.range, "cannot combine " + a.str() + " with " + b.str());
+    return std::nullopt;
+  }
+
+  std::optional<double> constant(const Expr& e) {
+    switch (e.kind) {
+      case Expr::Kind::kNumber: return e.number;
+      case Expr::Kind::kUnary: {
+        auto v = constant(e.args[0]);
+        return v ? std::optional<double>(e.op == '-' ? -*v : *v) : std::nullopt;
+      }
+      case Expr::Kind::kBinary: {
+        auto a = constant(e.args[0]), b = constant(e.args[1]);
+        if (!a || !b) return std::nullopt;
+        switch (e.op) {
+          case '+': return *a + *b;
+          case '-': return *a - *b;
+          case '*': return *a * *b;
+          case '/': return *a / *b;
+          default: return std::nullopt;
+        }
+      }
+      default: return std::nullopt;
+    }
+  }
+
+  std::optional<Typed> index(const Expr& e, int self) {
+    auto a = type(e.args[0], self);
+    auto i = type(e.args[1], self);
+    if (!a || !i) return std::nullopt;
+    auto v = constant(e.args[1]);
+    if (a->shape.scalar()) {
+      diags_.error("shape-mismatch", e.range, "cannot index a scalar");
+      return std::nullopt;
+    }
+    if (!v || *v != std::floor(*v) || *v < 0 || *v >= a->shape.rows) {
+      diags_.error("index-out-of-range", e.args[1].range,
+                   "index must be a constant integer from 0 to " + std::to_string(a->shape.rows - 1));
+      return std::nullopt;
+    }
+    Shape s = a->shape.matrix ? Shape::vector(a->shape.cols) : Shape{};
+    if (s.rows == 1 && a->shape.matrix) s = Shape{};
+    return Typed{a->unit, s};
+  }
+
+  std::optional<Typed> list(const Expr& e, int self) {
+    if (e.args.empty()) {
+      diags_.error("shape-mismatch", e.range, "empty list");
+      return std::nullopt;
+    }
+    std::optional<Typed> first;
+    for (const Expr& a : e.args) {
+      auto t = type(a, self);
+      if (!t) return std::nullopt;
+      if (!first) {
+        first = t;
+        if (t->shape.matrix) {
+          diags_.error("shape-mismatch", a.range, "lists nest at most two levels (a matrix of rows)");
+          return std::nullopt;
+        }
+        continue;
+      }
+      if (!(t->unit == first->unit)) {
+        diags_.error("unit-mismatch", a.range,
+                     "list entries must share a unit: '" + show(t->unit) + "' after '" + show(first->unit) + "'");
+        return std::nullopt;
+      }
+      if (!(t->shape == first->shape)) {
+        diags_.error("shape-mismatch", a.range, "rows of a matrix must have equal length");
+        return std::nullopt;
+      }
+    }
+    auto n = static_cast<int>(e.args.size());
+    if (first->shape.scalar()) return Typed{first->unit, Shape::vector(n)};
+    return Typed{first->unit, Shape{n, first->shape.rows, true}};
+  }
+
+  std::optional<Typed> call(const Expr& e, int self) {
+    std::vector<Typed> args;
+    for (const Expr& a : e.args) {
+      auto t = type(a, self);
+      if (!t) return std::nullopt;
+      args.push_back(*t);
+    }
+    const std::string& f = e.function;
+    auto need_same = [&]() -> bool {
+      if (args[0].unit == args[1].unit) return true;
+      diags_.error("unit-mismatch", e.range,
+                   "the arguments of '" + f + "' must share a unit: '" + show(args[0].unit) + "' and '" +
+                       show(args[1].unit) + "'");
+      return false;
+    };
+    if (f == "abs") return args[0];
+    if (f == "sign") return Typed{{}, args[0].shape};
+    if (f == "sqrt") return Typed{{args[0].unit.c.pow({1, 2}), args[0].unit.k * Rational{1, 2}}, args[0].shape};
+    if (f == "min" || f == "max") {
+      if (!need_same()) return std::nullopt;
+      return args[0];
+    }
+    if (f == "atan2") {
+      if (!need_same()) return std::nullopt;
+      return Typed{{}, {}};
+    }
+    if (f == "dot") {
+      if (!(args[0].shape == args[1].shape) || args[0].shape.matrix) {
+        diags_.error("shape-mismatch", e.range, "dot() takes two vectors of equal length");
+        return std::nullopt;
+      }
+      return Typed{{args[0].unit.c * args[1].unit.c, args[0].unit.k + args[1].unit.k}, {}};
+    }
+    if (f == "norm" || f == "sum") return Typed{args[0].unit, {}};
+    // Transcendental functions take dimensionless arguments (radians are).
+    if (!(args[0].unit == Monomial{})) {
+      diags_.error("unit-mismatch", e.args[0].range,
+                   "the argument of '" + f + "' must be dimensionless, not '" + show(args[0].unit) + "'");
+      return std::nullopt;
+    }
+    return Typed{{}, args[0].shape};
+  }
+
+  static std::string show(const Monomial& m) {
+    if (m.k.is_zero()) return m.c.str();
+    std::string x = "unit of the port variable";
+    return m.c.str() + "*(" + x + ")" + (m.k == Rational{1, 1} ? "" : "^" + std::to_string(m.k.num));
+  }
+
+  // --- element constraints -------------------------------------------------------
+  bool check_shape(const ir::Element& e, const Typed& t, const char* what) {
+    Shape want = dim_shape(e.dim);
+    if (t.shape == want) return true;
+    diags_.error("shape-mismatch", e.law->range,
+                 std::string(what) + " of '" + e.name + "' is " + t.shape.str() + ", but its port has dimension " +
+                     std::to_string(e.dim))
+        .note(e.name_range, "'" + e.name + "' declared here");
+    return false;
+  }
+
+  void fix(int element, int bond, const Unit& effort, const std::string& why) {
+    if (bond < 0) return;
+    if (solver_.set(bond, effort, element)) return;
+    conflict(element, bond, effort, why);
+  }
+
+  void conflict(int element, int bond, const Unit& effort, const std::string& why) {
+    auto have = solver_.value(bond);
+    int origin = solver_.origin(bond);
+    const ir::Element& e = el(element);
+    auto d = diags_.error("unit-mismatch", e.law_range.valid() ? e.law_range : e.name_range,
+                          "'" + e.name + "' needs effort unit '" + effort.str() + "' on bond '" +
+                              g_.bonds[static_cast<std::size_t>(bond)].name + "' (" + why + "), but it is '" +
+                              (have ? have->str() : std::string("?")) + "'");
+    if (origin >= 0 && origin != element)
+      d.note(el(origin).name_range, "'" + el(origin).name + "' fixes it");
+    d.note("effort times flow must be power (W) on every bond; check the units of both elements");
+  }
+
+  void constrain(int index) {
+    ir::Element& e = el(index);
+    int bond = e.bonds.empty() ? -1 : e.bonds[0];
+    switch (e.kind) {
+      case ElementKind::kC:
+      case ElementKind::kI: {
+        if (!e.state || !e.law) return;
+        auto t = type(*e.law, index);
+        if (!t) return;
+        if (!t->shape.scalar()) {
+          diags_.error("shape-mismatch", e.law->range, "the energy H of '" + e.name + "' must be a scalar, not " +
+                                                            t->shape.str())
+              .note("for a vector state x write, e.g., 0.5*k*dot(x, x)");
+          return;
+        }
+        if (!(t->unit.c == Unit::joule())) {
+          diags_.error("unit-mismatch", e.law->range,
+                       "the energy H of '" + e.name + "' has unit '" + t->unit.c.str() + "', not 'J'")
+              .note(e.state->range, "its state '" + e.state->name + "' has unit '" + e.state->unit.str() + "'");
+          return;
+        }
+        // C: e = dH/dq; I: f = dH/dp, so e = dp/dt.
+        Unit effort = e.kind == ElementKind::kC ? Unit::joule() / e.state->unit : e.state->unit / Unit::second();
+        fix(index, bond, effort,
+            e.kind == ElementKind::kC ? "dH/d" + e.state->name : "d" + e.state->name + "/dt");
+        return;
+      }
+      case ElementKind::kSe:
+      case ElementKind::kSf: {
+        if (!e.law) return;
+        auto t = type(*e.law, index);
+        if (!t || !check_shape(e, *t, "the source")) return;
+        Unit effort = e.kind == ElementKind::kSe ? t->unit.c : Unit::watt() / t->unit.c;
+        fix(index, bond, effort, e.kind == ElementKind::kSe ? "its effort law" : "W divided by its flow law");
+        return;
+      }
+      case ElementKind::kR: {
+        if (!e.law) return;
+        auto t = type(*e.law, index);
+        if (!t || !check_shape(e, *t, "the law")) return;
+        resistors_.push_back({index, t->unit});
+        return;
+      }
+      case ElementKind::kTF:
+      case ElementKind::kGY:
+      case ElementKind::kMTF:
+      case ElementKind::kMGY: {
+        if (!e.law || e.bonds[0] < 0 || e.bonds[1] < 0) return;
+        auto t = type(*e.law, index);
+        if (!t) return;
+        if (t->shape.scalar() == false && !t->shape.matrix) {
+          diags_.error("shape-mismatch", e.law->range, "the modulus of '" + e.name + "' is " + t->shape.str() +
+                                                           "; it must be a scalar or a matrix");
+          return;
+        }
+        // TF: e1 = r e2 (E1 = [r] E2); GY: e1 = r f2 (E1 E2 = [r] W).
+        bool ok = ir::is_gyrator(e.kind) ? solver_.relate(e.bonds[0], e.bonds[1], t->unit.c * Unit::watt(), -1, index)
+                                         : solver_.relate(e.bonds[0], e.bonds[1], t->unit.c, 1, index);
+        if (!ok) {
+          diags_.error("unit-mismatch", e.law->range,
+                       "the modulus of '" + e.name + "' (unit '" + t->unit.c.str() +
+                           "') contradicts the units of the bonds on its two ports")
+              .note(g_.bonds[static_cast<std::size_t>(e.bonds[0])].range, "port p1")
+              .note(g_.bonds[static_cast<std::size_t>(e.bonds[1])].range, "port p2");
+        }
+        return;
+      }
+      case ElementKind::kZero:
+      case ElementKind::kOne:
+        // A 0-junction shares the effort, a 1-junction the flow; with E*F = W
+        // both share the effort unit.
+        for (std::size_t k = 1; k < e.bonds.size(); ++k) {
+          if (!solver_.relate(e.bonds[k], e.bonds[0], Unit{}, 1, index)) {
+            auto d = diags_.error("unit-mismatch", g_.bonds[static_cast<std::size_t>(e.bonds[k])].range,
+                                  "bonds on junction '" + e.name + "' carry different units: '" +
+                                      solver_.value(e.bonds[k]).value_or(Unit{}).str() + "' and '" +
+                                      solver_.value(e.bonds[0]).value_or(Unit{}).str() + "'");
+            d.note(e.name_range, std::string("a ") + ir::kind_name(e.kind) + "-junction shares " +
+                                     (e.kind == ElementKind::kZero ? "the effort" : "the flow") + " of all its bonds");
+          }
+        }
+        return;
+      case ElementKind::kPort: return;
+    }
+  }
+
+  struct PendingR {
+    int element;
+    Monomial law;  // unit of the law's value as a function of its input's unit
+  };
+
+  // A resistor law e = phi(f) with unit(phi) = c F^k: where the bond's units
+  // are known it is checked, elsewhere it fixes them (E = c F^k, E F = W).
+  void solve_resistors() {
+    bool progress = true;
+    while (progress && !resistors_.empty()) {
+      progress = false;
+      std::vector<PendingR> still;
+      for (const PendingR& r : resistors_) {
+        const ir::Element& e = el(r.element);
+        int bond = e.bonds[0];
+        if (bond < 0) continue;
+        bool effort_law = e.law_kind == ir::LawKind::kEffort;
+        auto known = solver_.value(bond);
+        if (known) {
+          Unit input = effort_law ? Unit::watt() / *known : *known;
+          Unit output = effort_law ? *known : Unit::watt() / *known;
+          Unit got = r.law.at(input);
+          if (!(got == output)) {
+            auto d = diags_.error("unit-mismatch", e.law->range,
+                                  "the law of resistor '" + e.name + "' gives '" + got.str() + "' for " +
+                                      (effort_law ? "its effort" : "its flow") + ", but the bond carries '" +
+                                      output.str() + "'");
+            int origin = solver_.origin(bond);
+            if (origin >= 0) d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the bond's units");
+            d.note(std::string("a resistor law must map the bond's ") + (effort_law ? "flow" : "effort") + " unit '" +
+                   input.str() + "' to its " + (effort_law ? "effort" : "flow") + " unit");
+          }
+          continue;
+        }
+        Rational k1 = r.law.k + Rational{1, 1};
+        if (k1.is_zero()) {
+          still.push_back(r);
+          continue;
+        }
+        // e-law: E = c (W/E)^k => E^(k+1) = c W^k. f-law: W/E = c E^k => E^(k+1) = W/c.
+        Unit rhs = effort_law ? r.law.c * Unit::watt().pow(r.law.k) : Unit::watt() / r.law.c;
+        solver_.set(bond, rhs.pow(Rational{1, 1} / k1), r.element);
+        progress = true;
+      }
+      resistors_ = std::move(still);
+    }
+  }
+
+  ir::Graph& g_;
+  DiagnosticEngine& diags_;
+  UnitSolver solver_;
+  std::vector<PendingR> resistors_;
+};
+
+}  // namespace
+
+void check_units(ir::Graph& graph, DiagnosticEngine& diags) { UnitChecker(graph, diags).run(); }
+
+}  // namespace bondc

@@ -1,0 +1,288 @@
+// bondc: the command-line driver. Each command runs the pipeline up to the
+// stage it needs and prints its result; diagnostics go to stderr.
+// Exit codes: 0 success, 1 errors in the input, 2 wrong usage.
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "driver/pipeline.h"
+#include "emit/causality_report.h"
+#include "emit/dot_writer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using bondc::Compilation;
+using bondc::PipelineOptions;
+
+constexpr int kOk = 0;
+constexpr int kUserError = 1;
+constexpr int kUsage = 2;
+
+const char* const kMainHelp =
+    "usage: bondc <command> [options] FILE\n"
+    "\n"
+    "bondc compiles port-Hamiltonian bond graphs written in the .bg language.\n"
+    "\n"
+    "commands:\n"
+    "  check FILE              parse and check a model (names, ports, dimensions,\n"
+    "                          units, causality); silent when all is well\n"
+    "  causality FILE [--json] assign causality (SCAP) and print it\n"
+    "  dot FILE -o OUT         draw the bond graph (.dot, .svg, .png, .pdf)\n"
+    "  report [PATH...] [-o DIR]\n"
+    "                          check, analyse and draw every model in the given\n"
+    "                          files or directories (default models/bondgraphs)\n"
+    "\n"
+    "common options:\n"
+    "  --top NAME              analyse model NAME (default: the file's last model)\n"
+    "  --error-limit N         stop after N errors (default 20, 0 = no limit)\n"
+    "  -h, --help              help for bondc or for one command\n"
+    "  --version               print the version\n"
+    "\n"
+    "exit status: 0 success, 1 errors in the model, 2 wrong usage\n"
+    "language reference: dsl/reference.md\n";
+
+const char* const kCheckHelp =
+    "usage: bondc check [--top NAME] [--error-limit N] FILE\n"
+    "\n"
+    "Parses FILE and its imports, elaborates the model (submodels inlined),\n"
+    "checks names, port counts, multibond dimensions and units, and assigns\n"
+    "causality. Prints diagnostics (clang style) and nothing else.\n";
+
+const char* const kCausalityHelp =
+    "usage: bondc causality [--json] [--top NAME] FILE\n"
+    "\n"
+    "Assigns causality with the Sequential Causality Assignment Procedure and\n"
+    "prints, per bond, which end sets the effort (the causal stroke is at the\n"
+    "other end), the storage elements in integral and derivative causality and\n"
+    "the algebraic loops. --json prints the same as JSON (schema in\n"
+    "compiler/emit/causality_report.h).\n";
+
+const char* const kDotHelp =
+    "usage: bondc dot [--top NAME] FILE -o OUT\n"
+    "\n"
+    "Draws the bond graph with its causal strokes. OUT ending in .dot gets the\n"
+    "Graphviz source; .svg, .png and .pdf are rendered with Graphviz's dot.\n"
+    "Storage in derivative causality is red, algebraic loops are orange,\n"
+    "submodel instances are dashed clusters, multibonds are double lines.\n";
+
+const char* const kReportHelp =
+    "usage: bondc report [PATH...] [-o DIR]\n"
+    "\n"
+    "For every .bg file given (directories: the .bg files directly in them;\n"
+    "default models/bondgraphs), runs check and causality and draws an SVG\n"
+    "diagram into DIR (default out/diagrams). Prints one line per model.\n"
+    "Exits 1 if any model has errors.\n";
+
+struct Args {
+  std::string command;
+  std::vector<std::string> positional;
+  std::string output;
+  bool json = false;
+  bool help = false;
+  PipelineOptions pipeline;
+};
+
+int usage_error(const std::string& message, const std::string& command) {
+  std::cerr << "bondc: error: " << message << "\n";
+  std::cerr << "run 'bondc " << (command.empty() ? "" : command + " ") << "--help' for usage\n";
+  return kUsage;
+}
+
+// Parses argv; returns kOk or kUsage (after printing why).
+int parse_args(int argc, char** argv, Args& args) {
+  std::vector<std::string> a(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string& s = a[i];
+    auto need_value = [&](const char* flag) -> const std::string* {
+      if (i + 1 >= a.size()) {
+        usage_error(std::string("option '") + flag + "' needs a value", args.command);
+        return nullptr;
+      }
+      return &a[++i];
+    };
+    if (s == "-h" || s == "--help") {
+      args.help = true;
+    } else if (s == "--version") {
+      args.command = "version";
+    } else if (s == "--json") {
+      args.json = true;
+    } else if (s == "-o" || s == "--output") {
+      const std::string* v = need_value("-o");
+      if (!v) return kUsage;
+      args.output = *v;
+    } else if (s == "--top") {
+      const std::string* v = need_value("--top");
+      if (!v) return kUsage;
+      args.pipeline.top = *v;
+    } else if (s == "--error-limit") {
+      const std::string* v = need_value("--error-limit");
+      if (!v) return kUsage;
+      try {
+        std::size_t pos = 0;
+        long n = std::stol(*v, &pos);
+        if (pos != v->size() || n < 0) throw std::invalid_argument(*v);
+        args.pipeline.error_limit = static_cast<std::size_t>(n);
+      } catch (const std::exception&) {
+        return usage_error("--error-limit takes a number, not '" + *v + "'", args.command);
+      }
+    } else if (s.size() > 1 && s[0] == '-') {
+      return usage_error("unknown option '" + s + "'", args.command);
+    } else if (args.command.empty()) {
+      args.command = s;
+    } else {
+      args.positional.push_back(s);
+    }
+  }
+  return kOk;
+}
+
+void print_diagnostics(const Compilation& c) { c.diags.print(std::cerr); }
+
+int finish(const Compilation& c) {
+  print_diagnostics(c);
+  return c.ok() ? kOk : kUserError;
+}
+
+int one_file(const Args& args) {
+  if (args.positional.size() != 1)
+    return usage_error(args.positional.empty() ? "no input file" : "expected exactly one input file", args.command);
+  return kOk;
+}
+
+int cmd_check(const Args& args) {
+  if (int rc = one_file(args)) return rc;
+  Compilation c(args.pipeline.error_limit);
+  bondc::run_pipeline(c, args.positional[0], args.pipeline);
+  return finish(c);
+}
+
+int cmd_causality(const Args& args) {
+  if (int rc = one_file(args)) return rc;
+  Compilation c(args.pipeline.error_limit);
+  bondc::run_pipeline(c, args.positional[0], args.pipeline);
+  print_diagnostics(c);
+  if (!c.ok() || !c.causality) return kUserError;
+  if (args.json)
+    bondc::write_causality_json(std::cout, *c.graph, *c.causality);
+  else
+    bondc::write_causality_text(std::cout, *c.graph, *c.causality);
+  return kOk;
+}
+
+// Writes the diagram of a compiled model to `output` (.dot or rendered).
+std::optional<std::string> draw(const Compilation& c, const std::string& output) {
+  std::ostringstream dot;
+  bondc::write_dot(dot, *c.graph, c.causality ? &*c.causality : nullptr);
+  if (fs::path(output).extension() == ".dot") {
+    std::ofstream f(output);
+    f << dot.str();
+    if (!f) return "cannot write '" + output + "'";
+    return std::nullopt;
+  }
+  return bondc::render_with_graphviz(dot.str(), output);
+}
+
+int cmd_dot(const Args& args) {
+  if (int rc = one_file(args)) return rc;
+  if (args.output.empty()) return usage_error("missing '-o OUT' (a .dot, .svg, .png or .pdf file)", args.command);
+  Compilation c(args.pipeline.error_limit);
+  bondc::run_pipeline(c, args.positional[0], args.pipeline);
+  print_diagnostics(c);
+  if (!c.graph || (!c.ok() && !c.causality)) return kUserError;
+  if (auto err = draw(c, args.output)) {
+    std::cerr << "bondc: error: " << *err << "\n";
+    return kUserError;
+  }
+  return c.ok() ? kOk : kUserError;
+}
+
+int cmd_report(const Args& args) {
+  std::vector<std::string> inputs = args.positional;
+  if (inputs.empty()) inputs.push_back("models/bondgraphs");
+  std::vector<std::string> files;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    if (fs::is_directory(in, ec)) {
+      for (const auto& entry : fs::directory_iterator(in, ec))
+        if (entry.is_regular_file() && entry.path().extension() == ".bg") files.push_back(entry.path().string());
+    } else if (fs::exists(in, ec)) {
+      files.push_back(in);
+    } else {
+      std::cerr << "bondc: error: no such file or directory: '" << in << "'\n";
+      return kUserError;
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::string outdir = args.output.empty() ? "out/diagrams" : args.output;
+  std::error_code ec;
+  fs::create_directories(outdir, ec);
+  if (ec) {
+    std::cerr << "bondc: error: cannot create '" << outdir << "': " << ec.message() << "\n";
+    return kUserError;
+  }
+  std::cout << std::left << std::setw(34) << "model file" << std::setw(9) << "elements" << std::setw(7) << "bonds"
+            << std::setw(10) << "integral" << std::setw(12) << "derivative" << std::setw(7) << "loops" << "result\n";
+  int failed = 0;
+  for (const std::string& file : files) {
+    Compilation c(args.pipeline.error_limit);
+    bondc::run_pipeline(c, file, args.pipeline);
+    print_diagnostics(c);
+    std::string name = fs::path(file).filename().string();
+    std::cout << std::setw(34) << name;
+    if (!c.ok() || !c.causality) {
+      ++failed;
+      std::cout << "errors: " << c.diags.error_count() << "\n";
+      continue;
+    }
+    const bondc::Causality& k = *c.causality;
+    std::string svg = (fs::path(outdir) / fs::path(file).stem()).string() + ".svg";
+    auto err = draw(c, svg);
+    std::cout << std::setw(9) << c.graph->elements.size() << std::setw(7) << c.graph->bonds.size() << std::setw(10)
+              << k.integral.size() << std::setw(12) << k.derivative.size() << std::setw(7) << k.algebraic_loops.size()
+              << (err ? "ok (no diagram: " + *err + ")" : "ok -> " + svg) << "\n";
+  }
+  std::cout << files.size() << " models, " << failed << " with errors; diagrams in " << outdir << "/\n";
+  return failed ? kUserError : kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  if (int rc = parse_args(argc, argv, args)) return rc;
+  if (args.command == "version") {
+    std::cout << "bondc 0.1.0\n";
+    return kOk;
+  }
+  struct Command {
+    const char* name;
+    int (*run)(const Args&);
+    const char* help;
+  };
+  static const Command kCommands[] = {
+      {"check", cmd_check, kCheckHelp},
+      {"causality", cmd_causality, kCausalityHelp},
+      {"dot", cmd_dot, kDotHelp},
+      {"report", cmd_report, kReportHelp},
+  };
+  if (args.command.empty()) {
+    std::cout << kMainHelp;
+    return args.help ? kOk : kUsage;
+  }
+  for (const Command& c : kCommands) {
+    if (args.command != c.name) continue;
+    if (args.help) {
+      std::cout << c.help;
+      return kOk;
+    }
+    return c.run(args);
+  }
+  return usage_error("unknown command '" + args.command + "'", "");
+}

@@ -1,0 +1,1107 @@
+#include "ir/elaborate.h"
+
+#include <cmath>
+#include <algorithm>
+#include <functional>
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <set>
+
+#include "support/spelling.h"
+
+namespace bondc {
+namespace {
+
+using ir::ElementKind;
+
+// A submodel port while elaborating: a placeholder with an inner bond (from
+// inside the model) and an outer bond (from the instantiating model). The two
+// are joined into one bond once everything is connected. Bond ends refer to
+// proxies with negative indices (see proxy_ref).
+struct Proxy {
+  std::string name;       // qualified: "front.hub"
+  std::string port;       // as declared: "hub"
+  SourceRange decl;       // the port declaration
+  SourceRange instance;   // the instance declaration
+  int bonds[2] = {-1, -1};  // [inner, outer]
+};
+constexpr int proxy_ref(int k) { return -2 - k; }
+constexpr int proxy_index(int ref) { return -2 - ref; }
+
+struct Symbol {
+  enum class Kind { kParam, kInput, kElement, kInstance, kPort, kReserved };
+  Kind kind;
+  int index;  // param, input, element, scope (instance) or proxy/element (port)
+  SourceRange range;
+};
+
+struct Scope {
+  std::string prefix;  // "" for the top model, "front." inside instance front
+  const ast::Model* model = nullptr;
+  int instance = -1;
+  bool top = false;
+  std::map<std::string, Symbol> names;
+};
+
+// What a bond end resolved to.
+struct End {
+  int node = -1;  // element index, or proxy_ref(k)
+  int slot = -1;  // index into the node's bond list; -1 appends (junctions)
+};
+
+const char* symbol_kind_name(Symbol::Kind k) {
+  switch (k) {
+    case Symbol::Kind::kParam: return "parameter";
+    case Symbol::Kind::kInput: return "input";
+    case Symbol::Kind::kElement: return "element";
+    case Symbol::Kind::kInstance: return "submodel instance";
+    case Symbol::Kind::kPort: return "port";
+    case Symbol::Kind::kReserved: return "reserved declaration";
+  }
+  return "name";
+}
+
+const std::vector<std::string>& allowed_fields(ElementKind k) {
+  static const std::map<ElementKind, std::vector<std::string>> table = {
+      {ElementKind::kSe, {"e"}},     {ElementKind::kSf, {"f"}},
+      {ElementKind::kC, {"state", "H"}}, {ElementKind::kI, {"state", "H"}},
+      {ElementKind::kR, {"e", "f"}}, {ElementKind::kTF, {"r"}},
+      {ElementKind::kGY, {"r"}},     {ElementKind::kMTF, {"r"}},
+      {ElementKind::kMGY, {"r"}},    {ElementKind::kZero, {}},
+      {ElementKind::kOne, {}},
+  };
+  return table.at(k);
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", '" : "'") + items[i] + "'";
+  return s;
+}
+
+class Elaborator {
+ public:
+  Elaborator(const LoadedProgram& program, DiagnosticEngine& diags, const ElaborateOptions& options)
+      : program_(program), diags_(diags), options_(options) {}
+
+  std::optional<ir::Graph> run() {
+    if (program_.root < 0) return std::nullopt;
+    collect_models();
+    const ast::Model* top = find_top();
+    if (!top) return std::nullopt;
+    graph_.model = top->name.text;
+    graph_.model_range = top->name.range;
+    active_.insert(top);
+    instantiate(*top, "", -1, nullptr, nullptr, 0);
+    active_.erase(top);
+    if (diags_.limit_reached()) return graph_;
+    check_connected();
+    join_ports();
+    compact_bonds();
+    infer_dimensions();
+    return std::move(graph_);
+  }
+
+ private:
+  // --- models ------------------------------------------------------------------
+  void collect_models() {
+    for (const ast::Module& m : program_.modules) {
+      for (const ast::Model& model : m.models) {
+        auto [it, inserted] = models_.emplace(model.name.text, &model);
+        if (!inserted) {
+          diags_.error("duplicate-model", model.name.range, "redefinition of model '" + model.name.text + "'")
+              .note(it->second->name.range, "previous definition is here");
+        }
+      }
+    }
+  }
+
+  const ast::Model* find_top() {
+    const ast::Module& root = program_.modules[static_cast<std::size_t>(program_.root)];
+    if (!options_.top.empty()) {
+      auto it = models_.find(options_.top);
+      if (it != models_.end()) return it->second;
+      std::vector<std::string> names;
+      for (auto& [n, _] : models_) names.push_back(n);
+      auto d = diags_.error("unknown-top-model", {}, "no model named '" + options_.top + "' (from --top)");
+      if (auto s = closest_spelling(options_.top, names)) d.note("did you mean '" + *s + "'?");
+      return nullptr;
+    }
+    if (root.models.empty()) {
+      diags_.error("no-model", SourceRange{SourceLocation{root.file, 0}, 0},
+                   "this file declares no model; write 'model Name { ... }'");
+      return nullptr;
+    }
+    return &root.models.back();
+  }
+
+  // --- scopes ------------------------------------------------------------------
+  bool declare(Scope& scope, const ast::Name& name, Symbol symbol) {
+    if (name.text.empty()) return false;
+    auto [it, inserted] = scope.names.emplace(name.text, symbol);
+    if (!inserted) {
+      diags_.error("duplicate-name", name.range, "redefinition of '" + name.text + "'")
+          .note(it->second.range, std::string("previous declaration of the ") +
+                                      symbol_kind_name(it->second.kind) + " is here");
+    }
+    return inserted;
+  }
+
+  // Reports an unknown name, suggesting a close spelling among the names of
+  // the kinds that fit where it was used.
+  void undefined(const Scope& scope, const ast::Name& name, const char* what,
+                 std::vector<std::string> extra, std::initializer_list<Symbol::Kind> kinds) {
+    auto d = diags_.error("undefined-name", name.range,
+                          std::string("use of undeclared ") + what + " '" + name.text + "'");
+    std::vector<std::string> candidates;
+    for (const auto& [n, s] : scope.names)
+      if (std::find(kinds.begin(), kinds.end(), s.kind) != kinds.end()) candidates.push_back(n);
+    candidates.insert(candidates.end(), extra.begin(), extra.end());
+    if (auto s = closest_spelling(name.text, candidates)) {
+      auto it = scope.names.find(*s);
+      if (it != scope.names.end())
+        d.note(it->second.range, "did you mean '" + *s + "'?");
+      else
+        d.note("did you mean '" + *s + "'?");
+    }
+  }
+
+  // --- units and constants -------------------------------------------------------
+  std::optional<ScaledUnit> eval_unit(const ast::UnitExpr& u) {
+    using K = ast::UnitExpr::Kind;
+    switch (u.kind) {
+      case K::kOne: return ScaledUnit{};
+      case K::kSymbol: {
+        if (auto s = lookup_unit_symbol(u.symbol)) return s;
+        auto d = diags_.error("unknown-unit", u.range, "unknown unit '" + u.symbol + "'");
+        static const std::vector<std::string> kKnown = {
+            "kg", "m", "s", "A", "K", "mol", "cd", "rad", "N", "J", "W", "V", "Ohm", "C", "F",
+            "H", "Wb", "Pa", "Hz", "S", "T", "bar", "L", "min", "h", "deg", "mm", "cm", "km", "ms"};
+        if (auto s = closest_spelling(u.symbol, kKnown)) d.note("did you mean '" + *s + "'?");
+        return std::nullopt;
+      }
+      case K::kMul:
+      case K::kDiv: {
+        auto a = eval_unit(*u.lhs);
+        auto b = eval_unit(*u.rhs);
+        if (!a || !b) return std::nullopt;
+        if (u.kind == K::kMul) return ScaledUnit{a->scale * b->scale, a->unit * b->unit};
+        return ScaledUnit{a->scale / b->scale, a->unit / b->unit};
+      }
+      case K::kPow: {
+        auto a = eval_unit(*u.lhs);
+        if (!a) return std::nullopt;
+        return ScaledUnit{std::pow(a->scale, double(u.power.num) / u.power.den), a->unit.pow(u.power)};
+      }
+    }
+    return std::nullopt;
+  }
+
+  struct Quantity {
+    double value;
+    Unit unit;
+  };
+
+  // Evaluates a parameter expression: numbers, earlier parameters, pi, inf and
+  // the pure math functions. Anything that varies in time is rejected.
+  std::optional<Quantity> eval_constant(const ast::Expr& e, const Scope& scope) {
+    using K = ast::Expr::Kind;
+    switch (e.kind) {
+      case K::kError: return std::nullopt;
+      case K::kNumber: return Quantity{e.number, {}};
+      case K::kName: {
+        auto it = scope.names.find(e.name);
+        if (it != scope.names.end() && it->second.kind == Symbol::Kind::kParam) {
+          const ir::Param& p = graph_.params[static_cast<std::size_t>(it->second.index)];
+          return Quantity{p.value, p.unit};
+        }
+        if (it == scope.names.end() && e.name == "pi") return Quantity{std::numbers::pi, {}};
+        if (it == scope.names.end() && e.name == "inf")
+          return Quantity{std::numeric_limits<double>::infinity(), {}};
+        if (it != scope.names.end()) {
+          diags_.error("param-not-constant", e.range,
+                       std::string("a parameter value must be constant, but '") + e.name + "' is a " +
+                           symbol_kind_name(it->second.kind))
+              .note(it->second.range, "'" + e.name + "' declared here");
+        } else {
+          undefined(scope, {e.name, e.range}, "parameter", {"pi", "inf"}, {Symbol::Kind::kParam});
+        }
+        return std::nullopt;
+      }
+      case K::kUnary: {
+        auto a = eval_constant(*e.args[0], scope);
+        if (!a) return std::nullopt;
+        if (e.op == '-') a->value = -a->value;
+        return a;
+      }
+      case K::kBinary: {
+        auto a = eval_constant(*e.args[0], scope);
+        auto b = eval_constant(*e.args[1], scope);
+        if (!a || !b) return std::nullopt;
+        switch (e.op) {
+          case '+':
+          case '-':
+            if (!(a->unit == b->unit)) {
+              diags_.error("unit-mismatch", e.range,
+                           "cannot add '" + a->unit.str() + "' and '" + b->unit.str() + "'");
+              return std::nullopt;
+            }
+            return Quantity{e.op == '+' ? a->value + b->value : a->value - b->value, a->unit};
+          case '*': return Quantity{a->value * b->value, a->unit * b->unit};
+          case '/': return Quantity{a->value / b->value, a->unit / b->unit};
+          case '^': {
+            if (!b->unit.is_dimensionless()) {
+              diags_.error("unit-mismatch", e.args[1]->range, "an exponent must be dimensionless");
+              return std::nullopt;
+            }
+            Rational p = Rational::of(std::lround(b->value * 12), 12);
+            if (!a->unit.is_dimensionless() && std::abs(double(p.num) / p.den - b->value) > 1e-12) {
+              diags_.error("unit-mismatch", e.args[1]->range,
+                           "a quantity with unit '" + a->unit.str() + "' needs a rational exponent");
+              return std::nullopt;
+            }
+            return Quantity{std::pow(a->value, b->value), a->unit.pow(p)};
+          }
+          default: return std::nullopt;
+        }
+      }
+      case K::kCall: {
+        const ir::Builtin* b = ir::find_builtin(e.name);
+        if (!b || b->arity != 1 || e.name == "norm" || e.name == "sum") {
+          diags_.error("param-not-constant", e.range,
+                       "'" + e.name + "' cannot be used in a parameter value");
+          return std::nullopt;
+        }
+        if (e.args.size() != 1) {
+          diags_.error("wrong-arity", e.range, "'" + e.name + "' takes 1 argument");
+          return std::nullopt;
+        }
+        auto a = eval_constant(*e.args[0], scope);
+        if (!a) return std::nullopt;
+        static const std::map<std::string, double (*)(double)> kFns = {
+            {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
+            {"tan", [](double x) { return std::tan(x); }},   {"asin", [](double x) { return std::asin(x); }},
+            {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }},
+            {"exp", [](double x) { return std::exp(x); }},   {"log", [](double x) { return std::log(x); }},
+            {"tanh", [](double x) { return std::tanh(x); }}, {"abs", [](double x) { return std::abs(x); }},
+            {"sign", [](double x) { return double((x > 0) - (x < 0)); }},
+            {"sqrt", [](double x) { return std::sqrt(x); }},
+        };
+        if (e.name == "sqrt") return Quantity{std::sqrt(a->value), a->unit.pow({1, 2})};
+        if (e.name == "abs") return Quantity{std::abs(a->value), a->unit};
+        if (e.name == "sign") return Quantity{kFns.at("sign")(a->value), {}};
+        if (!a->unit.is_dimensionless()) {
+          diags_.error("unit-mismatch", e.args[0]->range,
+                       "the argument of '" + e.name + "' must be dimensionless, not '" + a->unit.str() + "'");
+          return std::nullopt;
+        }
+        return Quantity{kFns.at(e.name)(a->value), {}};
+      }
+      case K::kMember:
+      case K::kIndex:
+      case K::kList:
+        diags_.error("param-not-constant", e.range, "a parameter value must be a scalar constant");
+        return std::nullopt;
+    }
+    return std::nullopt;
+  }
+
+  // A number written next to a unit is in that unit; an expression that
+  // carries a unit of its own must carry the declared one and is SI already.
+  std::optional<double> value_in_unit(const ast::Expr& e, const Scope& scope, const ScaledUnit& unit,
+                                      const std::string& what) {
+    auto q = eval_constant(e, scope);
+    if (!q) return std::nullopt;
+    if (q->unit.is_dimensionless()) return q->value * unit.scale;
+    if (q->unit == unit.unit) return q->value;
+    diags_.error("unit-mismatch", e.range,
+                 what + " has unit '" + q->unit.str() + "', but '" + unit.unit.str() + "' is declared");
+    return std::nullopt;
+  }
+
+  // --- instantiation ---------------------------------------------------------------
+  void instantiate(const ast::Model& model, const std::string& prefix, int instance,
+                   const std::vector<ast::Field>* overrides, const Scope* parent, int depth) {
+    auto scope_owner = std::make_unique<Scope>();
+    Scope& scope = *scope_owner;
+    scope.prefix = prefix;
+    scope.model = &model;
+    scope.instance = instance;
+    scope.top = instance < 0;
+    scopes_.push_back(std::move(scope_owner));
+    if (instance >= 0) instance_scope_[instance] = &scope;
+
+    declare_params(model, scope, overrides, parent);
+    for (const ast::Input& in : model.inputs) {
+      auto unit = in.unit ? eval_unit(*in.unit) : std::nullopt;
+      int index = static_cast<int>(graph_.inputs.size());
+      if (declare(scope, in.name, {Symbol::Kind::kInput, index, in.name.range}))
+        graph_.inputs.push_back({prefix + in.name.text, unit ? unit->unit : Unit{}, in.range});
+    }
+    for (const ast::Port& port : model.ports) declare_port(scope, port);
+    for (const ast::Declaration& d : model.declarations) declare_node(scope, d, depth);
+    for (const ast::Robot& r : model.robots) {
+      declare(scope, r.name, {Symbol::Kind::kReserved, -1, r.name.range});
+      diags_.error("reserved-syntax", r.range,
+                   "robot elements are reserved syntax in bondc 0.1: URDF import is not available yet")
+          .note("the robot element (joint multibond, frames) comes with the robot-model release");
+    }
+    for (const ast::Guard& g : model.guards) {
+      declare(scope, g.name, {Symbol::Kind::kReserved, -1, g.name.range});
+      diags_.error("reserved-syntax", g.range,
+                   "runtime guards ('guard " + g.kind.text + "') are reserved syntax in bondc 0.1")
+          .note("energy tanks come with the passivity-verification release");
+    }
+    for (const ast::Declaration& d : model.declarations) resolve_fields(scope, d);
+    for (const ast::Bond& b : model.bonds) declare_bonds(scope, b);
+  }
+
+  void declare_params(const ast::Model& model, Scope& scope, const std::vector<ast::Field>* overrides,
+                      const Scope* parent) {
+    std::map<std::string, const ast::Field*> given;
+    if (overrides) {
+      for (const ast::Field& f : *overrides) {
+        if (f.is_state) {
+          diags_.error("unknown-field", f.range, "a submodel instance takes parameter values, not states");
+          continue;
+        }
+        given.emplace(f.name.text, &f);
+      }
+    }
+    for (const ast::Param& p : model.params) {
+      auto unit = p.unit ? eval_unit(*p.unit) : std::nullopt;
+      ir::Param param;
+      param.name = scope.prefix + p.name.text;
+      param.unit = unit ? unit->unit : Unit{};
+      param.range = p.range;
+      ScaledUnit su = unit.value_or(ScaledUnit{});
+      auto it = given.find(p.name.text);
+      std::optional<double> value;
+      if (it != given.end()) {
+        value = value_in_unit(*it->second->value, *parent, su, "the value of '" + p.name.text + "'");
+        given.erase(it);
+      } else if (p.value) {
+        value = value_in_unit(*p.value, scope, su, "the default of '" + p.name.text + "'");
+      }
+      param.value = value.value_or(0.0);
+      if (p.lower && p.upper) {
+        auto lo = value_in_unit(*p.lower, scope, su, "the lower bound");
+        auto hi = value_in_unit(*p.upper, scope, su, "the upper bound");
+        if (lo && hi) {
+          param.lower = *lo;
+          param.upper = *hi;
+          param.has_range = true;
+          if (*lo > *hi) {
+            diags_.error("bad-range", p.lower->range, "empty parameter range: lower bound exceeds upper bound");
+          } else if (value && (*value < *lo || *value > *hi)) {
+            diags_.error("value-out-of-range", it != given.end() ? p.range : p.value->range,
+                         "value of '" + p.name.text + "' lies outside its declared range")
+                .note(p.lower->range, "range declared here");
+          }
+        }
+      }
+      int index = static_cast<int>(graph_.params.size());
+      if (declare(scope, p.name, {Symbol::Kind::kParam, index, p.name.range})) graph_.params.push_back(param);
+    }
+    for (auto& [name, field] : given) {
+      std::vector<std::string> names;
+      for (const ast::Param& p : model.params) names.push_back(p.name.text);
+      auto d = diags_.error("unknown-parameter", field->name.range,
+                            "model '" + model.name.text + "' has no parameter '" + name + "'");
+      if (auto s = closest_spelling(name, names)) d.note("did you mean '" + *s + "'?");
+      d.note(model.name.range, "model '" + model.name.text + "' declared here");
+    }
+  }
+
+  void declare_port(Scope& scope, const ast::Port& port) {
+    if (scope.top) {
+      ir::Element e;
+      e.kind = ElementKind::kPort;
+      e.name = port.name.text;
+      e.range = port.range;
+      e.name_range = port.name.range;
+      e.dim = port.dim.value_or(0);
+      e.bonds = {-1};
+      e.port_causality = port.causality == ast::PortCausality::kEffortIn ? ir::PortCausality::kEffortIn
+                         : port.causality == ast::PortCausality::kFlowIn ? ir::PortCausality::kFlowIn
+                                                                         : ir::PortCausality::kFree;
+      int index = static_cast<int>(graph_.elements.size());
+      if (declare(scope, port.name, {Symbol::Kind::kPort, index, port.name.range}))
+        graph_.elements.push_back(std::move(e));
+      return;
+    }
+    if (port.causality != ast::PortCausality::kFree) {
+      diags_.warning("ignored-port-causality", port.range,
+                     "the causality of port '" + port.name.text + "' is ignored inside a submodel")
+          .note("only the ports of the analysed (top) model meet the environment");
+    }
+    Proxy proxy;
+    proxy.name = scope.prefix + port.name.text;
+    proxy.port = port.name.text;
+    proxy.decl = port.name.range;
+    proxy.instance = graph_.instances[static_cast<std::size_t>(scope.instance)].range;
+    int k = static_cast<int>(proxies_.size());
+    if (declare(scope, port.name, {Symbol::Kind::kPort, proxy_ref(k), port.name.range}))
+      proxies_.push_back(proxy);
+  }
+
+  void declare_node(Scope& scope, const ast::Declaration& d, int depth) {
+    if (auto kind = ir::parse_kind(d.type.text)) {
+      ir::Element e;
+      e.kind = *kind;
+      e.name = scope.prefix + d.name.text;
+      e.range = d.range;
+      e.name_range = d.name.range;
+      e.instance = scope.instance;
+      e.dim = d.dim.value_or(ir::is_junction(*kind) || ir::is_two_port(*kind) ? 0 : 1);
+      e.bonds.assign(ir::is_junction(*kind) ? 0 : ir::is_two_port(*kind) ? 2 : 1, -1);
+      int index = static_cast<int>(graph_.elements.size());
+      if (declare(scope, d.name, {Symbol::Kind::kElement, index, d.name.range}))
+        graph_.elements.push_back(std::move(e));
+      return;
+    }
+    auto it = models_.find(d.type.text);
+    if (it == models_.end()) {
+      std::vector<std::string> names = {"Se", "Sf", "C", "I", "R", "TF", "GY", "MTF", "MGY"};
+      for (auto& [n, _] : models_) names.push_back(n);
+      auto diag = diags_.error("unknown-kind", d.type.range,
+                               "unknown element kind or model '" + d.type.text + "'");
+      if (auto s = closest_spelling(d.type.text, names)) diag.note("did you mean '" + *s + "'?");
+      declare(scope, d.name, {Symbol::Kind::kReserved, -1, d.name.range});
+      return;
+    }
+    const ast::Model& sub = *it->second;
+    if (d.dim) diags_.error("bad-dimension", d.dim_range, "a submodel instance takes no dimension");
+    if (active_.count(&sub) || depth + 1 > options_.max_instance_depth) {
+      diags_.error("recursive-instance", d.type.range,
+                   "model '" + sub.name.text + "' instantiates itself (directly or through other models)")
+          .note(sub.name.range, "model '" + sub.name.text + "' declared here");
+      declare(scope, d.name, {Symbol::Kind::kReserved, -1, d.name.range});
+      return;
+    }
+    int instance = static_cast<int>(graph_.instances.size());
+    graph_.instances.push_back({scope.prefix + d.name.text, sub.name.text, scope.instance, d.range});
+    if (!declare(scope, d.name, {Symbol::Kind::kInstance, instance, d.name.range})) return;
+    active_.insert(&sub);
+    instantiate(sub, scope.prefix + d.name.text + ".", instance, &d.fields, &scope, depth + 1);
+    active_.erase(&sub);
+  }
+
+  // --- element fields -----------------------------------------------------------
+  struct ExprContext {
+    const Scope* scope;
+    int self = -1;                 // the element whose law this is
+    ir::LawKind law = ir::LawKind::kNone;
+    bool constant_only = false;    // TF and GY moduli
+  };
+
+  std::optional<ir::Expr> resolve(const ast::Expr& e, const ExprContext& cx) {
+    using K = ast::Expr::Kind;
+    ir::Expr out;
+    out.range = e.range;
+    switch (e.kind) {
+      case K::kError: return std::nullopt;
+      case K::kNumber:
+        out.kind = ir::Expr::Kind::kNumber;
+        out.number = e.number;
+        return out;
+      case K::kName: return resolve_name(e, cx);
+      case K::kMember: return resolve_member(e, cx);
+      case K::kCall: {
+        const ir::Builtin* b = ir::find_builtin(e.name);
+        if (!b) {
+          auto d = diags_.error("undefined-function", e.range, "unknown function '" + e.name + "'");
+          if (auto s = closest_spelling(e.name, ir::builtin_names())) d.note("did you mean '" + *s + "'?");
+          return std::nullopt;
+        }
+        if (int(e.args.size()) != b->arity) {
+          diags_.error("wrong-arity", e.range,
+                       "'" + e.name + "' takes " + std::to_string(b->arity) + " argument" +
+                           (b->arity == 1 ? "" : "s") + ", " + std::to_string(e.args.size()) + " given");
+          return std::nullopt;
+        }
+        out.kind = ir::Expr::Kind::kCall;
+        out.function = e.name;
+        break;
+      }
+      case K::kUnary:
+        out.kind = ir::Expr::Kind::kUnary;
+        out.op = e.op;
+        break;
+      case K::kBinary:
+        out.kind = ir::Expr::Kind::kBinary;
+        out.op = e.op;
+        break;
+      case K::kIndex: out.kind = ir::Expr::Kind::kIndex; break;
+      case K::kList: out.kind = ir::Expr::Kind::kList; break;
+    }
+    bool ok = true;
+    for (const auto& a : e.args) {
+      auto r = resolve(*a, cx);
+      if (r)
+        out.args.push_back(std::move(*r));
+      else
+        ok = false;
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
+  std::optional<ir::Expr> resolve_name(const ast::Expr& e, const ExprContext& cx) {
+    ir::Expr out;
+    out.range = e.range;
+    const ir::Element* self = cx.self >= 0 ? &graph_.elements[static_cast<std::size_t>(cx.self)] : nullptr;
+    if (self && self->state && e.name == self->state->name) {
+      out.kind = ir::Expr::Kind::kState;
+      out.index = cx.self;
+      return out;
+    }
+    if (self && self->kind == ElementKind::kR && (e.name == "e" || e.name == "f")) {
+      bool is_e = e.name == "e";
+      if ((is_e && cx.law == ir::LawKind::kEffort) || (!is_e && cx.law == ir::LawKind::kFlow)) {
+        diags_.error("circular-law", e.range,
+                     "the law 'e = ...' of a resistor is a function of its flow 'f', not of 'e'" +
+                         std::string(is_e ? "" : " (swap: 'f = ...' is a function of 'e')"));
+        return std::nullopt;
+      }
+      out.kind = is_e ? ir::Expr::Kind::kEffort : ir::Expr::Kind::kFlow;
+      out.index = cx.self;
+      return out;
+    }
+    auto it = cx.scope->names.find(e.name);
+    if (it == cx.scope->names.end()) {
+      if (e.name == "t") {
+        out.kind = ir::Expr::Kind::kTime;
+      } else if (e.name == "pi") {
+        out.kind = ir::Expr::Kind::kNumber;
+        out.number = std::numbers::pi;
+      } else {
+        std::vector<std::string> extra = {"t", "pi"};
+        if (self && self->state) extra.push_back(self->state->name);
+        undefined(*cx.scope, {e.name, e.range}, "name", extra, {Symbol::Kind::kParam, Symbol::Kind::kInput});
+        return std::nullopt;
+      }
+    } else if (it->second.kind == Symbol::Kind::kParam) {
+      out.kind = ir::Expr::Kind::kParam;
+      out.index = it->second.index;
+    } else if (it->second.kind == Symbol::Kind::kInput) {
+      out.kind = ir::Expr::Kind::kInput;
+      out.index = it->second.index;
+    } else {
+      auto d = diags_.error("not-a-value", e.range,
+                            "'" + e.name + "' is a " + symbol_kind_name(it->second.kind) + ", not a value");
+      d.note(it->second.range, "'" + e.name + "' declared here");
+      if (it->second.kind == Symbol::Kind::kElement) {
+        const ir::Element& el = graph_.elements[static_cast<std::size_t>(it->second.index)];
+        if (el.state) d.note("use '" + e.name + "." + el.state->name + "' for its state");
+      }
+      return std::nullopt;
+    }
+    if (cx.constant_only && out.is_signal()) {
+      diags_.error("modulated-constant-element", e.range,
+                   "the modulus of a " + std::string(ir::kind_name(graph_.elements[std::size_t(cx.self)].kind)) +
+                       " must be constant; '" + e.name + "' varies in time")
+          .note("use a modulated element (MTF or MGY) for a modulus that depends on signals");
+      return std::nullopt;
+    }
+    return out;
+  }
+
+  std::optional<ir::Expr> resolve_member(const ast::Expr& e, const ExprContext& cx) {
+    auto it = cx.scope->names.find(e.name);
+    if (it == cx.scope->names.end()) {
+      undefined(*cx.scope, {e.name, e.range}, "element", {}, {Symbol::Kind::kElement});
+      return std::nullopt;
+    }
+    if (it->second.kind == Symbol::Kind::kInstance) {
+      diags_.error("not-a-value", e.range,
+                   "states inside submodel '" + e.name + "' are not visible outside it")
+          .note(it->second.range, "'" + e.name + "' declared here");
+      return std::nullopt;
+    }
+    if (it->second.kind != Symbol::Kind::kElement) {
+      diags_.error("not-a-value", e.range,
+                   "'" + e.name + "' is a " + symbol_kind_name(it->second.kind) + " and has no state")
+          .note(it->second.range, "'" + e.name + "' declared here");
+      return std::nullopt;
+    }
+    const ir::Element& el = graph_.elements[static_cast<std::size_t>(it->second.index)];
+    if (!el.state || el.state->name != e.member) {
+      auto d = diags_.error("undefined-name", e.range,
+                            "element '" + e.name + "' has no state '" + e.member + "'");
+      if (el.state)
+        d.note(el.state->range, "its state is '" + el.state->name + "'");
+      else
+        d.note(it->second.range, "'" + e.name + "' is a " + ir::kind_name(el.kind) + " element, which has no state");
+      return std::nullopt;
+    }
+    if (cx.constant_only) {
+      diags_.error("modulated-constant-element", e.range,
+                   "the modulus of a " + std::string(ir::kind_name(graph_.elements[std::size_t(cx.self)].kind)) +
+                       " must be constant; '" + e.name + "." + e.member + "' is a state")
+          .note("use a modulated element (MTF or MGY) for a modulus that depends on signals");
+      return std::nullopt;
+    }
+    ir::Expr out;
+    out.kind = ir::Expr::Kind::kState;
+    out.index = it->second.index;
+    out.range = e.range;
+    return out;
+  }
+
+  void resolve_fields(Scope& scope, const ast::Declaration& d) {
+    auto kind = ir::parse_kind(d.type.text);
+    auto it = scope.names.find(d.name.text);
+    if (!kind || it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
+        it->second.range.begin.offset != d.name.range.begin.offset)
+      return;
+    int index = it->second.index;
+    const std::vector<std::string>& allowed = allowed_fields(*kind);
+    const ast::Field* law = nullptr;
+    const ast::Field* state = nullptr;
+    for (const ast::Field& f : d.fields) {
+      std::string key = f.is_state ? "state" : f.name.text;
+      bool known = std::find(allowed.begin(), allowed.end(), key) != allowed.end();
+      if (!known) {
+        auto diag = diags_.error("unknown-field", f.is_state ? f.range : f.name.range,
+                                 std::string(ir::kind_name(*kind)) + " element '" + d.name.text +
+                                     "' has no field '" + key + "'");
+        if (allowed.empty())
+          diag.note("junctions take no fields");
+        else
+          diag.note("its fields are " + join(allowed));
+        continue;
+      }
+      const ast::Field*& slot = f.is_state ? state : law;
+      if (slot) {
+        diags_.error("duplicate-field", f.range, "'" + d.name.text + "' already has " +
+                                                     (f.is_state ? "a state" : "a law"))
+            .note(slot->range, "previous one is here");
+        continue;
+      }
+      slot = &f;
+    }
+    ir::Element& el = graph_.elements[static_cast<std::size_t>(index)];
+    if (ir::is_storage(*kind)) {
+      if (!state) {
+        diags_.error("missing-field", d.name.range,
+                     std::string(ir::kind_name(*kind)) + " element '" + d.name.text + "' needs a state")
+            .note(std::string("declare it as 'state ") + (*kind == ElementKind::kC ? "q: m" : "p: N*s") +
+                  ";' and give its energy 'H = ...'");
+      } else {
+        ir::State st;
+        st.name = state->name.text;
+        st.range = state->range;
+        auto unit = state->unit ? eval_unit(*state->unit) : std::nullopt;
+        st.unit = unit ? unit->unit : Unit{};
+        double init = 0.0;
+        if (state->value) {
+          if (auto v = value_in_unit(*state->value, scope, unit.value_or(ScaledUnit{}),
+                                     "the initial value of '" + st.name + "'"))
+            init = *v;
+        }
+        st.initial.assign(static_cast<std::size_t>(std::max(el.dim, 1)), init);
+        el.state = st;
+      }
+    }
+    if (allowed.empty()) return;
+    if (!law) {
+      if (!ir::is_storage(*kind) || state) {
+        std::string need = *kind == ElementKind::kR ? "'e = ...' or 'f = ...'" : "'" + allowed.back() + " = ...'";
+        diags_.error("missing-field", d.name.range,
+                     std::string(ir::kind_name(*kind)) + " element '" + d.name.text + "' needs a law " + need);
+      }
+      return;
+    }
+    ir::LawKind lk = ir::LawKind::kModulus;
+    if (law->name.text == "H") lk = ir::LawKind::kEnergy;
+    if (law->name.text == "e") lk = ir::LawKind::kEffort;
+    if (law->name.text == "f") lk = ir::LawKind::kFlow;
+    ExprContext cx{&scope, index, lk,
+                   *kind == ElementKind::kTF || *kind == ElementKind::kGY};
+    auto expr = resolve(*law->value, cx);
+    ir::Element& target = graph_.elements[static_cast<std::size_t>(index)];
+    target.law_kind = lk;
+    target.law_range = law->range;
+    if (expr) target.law = std::move(*expr);
+  }
+
+  // --- bonds ---------------------------------------------------------------------
+  void already_bonded(const ast::Endpoint& ep, int bond, const std::string& what) {
+    auto d = diags_.error("port-count", ep.range, what + " is already connected");
+    if (bond >= 0) d.note(graph_.bonds[static_cast<std::size_t>(bond)].range, "by this bond");
+  }
+
+  // Resolves one end of a bond; `outgoing` is true for the tail (power leaves).
+  std::optional<End> resolve_end(const Scope& scope, const ast::Endpoint& ep, bool outgoing) {
+    auto it = scope.names.find(ep.node.text);
+    if (it == scope.names.end()) {
+      undefined(scope, ep.node, "element or port", {},
+                {Symbol::Kind::kElement, Symbol::Kind::kPort, Symbol::Kind::kInstance});
+      return std::nullopt;
+    }
+    const Symbol& sym = it->second;
+    if (ep.is_frame) {
+      diags_.error("reserved-syntax", ep.range, "frame ports of robots are reserved syntax in bondc 0.1");
+      return std::nullopt;
+    }
+    switch (sym.kind) {
+      case Symbol::Kind::kElement: {
+        ir::Element& el = graph_.elements[static_cast<std::size_t>(sym.index)];
+        if (ir::is_junction(el.kind)) {
+          if (!ep.port.text.empty()) {
+            diags_.error("unknown-port", ep.port.range,
+                         "a junction has no named ports; bond to '" + ep.node.text + "' itself");
+            return std::nullopt;
+          }
+          return End{sym.index, -1};
+        }
+        if (ir::is_two_port(el.kind)) {
+          int slot;
+          if (ep.port.text.empty()) {
+            int preferred = outgoing ? 1 : 0;
+            slot = el.bonds[static_cast<std::size_t>(preferred)] < 0 ? preferred : 1 - preferred;
+          } else if (ep.port.text == "p1" || ep.port.text == "p2") {
+            slot = ep.port.text == "p1" ? 0 : 1;
+          } else {
+            diags_.error("unknown-port", ep.port.range,
+                         std::string(ir::kind_name(el.kind)) + " element '" + ep.node.text + "' has ports 'p1' and 'p2', not '" +
+                             ep.port.text + "'");
+            return std::nullopt;
+          }
+          if (el.bonds[static_cast<std::size_t>(slot)] >= 0) {
+            if (ep.port.text.empty()) {
+              diags_.error("port-count", ep.range,
+                           std::string(ir::kind_name(el.kind)) + " element '" + ep.node.text +
+                               "' has two ports, and both are already connected")
+                  .note(graph_.bonds[static_cast<std::size_t>(el.bonds[0])].range, "p1 is connected here")
+                  .note(graph_.bonds[static_cast<std::size_t>(el.bonds[1])].range, "p2 is connected here");
+            } else {
+              already_bonded(ep, el.bonds[static_cast<std::size_t>(slot)],
+                             "port '" + ep.port.text + "' of '" + ep.node.text + "'");
+            }
+            return std::nullopt;
+          }
+          return End{sym.index, slot};
+        }
+        if (!ep.port.text.empty()) {
+          diags_.error("unknown-port", ep.port.range,
+                       std::string(ir::kind_name(el.kind)) + " element '" + ep.node.text +
+                           "' has a single port; bond to '" + ep.node.text + "' itself");
+          return std::nullopt;
+        }
+        if (el.bonds[0] >= 0) {
+          diags_.error("port-count", ep.range,
+                       std::string(ir::kind_name(el.kind)) + " element '" + ep.node.text +
+                           "' has one port, but a second bond ends on it")
+              .note(graph_.bonds[static_cast<std::size_t>(el.bonds[0])].range, "first bond is here")
+              .note(el.name_range, "use a junction ('0' or '1') to connect it to several bonds");
+          return std::nullopt;
+        }
+        return End{sym.index, 0};
+      }
+      case Symbol::Kind::kPort: {
+        if (!ep.port.text.empty()) {
+          diags_.error("unknown-port", ep.port.range, "'" + ep.node.text + "' is a port and has no ports itself");
+          return std::nullopt;
+        }
+        int current = sym.index >= 0 ? graph_.elements[static_cast<std::size_t>(sym.index)].bonds[0]
+                                     : proxies_[static_cast<std::size_t>(proxy_index(sym.index))].bonds[0];
+        if (current >= 0) {
+          already_bonded(ep, current, "port '" + ep.node.text + "'");
+          return std::nullopt;
+        }
+        return End{sym.index, 0};
+      }
+      case Symbol::Kind::kInstance: {
+        const Scope& sub = *instance_scope_.at(sym.index);
+        if (ep.port.text.empty()) {
+          std::vector<std::string> ports;
+          for (const auto& [n, s] : sub.names)
+            if (s.kind == Symbol::Kind::kPort) ports.push_back(n);
+          diags_.error("unknown-port", ep.range,
+                       "bond to a port of submodel '" + ep.node.text + "', e.g. '" + ep.node.text + "." +
+                           (ports.empty() ? std::string("port") : ports.front()) + "'")
+              .note(sym.range, "'" + ep.node.text + "' is an instance of '" + sub.model->name.text + "'");
+          return std::nullopt;
+        }
+        auto pit = sub.names.find(ep.port.text);
+        if (pit == sub.names.end() || pit->second.kind != Symbol::Kind::kPort) {
+          std::vector<std::string> ports;
+          for (const auto& [n, s] : sub.names)
+            if (s.kind == Symbol::Kind::kPort) ports.push_back(n);
+          auto d = diags_.error("unknown-port", ep.port.range,
+                                "model '" + sub.model->name.text + "' has no port '" + ep.port.text + "'");
+          if (auto s = closest_spelling(ep.port.text, ports)) d.note("did you mean '" + *s + "'?");
+          d.note(sub.model->name.range, ports.empty() ? "the model declares no ports"
+                                                      : "its ports are " + join(ports));
+          return std::nullopt;
+        }
+        Proxy& p = proxies_[static_cast<std::size_t>(proxy_index(pit->second.index))];
+        if (p.bonds[1] >= 0) {
+          already_bonded(ep, p.bonds[1], "port '" + ep.port.text + "' of '" + ep.node.text + "'");
+          return std::nullopt;
+        }
+        return End{pit->second.index, 1};
+      }
+      case Symbol::Kind::kParam:
+      case Symbol::Kind::kInput:
+        diags_.error("not-a-node", ep.node.range,
+                     "'" + ep.node.text + "' is a " + symbol_kind_name(sym.kind) + "; bonds connect elements and ports")
+            .note(sym.range, "'" + ep.node.text + "' declared here");
+        return std::nullopt;
+      case Symbol::Kind::kReserved: return std::nullopt;
+    }
+    return std::nullopt;
+  }
+
+  void attach(End end, int bond) {
+    if (end.node >= 0) {
+      auto& bonds = graph_.elements[static_cast<std::size_t>(end.node)].bonds;
+      if (end.slot < 0)
+        bonds.push_back(bond);
+      else
+        bonds[static_cast<std::size_t>(end.slot)] = bond;
+    } else {
+      proxies_[static_cast<std::size_t>(proxy_index(end.node))].bonds[end.slot] = bond;
+    }
+  }
+
+  void declare_bonds(const Scope& scope, const ast::Bond& b) {
+    if (!b.name.text.empty()) {
+      std::string qualified = scope.prefix + b.name.text;
+      auto [it, inserted] = bond_names_.emplace(qualified, b.name.range);
+      if (!inserted)
+        diags_.error("duplicate-name", b.name.range, "redefinition of bond '" + b.name.text + "'")
+            .note(it->second, "previous bond of that name is here");
+    }
+    for (std::size_t i = 0; i + 1 < b.chain.size(); ++i) {
+      const ast::Endpoint& from = b.chain[i];
+      const ast::Endpoint& to = b.chain[i + 1];
+      auto tail = resolve_end(scope, from, true);
+      auto head = resolve_end(scope, to, false);
+      if (!tail || !head) continue;
+      if (tail->node == head->node) {
+        diags_.error("self-bond", SourceRange::join(from.range, to.range),
+                     "bond connects '" + from.node.text + "' to itself");
+        continue;
+      }
+      ir::Bond bond;
+      bond.name = b.name.text.empty() ? "" : scope.prefix + b.name.text;
+      bond.tail = tail->node;
+      bond.head = head->node;
+      bond.range = b.chain.size() == 2 ? b.range : SourceRange::join(from.range, to.range);
+      int index = static_cast<int>(graph_.bonds.size());
+      graph_.bonds.push_back(bond);
+      attach(*tail, index);
+      attach(*head, index);
+    }
+  }
+
+  // --- whole-graph checks ---------------------------------------------------------
+  void check_connected() {
+    for (const ir::Element& el : graph_.elements) {
+      if (ir::is_junction(el.kind)) {
+        if (el.bonds.empty())
+          diags_.error("unconnected-port", el.name_range, "junction '" + el.name + "' has no bonds")
+              .note("connect it, or remove it");
+        continue;
+      }
+      for (std::size_t slot = 0; slot < el.bonds.size(); ++slot) {
+        if (el.bonds[slot] >= 0) continue;
+        if (el.kind == ElementKind::kPort) {
+          diags_.error("unconnected-port", el.name_range, "port '" + el.name + "' is not connected inside the model");
+        } else if (ir::is_two_port(el.kind)) {
+          diags_.error("unconnected-port", el.name_range,
+                       "port " + std::string(slot == 0 ? "p1" : "p2") + " of " + ir::kind_name(el.kind) +
+                           " element '" + el.name + "' is not connected");
+        } else {
+          diags_.error("unconnected-port", el.name_range,
+                       std::string(ir::kind_name(el.kind)) + " element '" + el.name + "' is not connected")
+              .note("add a bond, e.g. 'bond " + el.name.substr(el.name.rfind('.') + 1) + " -> junction;'");
+        }
+      }
+    }
+    for (const Proxy& p : proxies_) {
+      if (p.bonds[0] < 0)
+        diags_.error("unconnected-port", p.decl, "port '" + p.port + "' is not connected inside its model");
+      if (p.bonds[1] < 0)
+        diags_.error("unconnected-port", p.instance, "port '" + p.port + "' of '" +
+                                                         p.name.substr(0, p.name.size() - p.port.size() - 1) +
+                                                         "' is not connected")
+            .note(p.decl, "port declared here");
+    }
+  }
+
+  // Joins inner and outer bond of every submodel port into one bond.
+  void join_ports() {
+    dead_.assign(graph_.bonds.size(), false);
+    for (std::size_t k = 0; k < proxies_.size(); ++k) {
+      const Proxy& p = proxies_[k];
+      int inner = p.bonds[0], outer = p.bonds[1];
+      if (inner < 0 || outer < 0) continue;
+      int ref = proxy_ref(static_cast<int>(k));
+      ir::Bond& bi = graph_.bonds[static_cast<std::size_t>(inner)];
+      ir::Bond& bo = graph_.bonds[static_cast<std::size_t>(outer)];
+      bool outer_in = bo.head == ref;
+      bool inner_out = bi.tail == ref;
+      if (outer_in != inner_out) {
+        diags_.error("port-direction", bo.range,
+                     "power direction through port '" + p.name + "' is inconsistent: both bonds point " +
+                         (outer_in ? "into" : "out of") + " the port")
+            .note(bi.range, "the bond inside the submodel")
+            .note("reverse one of the two bonds so that power passes through the port");
+        continue;
+      }
+      int far = graph_.other_end(inner, ref);
+      (outer_in ? bo.head : bo.tail) = far;
+      replace_bond(far, inner, outer);
+      dead_[static_cast<std::size_t>(inner)] = true;
+    }
+  }
+
+  void replace_bond(int node, int from, int to) {
+    if (node >= 0) {
+      for (int& b : graph_.elements[static_cast<std::size_t>(node)].bonds)
+        if (b == from) b = to;
+    } else {
+      for (int& b : proxies_[static_cast<std::size_t>(proxy_index(node))].bonds)
+        if (b == from) b = to;
+    }
+  }
+
+  void compact_bonds() {
+    std::vector<int> renumber(graph_.bonds.size(), -1);
+    std::vector<ir::Bond> kept;
+    for (std::size_t i = 0; i < graph_.bonds.size(); ++i) {
+      const ir::Bond& b = graph_.bonds[i];
+      if (dead_[i] || b.tail < 0 || b.head < 0) continue;  // an unjoined port end: already reported
+      renumber[i] = static_cast<int>(kept.size());
+      kept.push_back(b);
+    }
+    for (ir::Element& el : graph_.elements)
+      for (int& b : el.bonds)
+        if (b >= 0) b = renumber[static_cast<std::size_t>(b)];
+    graph_.bonds = std::move(kept);
+    for (std::size_t i = 0; i < graph_.bonds.size(); ++i)
+      if (graph_.bonds[i].name.empty()) graph_.bonds[i].name = "b" + std::to_string(i);
+  }
+
+  // --- dimensions --------------------------------------------------------------------
+  int find(std::vector<int>& parent, int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      x = parent[static_cast<std::size_t>(x)];
+    }
+    return x;
+  }
+
+  // A matrix modulus [[...], ...] fixes the two dimensions of a two-port.
+  static std::optional<std::pair<int, int>> matrix_shape(const ir::Expr& r) {
+    if (r.kind != ir::Expr::Kind::kList || r.args.empty() || r.args[0].kind != ir::Expr::Kind::kList)
+      return std::nullopt;
+    return std::pair<int, int>{static_cast<int>(r.args.size()), static_cast<int>(r.args[0].args.size())};
+  }
+
+  void infer_dimensions() {
+    const std::size_t n = graph_.bonds.size();
+    std::vector<int> parent(n);
+    std::vector<int> dim(n, 0);           // known dimension of a class root
+    std::vector<int> origin(n, -1);       // element that fixed it
+    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+
+    auto fix = [&](int bond, int d, int element) {
+      if (bond < 0) return;
+      int r = find(parent, bond);
+      if (dim[static_cast<std::size_t>(r)] == 0) {
+        dim[static_cast<std::size_t>(r)] = d;
+        origin[static_cast<std::size_t>(r)] = element;
+      } else if (dim[static_cast<std::size_t>(r)] != d) {
+        mismatch(bond, d, element, dim[static_cast<std::size_t>(r)], origin[static_cast<std::size_t>(r)]);
+      }
+    };
+    auto unite = [&](int a, int b) {
+      if (a < 0 || b < 0) return;
+      int ra = find(parent, a), rb = find(parent, b);
+      if (ra == rb) return;
+      int da = dim[static_cast<std::size_t>(ra)], db = dim[static_cast<std::size_t>(rb)];
+      if (da && db && da != db) {
+        mismatch(b, db, origin[static_cast<std::size_t>(rb)], da, origin[static_cast<std::size_t>(ra)]);
+        return;
+      }
+      parent[static_cast<std::size_t>(rb)] = ra;
+      if (!da) {
+        dim[static_cast<std::size_t>(ra)] = db;
+        origin[static_cast<std::size_t>(ra)] = origin[static_cast<std::size_t>(rb)];
+      }
+    };
+
+    for (std::size_t e = 0; e < graph_.elements.size(); ++e) {
+      const ir::Element& el = graph_.elements[e];
+      int ei = static_cast<int>(e);
+      if (ir::is_junction(el.kind)) {
+        for (std::size_t k = 1; k < el.bonds.size(); ++k) unite(el.bonds[0], el.bonds[k]);
+        if (el.dim && !el.bonds.empty()) fix(el.bonds[0], el.dim, ei);
+      } else if (ir::is_two_port(el.kind)) {
+        auto shape = el.law ? matrix_shape(*el.law) : std::nullopt;
+        if (shape) {
+          // TF/MTF: f2 = r f1, so r is (dim p2 x dim p1); GY/MGY: e1 = r f2.
+          bool gy = ir::is_gyrator(el.kind);
+          fix(el.bonds[0], gy ? shape->first : shape->second, ei);
+          fix(el.bonds[1], gy ? shape->second : shape->first, ei);
+        } else {
+          unite(el.bonds[0], el.bonds[1]);
+          if (el.dim) fix(el.bonds[0], el.dim, ei);
+        }
+      } else if (el.kind == ElementKind::kPort) {
+        if (el.dim) fix(el.bonds[0], el.dim, ei);
+      } else {
+        fix(el.bonds[0], el.dim, ei);
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      int d = dim[static_cast<std::size_t>(find(parent, static_cast<int>(i)))];
+      graph_.bonds[i].dim = d ? d : 1;
+    }
+    for (ir::Element& el : graph_.elements) {
+      if (el.dim == 0) el.dim = el.bonds.empty() || el.bonds[0] < 0 ? 1 : graph_.bonds[std::size_t(el.bonds[0])].dim;
+      if (el.state) el.state->initial.resize(static_cast<std::size_t>(el.dim), el.state->initial.front());
+    }
+  }
+
+  void mismatch(int bond, int d, int element, int other_d, int other_element) {
+    auto diag = diags_.error("dimension-mismatch", graph_.bonds[static_cast<std::size_t>(bond)].range,
+                             "dimension mismatch: this bond connects ports of dimension " + std::to_string(other_d) +
+                                 " and " + std::to_string(d));
+    if (other_element >= 0)
+      diag.note(graph_.elements[static_cast<std::size_t>(other_element)].name_range,
+                "'" + graph_.elements[static_cast<std::size_t>(other_element)].name + "' has dimension " +
+                    std::to_string(other_d));
+    if (element >= 0)
+      diag.note(graph_.elements[static_cast<std::size_t>(element)].name_range,
+                "'" + graph_.elements[static_cast<std::size_t>(element)].name + "' has dimension " + std::to_string(d));
+  }
+
+  const LoadedProgram& program_;
+  DiagnosticEngine& diags_;
+  ElaborateOptions options_;
+  std::map<std::string, const ast::Model*> models_;
+  std::set<const ast::Model*> active_;
+  std::vector<std::unique_ptr<Scope>> scopes_;
+  std::map<int, const Scope*> instance_scope_;
+  std::vector<Proxy> proxies_;
+  std::map<std::string, SourceRange> bond_names_;
+  std::vector<bool> dead_;
+  ir::Graph graph_;
+};
+
+}  // namespace
+
+std::optional<ir::Graph> elaborate(const LoadedProgram& program, DiagnosticEngine& diags,
+                                   const ElaborateOptions& options) {
+  return Elaborator(program, diags, options).run();
+}
+
+}  // namespace bondc

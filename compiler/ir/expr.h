@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Resolved expressions of the bond-graph IR: every name is bound to a
+/// parameter, input, state, the time or a port variable of its element.
+/// Constitutive laws (energies H(x), resistor laws e = phi(f), moduli r(q))
+/// are stored in this form; the equation pass differentiates them.
+
+#include <string>
+#include <vector>
+
+#include "support/source_manager.h"
+
+namespace bondc::ir {
+
+struct Expr {
+  enum class Kind {
+    kNumber,   // number
+    kParam,    // parameter `index`
+    kInput,    // input signal `index`
+    kState,    // state of element `index`
+    kTime,     // t
+    kEffort,   // effort on the port of element `index` (resistor laws)
+    kFlow,     // flow on the port of element `index` (resistor laws)
+    kUnary,    // op args[0]
+    kBinary,   // args[0] op args[1]
+    kCall,     // function(args)
+    kIndex,    // args[0][args[1]]
+    kList,     // [args...]
+  };
+  Kind kind = Kind::kNumber;
+  double number = 0.0;
+  int index = -1;
+  char op = 0;
+  std::string function;
+  std::vector<Expr> args;
+  SourceRange range;
+
+  static Expr constant(double value, SourceRange range = {}) {
+    Expr e;
+    e.number = value;
+    e.range = range;
+    return e;
+  }
+  /// True when the expression depends on something that varies in time
+  /// (a state, an input, t or a port variable): a modulation.
+  bool is_signal() const;
+  /// True when it refers to the given symbol kind and index anywhere.
+  bool refers_to(Kind kind, int index) const;
+};
+
+/// The built-in functions and their arity (-1: any number >= 1).
+struct Builtin {
+  const char* name;
+  int arity;
+};
+const Builtin* find_builtin(const std::string& name);
+/// All built-in names, for "did you mean" suggestions.
+std::vector<std::string> builtin_names();
+
+}  // namespace bondc::ir

@@ -1,0 +1,119 @@
+#pragma once
+/// @file
+/// The bond-graph IR: one flat graph per analysed model, with submodel
+/// instances inlined (their elements keep a qualified name such as
+/// `front.spring` and the index of the instance they came from, which the
+/// diagram draws as a cluster). Later passes (units, causality, equations,
+/// passivity, code generation) read and annotate this structure.
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ir/expr.h"
+#include "support/source_manager.h"
+#include "support/units.h"
+
+namespace bondc::ir {
+
+enum class ElementKind { kSe, kSf, kC, kI, kR, kTF, kGY, kMTF, kMGY, kZero, kOne, kPort };
+
+/// The spelling of a kind in the language ("Se", "0", "port").
+const char* kind_name(ElementKind kind);
+/// Parses a kind spelling; nullopt when `text` names no element kind.
+std::optional<ElementKind> parse_kind(const std::string& text);
+
+inline bool is_storage(ElementKind k) { return k == ElementKind::kC || k == ElementKind::kI; }
+inline bool is_junction(ElementKind k) { return k == ElementKind::kZero || k == ElementKind::kOne; }
+inline bool is_two_port(ElementKind k) {
+  return k == ElementKind::kTF || k == ElementKind::kGY || k == ElementKind::kMTF || k == ElementKind::kMGY;
+}
+inline bool is_gyrator(ElementKind k) { return k == ElementKind::kGY || k == ElementKind::kMGY; }
+
+/// Which variable an element's law defines.
+enum class LawKind {
+  kNone,
+  kEnergy,   // C, I: H(x), effort (C) or flow (I) is dH/dx
+  kEffort,   // Se: e(t, ...); R: e = phi(f)
+  kFlow,     // Sf: f(t, ...); R: f = psi(e)
+  kModulus,  // TF, GY, MTF, MGY: r
+};
+
+/// Causality a top-level port imposes (the environment's side).
+enum class PortCausality { kFree, kEffortIn, kFlowIn };
+
+struct Param {
+  std::string name;  ///< qualified: "front.k"
+  Unit unit;
+  double value = 0.0;  ///< SI
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool has_range = false;
+  SourceRange range;
+};
+
+struct Input {
+  std::string name;
+  Unit unit;
+  SourceRange range;
+};
+
+struct State {
+  std::string name;  ///< as declared, e.g. "x"
+  Unit unit;
+  std::vector<double> initial;  ///< one value per dimension, SI
+  SourceRange range;
+};
+
+struct Element {
+  ElementKind kind = ElementKind::kZero;
+  std::string name;  ///< qualified
+  SourceRange range;       ///< the whole declaration
+  SourceRange name_range;  ///< the name, where notes point
+  int dim = 0;             ///< multibond dimension (0 until inferred)
+  int instance = -1;       ///< submodel instance it belongs to; -1 for the top model
+  /// Bonds ending on this element, in port order. Two-ports: [p1, p2]
+  /// (-1 while unconnected). One-port elements: at most one.
+  std::vector<int> bonds;
+  std::optional<State> state;  ///< C and I
+  LawKind law_kind = LawKind::kNone;
+  std::optional<Expr> law;
+  SourceRange law_range;
+  PortCausality port_causality = PortCausality::kFree;  ///< kPort only
+};
+
+/// A bond: positive power flows from `tail` to `head` (the half-arrow).
+struct Bond {
+  std::string name;  ///< as written, or "b<id>"
+  int tail = -1;     ///< element index
+  int head = -1;
+  SourceRange range;
+  int dim = 1;
+  std::optional<Unit> effort_unit;  ///< inferred; flow unit is W / effort
+  std::optional<Unit> flow_unit;
+};
+
+struct Instance {
+  std::string name;   ///< qualified
+  std::string model;  ///< the model it instantiates
+  int parent = -1;
+  SourceRange range;
+};
+
+struct Graph {
+  std::string model;  ///< the analysed (top) model's name
+  SourceRange model_range;
+  std::vector<Param> params;
+  std::vector<Input> inputs;
+  std::vector<Element> elements;
+  std::vector<Bond> bonds;
+  std::vector<Instance> instances;
+
+  /// The element at the other end of `bond` from `element`.
+  int other_end(int bond, int element) const {
+    return bonds[bond].tail == element ? bonds[bond].head : bonds[bond].tail;
+  }
+};
+
+}  // namespace bondc::ir

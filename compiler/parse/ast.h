@@ -1,0 +1,155 @@
+#pragma once
+/// @file
+/// The abstract syntax tree of one .bg file, as written by the user. Names are
+/// not resolved here (that is elaboration's job); every node keeps the source
+/// range it was parsed from.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "support/source_manager.h"
+#include "support/units.h"
+
+namespace bondc::ast {
+
+struct Expr {
+  enum class Kind {
+    kNumber,  // number
+    kName,    // name
+    kMember,  // name.member (a state of another element)
+    kCall,    // name(args)
+    kUnary,   // op args[0]    (op is '-' or '+')
+    kBinary,  // args[0] op args[1]  (op in + - * / ^)
+    kIndex,   // args[0][args[1]]
+    kList,    // [args...]  (vector, or matrix when the elements are lists)
+    kError,   // placeholder after a syntax error
+  };
+  Kind kind = Kind::kError;
+  double number = 0.0;
+  std::string name;    // kName, kMember (the element), kCall (the function)
+  std::string member;  // kMember
+  char op = 0;
+  std::vector<std::unique_ptr<Expr>> args;
+  SourceRange range;
+  int height = 1;  // longest path to a leaf; bounded by the parser
+};
+using ExprPtr = std::unique_ptr<Expr>;
+
+/// A unit expression such as N*s/m or kg*m^2.
+struct UnitExpr {
+  enum class Kind { kSymbol, kOne, kMul, kDiv, kPow };
+  Kind kind = Kind::kOne;
+  std::string symbol;
+  Rational power;  // kPow
+  std::unique_ptr<UnitExpr> lhs, rhs;
+  SourceRange range;
+};
+using UnitExprPtr = std::unique_ptr<UnitExpr>;
+
+struct Name {
+  std::string text;
+  SourceRange range;
+};
+
+/// `state NAME: UNIT [= initial];` or `NAME = expr;` inside an element body.
+struct Field {
+  bool is_state = false;
+  Name name;
+  UnitExprPtr unit;  // states only
+  ExprPtr value;     // may be null for a state without initial value
+  SourceRange range;
+};
+
+struct Param {
+  Name name;
+  UnitExprPtr unit;
+  ExprPtr value;
+  ExprPtr lower, upper;  // both or neither
+  SourceRange range;
+};
+
+struct Input {
+  Name name;
+  UnitExprPtr unit;
+  SourceRange range;
+};
+
+enum class PortCausality { kFree, kEffortIn, kFlowIn };
+
+struct Port {
+  Name name;
+  std::optional<int> dim;
+  PortCausality causality = PortCausality::kFree;
+  SourceRange range;
+};
+
+/// An element (type is an element kind) or a submodel instance (type names
+/// a model). Which one is decided during elaboration.
+struct Declaration {
+  Name type;
+  Name name;
+  std::optional<int> dim;
+  SourceRange dim_range;
+  std::vector<Field> fields;
+  SourceRange range;
+};
+
+struct Endpoint {
+  Name node;   // element, instance or port name
+  Name port;   // empty, or the port of an instance / two-port element
+  bool is_frame = false;  // node.frame("link") (reserved for robots)
+  std::string frame;
+  ExprPtr frame_offset;
+  SourceRange range;
+};
+
+struct Bond {
+  Name name;  // empty when unnamed
+  std::vector<Endpoint> chain;  // at least two; one bond per hop
+  SourceRange range;
+};
+
+/// Reserved: `robot NAME = urdf("file") [{ fields }]`.
+struct Robot {
+  Name name;
+  std::string urdf_path;
+  SourceRange path_range;
+  std::vector<Field> fields;
+  SourceRange range;
+};
+
+/// Reserved: `guard KIND NAME { fields }` (energy tanks).
+struct Guard {
+  Name kind;
+  Name name;
+  std::vector<Field> fields;
+  SourceRange range;
+};
+
+struct Model {
+  Name name;
+  std::vector<Param> params;
+  std::vector<Input> inputs;
+  std::vector<Port> ports;
+  std::vector<Declaration> declarations;
+  std::vector<Bond> bonds;
+  std::vector<Robot> robots;
+  std::vector<Guard> guards;
+  SourceRange range;
+};
+
+struct Import {
+  std::string path;  // as written
+  SourceRange range;
+};
+
+/// One parsed file.
+struct Module {
+  FileId file = kNoFile;
+  std::vector<Import> imports;
+  std::vector<Model> models;
+};
+
+}  // namespace bondc::ast

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Generation of one specialised C++ header per robot: kinematics, Jacobians
+/// and rigid-body dynamics, unrolled with the model's constants folded in.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bondc/robot/robot_model.h"
+
+namespace bondc::robot {
+
+/// Options of generate_robot_header().
+struct CodegenOptions {
+  /// Frames that get pose and Jacobian functions; each must be a frame of the
+  /// model (a URDF link name, or a frame added with RobotModel::add_frame).
+  std::vector<std::string> frames;
+  /// Gravitational acceleration in the world (base) frame, m/s^2.
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  /// C++ namespace of the generated code; empty means bondc::robots::<robot name>.
+  std::string cpp_namespace;
+  /// How the banner names the URDF (e.g. the path given to the tool).
+  std::string source_label;
+  /// The command line the banner records, so a reader can regenerate the file.
+  std::string command_line;
+};
+
+/// The outcome of generate_robot_header(): the header text, or an error.
+struct CodegenResult {
+  /// The generated header when `error` is empty.
+  std::string header;
+  /// Error message naming the model file and element; empty on success.
+  std::string error;
+};
+
+/// Generates the header. Functions in it (all noexcept, fixed-size Eigen, no
+/// heap allocation; q in rad or m, world = URDF root link frame):
+///  - link_poses(q): world_H_link of every URDF link (forward kinematics);
+///  - pose_<frame>(q), body_jacobian_<frame>(q), hybrid_jacobian_<frame>(q);
+///  - mass_matrix(q) (composite rigid body algorithm);
+///  - gravity_torques(q), coriolis_torques(q, qd) = C(q, qd) qd and
+///    inverse_dynamics(q, qd, qdd) (recursive Newton-Euler).
+[[nodiscard]] CodegenResult generate_robot_header(const RobotModel& model,
+                                                  const CodegenOptions& options);
+
+}  // namespace bondc::robot

@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Source files held in memory and the locations and ranges that point into
+/// them. Every AST and IR node carries a SourceRange so that diagnostics can
+/// quote the user's text (clang-style).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bondc {
+
+/// Index of a file in the SourceManager; kNoFile marks a missing location.
+using FileId = std::uint32_t;
+inline constexpr FileId kNoFile = 0xFFFFFFFFu;
+
+/// A byte offset into one file.
+struct SourceLocation {
+  FileId file = kNoFile;
+  std::uint32_t offset = 0;
+  bool valid() const { return file != kNoFile; }
+};
+
+/// The half-open byte range [begin, end) of one file.
+struct SourceRange {
+  SourceLocation begin;
+  std::uint32_t end = 0;  ///< offset one past the last byte, same file as begin
+  bool valid() const { return begin.valid(); }
+  static SourceRange join(SourceRange a, SourceRange b);
+};
+
+/// A 1-based line and column (columns count bytes, as clang does).
+struct LineColumn {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+
+/// Owns the text of every file read during one compilation.
+class SourceManager {
+ public:
+  /// Reads `path` from disk. On failure returns nullopt and sets `error` to
+  /// the operating system's reason.
+  std::optional<FileId> load(const std::string& path, std::string& error);
+  /// Adds an in-memory buffer (tests, fuzzing) under the display name `path`.
+  FileId add(std::string path, std::string text);
+
+  const std::string& path(FileId f) const { return files_[f].path; }
+  std::string_view text(FileId f) const { return files_[f].text; }
+  LineColumn line_column(SourceLocation loc) const;
+  /// The text of the 1-based `line`, without its line terminator.
+  std::string_view line_text(FileId f, std::uint32_t line) const;
+  std::size_t file_count() const { return files_.size(); }
+
+ private:
+  struct File {
+    std::string path;
+    std::string text;
+    std::vector<std::uint32_t> line_starts;  // offsets of the first byte of each line
+  };
+  std::vector<File> files_;
+};
+
+}  // namespace bondc
