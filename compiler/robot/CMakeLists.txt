@@ -12,7 +12,7 @@ add_library(bondc::robot ALIAS bondc_robot)
 target_include_directories(bondc_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bondc_robot
   PUBLIC bondc::runtime Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
+  PRIVATE urdfdom::urdfdom_model ${console_bridge_LIBRARIES} tinyxml)
 target_include_directories(bondc_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 bondc_target_warnings(bondc_robot)
 

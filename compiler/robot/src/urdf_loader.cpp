@@ -6,6 +6,7 @@
 #include <utility>
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace bondc::robot {
@@ -79,6 +80,44 @@ const char* type_name(int type) {
   }
 }
 
+constexpr const char* kSupported = "bondc supports revolute, continuous, prismatic and fixed joints";
+
+// Checks well-formedness and joint types before urdfdom sees the text, so the
+// message can point at the line (urdfdom's XML errors carry none) and every
+// unsupported joint type, including ones urdfdom does not know, reads alike.
+std::string precheck(const std::string& xml, const std::string& file) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    // TinyXML counts from 1 and reports 0 when it has no location (end of text).
+    const std::string where = doc.ErrorRow() > 0 ? ":" + std::to_string(doc.ErrorRow()) + ":" +
+                                                       std::to_string(doc.ErrorCol())
+                                                 : "";
+    return file + where + ": error: malformed XML: " + doc.ErrorDesc();
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) {
+    return file + ": error: malformed URDF: no <robot> element";
+  }
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* name = joint->Attribute("name");
+    const char* type = joint->Attribute("type");
+    const std::string type_text = type ? type : "";
+    if (type_text == "revolute" || type_text == "continuous" || type_text == "prismatic" ||
+        type_text == "fixed") {
+      continue;
+    }
+    const std::string joint_name = name ? name : "";
+    if (type == nullptr) {
+      return file + ":" + std::to_string(joint->Row()) + ": error: joint '" + joint_name +
+             "' has no type; " + kSupported;
+    }
+    return file + ": error: joint '" + joint_name + "' has type '" + type_text + "'; " + kSupported;
+  }
+  return {};
+}
+
 }  // namespace
 
 class UrdfLoader {
@@ -123,8 +162,7 @@ class UrdfLoader {
       if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS &&
           joint->type != urdf::Joint::PRISMATIC) {
         error_ = file_ + ": error: joint '" + joint->name + "' has type '" +
-                 type_name(joint->type) +
-                 "'; bondc supports revolute, continuous, prismatic and fixed joints";
+                 type_name(joint->type) + "'; " + kSupported;
         return false;
       }
       Joint j;
@@ -135,7 +173,7 @@ class UrdfLoader {
       j.placement = body_H_child;
       const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
       if (!(axis.norm() > 1e-12)) {
-        error_ = file_ + ": error: joint '" + joint->name + "' has a zero axis";
+        error_ = file_ + ": error: joint '" + joint->name + "' has a zero axis; give <axis xyz> a non-zero direction";
         return false;
       }
       j.axis = axis.normalized();
@@ -170,6 +208,9 @@ class UrdfLoader {
 };
 
 UrdfLoadResult load_urdf_string(const std::string& xml, const std::string& display_name) {
+  if (std::string error = precheck(xml, display_name); !error.empty()) {
+    return UrdfLoadResult{std::nullopt, error};
+  }
   urdf::ModelInterfaceSharedPtr urdf;
   std::string parser_error;
   {
