@@ -1,0 +1,64 @@
+# Robot validation: the Simbody plant of a URDF (independent of the generated
+# code), the generated robot headers and their cross-validation tests.
+
+# The robot library lives in compiler/robot; compiler/CMakeLists.txt adds it.
+# Until it does, add it from here so the robot targets exist.
+if(NOT TARGET bondc_robot)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../compiler/robot
+                   ${CMAKE_CURRENT_BINARY_DIR}/compiler-robot)
+endif()
+
+set(BONDC_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+# Generated robot headers, checked in under generated/robots. Each entry:
+# name|urdf|generator arguments (separated by |).
+set(BONDC_ROBOTS
+  "iiwa14|models/robots/iiwa14.urdf|--frame|iiwa_link_ee"
+  "planar_3r|models/robots/planar_3r.urdf|--frame|tip"
+  "planar_2link|models/robots/planar_2link.urdf|--frame|tool")
+
+add_library(bondc_generated_robots INTERFACE)
+add_library(bondc::generated_robots ALIAS bondc_generated_robots)
+target_include_directories(bondc_generated_robots INTERFACE ${BONDC_SOURCE_ROOT}/generated)
+target_link_libraries(bondc_generated_robots INTERFACE bondc::runtime)
+
+# `cmake --build . --target bondc_regenerate_robots` rewrites the checked-in
+# headers; the robotgen_up_to_date_* tests fail when they are stale.
+set(regen_commands)
+foreach(entry IN LISTS BONDC_ROBOTS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 robot)
+  list(GET parts 1 urdf)
+  list(SUBLIST parts 2 -1 args)
+  list(APPEND regen_commands COMMAND bondc-robotgen ${urdf} ${args} -o generated/robots/${robot}.h)
+  set(BONDC_ROBOTGEN_${robot}_URDF ${urdf})
+  set(BONDC_ROBOTGEN_${robot}_ARGS ${args})
+endforeach()
+add_custom_target(bondc_regenerate_robots ${regen_commands}
+  WORKING_DIRECTORY ${BONDC_SOURCE_ROOT}
+  COMMENT "Regenerating generated/robots/*.h"
+  VERBATIM)
+
+# The Simbody plant. Simbody's headers do not compile as C++20 (ambiguous
+# operator==), so this target is C++17; Debian's Simbody is built without
+# NDEBUG and defining it here breaks realizeTopology() of a 7-link chain, so
+# -UNDEBUG cancels the build type's -DNDEBUG (the -O2 stays).
+find_package(Simbody REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(bondc_simbody_plant STATIC
+  simbody/src/simbody_plant.cpp
+  simbody/src/simulation_log.cpp)
+add_library(bondc::simbody_plant ALIAS bondc_simbody_plant)
+set_target_properties(bondc_simbody_plant PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(bondc_simbody_plant PRIVATE -UNDEBUG)
+target_include_directories(bondc_simbody_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/simbody/include)
+target_include_directories(bondc_simbody_plant SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(bondc_simbody_plant
+  PUBLIC bondc::runtime Eigen3::Eigen
+  PRIVATE SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
+bondc_target_warnings(bondc_simbody_plant)
+
+if(BONDC_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,53 @@
+# Robot tests: URDF import, generated code against Simbody, finite-difference
+# Jacobians, energy conservation, the PD controller in the loop, real-time
+# properties and up-to-date generated headers. They run from the source root
+# so that paths in messages are the repository-relative ones.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(robot_test_dir ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+
+function(bondc_robot_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  bondc_target_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${robot_test_dir}
+                       PROPERTIES LABELS robot TIMEOUT 60)
+endfunction()
+
+bondc_robot_test(robot_urdf_test SOURCES urdf_loader_test.cpp LIBS bondc_robot)
+bondc_robot_test(robot_cross_validation_test SOURCES cross_validation_test.cpp
+                 LIBS bondc_simbody_plant bondc::generated_robots)
+bondc_robot_test(robot_jacobian_fd_test SOURCES jacobian_fd_test.cpp
+                 LIBS bondc::generated_robots)
+bondc_robot_test(robot_simulation_test SOURCES simulation_test.cpp
+                 LIBS bondc_simbody_plant bondc_robot bondc::generated_robots)
+# No gtest_main here: the binary replaces the global operator new.
+add_executable(robot_no_allocation_test no_allocation_test.cpp)
+target_link_libraries(robot_no_allocation_test PRIVATE bondc::generated_robots GTest::gtest)
+bondc_target_warnings(robot_no_allocation_test)
+gtest_discover_tests(robot_no_allocation_test PROPERTIES LABELS robot)
+
+# The checked-in generated headers must match what the generator writes now.
+foreach(robot IN ITEMS iiwa14 planar_3r planar_2link)
+  add_test(NAME robotgen_up_to_date_${robot}
+    COMMAND ${CMAKE_COMMAND}
+      -DGENERATOR=$<TARGET_FILE:bondc-robotgen>
+      -DURDF=${BONDC_ROBOTGEN_${robot}_URDF}
+      "-DARGS=${BONDC_ROBOTGEN_${robot}_ARGS}"
+      -DCHECKED_IN=generated/robots/${robot}.h
+      -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/robotgen/${robot}.h
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake
+    WORKING_DIRECTORY ${robot_test_dir})
+  set_tests_properties(robotgen_up_to_date_${robot} PROPERTIES LABELS robot)
+endforeach()
+
+# The tool reports an unknown frame with the model file and the frame name.
+add_test(NAME robotgen_unknown_frame
+  COMMAND bondc-robotgen models/robots/iiwa14.urdf -o ${CMAKE_CURRENT_BINARY_DIR}/unused.h
+          --frame no_such_link
+  WORKING_DIRECTORY ${robot_test_dir})
+set_tests_properties(robotgen_unknown_frame PROPERTIES LABELS robot
+  PASS_REGULAR_EXPRESSION
+  "^models/robots/iiwa14\\.urdf: error: unknown link or frame 'no_such_link' in robot 'iiwa14'\n$")
