@@ -60,5 +60,8 @@ target_link_libraries(bondc_simbody_plant
 bondc_target_warnings(bondc_simbody_plant)
 
 if(BONDC_BUILD_TESTS)
+  # The top level enables testing only after this directory; enabling it here
+  # too registers these tests either way (enable_testing() is idempotent).
+  enable_testing()
   add_subdirectory(tests)
 endif()
