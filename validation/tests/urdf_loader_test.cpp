@@ -1,6 +1,9 @@
 // URDF import: the model's structure, fixed-joint merging, and the exact
 // messages for bad input.
 
+#include <ostream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "bondc/robot/codegen.h"
@@ -80,6 +83,9 @@ struct BadInput {
   const char* message;
 };
 
+// gtest prints parameters in test listings; show the file, not raw bytes.
+void PrintTo(const BadInput& input, std::ostream* os) { *os << input.path; }
+
 class UrdfLoaderBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(UrdfLoaderBadInput, GivesOneClearMessage) {
@@ -107,7 +113,13 @@ INSTANTIATE_TEST_SUITE_P(
                  "validation/tests/data/zero_axis.urdf: error: joint 'j1' has a zero axis; give "
                  "<axis xyz> a non-zero direction"},
         BadInput{"models/robots/no_such_robot.urdf",
-                 "models/robots/no_such_robot.urdf: error: cannot open the URDF file"}));
+                 "models/robots/no_such_robot.urdf: error: cannot open the URDF file"}),
+    [](const ::testing::TestParamInfo<BadInput>& param_info) {
+      // The file's stem, e.g. "floating_joint".
+      std::string name = param_info.param.path;
+      name = name.substr(name.rfind('/') + 1);
+      return name.substr(0, name.find('.'));
+    });
 
 TEST(UrdfLoader, UnknownLinkOrFrame) {
   UrdfLoadResult r = load_urdf("models/robots/iiwa14.urdf");
