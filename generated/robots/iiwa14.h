@@ -683,6 +683,47 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return M;
 }
 
+/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the
+/// world position of body i's centre of mass: zero with every centre of mass
+/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).
+[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
+  const double c1 = std::cos(q[1]);
+  const double s1 = std::sin(q[1]);
+  const double c2 = std::cos(q[2]);
+  const double s2 = std::sin(q[2]);
+  const double c3 = std::cos(q[3]);
+  const double s3 = std::sin(q[3]);
+  const double c4 = std::cos(q[4]);
+  const double s4 = std::sin(q[4]);
+  const double c5 = std::cos(q[5]);
+  const double s5 = std::sin(q[5]);
+  // joint 2 'iiwa_joint_3': parent_H_2 = placement * J(q2)
+  const double x22 = -s1 * c2;
+  const double x23 = s1 * s2;
+  const double x24 = 0.2045 * c1 + 0.36;
+  // joint 3 'iiwa_joint_4': parent_H_3 = placement * J(q3)
+  const double x29 = c3 * x22 + c1 * s3;
+  const double x30 = -s3 * x22 + c1 * c3;
+  const double x31 = 0.2155 * c1 + x24;
+  // joint 4 'iiwa_joint_5': parent_H_4 = placement * J(q4)
+  const double x36 = -c4 * x29 - s4 * x23;
+  const double x37 = s4 * x29 - c4 * x23;
+  const double x40 = 0.1845 * x30 + x31;
+  // joint 5 'iiwa_joint_6': parent_H_5 = placement * J(q5)
+  const double x46 = -s5 * x36 + c5 * x30;
+  const double x49 = 0.2155 * x30 + x40;
+  // joint 6 'iiwa_joint_7': parent_H_6 = placement * J(q6)
+  const double x58 = 0.081 * x46 + x49;
+  // U_g = -g . sum_i (R_i h_i + m_i p_i), h_i = m_i c_i (first moment)
+  const double x61 = 0.0019049999999999998 * s1 + 0.37465 * c1;
+  const double x64 = 0.105 * x23 + 0.455 * c1;
+  const double x67 = 0.23450000000000001 * x30 - 0.11900000000000001 * x23;
+  const double x70 = 0.00035 * x36 + 0.07350000000000001 * x37 + 0.266 * x30;
+  const double x73 = 0.00108 * x46 - 0.00072 * x37;
+  const double x74 = 9.81 * x61 + 9.81 * x64 + 34.335 * x24 + 9.81 * x67 + 34.335 * x31 + 9.81 * x70 + 34.335 * x40 + 9.81 * x73 + 17.658 * x49 + 0.23544 * x46 + 11.772 * x58 + 38.105964;
+  return x74;
+}
+
 /// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the
 /// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.
 [[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {

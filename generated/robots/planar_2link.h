@@ -169,6 +169,22 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return M;
 }
 
+/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the
+/// world position of body i's centre of mass: zero with every centre of mass
+/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).
+[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
+  const double c0 = std::cos(q[0]);
+  const double s0 = std::sin(q[0]);
+  const double c1 = std::cos(q[1]);
+  const double s1 = std::sin(q[1]);
+  // joint 1 'elbow': parent_H_1 = placement * J(q1)
+  const double x6 = -s0 * c1 - c0 * s1;
+  const double x8 = -0.5 * s0 + 0.1;
+  // U_g = -g . sum_i (R_i h_i + m_i p_i), h_i = m_i c_i (first moment)
+  const double x9 = -4.905 * s0 + 4.179060000000001 * x6 + 17.658 * x8 + 1.9620000000000002;
+  return x9;
+}
+
 /// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the
 /// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.
 [[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {

@@ -224,6 +224,14 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return M;
 }
 
+/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the
+/// world position of body i's centre of mass: zero with every centre of mass
+/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).
+[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
+  static_cast<void>(q);  // the result does not depend on q
+  return 0.0;
+}
+
 /// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the
 /// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.
 [[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {

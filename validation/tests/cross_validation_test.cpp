@@ -1,6 +1,7 @@
 // Generated kinematics and dynamics against the independent Simbody model of
 // the same URDF, at 1000 random configurations within the joint limits.
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -34,7 +35,7 @@ TYPED_TEST(CrossValidation, MatchesSimbodyAtRandomConfigurations) {
   }
   const validation::FrameSpec frame{Robot::kFrame, {}};
   Sampler<Robot> sampler(20261214u);
-  double e_M = 0, e_g = 0, e_id = 0, e_Jb = 0, e_Jh = 0, e_pose = 0;
+  double e_M = 0, e_g = 0, e_id = 0, e_Jb = 0, e_Jh = 0, e_pose = 0, e_U = 0;
   for (int k = 0; k < kSamples; ++k) {
     const typename Robot::Vector q = sampler.configuration();
     const typename Robot::Vector qd = sampler.symmetric(2.0);
@@ -50,9 +51,19 @@ TYPED_TEST(CrossValidation, MatchesSimbodyAtRandomConfigurations) {
     spatial::SE3 pose;
     ASSERT_TRUE(plant->frame_pose(q, frame, pose));
     e_pose = std::max(e_pose, relative_error(Robot::pose(q).homogeneous(), pose.homogeneous()));
+    // Forward kinematics of every link.
+    const auto links = Robot::links(q);
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      ASSERT_TRUE(plant->frame_pose(q, {std::string(Robot::kLinkNames[l]), {}}, pose));
+      e_pose = std::max(e_pose, relative_error(links[l].homogeneous(), pose.homogeneous()));
+    }
+    const double u_ref = plant->potential_energy(q);
+    e_U = std::max(e_U, std::fabs(Robot::U(q) - u_ref) / std::max(std::fabs(u_ref), 1e-300));
   }
-  std::printf("%s: max relative error M %.2e g %.2e ID %.2e J_b %.2e J_hybrid %.2e pose %.2e\n",
-              Robot::kUrdf, e_M, e_g, e_id, e_Jb, e_Jh, e_pose);
+  std::printf("%s: max relative error M %.2e g %.2e ID %.2e J_b %.2e J_hybrid %.2e poses %.2e "
+              "U_g %.2e\n",
+              Robot::kUrdf, e_M, e_g, e_id, e_Jb, e_Jh, e_pose, e_U);
+  EXPECT_LE(e_U, kTolerance);
   EXPECT_LE(e_M, kTolerance);
   EXPECT_LE(e_g, kTolerance);
   EXPECT_LE(e_id, kTolerance);

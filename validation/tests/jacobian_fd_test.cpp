@@ -40,6 +40,29 @@ TYPED_TEST(BodyJacobian, MatchesFiniteDifferenceBodyTwist) {
   EXPECT_LE(worst, kTolerance);
 }
 
+// g(q) = dU_g/dq (eq. 3.1), against central differences of the generated
+// potential energy, relative to the largest gravity torque.
+TYPED_TEST(BodyJacobian, GravityIsGradientOfPotentialEnergy) {
+  using Robot = TypeParam;
+  Sampler<Robot> sampler(44u);
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const typename Robot::Vector q = sampler.configuration();
+    typename Robot::Vector fd;
+    for (int i = 0; i < Robot::kDof; ++i) {
+      typename Robot::Vector dq = Robot::Vector::Zero();
+      dq[i] = kStep;
+      fd[i] = (Robot::U(q + dq) - Robot::U(q - dq)) / (2.0 * kStep);
+    }
+    const typename Robot::Vector g = Robot::g(q);
+    const double scale = std::max(g.cwiseAbs().maxCoeff(), 1.0);
+    worst = std::max(worst, (fd - g).cwiseAbs().maxCoeff() / scale);
+  }
+  std::printf("%s: max |g - dU/dq (finite differences)| / max(|g|, 1 N m) = %.2e\n", Robot::kUrdf,
+              worst);
+  EXPECT_LE(worst, kTolerance);
+}
+
 // The hybrid Jacobian's rows are the body Jacobian's rows in world axes
 // (the velocity of the frame origin and the angular velocity), up to the
 // issue's 1e-10 acceptance threshold for derived quantities.

@@ -123,6 +123,7 @@ class Generator {
       frame_functions(out, *f);
     }
     mass_matrix(out);
+    potential_energy(out);
     rnea(out, "gravity_torques",
          "/// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the\n"
          "/// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.\n",
@@ -579,6 +580,32 @@ class Generator {
     out << "/// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body\n"
            "/// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.\n"
            "[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {\n"
+        << body(t, tail, {"q"});
+  }
+
+  void potential_energy(std::ostringstream& out) {
+    Tape t;
+    declare_q(t);
+    const std::vector<SE3S> world =
+        world_poses(t, std::vector<bool>(static_cast<std::size_t>(n_), true));
+    t.comment("U_g = -g . sum_i (R_i h_i + m_i p_i), h_i = m_i c_i (first moment)");
+    std::vector<Term> terms;
+    for (int i = 0; i < n_; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const InertiaS in = const_inertia(model_.joints()[u].inertia);
+      const V3 rh = detail::m_mul_v(t, world[u].R, in.h);
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double gk = options_.gravity[static_cast<Eigen::Index>(k)];
+        terms.push_back(Term{-gk, rh[k]});
+        terms.push_back(Term{-gk, in.m, world[u].p[k]});
+      }
+    }
+    const Sym u_g = t.lin(0.0, terms);
+    const std::string tail = "  return " + t.ref(u_g) + ";\n}\n\n";
+    out << "/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the\n"
+           "/// world position of body i's centre of mass: zero with every centre of mass\n"
+           "/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).\n"
+           "[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {\n"
         << body(t, tail, {"q"});
   }
 

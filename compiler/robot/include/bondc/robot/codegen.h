@@ -39,7 +39,7 @@ struct CodegenResult {
 /// heap allocation; q in rad or m, world = URDF root link frame):
 ///  - link_poses(q): world_H_link of every URDF link (forward kinematics);
 ///  - pose_<frame>(q), body_jacobian_<frame>(q), hybrid_jacobian_<frame>(q);
-///  - mass_matrix(q) (composite rigid body algorithm);
+///  - mass_matrix(q) (composite rigid body algorithm), potential_energy(q);
 ///  - gravity_torques(q), coriolis_torques(q, qd) = C(q, qd) qd and
 ///    inverse_dynamics(q, qd, qdd) (recursive Newton-Euler).
 [[nodiscard]] CodegenResult generate_robot_header(const RobotModel& model,
