@@ -23,6 +23,10 @@ bondc_robot_test(robot_jacobian_fd_test SOURCES jacobian_fd_test.cpp
                  LIBS bondc::generated_robots)
 bondc_robot_test(robot_simulation_test SOURCES simulation_test.cpp
                  LIBS bondc_simbody_plant bondc_robot bondc::generated_robots)
+find_package(SUNDIALS REQUIRED)
+bondc_robot_test(robot_cvode_free_motion_test SOURCES cvode_free_motion_test.cpp
+                 LIBS bondc_simbody_plant bondc::generated_robots SUNDIALS::cvode_shared
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 # No gtest_main here: the binary replaces the global operator new.
 add_executable(robot_no_allocation_test no_allocation_test.cpp)
 target_link_libraries(robot_no_allocation_test PRIVATE bondc::generated_robots GTest::gtest)
