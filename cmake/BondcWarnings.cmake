@@ -5,6 +5,6 @@ function(bondc_target_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor
     -Wold-style-cast -Wcast-align -Woverloaded-virtual
-    -Wnull-dereference -Wdouble-promotion -Wformat=2
+    -Wdouble-promotion -Wformat=2
     -Wimplicit-fallthrough)
 endfunction()

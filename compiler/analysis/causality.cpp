@@ -178,13 +178,14 @@ class Scap {
     auto d = diags_.error("causal-conflict", el.name_range, "causal conflict: " + message);
     for (int b : el.bonds) {
       if (b < 0 || !is_assigned(b)) continue;
-      int origin = c_.origin[static_cast<std::size_t>(b)];
       const ir::Bond& bond = g_.bonds[static_cast<std::size_t>(b)];
-      std::string who = origin >= 0 ? g_.elements[static_cast<std::size_t>(origin)].name : "?";
-      bool junction_sets = c_.sets_effort(g_, b, e);
-      d.note(bond.range, "bond '" + bond.name + "': " + (junction_sets ? "receives its effort from '" + el.name + "'"
-                                                                         : "sets the effort of '" + el.name + "'") +
-                             ", because of '" + who + "'");
+      int setter = c_.sets_effort(g_, b, bond.tail) ? bond.tail : bond.head;
+      int origin = c_.origin[static_cast<std::size_t>(b)];
+      std::string note = "the effort on bond '" + bond.name + "' is set by '" +
+                         g_.elements[static_cast<std::size_t>(setter)].name + "'";
+      if (origin >= 0 && origin != setter)
+        note += ", which follows from '" + g_.elements[static_cast<std::size_t>(origin)].name + "'";
+      d.note(bond.range, note);
     }
   }
 

@@ -129,8 +129,17 @@ class UnitChecker {
  public:
   UnitChecker(ir::Graph& g, DiagnosticEngine& diags) : g_(g), diags_(diags), solver_(g.bonds.size()) {}
 
+  // Structure first (junctions, two-ports), then storage, whose energies are
+  // checked to be in joules and so are the most trustworthy, then sources:
+  // a conflict is then reported at the law that is most likely wrong.
   void run() {
-    for (std::size_t e = 0; e < g_.elements.size(); ++e) constrain(static_cast<int>(e));
+    auto pass = [&](auto wanted) {
+      for (std::size_t e = 0; e < g_.elements.size(); ++e)
+        if (wanted(g_.elements[e].kind)) constrain(static_cast<int>(e));
+    };
+    pass([](ElementKind k) { return ir::is_junction(k) || ir::is_two_port(k); });
+    pass([](ElementKind k) { return ir::is_storage(k); });
+    pass([](ElementKind k) { return k == ElementKind::kSe || k == ElementKind::kSf || k == ElementKind::kR; });
     solve_resistors();
     for (std::size_t b = 0; b < g_.bonds.size(); ++b) {
       if (auto u = solver_.value(static_cast<int>(b))) {
@@ -416,6 +425,9 @@ class UnitChecker {
       case ElementKind::kSe:
       case ElementKind::kSf: {
         if (!e.law) return;
+        // A source of exactly 0 (a wall, a short, ground) is zero in any unit,
+        // on every component of its multibond.
+        if (e.law->kind == Expr::Kind::kNumber && e.law->number == 0.0) return;
         auto t = type(*e.law, index);
         if (!t || !check_shape(e, *t, "the source")) return;
         Unit effort = e.kind == ElementKind::kSe ? t->unit.c : Unit::watt() / t->unit.c;
@@ -465,6 +477,11 @@ class UnitChecker {
                                       solver_.value(e.bonds[0]).value_or(Unit{}).str() + "'");
             d.note(e.name_range, std::string("a ") + ir::kind_name(e.kind) + "-junction shares " +
                                      (e.kind == ElementKind::kZero ? "the effort" : "the flow") + " of all its bonds");
+            for (int b : {e.bonds[k], e.bonds[0]}) {
+              int origin = solver_.origin(b);
+              if (origin >= 0) d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the units of bond '" +
+                                                                 g_.bonds[static_cast<std::size_t>(b)].name + "'");
+            }
           }
         }
         return;

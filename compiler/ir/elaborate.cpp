@@ -63,6 +63,12 @@ const char* symbol_kind_name(Symbol::Kind k) {
   return "name";
 }
 
+// "a parameter", "an element", "an input".
+std::string a_symbol_kind(Symbol::Kind k) {
+  std::string name = symbol_kind_name(k);
+  return (std::string("aeiou").find(name[0]) != std::string::npos ? "an " : "a ") + name;
+}
+
 const std::vector<std::string>& allowed_fields(ElementKind k) {
   static const std::map<ElementKind, std::vector<std::string>> table = {
       {ElementKind::kSe, {"e"}},     {ElementKind::kSf, {"f"}},
@@ -222,8 +228,8 @@ class Elaborator {
           return Quantity{std::numeric_limits<double>::infinity(), {}};
         if (it != scope.names.end()) {
           diags_.error("param-not-constant", e.range,
-                       std::string("a parameter value must be constant, but '") + e.name + "' is a " +
-                           symbol_kind_name(it->second.kind))
+                       std::string("a parameter value must be constant, but '") + e.name + "' is " +
+                           a_symbol_kind(it->second.kind))
               .note(it->second.range, "'" + e.name + "' declared here");
         } else {
           undefined(scope, {e.name, e.range}, "parameter", {"pi", "inf"}, {Symbol::Kind::kParam});
@@ -333,13 +339,14 @@ class Elaborator {
     scopes_.push_back(std::move(scope_owner));
     if (instance >= 0) instance_scope_[instance] = &scope;
 
-    declare_params(model, scope, overrides, parent);
+    // Inputs first, so that a parameter that reads one is told why it cannot.
     for (const ast::Input& in : model.inputs) {
       auto unit = in.unit ? eval_unit(*in.unit) : std::nullopt;
       int index = static_cast<int>(graph_.inputs.size());
       if (declare(scope, in.name, {Symbol::Kind::kInput, index, in.name.range}))
         graph_.inputs.push_back({prefix + in.name.text, unit ? unit->unit : Unit{}, in.range});
     }
+    declare_params(model, scope, overrides, parent);
     for (const ast::Port& port : model.ports) declare_port(scope, port);
     for (const ast::Declaration& d : model.declarations) declare_node(scope, d, depth);
     for (const ast::Robot& r : model.robots) {
@@ -591,7 +598,7 @@ class Elaborator {
       out.index = it->second.index;
     } else {
       auto d = diags_.error("not-a-value", e.range,
-                            "'" + e.name + "' is a " + symbol_kind_name(it->second.kind) + ", not a value");
+                            "'" + e.name + "' is " + a_symbol_kind(it->second.kind) + ", not a value");
       d.note(it->second.range, "'" + e.name + "' declared here");
       if (it->second.kind == Symbol::Kind::kElement) {
         const ir::Element& el = graph_.elements[static_cast<std::size_t>(it->second.index)];
@@ -623,7 +630,7 @@ class Elaborator {
     }
     if (it->second.kind != Symbol::Kind::kElement) {
       diags_.error("not-a-value", e.range,
-                   "'" + e.name + "' is a " + symbol_kind_name(it->second.kind) + " and has no state")
+                   "'" + e.name + "' is " + a_symbol_kind(it->second.kind) + " and has no state")
           .note(it->second.range, "'" + e.name + "' declared here");
       return std::nullopt;
     }
@@ -696,13 +703,23 @@ class Elaborator {
         st.range = state->range;
         auto unit = state->unit ? eval_unit(*state->unit) : std::nullopt;
         st.unit = unit ? unit->unit : Unit{};
-        double init = 0.0;
-        if (state->value) {
-          if (auto v = value_in_unit(*state->value, scope, unit.value_or(ScaledUnit{}),
-                                     "the initial value of '" + st.name + "'"))
-            init = *v;
+        // A multibond state takes a list of initial values, one per dimension.
+        ScaledUnit su = unit.value_or(ScaledUnit{});
+        std::string what = "the initial value of '" + st.name + "'";
+        const std::size_t dim = static_cast<std::size_t>(std::max(el.dim, 1));
+        st.initial.assign(dim, 0.0);
+        if (state->value && state->value->kind == ast::Expr::Kind::kList) {
+          if (state->value->args.size() != dim) {
+            diags_.error("dimension-mismatch", state->value->range,
+                         "'" + d.name.text + "' has dimension " + std::to_string(dim) + ", but " +
+                             std::to_string(state->value->args.size()) + " initial values are given");
+          } else {
+            for (std::size_t i = 0; i < dim; ++i)
+              st.initial[i] = value_in_unit(*state->value->args[i], scope, su, what).value_or(0.0);
+          }
+        } else if (state->value) {
+          st.initial.assign(dim, value_in_unit(*state->value, scope, su, what).value_or(0.0));
         }
-        st.initial.assign(static_cast<std::size_t>(std::max(el.dim, 1)), init);
         el.state = st;
       }
     }
@@ -849,12 +866,23 @@ class Elaborator {
       case Symbol::Kind::kParam:
       case Symbol::Kind::kInput:
         diags_.error("not-a-node", ep.node.range,
-                     "'" + ep.node.text + "' is a " + symbol_kind_name(sym.kind) + "; bonds connect elements and ports")
+                     "'" + ep.node.text + "' is " + a_symbol_kind(sym.kind) + "; bonds connect elements and ports")
             .note(sym.range, "'" + ep.node.text + "' declared here");
         return std::nullopt;
       case Symbol::Kind::kReserved: return std::nullopt;
     }
     return std::nullopt;
+  }
+
+  void excuse(const Scope& scope, const ast::Endpoint& ep) {
+    auto it = scope.names.find(ep.node.text);
+    if (it == scope.names.end()) return;
+    const Symbol& sym = it->second;
+    if (sym.kind == Symbol::Kind::kElement || sym.kind == Symbol::Kind::kPort) excused_.insert(sym.index);
+    if (sym.kind == Symbol::Kind::kInstance) {
+      auto pit = instance_scope_.at(sym.index)->names.find(ep.port.text);
+      if (pit != instance_scope_.at(sym.index)->names.end()) excused_.insert(pit->second.index);
+    }
   }
 
   void attach(End end, int bond) {
@@ -882,10 +910,17 @@ class Elaborator {
       const ast::Endpoint& to = b.chain[i + 1];
       auto tail = resolve_end(scope, from, true);
       auto head = resolve_end(scope, to, false);
-      if (!tail || !head) continue;
+      if (!tail || !head) {
+        // The ends of a bond that could not be made are not reported again
+        // as unconnected: that would only repeat this error.
+        excuse(scope, from);
+        excuse(scope, to);
+        continue;
+      }
       if (tail->node == head->node) {
         diags_.error("self-bond", SourceRange::join(from.range, to.range),
                      "bond connects '" + from.node.text + "' to itself");
+        excuse(scope, from);
         continue;
       }
       ir::Bond bond;
@@ -902,7 +937,9 @@ class Elaborator {
 
   // --- whole-graph checks ---------------------------------------------------------
   void check_connected() {
-    for (const ir::Element& el : graph_.elements) {
+    for (std::size_t index = 0; index < graph_.elements.size(); ++index) {
+      const ir::Element& el = graph_.elements[index];
+      if (excused_.count(static_cast<int>(index))) continue;
       if (ir::is_junction(el.kind)) {
         if (el.bonds.empty())
           diags_.error("unconnected-port", el.name_range, "junction '" + el.name + "' has no bonds")
@@ -924,7 +961,9 @@ class Elaborator {
         }
       }
     }
-    for (const Proxy& p : proxies_) {
+    for (std::size_t k = 0; k < proxies_.size(); ++k) {
+      const Proxy& p = proxies_[k];
+      if (excused_.count(proxy_ref(static_cast<int>(k)))) continue;
       if (p.bonds[0] < 0)
         diags_.error("unconnected-port", p.decl, "port '" + p.port + "' is not connected inside its model");
       if (p.bonds[1] < 0)
@@ -1094,6 +1133,7 @@ class Elaborator {
   std::vector<Proxy> proxies_;
   std::map<std::string, SourceRange> bond_names_;
   std::vector<bool> dead_;
+  std::set<int> excused_;  // elements (and proxy refs) named in a bond that failed
   ir::Graph graph_;
 };
 

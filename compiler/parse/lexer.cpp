@@ -138,7 +138,11 @@ Token Lexer::next() {
       if (pos_ >= n || text_[pos_] != '"') {
         diags_.error("unterminated-string", make(TokenKind::kInvalid, begin, begin + 1).range,
                      "missing terminating '\"' character");
-        return make(TokenKind::kInvalid, begin, pos_);
+        // Recover as a string up to the end of the line.
+        Token t = make(TokenKind::kString, begin, pos_);
+        t.text = text_.substr(begin + 1, pos_ - begin - 1);
+        t.malformed = true;
+        return t;
       }
       ++pos_;
       Token t = make(TokenKind::kString, begin, pos_);

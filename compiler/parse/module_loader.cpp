@@ -57,12 +57,13 @@ class Loader {
 
  private:
   void report_cycle(const ast::Import& imp, const std::string& target) {
-    auto diag = diags_.error("import-cycle", imp.range, "import cycle: '" + imp.path + "' imports this file again");
+    auto diag = diags_.error("import-cycle", imp.range,
+                             "circular import: '" + imp.path + "' is already being imported");
     bool in_cycle = false;
-    for (const Frame& f : stack_) {
+    for (std::size_t i = 0; i + 1 < stack_.size(); ++i) {  // the last frame is this import
+      const Frame& f = stack_[i];
       if (f.identity == target) in_cycle = true;
-      if (in_cycle && f.via.valid() && f.via.begin.offset != imp.range.begin.offset)
-        diag.note(f.via, "imported from here");
+      if (in_cycle) diag.note(f.via, "part of the cycle: imported here");
     }
     diag.note("break the cycle by moving the shared models into a file that both import");
   }

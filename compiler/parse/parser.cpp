@@ -126,6 +126,11 @@ class Parser {
       sync_member();
       return;
     }
+    if (tok_.malformed) {  // already reported by the lexer; do not chase the file
+      panic_ = true;
+      sync_member();
+      return;
+    }
     ast::Import imp{std::string(tok_.text), tok_.range};
     advance();
     if (!expect(TokenKind::kSemicolon, "after import")) sync_member();
@@ -255,11 +260,14 @@ class Parser {
     if (!panic_) model.ports.push_back(std::move(port));
   }
 
-  void parse_fields(std::vector<ast::Field>& fields) {
-    // Called with the current token '{'.
+  // Parses `{ field... }` (current token '{'). A bad field is reported and
+  // skipped, and the others are still parsed; returns false if any was bad
+  // (the caller then drops the declaration, which is complete nonetheless).
+  bool parse_fields(std::vector<ast::Field>& fields) {
     SourceRange open = tok_.range;
     advance();
-    while (!tok_.is(TokenKind::kRBrace) && !tok_.is(TokenKind::kEnd) && !panic_) {
+    bool ok = true;
+    while (!tok_.is(TokenKind::kRBrace) && !tok_.is(TokenKind::kEnd) && !diags_.limit_reached()) {
       ast::Field f;
       SourceRange begin = tok_.range;
       if (tok_.is_identifier("state")) {
@@ -274,16 +282,40 @@ class Parser {
       }
       if (!panic_) expect(TokenKind::kSemicolon, "after the field");
       f.range = from(begin);
-      if (!panic_) fields.push_back(std::move(f));
+      if (panic_) {
+        ok = false;
+        panic_ = false;
+        sync_field();
+        continue;
+      }
+      fields.push_back(std::move(f));
     }
-    if (panic_) return;
     if (tok_.is(TokenKind::kEnd)) {
       diags_.error("syntax-error", tok_.range, "expected '}' to close the body")
           .note(open, "the body opens here");
       panic_ = true;
-      return;
+      return false;
     }
     advance();
+    return ok;
+  }
+
+  // Skips to the next field of a body: past a ';', or up to the '}' that
+  // closes the body.
+  void sync_field() {
+    int depth = 0;
+    while (!tok_.is(TokenKind::kEnd)) {
+      if (tok_.is(TokenKind::kLBrace)) ++depth;
+      if (tok_.is(TokenKind::kRBrace)) {
+        if (depth == 0) return;
+        --depth;
+      }
+      if (tok_.is(TokenKind::kSemicolon) && depth == 0) {
+        advance();
+        return;
+      }
+      advance();
+    }
   }
 
   void parse_declaration(ast::Model& model) {
@@ -295,8 +327,9 @@ class Parser {
     if (!panic_) d.dim = parse_dims(d.dim_range);
     if (!panic_) {
       if (tok_.is(TokenKind::kLBrace)) {
-        parse_fields(d.fields);
-        accept(TokenKind::kSemicolon);  // an optional ';' after the body
+        bool ok = parse_fields(d.fields);
+        if (!panic_) accept(TokenKind::kSemicolon);  // an optional ';' after the body
+        if (!ok) return;
       } else {
         expect(TokenKind::kSemicolon, "or '{' after the declaration");
       }
@@ -383,8 +416,9 @@ class Parser {
     if (!panic_) expect(TokenKind::kRParen, "to close urdf(...)");
     if (!panic_) {
       if (tok_.is(TokenKind::kLBrace)) {
-        parse_fields(r.fields);
-        accept(TokenKind::kSemicolon);
+        bool ok = parse_fields(r.fields);
+        if (!panic_) accept(TokenKind::kSemicolon);
+        if (!ok) return;
       } else {
         expect(TokenKind::kSemicolon, "after the robot");
       }
@@ -401,8 +435,9 @@ class Parser {
     if (!panic_) g.name = take_name("for the guard");
     if (!panic_) {
       if (tok_.is(TokenKind::kLBrace)) {
-        parse_fields(g.fields);
-        accept(TokenKind::kSemicolon);
+        bool ok = parse_fields(g.fields);
+        if (!panic_) accept(TokenKind::kSemicolon);
+        if (!ok) return;
       } else {
         fail("expected '{' after the guard's name, found " + describe(tok_));
       }

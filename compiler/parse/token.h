@@ -25,6 +25,7 @@ struct Token {
   TokenKind kind = TokenKind::kEnd;
   std::string_view text;  ///< view into the SourceManager's buffer
   SourceRange range;
+  bool malformed = false;  ///< e.g. an unterminated string; already reported
   bool is(TokenKind k) const { return kind == k; }
   bool is_identifier(std::string_view word) const {
     return kind == TokenKind::kIdentifier && text == word;

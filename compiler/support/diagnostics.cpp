@@ -35,6 +35,11 @@ DiagnosticEngine::Builder& DiagnosticEngine::Builder::note(SourceRange range, st
 DiagnosticEngine::Builder DiagnosticEngine::report(Severity severity, std::string code,
                                                    SourceRange range, std::string message) {
   if (limit_reached_) return Builder(nullptr);
+  // A submodel instantiated twice is checked twice; say each thing once.
+  for (const Diagnostic& d : diags_)
+    if (d.range.begin.file == range.begin.file && d.range.begin.offset == range.begin.offset &&
+        d.range.end == range.end && d.code == code && d.message == message)
+      return Builder(nullptr);
   if (severity == Severity::Error || severity == Severity::Fatal) {
     if (error_limit_ != 0 && errors_ >= error_limit_) {
       limit_reached_ = true;

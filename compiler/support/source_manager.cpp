@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace bondc {
@@ -19,6 +19,18 @@ SourceRange SourceRange::join(SourceRange a, SourceRange b) {
 }
 
 std::optional<FileId> SourceManager::load(const std::string& path, std::string& error) {
+  // Only regular files: reading a FIFO or a device (/dev/zero) could block or
+  // never end.
+  std::error_code ec;
+  auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    error = "not a regular file";
+    return std::nullopt;
+  }
+  if (!ec && std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kMaxFileSize) {
+    error = "file larger than " + std::to_string(kMaxFileSize >> 20) + " MiB";
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = std::strerror(errno);
@@ -31,10 +43,6 @@ std::optional<FileId> SourceManager::load(const std::string& path, std::string& 
     return std::nullopt;
   }
   std::string text = buffer.str();
-  if (text.size() >= std::numeric_limits<std::uint32_t>::max()) {
-    error = "file larger than 4 GiB";
-    return std::nullopt;
-  }
   return add(path, std::move(text));
 }
 

@@ -40,6 +40,9 @@ struct LineColumn {
 /// Owns the text of every file read during one compilation.
 class SourceManager {
  public:
+  /// Larger files are refused: offsets are 32-bit and no model is that big.
+  static constexpr std::uintmax_t kMaxFileSize = std::uintmax_t{256} << 20;
+
   /// Reads `path` from disk. On failure returns nullopt and sets `error` to
   /// the operating system's reason.
   std::optional<FileId> load(const std::string& path, std::string& error);

@@ -1,0 +1,25 @@
+# GoogleTest suites, run through CTest. One binary links the front end once.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(bondc_tests
+  unit/source_manager_test.cpp
+  unit/lexer_test.cpp
+  unit/parser_test.cpp
+  unit/units_test.cpp
+  unit/elaborate_test.cpp
+  unit/unit_check_test.cpp
+  unit/causality_test.cpp
+  unit/emit_test.cpp
+  diagnostics_test.cpp
+  models_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(bondc_tests PRIVATE bondc_frontend GTest::gtest_main)
+target_include_directories(bondc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bondc_tests PRIVATE
+  BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BONDC_EXE="$<TARGET_FILE:bondc>")
+bondc_target_warnings(bondc_tests)
+add_dependencies(bondc_tests bondc)
+gtest_discover_tests(bondc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,102 @@
+// The command-line contract: exit codes (0 ok, 1 errors in the model,
+// 2 usage), help for every command, and the outputs of causality and dot.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout and stderr
+};
+
+CliRun bondc(const std::string& args) {
+  std::string cmd = std::string("cd '") + BONDC_SOURCE_DIR + "' && '" + BONDC_EXE + "' " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  CliRun r{-1, ""};
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(bondc("").status, 2);
+  EXPECT_EQ(bondc("frobnicate x.bg").status, 2);
+  EXPECT_EQ(bondc("check --bogus models/bondgraphs/rc_circuit.bg").status, 2);
+  EXPECT_EQ(bondc("check").status, 2);
+  EXPECT_EQ(bondc("dot models/bondgraphs/rc_circuit.bg").status, 2);  // no -o
+  CliRun r = bondc("check --error-limit lots models/bondgraphs/rc_circuit.bg");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--error-limit takes a number"), std::string::npos);
+}
+
+TEST(Cli, HelpForEveryCommand) {
+  for (const char* cmd : {"", "check ", "causality ", "dot ", "report "}) {
+    CliRun r = bondc(std::string(cmd) + "--help");
+    EXPECT_EQ(r.status, 0) << cmd;
+    EXPECT_NE(r.out.find("usage: bondc"), std::string::npos) << cmd;
+  }
+  EXPECT_EQ(bondc("--version").out, "bondc 0.1.0\n");
+}
+
+TEST(Cli, CheckExitCodes) {
+  CliRun ok = bondc("check models/bondgraphs/rc_circuit.bg");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_EQ(ok.out, "");
+  EXPECT_EQ(bondc("check tests/diagnostics/undefined-name.bg").status, 1);
+  CliRun missing = bondc("check no/such/file.bg");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("bondc: error: cannot open 'no/such/file.bg'"), std::string::npos);
+}
+
+TEST(Cli, CausalityJson) {
+  CliRun r = bondc("causality --json models/bondgraphs/rc_circuit.bg");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.front(), '{');
+  EXPECT_NE(r.out.find("\"effort_set_by\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"causality\": \"integral\""), std::string::npos);
+}
+
+TEST(Cli, DotWritesSourceAndRendersSvg) {
+  fs::path dir = fs::temp_directory_path() / ("bondc_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  CliRun dot = bondc("dot models/bondgraphs/rigid_inertias.bg -o " + (dir / "m.dot").string());
+  ASSERT_EQ(dot.status, 0) << dot.out;
+  std::ifstream in(dir / "m.dot");
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first.rfind("// bond graph of model", 0), 0u);
+  CliRun svg = bondc("dot models/bondgraphs/rigid_inertias.bg -o " + (dir / "m.svg").string());
+  ASSERT_EQ(svg.status, 0) << svg.out;
+  std::ifstream s(dir / "m.svg");
+  std::string content((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+  EXPECT_NE(content.find("<svg"), std::string::npos);
+  EXPECT_EQ(bondc("dot models/bondgraphs/rc_circuit.bg -o " + (dir / "m.xyz").string()).status, 1);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, ReportOnBundledModels) {
+  fs::path dir = fs::temp_directory_path() / ("bondc_report_" + std::to_string(::getpid()));
+  CliRun r = bondc("report models/bondgraphs -o " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("0 with errors"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "quarter_car.svg"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,44 @@
+#pragma once
+// Helpers shared by the test suites: compile a model from a string and look
+// at what the compiler reported.
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "driver/pipeline.h"
+
+namespace bondc::testing {
+
+inline std::unique_ptr<Compilation> compile(const std::string& text, Stage last = Stage::kCausality,
+                                            const std::string& name = "test.bg") {
+  auto c = std::make_unique<Compilation>(0);
+  PipelineOptions options;
+  options.last = last;
+  run_pipeline(*c, name, options, text);
+  return c;
+}
+
+/// The codes of all errors and warnings, in order.
+inline std::vector<std::string> codes(const Compilation& c) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : c.diags.diagnostics()) out.push_back(d.code);
+  return out;
+}
+
+/// Everything the engine would print.
+inline std::string rendered(const Compilation& c) {
+  std::ostringstream s;
+  c.diags.print(s);
+  return s.str();
+}
+
+/// Index of the element with this name, or -1.
+inline int element(const ir::Graph& g, const std::string& name) {
+  for (std::size_t i = 0; i < g.elements.size(); ++i)
+    if (g.elements[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace bondc::testing

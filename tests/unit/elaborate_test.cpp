@@ -1,0 +1,253 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "test_support.h"
+
+namespace bondc {
+namespace {
+
+using testing::codes;
+using testing::compile;
+using testing::element;
+using V = std::vector<std::string>;
+
+TEST(Elaborate, ResolvesAFlatModel) {
+  auto c = compile(R"(model M {
+    param k: N/mm = 2;
+    Se f { e = k * 0.001 * 1; }
+    C s { state x: m = 10 * 1; H = 0.5 * k * x^2; }
+    1 v;
+    bond f -> v -> s;
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  EXPECT_EQ(g.params[0].value, 2000.0);  // N/mm to N/m
+  EXPECT_EQ(g.elements.size(), 3u);
+  EXPECT_EQ(g.bonds.size(), 2u);
+  int s = element(g, "s");
+  ASSERT_TRUE(g.elements[std::size_t(s)].state);
+  EXPECT_EQ(g.elements[std::size_t(s)].state->initial[0], 10.0);
+  EXPECT_EQ(g.bonds[0].tail, element(g, "f"));
+  EXPECT_EQ(g.bonds[1].head, s);
+}
+
+TEST(Elaborate, UndefinedAndDuplicateNames) {
+  auto c = compile(R"(model M {
+    param k: N/m = 1;
+    param k: N/m = 2;
+    C s { state x: m; H = kk * x^2; }
+    bond s -> nowhere;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"duplicate-name", "undefined-name", "undefined-name"}));
+}
+
+TEST(Elaborate, PortCountOfOnePortElements) {
+  auto c = compile(R"(model M {
+    C s { state x: m; H = x^2; }
+    0 a; 0 b;
+    bond a -> s;
+    bond b -> s;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"port-count"}));
+}
+
+TEST(Elaborate, TwoPortsTakeP1InAndP2Out) {
+  auto c = compile(R"(model M {
+    param n: 1 = 2;
+    TF t { r = n; }
+    0 a; 0 b; 0 x; 0 y;
+    bond a -> t;
+    bond t -> b;
+    TF u { r = n; }
+    bond u.p2 -> x;
+    bond y -> u.p1;
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  const ir::Element& t = g.elements[std::size_t(element(g, "t"))];
+  EXPECT_EQ(g.bonds[std::size_t(t.bonds[0])].tail, element(g, "a"));
+  EXPECT_EQ(g.bonds[std::size_t(t.bonds[1])].head, element(g, "b"));
+  const ir::Element& u = g.elements[std::size_t(element(g, "u"))];
+  EXPECT_EQ(g.bonds[std::size_t(u.bonds[1])].head, element(g, "x"));
+}
+
+TEST(Elaborate, ConstantElementsRejectSignals) {
+  auto c = compile(R"(model M {
+    input u: 1;
+    TF t { r = u; }
+    0 a; 0 b;
+    bond a -> t -> b;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"modulated-constant-element"}));
+}
+
+TEST(Elaborate, UnconnectedPortsAreErrors) {
+  auto c = compile(R"(model M {
+    C s { state x: m; H = x^2; }
+    TF t { r = 2; }
+    0 j;
+    bond j -> t;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"unconnected-port", "unconnected-port"}));
+}
+
+TEST(Elaborate, FieldsAreChecked) {
+  auto c = compile(R"(model M {
+    C s { H = 1; }
+    R r { k = 2; }
+    0 j { e = 1; }
+    bond j -> s; bond j -> r;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"missing-field", "unknown-field", "missing-field", "unknown-field"}));
+}
+
+TEST(Elaborate, SubmodelInstancesAreInlinedAndPortsJoined) {
+  auto c = compile(R"(
+    model Spring {
+      param k: N/m = 1;
+      port a;
+      C s { state x: m; H = 0.5 * k * x^2; }
+      bond a -> s;
+    }
+    model Top {
+      Sf v { f = 0; }
+      1 j;
+      Spring left { k = 10; }
+      Spring right;
+      bond v -> j;
+      bond j -> left.a;
+      bond j -> right.a;
+    })", Stage::kElaborate);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  EXPECT_EQ(g.instances.size(), 2u);
+  EXPECT_EQ(g.elements.size(), 4u);  // ports are joined away
+  EXPECT_EQ(g.bonds.size(), 3u);
+  int left = element(g, "left.s");
+  int right = element(g, "right.s");
+  ASSERT_GE(left, 0);
+  ASSERT_GE(right, 0);
+  EXPECT_EQ(g.bonds[std::size_t(g.elements[std::size_t(left)].bonds[0])].tail, element(g, "j"));
+  EXPECT_EQ(g.params[0].name, "left.k");
+  EXPECT_EQ(g.params[0].value, 10.0);
+  EXPECT_EQ(g.params[1].value, 1.0);
+  EXPECT_EQ(g.elements[std::size_t(left)].instance, 0);
+}
+
+TEST(Elaborate, PortDirectionMustPassThrough) {
+  auto c = compile(R"(
+    model Sub { port a; 0 j; C s { state x: m; H = x^2; } bond j -> a; bond j -> s; }
+    model Top { 0 k; Sub x; bond k -> x.a; Sf v { f = 0; } bond v -> k; })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"port-direction"}));
+}
+
+TEST(Elaborate, UnknownKindsModelsAndPorts) {
+  auto c = compile(R"(
+    model Sub { port a; 0 j; bond a -> j; }
+    model Top { Spring s; Sub x { q = 1; } 0 j; bond j -> x.b; })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"unknown-kind", "unknown-parameter", "unknown-port", "unconnected-port"}));
+}
+
+TEST(Elaborate, RecursiveInstantiationIsAnError) {
+  auto c = compile("model A { port p; A inner; bond p -> inner.p; }", Stage::kElaborate);
+  EXPECT_EQ(codes(*c)[0], "recursive-instance");
+}
+
+TEST(Elaborate, MultibondDimensionsPropagateThroughJunctions) {
+  auto c = compile(R"(model M {
+    I m[2] { state p: N*s; H = dot(p, p); }
+    C s[2] { state x: m; H = dot(x, x); }
+    1 v;
+    bond v -> m; bond v -> s;
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  for (const ir::Bond& b : c->graph->bonds) EXPECT_EQ(b.dim, 2);
+  EXPECT_EQ(c->graph->elements[std::size_t(element(*c->graph, "v"))].dim, 2);
+}
+
+TEST(Elaborate, DimensionMismatch) {
+  auto c = compile(R"(model M {
+    I m[2] { state p: N*s; H = dot(p, p); }
+    C s[3] { state x: m; H = dot(x, x); }
+    1 v;
+    bond v -> m; bond v -> s;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"dimension-mismatch"}));
+}
+
+TEST(Elaborate, MatrixModulusFixesBothDimensions) {
+  auto c = compile(R"(model M {
+    MTF J { r = [[1, 0], [0, 1], [1, 1]]; }
+    0 a; 0 b;
+    bond a -> J -> b;
+    C s[2] { state x: m; H = dot(x, x); }
+    C w[3] { state x: m; H = dot(x, x); }
+    bond a -> s; bond b -> w;
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(c->graph->bonds[0].dim, 2);
+  EXPECT_EQ(c->graph->bonds[1].dim, 3);
+}
+
+TEST(Elaborate, ReservedSyntaxIsReported) {
+  auto c = compile(R"(model M {
+    robot iiwa = urdf("models/robots/iiwa14.urdf");
+    guard tank T { level = 1; }
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"reserved-syntax", "reserved-syntax"}));
+}
+
+TEST(Elaborate, ParameterRangesAndValues) {
+  auto c = compile(R"(model M {
+    param k: N/m = 5 in [0, 1];
+    param b: N*s/m = 1 in [2, 1];
+    param m: kg = 2 * k;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"value-out-of-range", "bad-range", "unit-mismatch"}));
+}
+
+class ImportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("bondc_import_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_ / "lib");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ImportTest, ImportsAreRelativeToTheImportingFile) {
+  write("lib/cell.bg", "model Cell { param k: N/m = 1; port a; C s { state x: m; H = k * x^2; } bond a -> s; }");
+  std::string top = write("top.bg", "import \"lib/cell.bg\";\nmodel Top { Sf v { f = 0; } Cell c; bond v -> c.a; }");
+  Compilation c(0);
+  EXPECT_TRUE(run_pipeline(c, top, {})) << testing::rendered(c);
+  EXPECT_EQ(c.program.modules.size(), 2u);
+}
+
+TEST_F(ImportTest, CyclesAreReportedWithTheChain) {
+  write("a.bg", "import \"b.bg\";\nmodel A { 0 j; }");
+  write("b.bg", "import \"c.bg\";\nmodel B { 0 j; }");
+  write("c.bg", "import \"a.bg\";\nmodel C { 0 j; }");
+  Compilation c(0);
+  run_pipeline(c, (dir_ / "a.bg").string(), {});
+  ASSERT_EQ(codes(c), (V{"import-cycle"}));
+  EXPECT_EQ(c.diags.diagnostics()[0].notes.size(), 3u);  // two "imported from here" and the advice
+}
+
+TEST_F(ImportTest, MissingImport) {
+  std::string top = write("top.bg", "import \"missing.bg\";\nmodel Top { 0 j; }");
+  Compilation c(0);
+  run_pipeline(c, top, {});
+  EXPECT_EQ(codes(c), (V{"import-not-found"}));
+}
+
+}  // namespace
+}  // namespace bondc
