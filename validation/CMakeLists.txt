@@ -59,6 +59,11 @@ target_link_libraries(bondc_simbody_plant
   PRIVATE SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
 bondc_target_warnings(bondc_simbody_plant)
 
+# bondc-simulate-robot: a bundled robot, a controller, the Simbody plant, CSV.
+add_executable(bondc-simulate-robot tools/simulate_robot_main.cpp)
+target_link_libraries(bondc-simulate-robot PRIVATE bondc_simbody_plant bondc::generated_robots)
+bondc_target_warnings(bondc-simulate-robot)
+
 if(BONDC_BUILD_TESTS)
   # The top level enables testing only after this directory; enabling it here
   # too registers these tests either way (enable_testing() is idempotent).
