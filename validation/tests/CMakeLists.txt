@@ -19,6 +19,7 @@ endfunction()
 bondc_robot_test(robot_urdf_test SOURCES urdf_loader_test.cpp LIBS bondc_robot)
 bondc_robot_test(robot_cross_validation_test SOURCES cross_validation_test.cpp
                  LIBS bondc_simbody_plant bondc::generated_robots)
+bondc_robot_test(robot_analytic_test SOURCES analytic_test.cpp LIBS bondc::generated_robots)
 bondc_robot_test(robot_jacobian_fd_test SOURCES jacobian_fd_test.cpp
                  LIBS bondc::generated_robots)
 bondc_robot_test(robot_simulation_test SOURCES simulation_test.cpp

@@ -49,6 +49,7 @@ struct Joint {
   std::string name;
   /// URDF name of the link this joint moves (its body).
   std::string link;
+  /// Revolute (q in rad) or prismatic (q in m).
   JointType type = JointType::kRevolute;
   /// Index of the parent body, or -1 for the fixed base.
   int parent = -1;
@@ -58,8 +59,9 @@ struct Joint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// Whether lower/upper are meaningful (false for URDF continuous joints).
   bool has_position_limits = false;
-  /// Position limits, rad or m.
+  /// Lower position limit, rad or m.
   double lower = 0.0;
+  /// Upper position limit, rad or m.
   double upper = 0.0;
   /// Velocity limit (rad/s or m/s), 0 if the URDF gives none.
   double velocity_limit = 0.0;

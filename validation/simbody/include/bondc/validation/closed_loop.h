@@ -17,11 +17,17 @@ namespace bondc::validation {
 /// One logged instant: time (s), joint state, the torque held from this
 /// instant on, kinetic and potential energy (J).
 struct SimulationSample {
+  /// Time, s.
   double t = 0.0;
+  /// Joint positions, rad or m.
   Eigen::VectorXd q;
+  /// Joint velocities, rad/s or m/s.
   Eigen::VectorXd qd;
+  /// Joint torques held from t on, N m or N.
   Eigen::VectorXd tau;
+  /// Kinetic energy, J.
   double kinetic = 0.0;
+  /// Gravitational potential energy, J.
   double potential = 0.0;
 };
 
@@ -29,6 +35,7 @@ struct SimulationSample {
 struct SimulationLog {
   /// Joint names, for the CSV header.
   std::vector<std::string> joint_names;
+  /// One sample per controller period, from the start time to the end.
   std::vector<SimulationSample> samples;
 
   /// Writes `t, q_<joint>..., qd_<joint>..., tau_<joint>..., kinetic,
@@ -72,7 +79,7 @@ SimulationLog run_closed_loop(SimbodyPlant& plant, Controller& controller,
   const auto steps = static_cast<long>(std::llround(options.duration / options.controller_period));
   Vector q = plant.q();
   Vector qd = plant.qd();
-  Vector tau = plant.q();
+  Vector tau = plant.q();  // sized like q; overwritten by the controller
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + static_cast<double>(k) * options.controller_period;
     q = plant.q();

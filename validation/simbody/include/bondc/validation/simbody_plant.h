@@ -27,7 +27,9 @@ struct ExternalLoads {
   /// A wrench on a link: force (N) and moment (N m) in world axes, the moment
   /// taken about the link frame's origin.
   struct LinkWrench {
+    /// URDF link name.
     std::string link;
+    /// The wrench (f, m), world axes, moment about the link origin.
     spatial::Wrench world_F;
   };
   /// Wrenches on links.
@@ -63,7 +65,9 @@ struct PlantOptions {
 /// A named frame on a link: `link` is a URDF link name, `link_H_frame` an
 /// optional fixed offset.
 struct FrameSpec {
+  /// URDF link name.
   std::string link;
+  /// Constant pose of the frame in the link frame.
   spatial::SE3 link_H_frame;
 };
 
@@ -76,6 +80,7 @@ class SimbodyPlant {
   [[nodiscard]] static std::unique_ptr<SimbodyPlant> create(const std::string& path,
                                                             const PlantOptions& options,
                                                             std::string& error);
+  /// Releases the Simbody system.
   ~SimbodyPlant();
   SimbodyPlant(const SimbodyPlant&) = delete;
   SimbodyPlant& operator=(const SimbodyPlant&) = delete;
@@ -84,8 +89,9 @@ class SimbodyPlant {
   [[nodiscard]] int dof() const noexcept;
   /// Joint names in coordinate order.
   [[nodiscard]] const std::vector<std::string>& joint_names() const noexcept;
-  /// Lower and upper position limits (rad or m); +-infinity when none.
+  /// Lower position limits (rad or m); -infinity when none. Not enforced.
   [[nodiscard]] Eigen::VectorXd lower_limits() const;
+  /// Upper position limits (rad or m); +infinity when none. Not enforced.
   [[nodiscard]] Eigen::VectorXd upper_limits() const;
 
   // Reference computations at a given configuration (they do not touch the
@@ -127,12 +133,17 @@ class SimbodyPlant {
   void set_joint_torques(const Eigen::VectorXd& tau);
   /// Integrates to time `t` (>= time()) with the held torques.
   void advance_to(double t);
+  /// Current simulation time, s.
   [[nodiscard]] double time() const;
+  /// Current joint positions, rad or m.
   [[nodiscard]] Eigen::VectorXd q() const;
+  /// Current joint velocities, rad/s or m/s.
   [[nodiscard]] Eigen::VectorXd qd() const;
+  /// The torques held now (N m or N).
   [[nodiscard]] const Eigen::VectorXd& joint_torques() const noexcept;
-  /// Kinetic and potential energy of the current state, J.
+  /// Kinetic energy of the current state, J.
   [[nodiscard]] double current_kinetic_energy() const;
+  /// Gravitational potential energy of the current state, J.
   [[nodiscard]] double current_potential_energy() const;
 
  private:
