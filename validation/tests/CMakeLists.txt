@@ -17,8 +17,21 @@ function(bondc_robot_test name)
 endfunction()
 
 bondc_robot_test(robot_urdf_test SOURCES urdf_loader_test.cpp LIBS bondc_robot)
+# A test-only robot with prismatic joints, general axes and rotated inertias,
+# generated at build time (as users of bondc-robotgen would).
+set(mixed_header ${CMAKE_CURRENT_BINARY_DIR}/generated/robots/mixed_joints.h)
+add_custom_command(OUTPUT ${mixed_header}
+  COMMAND bondc-robotgen validation/tests/data/mixed_joints.urdf --frame gripper
+          --frame tcp=gripper@0.05,0,0.02,0.1,0.2,0.3 -o ${mixed_header}
+  DEPENDS bondc-robotgen ${CMAKE_CURRENT_SOURCE_DIR}/data/mixed_joints.urdf
+  WORKING_DIRECTORY ${robot_test_dir}
+  COMMENT "Generating mixed_joints.h"
+  VERBATIM)
+add_custom_target(robot_test_generated_headers DEPENDS ${mixed_header})
 bondc_robot_test(robot_cross_validation_test SOURCES cross_validation_test.cpp
                  LIBS bondc_simbody_plant bondc::generated_robots)
+add_dependencies(robot_cross_validation_test robot_test_generated_headers)
+target_include_directories(robot_cross_validation_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 bondc_robot_test(robot_analytic_test SOURCES analytic_test.cpp LIBS bondc::generated_robots)
 bondc_robot_test(robot_jacobian_fd_test SOURCES jacobian_fd_test.cpp
                  LIBS bondc::generated_robots)

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "bondc/validation/simbody_plant.h"
 #include "robots.h"
+#include "robots/mixed_joints.h"
 
 namespace bondc::test {
 namespace {
@@ -17,10 +19,14 @@ namespace {
 constexpr double kTolerance = 1e-10;
 constexpr int kSamples = 1000;
 
+// Generated at build time from validation/tests/data/mixed_joints.urdf.
+BONDC_TEST_ROBOT_TRAITS(MixedJoints, bondc::robots::mixed_joints,
+                        "validation/tests/data/mixed_joints.urdf", gripper);
+
 template <class Robot>
 class CrossValidation : public ::testing::Test {};
 
-using Robots = ::testing::Types<Iiwa14, Planar3R, Planar2Link>;
+using Robots = ::testing::Types<Iiwa14, Planar3R, Planar2Link, MixedJoints>;
 TYPED_TEST_SUITE(CrossValidation, Robots);
 
 TYPED_TEST(CrossValidation, MatchesSimbodyAtRandomConfigurations) {
@@ -84,6 +90,35 @@ TYPED_TEST(CrossValidation, InverseDynamicsSplitsIntoMassCoriolisGravity) {
     const typename Robot::Vector sum = Robot::M(q) * qdd + Robot::c(q, qd) + Robot::g(q);
     EXPECT_LE(relative_error(Robot::id(q, qd, qdd), sum), kTolerance);
   }
+}
+
+// A declared frame with a fixed offset (--frame tcp=gripper@x,y,z,r,p,y).
+TEST(CrossValidationFrames, DeclaredFrameWithOffset) {
+  namespace mj = bondc::robots::mixed_joints;
+  std::string error;
+  const auto plant = validation::SimbodyPlant::create(MixedJoints::kUrdf, {}, error);
+  ASSERT_NE(plant, nullptr) << error;
+  validation::FrameSpec tcp{"gripper", {}};
+  tcp.link_H_frame.p = Eigen::Vector3d(0.05, 0.0, 0.02);
+  tcp.link_H_frame.R = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+                        Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+  Sampler<MixedJoints> sampler(99u);
+  double worst = 0.0;
+  for (int k = 0; k < kSamples; ++k) {
+    const mj::Vector q = sampler.configuration();
+    spatial::SE3 pose;
+    Eigen::MatrixXd Jb, Jh;
+    ASSERT_TRUE(plant->frame_pose(q, tcp, pose));
+    ASSERT_TRUE(plant->body_jacobian(q, tcp, Jb));
+    ASSERT_TRUE(plant->hybrid_jacobian(q, tcp, Jh));
+    worst = std::max(worst, relative_error(mj::pose_tcp(q).homogeneous(), pose.homogeneous()));
+    worst = std::max(worst, relative_error(mj::body_jacobian_tcp(q), Jb));
+    worst = std::max(worst, relative_error(mj::hybrid_jacobian_tcp(q), Jh));
+  }
+  std::printf("tcp frame with offset: max relative error %.2e\n", worst);
+  EXPECT_LE(worst, kTolerance);
 }
 
 }  // namespace

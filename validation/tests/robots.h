@@ -13,9 +13,10 @@
 
 namespace bondc::test {
 
-// BONDC_ROBOT_TRAITS(Name, ns, urdf, frame) defines a struct with the
+// BONDC_TEST_ROBOT_TRAITS(Name, ns, urdf, frame) defines a struct with the
 // generated functions of namespace ns and the declared frame's functions.
-#define BONDC_ROBOT_TRAITS(NAME, NS, URDF, FRAME)                                           \
+// (Kept defined: tests with build-time generated robots use it too.)
+#define BONDC_TEST_ROBOT_TRAITS(NAME, NS, URDF, FRAME)                                           \
   struct NAME {                                                                             \
     static constexpr int kDof = NS::kDof;                                                   \
     using Vector = NS::Vector;                                                              \
@@ -43,12 +44,10 @@ namespace bondc::test {
     }                                                                                       \
   }
 
-BONDC_ROBOT_TRAITS(Iiwa14, bondc::robots::iiwa14, "models/robots/iiwa14.urdf", iiwa_link_ee);
-BONDC_ROBOT_TRAITS(Planar3R, bondc::robots::planar_3r, "models/robots/planar_3r.urdf", tip);
-BONDC_ROBOT_TRAITS(Planar2Link, bondc::robots::planar_2link, "models/robots/planar_2link.urdf",
+BONDC_TEST_ROBOT_TRAITS(Iiwa14, bondc::robots::iiwa14, "models/robots/iiwa14.urdf", iiwa_link_ee);
+BONDC_TEST_ROBOT_TRAITS(Planar3R, bondc::robots::planar_3r, "models/robots/planar_3r.urdf", tip);
+BONDC_TEST_ROBOT_TRAITS(Planar2Link, bondc::robots::planar_2link, "models/robots/planar_2link.urdf",
                    tool);
-
-#undef BONDC_ROBOT_TRAITS
 
 /// Draws configurations uniformly within the joint limits ([-pi, pi] for
 /// joints without limits), and velocities/accelerations uniformly in

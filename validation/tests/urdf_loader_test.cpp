@@ -112,6 +112,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"validation/tests/data/zero_axis.urdf",
                  "validation/tests/data/zero_axis.urdf: error: joint 'j1' has a zero axis; give "
                  "<axis xyz> a non-zero direction"},
+        BadInput{"validation/tests/data/mimic_joint.urdf",
+                 "validation/tests/data/mimic_joint.urdf: error: joint 'right_finger' mimics "
+                 "joint 'left_finger'; bondc does not support mimic joints"},
         BadInput{"models/robots/no_such_robot.urdf",
                  "models/robots/no_such_robot.urdf: error: cannot open the URDF file"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) {

@@ -165,6 +165,13 @@ class UrdfLoader {
                  type_name(joint->type) + "'; " + kSupported;
         return false;
       }
+      if (joint->mimic) {
+        // A mimic joint is a constraint between coordinates; treating it as
+        // independent would silently change the robot.
+        error_ = file_ + ": error: joint '" + joint->name + "' mimics joint '" +
+                 joint->mimic->joint_name + "'; bondc does not support mimic joints";
+        return false;
+      }
       Joint j;
       j.name = joint->name;
       j.link = child->name;
