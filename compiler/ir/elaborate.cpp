@@ -545,6 +545,7 @@ class Elaborator {
       case K::kList: out.kind = ir::Expr::Kind::kList; break;
     }
     bool ok = true;
+    out.args.reserve(e.args.size());
     for (const auto& a : e.args) {
       auto r = resolve(*a, cx);
       if (r)
@@ -720,7 +721,7 @@ class Elaborator {
         } else if (state->value) {
           st.initial.assign(dim, value_in_unit(*state->value, scope, su, what).value_or(0.0));
         }
-        el.state = st;
+        el.state = std::move(st);
       }
     }
     if (allowed.empty()) return;
@@ -1011,19 +1012,22 @@ class Elaborator {
     }
   }
 
+  // Drops dead bonds in place (a copy of the bond table would double the
+  // memory of the largest IR table).
   void compact_bonds() {
     std::vector<int> renumber(graph_.bonds.size(), -1);
-    std::vector<ir::Bond> kept;
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < graph_.bonds.size(); ++i) {
       const ir::Bond& b = graph_.bonds[i];
       if (dead_[i] || b.tail < 0 || b.head < 0) continue;  // an unjoined port end: already reported
-      renumber[i] = static_cast<int>(kept.size());
-      kept.push_back(b);
+      renumber[i] = static_cast<int>(kept);
+      if (kept != i) graph_.bonds[kept] = std::move(graph_.bonds[i]);
+      ++kept;
     }
     for (ir::Element& el : graph_.elements)
       for (int& b : el.bonds)
         if (b >= 0) b = renumber[static_cast<std::size_t>(b)];
-    graph_.bonds = std::move(kept);
+    graph_.bonds.erase(graph_.bonds.begin() + static_cast<std::ptrdiff_t>(kept), graph_.bonds.end());
     for (std::size_t i = 0; i < graph_.bonds.size(); ++i)
       if (graph_.bonds[i].name.empty()) graph_.bonds[i].name = "b" + std::to_string(i);
   }

@@ -368,6 +368,7 @@ class Parser {
 
   void parse_bond(ast::Model& model) {
     ast::Bond b;
+    b.chain.reserve(2);  // nearly every bond is a single hop
     SourceRange begin = tok_.range;
     advance();
     // `bond NAME: a -> b;` names the bond.
@@ -552,6 +553,7 @@ class Parser {
     e->kind = Expr::Kind::kBinary;
     e->op = op;
     e->range = SourceRange::join(lhs->range, rhs->range);
+    e->args.reserve(2);  // not grown one by one: that would allocate twice
     e->args.push_back(std::move(lhs));
     e->args.push_back(std::move(rhs));
     return finish(std::move(e));
@@ -605,6 +607,7 @@ class Parser {
       advance();
       auto index = std::make_unique<Expr>();
       index->kind = Expr::Kind::kIndex;
+      index->args.reserve(2);
       index->args.push_back(std::move(e));
       index->args.push_back(parse_expr());
       expect(TokenKind::kRBracket, "to close the index");
