@@ -18,10 +18,21 @@ option(BONDC_BUILD_TESTS "Build the GoogleTest suites" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BondcWarnings)
 
-if(BONDC_SANITIZE)
+if(BONDC_SANITIZE OR BONDC_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(BONDC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BONDC_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+  endif()
+  # Coverage instrumentation everywhere; the fuzzer's main only in its target.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+if(BONDC_BUILD_TESTS)
+  enable_testing()  # before every subdirectory that registers tests
 endif()
 
 add_subdirectory(compiler)
@@ -33,8 +44,10 @@ foreach(dir runtime validation)
 endforeach()
 
 if(BONDC_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
+endif()
+if(BONDC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(BONDC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

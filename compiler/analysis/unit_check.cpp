@@ -168,7 +168,11 @@ class UnitChecker {
         return Typed{{s.state ? s.state->unit : Unit{}, {}}, shape_of_symbol(e.index)};
       }
       case K::kEffort:
-      case K::kFlow: return Typed{{Unit{}, {1, 1}}, shape_of_symbol(self)};
+      case K::kFlow:
+        // The port variable of a resistor law: its unit where the bond's
+        // units are known, otherwise the unknown X of the monomial c X^k.
+        if (port_unit_) return Typed{{*port_unit_, {}}, shape_of_symbol(self)};
+        return Typed{{Unit{}, {1, 1}}, shape_of_symbol(self)};
       case K::kUnary: return type(e.args[0], self);
       case K::kBinary: return binary(e, self);
       case K::kIndex: return index(e, self);
@@ -434,13 +438,9 @@ class UnitChecker {
         fix(index, bond, effort, e.kind == ElementKind::kSe ? "its effort law" : "W divided by its flow law");
         return;
       }
-      case ElementKind::kR: {
-        if (!e.law) return;
-        auto t = type(*e.law, index);
-        if (!t || !check_shape(e, *t, "the law")) return;
-        resistors_.push_back({index, t->unit});
+      case ElementKind::kR:
+        if (e.law && bond >= 0) resistors_.push_back(index);
         return;
-      }
       case ElementKind::kTF:
       case ElementKind::kGY:
       case ElementKind::kMTF:
@@ -489,58 +489,49 @@ class UnitChecker {
     }
   }
 
-  struct PendingR {
-    int element;
-    Monomial law;  // unit of the law's value as a function of its input's unit
-  };
-
-  // A resistor law e = phi(f) with unit(phi) = c F^k: where the bond's units
-  // are known it is checked, elsewhere it fixes them (E = c F^k, E F = W).
+  // Resistor laws come last. Where other elements fixed the bond's units,
+  // the law is typed with them and must map the input unit to the output
+  // unit (so e = Fc*tanh(f/v0) works). Elsewhere the law itself fixes them:
+  // typed with an unknown input unit X it has unit c X^k, and E F = W gives
+  // E^(k+1) = c W^k for e = phi(f), or E^(k+1) = W/c for f = psi(e). One
+  // pass suffices: a law that fixes a bond's units fixes them for every
+  // resistor on the same junction class before that one is reached.
   void solve_resistors() {
-    bool progress = true;
-    while (progress && !resistors_.empty()) {
-      progress = false;
-      std::vector<PendingR> still;
-      for (const PendingR& r : resistors_) {
-        const ir::Element& e = el(r.element);
-        int bond = e.bonds[0];
-        if (bond < 0) continue;
-        bool effort_law = e.law_kind == ir::LawKind::kEffort;
-        auto known = solver_.value(bond);
-        if (known) {
-          Unit input = effort_law ? Unit::watt() / *known : *known;
-          Unit output = effort_law ? *known : Unit::watt() / *known;
-          Unit got = r.law.at(input);
-          if (!(got == output)) {
-            auto d = diags_.error("unit-mismatch", e.law->range,
-                                  "the law of resistor '" + e.name + "' gives '" + got.str() + "' for " +
-                                      (effort_law ? "its effort" : "its flow") + ", but the bond carries '" +
-                                      output.str() + "'");
-            int origin = solver_.origin(bond);
-            if (origin >= 0) d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the bond's units");
-            d.note(std::string("a resistor law must map the bond's ") + (effort_law ? "flow" : "effort") + " unit '" +
-                   input.str() + "' to its " + (effort_law ? "effort" : "flow") + " unit");
-          }
-          continue;
-        }
-        Rational k1 = r.law.k + Rational{1, 1};
-        if (k1.is_zero()) {
-          still.push_back(r);
-          continue;
-        }
-        // e-law: E = c (W/E)^k => E^(k+1) = c W^k. f-law: W/E = c E^k => E^(k+1) = W/c.
-        Unit rhs = effort_law ? r.law.c * Unit::watt().pow(r.law.k) : Unit::watt() / r.law.c;
-        solver_.set(bond, rhs.pow(Rational{1, 1} / k1), r.element);
-        progress = true;
+    for (int index : resistors_) {
+      const ir::Element& e = el(index);
+      const int bond = e.bonds[0];
+      const bool effort_law = e.law_kind == ir::LawKind::kEffort;
+      std::optional<Unit> known = solver_.value(bond);
+      if (known) port_unit_ = effort_law ? Unit::watt() / *known : *known;
+      auto t = type(*e.law, index);
+      port_unit_.reset();
+      if (!t || !check_shape(e, *t, "the law")) continue;
+      if (known) {
+        Unit input = effort_law ? Unit::watt() / *known : *known;
+        Unit output = effort_law ? *known : Unit::watt() / *known;
+        if (t->unit.c == output) continue;
+        auto d = diags_.error("unit-mismatch", e.law->range,
+                              "the law of resistor '" + e.name + "' gives '" + t->unit.c.str() + "' for " +
+                                  (effort_law ? "its effort" : "its flow") + ", but the bond carries '" +
+                                  output.str() + "'");
+        int origin = solver_.origin(bond);
+        if (origin >= 0) d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the bond's units");
+        d.note(std::string("a resistor law must map the bond's ") + (effort_law ? "flow" : "effort") + " unit '" +
+               input.str() + "' to its " + (effort_law ? "effort" : "flow") + " unit");
+        continue;
       }
-      resistors_ = std::move(still);
+      Rational k1 = t->unit.k + Rational{1, 1};
+      if (k1.is_zero()) continue;  // e = c/f: the law fixes no unit
+      Unit rhs = effort_law ? t->unit.c * Unit::watt().pow(t->unit.k) : Unit::watt() / t->unit.c;
+      solver_.set(bond, rhs.pow(Rational{1, 1} / k1), index);
     }
   }
 
   ir::Graph& g_;
   DiagnosticEngine& diags_;
   UnitSolver solver_;
-  std::vector<PendingR> resistors_;
+  std::vector<int> resistors_;           // R elements, in declaration order
+  std::optional<Unit> port_unit_;        // set while typing a law on a known bond
 };
 
 }  // namespace

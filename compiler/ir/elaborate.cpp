@@ -328,6 +328,13 @@ class Elaborator {
   }
 
   // --- instantiation ---------------------------------------------------------------
+  // Reserves room for `extra` more entries, keeping the growth geometric (a
+  // submodel instantiated many times must not reallocate every time).
+  template <typename T>
+  static void grow(std::vector<T>& v, std::size_t extra) {
+    if (v.size() + extra > v.capacity()) v.reserve(std::max(v.size() + extra, 2 * v.capacity()));
+  }
+
   void instantiate(const ast::Model& model, const std::string& prefix, int instance,
                    const std::vector<ast::Field>* overrides, const Scope* parent, int depth) {
     auto scope_owner = std::make_unique<Scope>();
@@ -338,6 +345,12 @@ class Elaborator {
     scope.top = instance < 0;
     scopes_.push_back(std::move(scope_owner));
     if (instance >= 0) instance_scope_[instance] = &scope;
+    // Large flat models are the common case: grow the tables once.
+    std::size_t hops = 0;
+    for (const ast::Bond& b : model.bonds) hops += b.chain.size() - 1;
+    grow(graph_.elements, model.declarations.size() + model.ports.size());
+    grow(graph_.bonds, hops);
+    grow(graph_.params, model.params.size());
 
     // Inputs first, so that a parameter that reads one is told why it cannot.
     for (const ast::Input& in : model.inputs) {

@@ -27,8 +27,8 @@ std::optional<FileId> SourceManager::load(const std::string& path, std::string& 
     error = "not a regular file";
     return std::nullopt;
   }
-  if (!ec && std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kMaxFileSize) {
-    error = "file larger than " + std::to_string(kMaxFileSize >> 20) + " MiB";
+  if (!ec && std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > max_file_size_) {
+    error = "file larger than " + std::to_string(max_file_size_ >> 10) + " KiB";
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);

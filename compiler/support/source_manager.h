@@ -41,7 +41,10 @@ struct LineColumn {
 class SourceManager {
  public:
   /// Larger files are refused: offsets are 32-bit and no model is that big.
-  static constexpr std::uintmax_t kMaxFileSize = std::uintmax_t{256} << 20;
+  static constexpr std::uintmax_t kDefaultMaxFileSize = std::uintmax_t{256} << 20;
+  /// Lowers the size limit (the fuzzer does, so that an import of a large
+  /// system file cannot stall it).
+  void set_max_file_size(std::uintmax_t bytes) { max_file_size_ = bytes; }
 
   /// Reads `path` from disk. On failure returns nullopt and sets `error` to
   /// the operating system's reason.
@@ -63,6 +66,7 @@ class SourceManager {
     std::vector<std::uint32_t> line_starts;  // offsets of the first byte of each line
   };
   std::vector<File> files_;
+  std::uintmax_t max_file_size_ = kDefaultMaxFileSize;
 };
 
 }  // namespace bondc

@@ -142,3 +142,21 @@ TEST(UnitCheck, TranscendentalArgumentsAreDimensionless) {
 
 }  // namespace
 }  // namespace bondc
+
+namespace bondc {
+namespace {
+
+TEST(UnitCheck, ResistorLawUsesTheKnownBondUnit) {
+  // Smooth Coulomb friction: f appears inside tanh, so the law can only be
+  // checked with the bond's flow unit (m/s) substituted.
+  auto c = testing::compile(R"(model Friction {
+    param m: kg = 1; param Fc: N = 2; param v0: m/s = 0.01; param b: N*s/m = 0.1;
+    I x { state p: N*s; H = p^2 / (2*m); }
+    R fr { e = Fc * tanh(f / v0) + b * f; }
+    1 v; bond v -> x; bond v -> fr;
+  })", Stage::kUnits);
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+}
+
+}  // namespace
+}  // namespace bondc

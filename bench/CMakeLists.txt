@@ -1,0 +1,10 @@
+# Google Benchmark programs. Figures go to docs/benchmarks.md.
+find_package(benchmark REQUIRED)
+
+add_executable(bench_frontend frontend_bench.cpp)
+target_link_libraries(bench_frontend PRIVATE bondc_frontend benchmark::benchmark)
+bondc_target_warnings(bench_frontend)
+
+if(TARGET bondc_robot AND TARGET bondc_simbody_plant)
+  add_subdirectory(robot)
+endif()
