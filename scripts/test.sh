@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Builds bondc and runs every test:
+#   1. the GoogleTest suites through CTest (g++, RelWithDebInfo, build/);
+#   2. the same suites under AddressSanitizer + UBSan with clang++-14
+#      (build-asan/), which also builds the libFuzzer target;
+#   3. the parser fuzzer for FUZZ_SECONDS (default 60) on a seed corpus of
+#      the bundled models and the diagnostics tests; any crash fails.
+# BONDC_QUICK=1 runs step 1 only (for a fast edit-test loop).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+"$root/scripts/setup.sh"
+jobs=$(nproc 2>/dev/null || echo 2)
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "build (g++, RelWithDebInfo)"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build -j "$jobs"
+step "tests"
+ctest --test-dir build --output-on-failure -j "$jobs"
+
+if [ "${BONDC_QUICK:-0}" = 1 ]; then
+  exit 0
+fi
+
+step "build (clang++-14, ASan + UBSan, fuzzer)"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DBONDC_FUZZ=ON -DBONDC_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j "$jobs"
+step "tests under ASan + UBSan"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+seconds=${FUZZ_SECONDS:-60}
+step "parser fuzzer, ${seconds} s"
+corpus=$(mktemp -d)
+trap 'rm -rf "$corpus"' EXIT
+cp models/bondgraphs/*.bg models/bondgraphs/lib/*.bg tests/diagnostics/*.bg "$corpus"/
+# libFuzzer writes the inputs it finds to the first directory; crashes go
+# to build-asan/fuzz-artifacts/ and fail this step.
+mkdir -p build-asan/fuzz-artifacts
+build-asan/tests/fuzz/bondc_parser_fuzzer "$corpus" \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  -artifact_prefix=build-asan/fuzz-artifacts/ -print_final_stats=1 2>build-asan/fuzz.log || {
+  tail -50 build-asan/fuzz.log
+  echo "fuzzer found a failure; the input is in build-asan/fuzz-artifacts/" >&2
+  exit 1
+}
+grep -E "stat::number_of_executed_units|stat::peak_rss_mb" build-asan/fuzz.log || true
+echo "fuzzer: no crash in ${seconds} s"
