@@ -1639,4 +1639,196 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd
+/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),
+/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so
+/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
+  const double c1 = std::cos(q[1]);
+  const double s1 = std::sin(q[1]);
+  const double c2 = std::cos(q[2]);
+  const double s2 = std::sin(q[2]);
+  const double c3 = std::cos(q[3]);
+  const double s3 = std::sin(q[3]);
+  const double c4 = std::cos(q[4]);
+  const double s4 = std::sin(q[4]);
+  const double c5 = std::cos(q[5]);
+  const double s5 = std::sin(q[5]);
+  const double c6 = std::cos(q[6]);
+  const double s6 = std::sin(q[6]);
+  const double qd0 = qd[0];
+  const double qd1 = qd[1];
+  const double qd2 = qd[2];
+  const double qd3 = qd[3];
+  const double qd4 = qd[4];
+  const double qd5 = qd[5];
+  const double qd6 = qd[6];
+  // body 1: velocity and momentum
+  const double x21 = s1 * qd0;
+  const double x22 = c1 * qd0;
+  const double x26 = 0.06380575 * x21 - 0.00011239499999999997 * x22 - 8.000999999999999e-05 * qd1;
+  const double x27 = -0.00011239499999999997 * x21 + 0.0416019715 * x22 - 0.0157353 * qd1;
+  // body 2: velocity and momentum
+  const double x29 = 0.2045 * c2 * qd1 + 0.2045 * s2 * x21;
+  const double x30 = -0.2045 * s2 * qd1 + 0.2045 * c2 * x21;
+  const double x31 = -c2 * x21 + s2 * qd1;
+  const double x32 = s2 * x21 + c2 * qd1;
+  const double x33 = x22 + qd2;
+  const double x34 = 0.105 * x33 - 0.455 * x32;
+  const double x35 = 3.5 * x29 - x34;
+  const double x36 = 3.5 * x30 - 0.455 * x31;
+  const double x37 = 0.08295000000000001 * x32 - 0.013649999999999999 * x33;
+  const double x38 = -0.013649999999999999 * x32 + 0.010750000000000006 * x33;
+  const double x39 = -0.455 * x30 + 0.08730000000000002 * x31;
+  const double x40 = 0.455 * x29 + x37;
+  const double x41 = -0.105 * x29 + x38;
+  // body 3: velocity and momentum
+  const double x42 = x29 + 0.2155 * x32;
+  const double x43 = x30 - 0.2155 * x31;
+  const double x44 = c3 * x42;
+  const double x45 = -s3 * x42;
+  const double x46 = c3 * x31 + s3 * x33;
+  const double x47 = -s3 * x31 + c3 * x33;
+  const double x48 = -x32 + qd3;
+  const double x49 = 0.23450000000000001 * x48 - 0.11900000000000001 * x47;
+  const double x50 = 3.5 * x44 - x49;
+  const double x51 = 3.5 * x45 - 0.11900000000000001 * x46;
+  const double x52 = -3.5 * x43 + 0.23450000000000001 * x46;
+  const double x53 = 0.020446 * x47 - 0.007973000000000001 * x48;
+  const double x54 = -0.007973000000000001 * x47 + 0.0217115 * x48;
+  const double x55 = -0.23450000000000001 * x43 - 0.11900000000000001 * x45;
+  const double x56 = x55 + 0.036757500000000005 * x46;
+  const double x57 = 0.11900000000000001 * x44 + x53;
+  const double x58 = -0.23450000000000001 * x44 + x54;
+  // body 4: velocity and momentum
+  const double x59 = x44 - 0.1845 * x48;
+  const double x60 = -x43 + 0.1845 * x46;
+  const double x61 = -c4 * x59 + s4 * x60;
+  const double x62 = s4 * x59 + c4 * x60;
+  const double x63 = -c4 * x46 + s4 * x48;
+  const double x64 = s4 * x46 + c4 * x48;
+  const double x65 = x47 + qd4;
+  const double x66 = 0.07350000000000001 * x65 - 0.266 * x64;
+  const double x67 = 0.266 * x63 - 0.00035 * x65;
+  const double x68 = 0.00035 * x64 - 0.07350000000000001 * x63;
+  const double x69 = 3.5 * x61 - x66;
+  const double x70 = 3.5 * x62 - x67;
+  const double x71 = 3.5 * x45 - x68;
+  const double x72 = 0.0317595 * x63 - 7.350000000000001e-06 * x64 - 2.66e-05 * x65;
+  const double x73 = -7.350000000000001e-06 * x63 + 0.028916035 * x64 - 0.005586 * x65;
+  const double x74 = -2.66e-05 * x63 - 0.005586 * x64 + 0.006033535000000001 * x65;
+  const double x75 = 0.07350000000000001 * x45 - 0.266 * x62;
+  const double x76 = 0.266 * x61 - 0.00035 * x45;
+  const double x77 = 0.00035 * x62 - 0.07350000000000001 * x61;
+  const double x78 = x75 + x72;
+  const double x79 = x76 + x73;
+  const double x80 = x77 + x74;
+  // body 5: velocity and momentum
+  const double x81 = x61 + 0.2155 * x64;
+  const double x82 = x62 - 0.2155 * x63;
+  const double x83 = c5 * x81 + s5 * x45;
+  const double x84 = -s5 * x81 + c5 * x45;
+  const double x85 = c5 * x63 + s5 * x65;
+  const double x86 = -s5 * x63 + c5 * x65;
+  const double x87 = -x64 + qd5;
+  const double x88 = 0.00108 * x87 - 0.00072 * x86;
+  const double x89 = 1.8 * x83 - x88;
+  const double x90 = 1.8 * x84 - 0.00072 * x85;
+  const double x91 = -1.8 * x82 + 0.00108 * x85;
+  const double x92 = 0.004700288 * x86 - 4.3199999999999995e-07 * x87;
+  const double x93 = -4.3199999999999995e-07 * x86 + 0.0036006479999999997 * x87;
+  const double x94 = -0.00108 * x82 - 0.00072 * x84;
+  const double x95 = x94 + 0.004900936 * x85;
+  const double x96 = 0.00072 * x83 + x92;
+  const double x97 = -0.00108 * x83 + x93;
+  // body 6: velocity and momentum
+  const double x98 = x83 - 0.081 * x87;
+  const double x99 = -x82 + 0.081 * x85;
+  const double x100 = -c6 * x98 + s6 * x99;
+  const double x101 = s6 * x98 + c6 * x99;
+  const double x102 = -c6 * x85 + s6 * x87;
+  const double x103 = s6 * x85 + c6 * x87;
+  const double x104 = x86 + qd6;
+  const double x105 = 1.2 * x100 + 0.024 * x103;
+  const double x106 = 1.2 * x101 - 0.024 * x102;
+  const double x107 = -0.024 * x101 + 0.00148 * x102;
+  const double x108 = 0.024 * x100 + 0.00148 * x103;
+  // body 6: subtree momentum, dT/dq6
+  const double x109 = x101 * x105 - x100 * x106;
+  const double x110 = x103 * x107 - x102 * x108;
+  const double x111 = x109 + x110;
+  const double x112 = -c6 * x105 + s6 * x106;
+  const double x113 = s6 * x105 + c6 * x106;
+  const double x114 = -c6 * x107 + s6 * x108;
+  const double x115 = s6 * x107 + c6 * x108;
+  const double x116 = x114 + 0.081 * x113;
+  const double x117 = x115 - 0.081 * x112;
+  const double x118 = x89 + x112;
+  const double x119 = x90 + 1.2 * x84;
+  const double x120 = x91 + x113;
+  const double x121 = x95 + x116;
+  const double x122 = x96 + 0.001 * x104;
+  const double x123 = x97 + x117;
+  // body 5: subtree momentum, dT/dq5
+  const double x124 = x84 * x118 - x83 * x119;
+  const double x125 = x86 * x121 - x85 * x122;
+  const double x126 = x124 + x125;
+  const double x127 = c5 * x118 - s5 * x119;
+  const double x128 = s5 * x118 + c5 * x119;
+  const double x129 = c5 * x121 - s5 * x122;
+  const double x130 = s5 * x121 + c5 * x122;
+  const double x131 = x129 + 0.2155 * x120;
+  const double x132 = -x123 + 0.2155 * x127;
+  const double x133 = x69 + x127;
+  const double x134 = x70 - x120;
+  const double x135 = x71 + x128;
+  const double x136 = x78 + x131;
+  const double x137 = x79 + x132;
+  const double x138 = x80 + x130;
+  // body 4: subtree momentum, dT/dq4
+  const double x139 = x62 * x133 - x61 * x134;
+  const double x140 = x64 * x136 - x63 * x137;
+  const double x141 = x139 + x140;
+  const double x142 = -c4 * x133 + s4 * x134;
+  const double x143 = s4 * x133 + c4 * x134;
+  const double x144 = -c4 * x136 + s4 * x137;
+  const double x145 = s4 * x136 + c4 * x137;
+  const double x146 = x144 + 0.1845 * x143;
+  const double x147 = x145 - 0.1845 * x142;
+  const double x148 = x50 + x142;
+  const double x149 = x51 + x135;
+  const double x150 = x52 + x143;
+  const double x151 = x56 + x146;
+  const double x152 = x57 + x138;
+  const double x153 = x58 + x147;
+  // body 3: subtree momentum, dT/dq3
+  const double x154 = x45 * x148 - x44 * x149;
+  const double x155 = x47 * x151 - x46 * x152;
+  const double x156 = x154 + x155;
+  const double x157 = c3 * x148 - s3 * x149;
+  const double x159 = c3 * x151 - s3 * x152;
+  const double x160 = s3 * x151 + c3 * x152;
+  const double x161 = x159 + 0.2155 * x150;
+  const double x162 = -x153 + 0.2155 * x157;
+  const double x163 = x35 + x157;
+  const double x164 = x36 - x150;
+  const double x166 = x39 + x161;
+  const double x167 = x40 + x162;
+  const double x168 = x41 + x160;
+  // body 2: subtree momentum, dT/dq2
+  const double x169 = x30 * x163 - x29 * x164;
+  const double x170 = x32 * x166 - x31 * x167;
+  const double x171 = x169 + x170;
+  const double x173 = s2 * x163 + c2 * x164;
+  const double x174 = -c2 * x166 + s2 * x167;
+  const double x176 = x174 + 0.2045 * x173;
+  const double x181 = x26 + x176;
+  const double x182 = x27 + x168;
+  // body 1: subtree momentum, dT/dq1
+  const double x184 = x22 * x181 - x21 * x182;
+  Vector dT_dq;
+  dT_dq << 0.0, x184, x171, x156, x141, x126, x111;
+  return dT_dq;
+}
+
 }  // namespace bondc::robots::iiwa14

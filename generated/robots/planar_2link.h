@@ -276,4 +276,25 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd
+/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),
+/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so
+/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
+  const double c1 = std::cos(q[1]);
+  const double s1 = std::sin(q[1]);
+  const double qd0 = qd[0];
+  const double qd1 = qd[1];
+  // body 1: velocity and momentum
+  const double x6 = 0.5 * s1 * qd0;
+  const double x7 = -0.5 * c1 * qd0;
+  const double x8 = qd0 + qd1;
+  const double x9 = 1.8 * x7 - 0.42600000000000005 * x8;
+  // body 1: subtree momentum, dT/dq1
+  const double x11 = -1.8 * x6 * x7 + x6 * x9;
+  Vector dT_dq;
+  dT_dq << 0.0, x11;
+  return dT_dq;
+}
+
 }  // namespace bondc::robots::planar_2link

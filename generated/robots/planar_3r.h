@@ -369,4 +369,40 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd
+/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),
+/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so
+/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
+  const double c1 = std::cos(q[1]);
+  const double s1 = std::sin(q[1]);
+  const double c2 = std::cos(q[2]);
+  const double s2 = std::sin(q[2]);
+  const double qd0 = qd[0];
+  const double qd1 = qd[1];
+  const double qd2 = qd[2];
+  // body 1: velocity and momentum
+  const double x9 = s1 * qd0;
+  const double x10 = c1 * qd0;
+  const double x11 = qd0 + qd1;
+  const double x12 = x10 + 0.5 * x11;
+  // body 2: velocity and momentum
+  const double x14 = x10 + x11;
+  const double x15 = c2 * x9 + s2 * x14;
+  const double x16 = -s2 * x9 + c2 * x14;
+  const double x17 = x11 + qd2;
+  const double x18 = x16 + 0.5 * x17;
+  // body 2: subtree momentum, dT/dq2
+  const double x20 = x15 * x16 - x15 * x18;
+  const double x21 = c2 * x15 - s2 * x18;
+  const double x22 = s2 * x15 + c2 * x18;
+  const double x24 = x9 + x21;
+  const double x25 = x12 + x22;
+  // body 1: subtree momentum, dT/dq1
+  const double x27 = x10 * x24 - x9 * x25;
+  Vector dT_dq;
+  dT_dq << 0.0, x27, x20;
+  return dT_dq;
+}
+
 }  // namespace bondc::robots::planar_3r

@@ -35,6 +35,8 @@ target_include_directories(robot_cross_validation_test PRIVATE ${CMAKE_CURRENT_B
 bondc_robot_test(robot_analytic_test SOURCES analytic_test.cpp LIBS bondc::generated_robots)
 bondc_robot_test(robot_jacobian_fd_test SOURCES jacobian_fd_test.cpp
                  LIBS bondc::generated_robots)
+add_dependencies(robot_jacobian_fd_test robot_test_generated_headers)
+target_include_directories(robot_jacobian_fd_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 bondc_robot_test(robot_simulation_test SOURCES simulation_test.cpp
                  LIBS bondc_simbody_plant bondc_robot bondc::generated_robots)
 find_package(SUNDIALS REQUIRED)

@@ -46,6 +46,7 @@ void exercise(const typename Robot::Vector& q, const typename Robot::Vector& qd)
   double s = 0.0;
   s += Robot::M(q).sum() + Robot::g(q).sum() + Robot::c(q, qd).sum() + Robot::id(q, qd, qd).sum();
   s += Robot::Jb(q).sum() + Robot::Jh(q).sum() + Robot::pose(q).p.sum();
+  s += Robot::U(q) + Robot::dT(q, qd).sum() + Robot::links(q).back().p.sum();
   g_sink = g_sink + s;
 }
 

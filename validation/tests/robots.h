@@ -29,6 +29,9 @@ namespace bondc::test {
     static NS::Matrix M(const Vector& q) noexcept { return NS::mass_matrix(q); }            \
     static Vector g(const Vector& q) noexcept { return NS::gravity_torques(q); }            \
     static double U(const Vector& q) noexcept { return NS::potential_energy(q); }           \
+    static Vector dT(const Vector& q, const Vector& qd) noexcept {                          \
+      return NS::kinetic_energy_gradient(q, qd);                                            \
+    }                                                                                       \
     static auto links(const Vector& q) noexcept { return NS::link_poses(q); }               \
     static constexpr const auto& kLinkNames = NS::kLinkNames;                               \
     static Vector c(const Vector& q, const Vector& qd) noexcept {                           \

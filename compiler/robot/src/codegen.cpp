@@ -137,6 +137,7 @@ class Generator {
          "/// RBDA table 5.1, in body frames): tau = M(q) qdd + C(q, qd) qd + g(q).\n"
          "/// Joint damping is not included (see kDamping).\n",
          "(const Vector& q, const Vector& qd, const Vector& qdd) noexcept", true, true, true);
+    kinetic_energy_gradient(out);
     out << "}  // namespace " << ns() << "\n";
     return CodegenResult{out.str(), {}};
   }
@@ -607,6 +608,60 @@ class Generator {
            "/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).\n"
            "[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {\n"
         << body(t, tail, {"q"});
+  }
+
+  // dT/dq at fixed qd. Moving q_i turns the subtree of joint i by the screw
+  // S_i relative to its parent; with V_p the parent's velocity and H_i the
+  // subtree's spatial momentum, both in frame i, this gives
+  //   dT/dq_i = H_i . (V_p x S_i) = H_i . (v_i x S_i)   (as S_i x S_i = 0),
+  // so one velocity pass and one momentum pass suffice (O(n)).
+  void kinetic_energy_gradient(std::ostringstream& out) {
+    Tape t;
+    declare_q(t);
+    std::vector<Sym> qd(static_cast<std::size_t>(n_), constant(0.0));
+    for (int i = 0; i < n_; ++i) {
+      qd[static_cast<std::size_t>(i)] = t.input("qd" + idx(i), "qd[" + idx(i) + "]");
+    }
+    std::vector<SE3S> x(static_cast<std::size_t>(n_));
+    std::vector<Six> v(static_cast<std::size_t>(n_)), h(static_cast<std::size_t>(n_));
+    for (int i = 0; i < n_; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      x[u] = parent_H_child(t, i);
+      const int p = model_.joints()[u].parent;
+      t.comment("body " + idx(i) + ": velocity and momentum");
+      const Six vp = p < 0 ? zero_six() : v[static_cast<std::size_t>(p)];
+      v[u] = six_add(t, motion_to_child(t, x[u], vp), joint_motion(t, i, qd[u]));
+      h[u] = inertia_times(t, const_inertia(model_.joints()[u].inertia), v[u]);
+    }
+    std::vector<Sym> grad(static_cast<std::size_t>(n_), constant(0.0));
+    for (int i = n_ - 1; i >= 0; --i) {
+      const auto u = static_cast<std::size_t>(i);
+      t.comment("body " + idx(i) + ": subtree momentum, dT/dq" + idx(i));
+      const Six s_i = joint_motion(t, i, constant(1.0));
+      // crm(v)(m) = (w x m_v + v x m_w, w x m_w).
+      const Six vxs{detail::v_add(t, detail::v_cross(t, v[u].ang, s_i.lin),
+                                  detail::v_cross(t, v[u].lin, s_i.ang)),
+                    detail::v_cross(t, v[u].ang, s_i.ang)};
+      grad[u] = t.lin(0.0, {{1.0, detail::v_dot(t, h[u].lin, vxs.lin)},
+                            {1.0, detail::v_dot(t, h[u].ang, vxs.ang)}});
+      const int p = model_.joints()[u].parent;
+      if (p >= 0) {
+        const auto pu = static_cast<std::size_t>(p);
+        h[pu] = six_add(t, h[pu], force_to_parent(t, x[u], h[u]));
+      }
+    }
+    std::string tail = "  Vector dT_dq;\n  dT_dq << ";
+    for (int i = 0; i < n_; ++i) {
+      tail += t.ref(grad[static_cast<std::size_t>(i)]) + (i + 1 == n_ ? ";\n" : ", ");
+    }
+    tail += "  return dT_dq;\n}\n\n";
+    out << "/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd\n"
+           "/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),\n"
+           "/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so\n"
+           "/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).\n"
+           "[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) "
+           "noexcept {\n"
+        << body(t, tail, {"q", "qd"});
   }
 
   void rnea(std::ostringstream& out, const std::string& name, const std::string& doc,

@@ -41,7 +41,9 @@ struct CodegenResult {
 ///  - pose_<frame>(q), body_jacobian_<frame>(q), hybrid_jacobian_<frame>(q);
 ///  - mass_matrix(q) (composite rigid body algorithm), potential_energy(q);
 ///  - gravity_torques(q), coriolis_torques(q, qd) = C(q, qd) qd and
-///    inverse_dynamics(q, qd, qdd) (recursive Newton-Euler).
+///    inverse_dynamics(q, qd, qdd) (recursive Newton-Euler);
+///  - kinetic_energy_gradient(q, qd) = dT/dq, for the (q, p) state of the
+///    port-Hamiltonian robot element.
 [[nodiscard]] CodegenResult generate_robot_header(const RobotModel& model,
                                                   const CodegenOptions& options);
 
