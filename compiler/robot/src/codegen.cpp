@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <sstream>
 
+#include "bondc/spatial/skew.h"
 #include "tape.h"
 
 namespace bondc::robot {
@@ -278,7 +279,7 @@ class Generator {
     if (j.type == JointType::kRevolute) {
       // Rodrigues: Rot(a, q) = (1 + K^2) + sin(q) K - cos(q) K^2, K = skew(a).
       const Eigen::Vector3d av(a[0].value, a[1].value, a[2].value);
-      const Eigen::Matrix3d K = spatial_skew(av);
+      const Eigen::Matrix3d K = spatial::skew(av);
       const Eigen::Matrix3d K2 = K * K;
       M3 rot;
       for (Eigen::Index r = 0; r < 3; ++r) {
@@ -292,12 +293,6 @@ class Generator {
     }
     const V3 d = detail::m_mul_v(t, placement.R, detail::v_scale(t, q_[u], a));
     return SE3S{placement.R, detail::v_add(t, placement.p, d)};
-  }
-
-  static Eigen::Matrix3d spatial_skew(const Eigen::Vector3d& v) {
-    Eigen::Matrix3d s;
-    s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-    return s;
   }
 
   // world_H_i for every body.

@@ -21,7 +21,6 @@ struct Sym {
   int id = -1;
   double value = 0.0;
   [[nodiscard]] bool is_const() const noexcept { return id < 0; }
-  [[nodiscard]] bool is_zero() const noexcept { return id < 0 && value == 0.0; }
 };
 
 /// A constant scalar.
