@@ -42,7 +42,7 @@ struct Scope {
   const ast::Model* model = nullptr;
   int instance = -1;
   bool top = false;
-  std::map<std::string, Symbol> names;
+  std::map<std::string, Symbol, std::less<>> names;  // transparent: AST names are views
 };
 
 // What a bond end resolved to.
@@ -181,11 +181,11 @@ class Elaborator {
       case K::kOne: return ScaledUnit{};
       case K::kSymbol: {
         if (auto s = lookup_unit_symbol(u.symbol)) return s;
-        auto d = diags_.error("unknown-unit", u.range, "unknown unit '" + u.symbol + "'");
+        auto d = diags_.error("unknown-unit", u.range, "unknown unit '" + std::string(u.symbol) + "'");
         static const std::vector<std::string> kKnown = {
             "kg", "m", "s", "A", "K", "mol", "cd", "rad", "N", "J", "W", "V", "Ohm", "C", "F",
             "H", "Wb", "Pa", "Hz", "S", "T", "bar", "L", "min", "h", "deg", "mm", "cm", "km", "ms"};
-        if (auto s = closest_spelling(u.symbol, kKnown)) d.note("did you mean '" + *s + "'?");
+        if (auto s = closest_spelling(std::string(u.symbol), kKnown)) d.note("did you mean '" + *s + "'?");
         return std::nullopt;
       }
       case K::kMul:
@@ -228,11 +228,11 @@ class Elaborator {
           return Quantity{std::numeric_limits<double>::infinity(), {}};
         if (it != scope.names.end()) {
           diags_.error("param-not-constant", e.range,
-                       std::string("a parameter value must be constant, but '") + e.name + "' is " +
+                       std::string("a parameter value must be constant, but '") + std::string(e.name) + "' is " +
                            a_symbol_kind(it->second.kind))
-              .note(it->second.range, "'" + e.name + "' declared here");
+              .note(it->second.range, "'" + std::string(e.name) + "' declared here");
         } else {
-          undefined(scope, {e.name, e.range}, "parameter", {"pi", "inf"}, {Symbol::Kind::kParam});
+          undefined(scope, {std::string(e.name), e.range}, "parameter", {"pi", "inf"}, {Symbol::Kind::kParam});
         }
         return std::nullopt;
       }
@@ -277,16 +277,16 @@ class Elaborator {
         const ir::Builtin* b = ir::find_builtin(e.name);
         if (!b || b->arity != 1 || e.name == "norm" || e.name == "sum") {
           diags_.error("param-not-constant", e.range,
-                       "'" + e.name + "' cannot be used in a parameter value");
+                       "'" + std::string(e.name) + "' cannot be used in a parameter value");
           return std::nullopt;
         }
         if (e.args.size() != 1) {
-          diags_.error("wrong-arity", e.range, "'" + e.name + "' takes 1 argument");
+          diags_.error("wrong-arity", e.range, "'" + std::string(e.name) + "' takes 1 argument");
           return std::nullopt;
         }
         auto a = eval_constant(*e.args[0], scope);
         if (!a) return std::nullopt;
-        static const std::map<std::string, double (*)(double)> kFns = {
+        static const std::map<std::string, double (*)(double), std::less<>> kFns = {
             {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
             {"tan", [](double x) { return std::tan(x); }},   {"asin", [](double x) { return std::asin(x); }},
             {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }},
@@ -300,10 +300,10 @@ class Elaborator {
         if (e.name == "sign") return Quantity{kFns.at("sign")(a->value), {}};
         if (!a->unit.is_dimensionless()) {
           diags_.error("unit-mismatch", e.args[0]->range,
-                       "the argument of '" + e.name + "' must be dimensionless, not '" + a->unit.str() + "'");
+                       "the argument of '" + std::string(e.name) + "' must be dimensionless, not '" + a->unit.str() + "'");
           return std::nullopt;
         }
-        return Quantity{kFns.at(e.name)(a->value), {}};
+        return Quantity{kFns.find(e.name)->second(a->value), {}};
       }
       case K::kMember:
       case K::kIndex:
@@ -532,13 +532,13 @@ class Elaborator {
       case K::kCall: {
         const ir::Builtin* b = ir::find_builtin(e.name);
         if (!b) {
-          auto d = diags_.error("undefined-function", e.range, "unknown function '" + e.name + "'");
-          if (auto s = closest_spelling(e.name, ir::builtin_names())) d.note("did you mean '" + *s + "'?");
+          auto d = diags_.error("undefined-function", e.range, "unknown function '" + std::string(e.name) + "'");
+          if (auto s = closest_spelling(std::string(e.name), ir::builtin_names())) d.note("did you mean '" + *s + "'?");
           return std::nullopt;
         }
         if (int(e.args.size()) != b->arity) {
           diags_.error("wrong-arity", e.range,
-                       "'" + e.name + "' takes " + std::to_string(b->arity) + " argument" +
+                       "'" + std::string(e.name) + "' takes " + std::to_string(b->arity) + " argument" +
                            (b->arity == 1 ? "" : "s") + ", " + std::to_string(e.args.size()) + " given");
           return std::nullopt;
         }
@@ -601,7 +601,7 @@ class Elaborator {
       } else {
         std::vector<std::string> extra = {"t", "pi"};
         if (self && self->state) extra.push_back(self->state->name);
-        undefined(*cx.scope, {e.name, e.range}, "name", extra, {Symbol::Kind::kParam, Symbol::Kind::kInput});
+        undefined(*cx.scope, {std::string(e.name), e.range}, "name", extra, {Symbol::Kind::kParam, Symbol::Kind::kInput});
         return std::nullopt;
       }
     } else if (it->second.kind == Symbol::Kind::kParam) {
@@ -612,18 +612,18 @@ class Elaborator {
       out.index = it->second.index;
     } else {
       auto d = diags_.error("not-a-value", e.range,
-                            "'" + e.name + "' is " + a_symbol_kind(it->second.kind) + ", not a value");
-      d.note(it->second.range, "'" + e.name + "' declared here");
+                            "'" + std::string(e.name) + "' is " + a_symbol_kind(it->second.kind) + ", not a value");
+      d.note(it->second.range, "'" + std::string(e.name) + "' declared here");
       if (it->second.kind == Symbol::Kind::kElement) {
         const ir::Element& el = graph_.elements[static_cast<std::size_t>(it->second.index)];
-        if (el.state) d.note("use '" + e.name + "." + el.state->name + "' for its state");
+        if (el.state) d.note("use '" + std::string(e.name) + "." + el.state->name + "' for its state");
       }
       return std::nullopt;
     }
     if (cx.constant_only && out.is_signal()) {
       diags_.error("modulated-constant-element", e.range,
                    "the modulus of a " + std::string(ir::kind_name(graph_.elements[std::size_t(cx.self)].kind)) +
-                       " must be constant; '" + e.name + "' varies in time")
+                       " must be constant; '" + std::string(e.name) + "' varies in time")
           .note("use a modulated element (MTF or MGY) for a modulus that depends on signals");
       return std::nullopt;
     }
@@ -633,35 +633,35 @@ class Elaborator {
   std::optional<ir::Expr> resolve_member(const ast::Expr& e, const ExprContext& cx) {
     auto it = cx.scope->names.find(e.name);
     if (it == cx.scope->names.end()) {
-      undefined(*cx.scope, {e.name, e.range}, "element", {}, {Symbol::Kind::kElement});
+      undefined(*cx.scope, {std::string(e.name), e.range}, "element", {}, {Symbol::Kind::kElement});
       return std::nullopt;
     }
     if (it->second.kind == Symbol::Kind::kInstance) {
       diags_.error("not-a-value", e.range,
-                   "states inside submodel '" + e.name + "' are not visible outside it")
-          .note(it->second.range, "'" + e.name + "' declared here");
+                   "states inside submodel '" + std::string(e.name) + "' are not visible outside it")
+          .note(it->second.range, "'" + std::string(e.name) + "' declared here");
       return std::nullopt;
     }
     if (it->second.kind != Symbol::Kind::kElement) {
       diags_.error("not-a-value", e.range,
-                   "'" + e.name + "' is " + a_symbol_kind(it->second.kind) + " and has no state")
-          .note(it->second.range, "'" + e.name + "' declared here");
+                   "'" + std::string(e.name) + "' is " + a_symbol_kind(it->second.kind) + " and has no state")
+          .note(it->second.range, "'" + std::string(e.name) + "' declared here");
       return std::nullopt;
     }
     const ir::Element& el = graph_.elements[static_cast<std::size_t>(it->second.index)];
     if (!el.state || el.state->name != e.member) {
       auto d = diags_.error("undefined-name", e.range,
-                            "element '" + e.name + "' has no state '" + e.member + "'");
+                            "element '" + std::string(e.name) + "' has no state '" + std::string(e.member) + "'");
       if (el.state)
         d.note(el.state->range, "its state is '" + el.state->name + "'");
       else
-        d.note(it->second.range, "'" + e.name + "' is a " + ir::kind_name(el.kind) + " element, which has no state");
+        d.note(it->second.range, "'" + std::string(e.name) + "' is a " + ir::kind_name(el.kind) + " element, which has no state");
       return std::nullopt;
     }
     if (cx.constant_only) {
       diags_.error("modulated-constant-element", e.range,
                    "the modulus of a " + std::string(ir::kind_name(graph_.elements[std::size_t(cx.self)].kind)) +
-                       " must be constant; '" + e.name + "." + e.member + "' is a state")
+                       " must be constant; '" + std::string(e.name) + "." + std::string(e.member) + "' is a state")
           .note("use a modulated element (MTF or MGY) for a modulus that depends on signals");
       return std::nullopt;
     }

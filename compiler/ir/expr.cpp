@@ -33,7 +33,7 @@ constexpr std::array<Builtin, 18> kBuiltins = {{
 }};
 }  // namespace
 
-const Builtin* find_builtin(const std::string& name) {
+const Builtin* find_builtin(std::string_view name) {
   for (const Builtin& b : kBuiltins)
     if (name == b.name) return &b;
   return nullptr;

@@ -6,6 +6,7 @@
 /// are stored in this form; the equation pass differentiates them.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "support/source_manager.h"
@@ -53,7 +54,7 @@ struct Builtin {
   const char* name;
   int arity;
 };
-const Builtin* find_builtin(const std::string& name);
+const Builtin* find_builtin(std::string_view name);
 /// All built-in names, for "did you mean" suggestions.
 std::vector<std::string> builtin_names();
 

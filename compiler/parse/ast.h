@@ -2,13 +2,17 @@
 /// @file
 /// The abstract syntax tree of one .bg file, as written by the user. Names are
 /// not resolved here (that is elaboration's job); every node keeps the source
-/// range it was parsed from.
+/// range it was parsed from. Expression and unit nodes live in the module's
+/// arena and refer to the source text by views into the SourceManager's
+/// buffers (which outlive every module).
 
-#include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "support/arena.h"
 #include "support/source_manager.h"
 #include "support/units.h"
 
@@ -28,25 +32,26 @@ struct Expr {
   };
   Kind kind = Kind::kError;
   double number = 0.0;
-  std::string name;    // kName, kMember (the element), kCall (the function)
-  std::string member;  // kMember
+  std::string_view name;    // kName, kMember (the element), kCall (the function)
+  std::string_view member;  // kMember
   char op = 0;
-  std::vector<std::unique_ptr<Expr>> args;
+  std::span<Expr* const> args;  // in the arena too
   SourceRange range;
   int height = 1;  // longest path to a leaf; bounded by the parser
 };
-using ExprPtr = std::unique_ptr<Expr>;
+using ExprPtr = Expr*;  ///< owned by the module's arena
 
 /// A unit expression such as N*s/m or kg*m^2.
 struct UnitExpr {
   enum class Kind { kSymbol, kOne, kMul, kDiv, kPow };
   Kind kind = Kind::kOne;
-  std::string symbol;
+  std::string_view symbol;
   Rational power;  // kPow
-  std::unique_ptr<UnitExpr> lhs, rhs;
+  UnitExpr* lhs = nullptr;
+  UnitExpr* rhs = nullptr;
   SourceRange range;
 };
-using UnitExprPtr = std::unique_ptr<UnitExpr>;
+using UnitExprPtr = UnitExpr*;  ///< owned by the module's arena
 
 struct Name {
   std::string text;
@@ -57,22 +62,22 @@ struct Name {
 struct Field {
   bool is_state = false;
   Name name;
-  UnitExprPtr unit;  // states only
-  ExprPtr value;     // may be null for a state without initial value
+  UnitExprPtr unit = nullptr;  // states only
+  ExprPtr value = nullptr;     // may be null for a state without initial value
   SourceRange range;
 };
 
 struct Param {
   Name name;
-  UnitExprPtr unit;
-  ExprPtr value;
-  ExprPtr lower, upper;  // both or neither
+  UnitExprPtr unit = nullptr;
+  ExprPtr value = nullptr;
+  ExprPtr lower = nullptr, upper = nullptr;  // both or neither
   SourceRange range;
 };
 
 struct Input {
   Name name;
-  UnitExprPtr unit;
+  UnitExprPtr unit = nullptr;
   SourceRange range;
 };
 
@@ -101,7 +106,7 @@ struct Endpoint {
   Name port;   // empty, or the port of an instance / two-port element
   bool is_frame = false;  // node.frame("link") (reserved for robots)
   std::string frame;
-  ExprPtr frame_offset;
+  ExprPtr frame_offset = nullptr;
   SourceRange range;
 };
 
@@ -150,6 +155,7 @@ struct Module {
   FileId file = kNoFile;
   std::vector<Import> imports;
   std::vector<Model> models;
+  Arena arena;  ///< owns the expression and unit nodes
 };
 
 }  // namespace bondc::ast

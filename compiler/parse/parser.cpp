@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
+#include <span>
 #include <string>
 
 namespace bondc {
@@ -21,7 +23,7 @@ class Parser {
   }
 
   ast::Module parse_file(FileId file) {
-    ast::Module module;
+    ast::Module& module = module_;
     module.file = file;
     while (!tok_.is(TokenKind::kEnd) && !diags_.limit_reached()) {
       panic_ = false;
@@ -35,7 +37,7 @@ class Parser {
         skip_top_level();
       }
     }
-    return module;
+    return std::move(module_);
   }
 
  private:
@@ -458,18 +460,18 @@ class Parser {
       }
       bool mul = tok_.is(TokenKind::kStar);
       advance();
-      auto node = std::make_unique<UnitExpr>();
+      auto node = module_.arena.make<UnitExpr>();
       node->kind = mul ? UnitExpr::Kind::kMul : UnitExpr::Kind::kDiv;
       node->rhs = parse_unit_factor();
       node->range = SourceRange::join(lhs->range, prev_.range);
-      node->lhs = std::move(lhs);
-      lhs = std::move(node);
+      node->lhs = lhs;
+      lhs = node;
     }
     return lhs;
   }
 
   UnitExprPtr parse_unit_factor() {
-    auto node = std::make_unique<UnitExpr>();
+    auto node = module_.arena.make<UnitExpr>();
     node->range = tok_.range;
     if (++depth_ > limits_.max_nesting) {
       fail("unit nested too deeply (limit " + std::to_string(limits_.max_nesting) + ")", "nesting-limit");
@@ -478,7 +480,7 @@ class Parser {
     }
     if (tok_.is(TokenKind::kIdentifier)) {
       node->kind = UnitExpr::Kind::kSymbol;
-      node->symbol = std::string(tok_.text);
+      node->symbol = tok_.text;
       advance();
     } else if (tok_.is(TokenKind::kNumber) && tok_.text == "1") {
       node->kind = UnitExpr::Kind::kOne;
@@ -501,12 +503,12 @@ class Parser {
       } else {
         fail("expected an integer exponent after '^', found " + describe(tok_));
       }
-      auto pow = std::make_unique<UnitExpr>();
+      auto pow = module_.arena.make<UnitExpr>();
       pow->kind = UnitExpr::Kind::kPow;
       pow->power = Rational::of(negative ? -value : value);
       pow->range = SourceRange::join(node->range, prev_.range);
-      pow->lhs = std::move(node);
-      node = std::move(pow);
+      pow->lhs = node;
+      node = pow;
     }
     --depth_;
     return node;
@@ -514,7 +516,7 @@ class Parser {
 
   // --- expressions ------------------------------------------------------------
   ExprPtr error_expr() {
-    auto e = std::make_unique<Expr>();
+    auto e = module_.arena.make<Expr>();
     e->range = tok_.range;
     return e;
   }
@@ -536,12 +538,12 @@ class Parser {
   // stack, even for a flat chain such as a+a+...+a.
   ExprPtr finish(ExprPtr e) {
     int height = 0;
-    for (const ExprPtr& a : e->args) height = std::max(height, a->height);
+    for (const Expr* a : e->args) height = std::max(height, a->height);
     e->height = height + 1;
     if (e->height > limits_.max_nesting) {
       fail("expression nested too deeply (limit " + std::to_string(limits_.max_nesting) + " levels)",
            "nesting-limit");
-      e->args.clear();  // the subtrees are each within the limit
+      e->args = {};  // the subtrees are each within the limit
       e->kind = Expr::Kind::kError;
       e->height = 1;
     }
@@ -549,14 +551,12 @@ class Parser {
   }
 
   ExprPtr binary(char op, ExprPtr lhs, ExprPtr rhs) {
-    auto e = std::make_unique<Expr>();
+    auto e = module_.arena.make<Expr>();
     e->kind = Expr::Kind::kBinary;
     e->op = op;
     e->range = SourceRange::join(lhs->range, rhs->range);
-    e->args.reserve(2);  // not grown one by one: that would allocate twice
-    e->args.push_back(std::move(lhs));
-    e->args.push_back(std::move(rhs));
-    return finish(std::move(e));
+    e->args = operands({lhs, rhs});
+    return finish(e);
   }
 
   ExprPtr parse_expr() {
@@ -564,7 +564,7 @@ class Parser {
     while (!panic_ && (tok_.is(TokenKind::kPlus) || tok_.is(TokenKind::kMinus))) {
       char op = tok_.text[0];
       advance();
-      lhs = binary(op, std::move(lhs), parse_term());
+      lhs = binary(op, lhs, parse_term());
     }
     return lhs;
   }
@@ -574,7 +574,7 @@ class Parser {
     while (!panic_ && (tok_.is(TokenKind::kStar) || tok_.is(TokenKind::kSlash))) {
       char op = tok_.text[0];
       advance();
-      lhs = binary(op, std::move(lhs), parse_unary());
+      lhs = binary(op, lhs, parse_unary());
     }
     return lhs;
   }
@@ -583,21 +583,21 @@ class Parser {
     DepthGuard guard(*this);
     if (!guard.ok) return error_expr();
     if (tok_.is(TokenKind::kMinus) || tok_.is(TokenKind::kPlus)) {
-      auto e = std::make_unique<Expr>();
+      auto e = module_.arena.make<Expr>();
       e->kind = Expr::Kind::kUnary;
       e->op = tok_.text[0];
       SourceRange begin = tok_.range;
       advance();
-      e->args.push_back(parse_unary());
+      e->args = operands({parse_unary()});
       e->range = SourceRange::join(begin, e->args[0]->range);
-      return finish(std::move(e));
+      return finish(e);
     }
     return parse_power();
   }
 
   ExprPtr parse_power() {
     ExprPtr base = parse_postfix();
-    if (!panic_ && accept(TokenKind::kCaret)) return binary('^', std::move(base), parse_unary());
+    if (!panic_ && accept(TokenKind::kCaret)) return binary('^', base, parse_unary());
     return base;
   }
 
@@ -605,31 +605,29 @@ class Parser {
     ExprPtr e = parse_primary();
     while (!panic_ && tok_.is(TokenKind::kLBracket)) {
       advance();
-      auto index = std::make_unique<Expr>();
+      auto index = module_.arena.make<Expr>();
       index->kind = Expr::Kind::kIndex;
-      index->args.reserve(2);
-      index->args.push_back(std::move(e));
-      index->args.push_back(parse_expr());
+      index->args = operands({e, parse_expr()});
       expect(TokenKind::kRBracket, "to close the index");
       index->range = SourceRange::join(index->args[0]->range, prev_.range);
-      e = finish(std::move(index));
+      e = finish(index);
     }
     return e;
   }
 
-  std::vector<ExprPtr> parse_list(TokenKind close, const char* what) {
+  std::span<Expr* const> parse_list(TokenKind close, const char* what) {
     std::vector<ExprPtr> items;
-    if (accept(close)) return items;
+    if (accept(close)) return {};
     do items.push_back(parse_expr());
     while (!panic_ && accept(TokenKind::kComma));
     if (!panic_) expect(close, what);
-    return items;
+    return operands(items);
   }
 
   ExprPtr parse_primary() {
     DepthGuard guard(*this);
     if (!guard.ok) return error_expr();
-    auto e = std::make_unique<Expr>();
+    auto e = module_.arena.make<Expr>();
     SourceRange begin = tok_.range;
     if (tok_.is(TokenKind::kNumber)) {
       e->kind = Expr::Kind::kNumber;
@@ -643,19 +641,19 @@ class Parser {
       return e;
     }
     if (tok_.is(TokenKind::kIdentifier)) {
-      e->name = std::string(tok_.text);
+      e->name = tok_.text;
       e->kind = Expr::Kind::kName;
       advance();
       if (accept(TokenKind::kDot)) {
         e->kind = Expr::Kind::kMember;
-        ast::Name m = take_name("after '.'");
-        e->member = m.text;
+        if (tok_.is(TokenKind::kIdentifier)) e->member = tok_.text;
+        take_name("after '.'");
       } else if (accept(TokenKind::kLParen)) {
         e->kind = Expr::Kind::kCall;
         e->args = parse_list(TokenKind::kRParen, "to close the call");
       }
       e->range = from(begin);
-      return finish(std::move(e));
+      return finish(e);
     }
     if (accept(TokenKind::kLParen)) {
       ExprPtr inner = parse_expr();
@@ -666,14 +664,23 @@ class Parser {
       e->kind = Expr::Kind::kList;
       e->args = parse_list(TokenKind::kRBracket, "to close the list");
       e->range = from(begin);
-      return finish(std::move(e));
+      return finish(e);
     }
     fail("expected an expression, found " + describe(tok_));
     e->range = tok_.range;
     return e;
   }
 
+  // The children of a node, copied into the arena.
+  std::span<Expr* const> operands(std::span<Expr* const> items) {
+    return module_.arena.copy<Expr*>(items);
+  }
+  std::span<Expr* const> operands(std::initializer_list<Expr*> items) {
+    return operands(std::span<Expr* const>(items.begin(), items.size()));
+  }
+
   Lexer lexer_;
+  ast::Module module_;
   DiagnosticEngine& diags_;
   ParseLimits limits_;
   Token tok_, prev_;

@@ -5,6 +5,7 @@
 /// quote the user's text (clang-style).
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -65,7 +66,9 @@ class SourceManager {
     std::string text;
     std::vector<std::uint32_t> line_starts;  // offsets of the first byte of each line
   };
-  std::vector<File> files_;
+  // A deque, so that adding a file never moves another one's text: tokens
+  // and AST names are views into it.
+  std::deque<File> files_;
   std::uintmax_t max_file_size_ = kDefaultMaxFileSize;
 };
 
