@@ -57,7 +57,8 @@ class Arena {
   void* allocate(std::size_t size, std::size_t align) {
     void* p = next_;
     if (!std::align(align, size, p, left_)) {
-      // An oversized request gets a block of its own.
+      // A fresh block, large enough for an oversized request; the rest of
+      // the current one is given up.
       left_ = std::max(kBlockSize, size + align);
       blocks_.push_back(std::make_unique_for_overwrite<std::byte[]>(left_));
       p = blocks_.back().get();
