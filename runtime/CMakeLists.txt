@@ -9,8 +9,5 @@ target_link_libraries(bondc_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(bondc_runtime INTERFACE cxx_std_17)
 
 if(BONDC_BUILD_TESTS)
-  # The top level enables testing only after this directory; enabling it here
-  # too registers these tests either way (enable_testing() is idempotent).
-  enable_testing()
   add_subdirectory(tests)
 endif()

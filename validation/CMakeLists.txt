@@ -65,8 +65,5 @@ target_link_libraries(bondc-simulate-robot PRIVATE bondc_simbody_plant bondc::ge
 bondc_target_warnings(bondc-simulate-robot)
 
 if(BONDC_BUILD_TESTS)
-  # The top level enables testing only after this directory; enabling it here
-  # too registers these tests either way (enable_testing() is idempotent).
-  enable_testing()
   add_subdirectory(tests)
 endif()
