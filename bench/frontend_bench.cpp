@@ -1,6 +1,10 @@
 // Parse + check + causality on generated chains of mass-spring-damper cells
 // (10^3, 10^4, 10^5 elements). Issue target: the 10^5 case within 1 s and
 // the time growing linearly (the O(N) fit is reported as BigO / RMS).
+// Each size runs for at least 3 s, so the figures are steady-state: the
+// first run of a process also pays the kernel's first-touch page faults for
+// its ~220 MB at 10^5 (measured separately with `time bondc check`, see
+// docs/benchmarks.md).
 
 #include <benchmark/benchmark.h>
 
@@ -49,6 +53,7 @@ BENCHMARK(BM_ParseCheckCausality)
     ->Arg(10000)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0)
     ->Complexity(benchmark::oN);
 
 }  // namespace

@@ -24,3 +24,6 @@ bondc_target_warnings(bondc_frontend)
 add_executable(bondc driver/main.cpp)
 target_link_libraries(bondc PRIVATE bondc_frontend)
 bondc_target_warnings(bondc)
+
+# URDF import and robot code generation (bondc-robotgen).
+add_subdirectory(robot)

@@ -11,6 +11,7 @@ add_executable(bondc_tests
   unit/unit_check_test.cpp
   unit/causality_test.cpp
   unit/emit_test.cpp
+  unit/robustness_test.cpp
   diagnostics_test.cpp
   models_test.cpp
   cli_test.cpp

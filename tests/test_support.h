@@ -12,8 +12,8 @@
 namespace bondc::testing {
 
 inline std::unique_ptr<Compilation> compile(const std::string& text, Stage last = Stage::kCausality,
-                                            const std::string& name = "test.bg") {
-  auto c = std::make_unique<Compilation>(0);
+                                            const std::string& name = "test.bg", std::size_t error_limit = 0) {
+  auto c = std::make_unique<Compilation>(error_limit);
   PipelineOptions options;
   options.last = last;
   run_pipeline(*c, name, options, text);

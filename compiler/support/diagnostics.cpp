@@ -36,10 +36,9 @@ DiagnosticEngine::Builder DiagnosticEngine::report(Severity severity, std::strin
                                                    SourceRange range, std::string message) {
   if (limit_reached_) return Builder(nullptr);
   // A submodel instantiated twice is checked twice; say each thing once.
-  for (const Diagnostic& d : diags_)
-    if (d.range.begin.file == range.begin.file && d.range.begin.offset == range.begin.offset &&
-        d.range.end == range.end && d.code == code && d.message == message)
-      return Builder(nullptr);
+  std::string key = std::to_string(range.begin.file) + ':' + std::to_string(range.begin.offset) + ':' +
+                    std::to_string(range.end) + ':' + code + ':' + message;
+  if (!seen_.insert(std::move(key)).second) return Builder(nullptr);
   if (severity == Severity::Error || severity == Severity::Fatal) {
     if (error_limit_ != 0 && errors_ >= error_limit_) {
       limit_reached_ = true;

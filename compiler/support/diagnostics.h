@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <ostream>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "support/source_manager.h"
@@ -84,6 +85,7 @@ class DiagnosticEngine {
   std::size_t warnings_ = 0;
   bool limit_reached_ = false;
   std::vector<Diagnostic> diags_;
+  std::unordered_set<std::string> seen_;  // location, code and message of each one reported
 };
 
 }  // namespace bondc
