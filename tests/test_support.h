@@ -34,6 +34,18 @@ inline std::string rendered(const Compilation& c) {
   return s.str();
 }
 
+/// A DC motor: voltage source, coil, gyrator (torque constant), rotor.
+inline const char* const kDcMotor = R"(model Motor {
+  param kt: N*m/A = 0.1; param L: H = 1; param J: kg*m^2 = 1;
+  input u: V;
+  Se src { e = u; }
+  I coil { state phi: Wb; H = phi^2 / (2*L); }
+  GY g { r = kt; }
+  I rotor { state p: N*m*s; H = p^2 / (2*J); }
+  1 i; 1 w;
+  bond src -> i; bond i -> coil; bond i -> g -> w; bond w -> rotor;
+})";
+
 /// Index of the element with this name, or -1.
 inline int element(const ir::Graph& g, const std::string& name) {
   for (std::size_t i = 0; i < g.elements.size(); ++i)

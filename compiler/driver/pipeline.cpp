@@ -13,6 +13,9 @@ bool run_pipeline(Compilation& c, const std::string& path, const PipelineOptions
   ElaborateOptions elaborate_options;
   elaborate_options.top = options.top;
   c.graph = elaborate(c.program, c.diags, elaborate_options);
+  // The IR holds all that later stages need (with source ranges into
+  // c.sources): release the syntax trees before the analyses allocate theirs.
+  std::vector<ast::Module>().swap(c.program.modules);
   if (!c.graph || c.diags.has_errors() || options.last == Stage::kElaborate) return c.ok() && c.graph;
 
   check_units(*c.graph, c.diags);

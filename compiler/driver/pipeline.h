@@ -33,7 +33,7 @@ struct Compilation {
 
   SourceManager sources;
   DiagnosticEngine diags;
-  LoadedProgram program;
+  LoadedProgram program;  ///< the syntax trees; released once elaborated
   std::optional<ir::Graph> graph;
   std::optional<Causality> causality;
   bool ok() const { return !diags.has_errors(); }

@@ -559,25 +559,19 @@ class Parser {
     return finish(e);
   }
 
-  ExprPtr parse_expr() {
-    ExprPtr lhs = parse_term();
-    while (!panic_ && (tok_.is(TokenKind::kPlus) || tok_.is(TokenKind::kMinus))) {
+  // One left-associative precedence level: operand { (a | b) operand }.
+  ExprPtr left_assoc(ExprPtr (Parser::*operand)(), TokenKind a, TokenKind b) {
+    ExprPtr lhs = (this->*operand)();
+    while (!panic_ && (tok_.is(a) || tok_.is(b))) {
       char op = tok_.text[0];
       advance();
-      lhs = binary(op, lhs, parse_term());
+      lhs = binary(op, lhs, (this->*operand)());
     }
     return lhs;
   }
 
-  ExprPtr parse_term() {
-    ExprPtr lhs = parse_unary();
-    while (!panic_ && (tok_.is(TokenKind::kStar) || tok_.is(TokenKind::kSlash))) {
-      char op = tok_.text[0];
-      advance();
-      lhs = binary(op, lhs, parse_unary());
-    }
-    return lhs;
-  }
+  ExprPtr parse_expr() { return left_assoc(&Parser::parse_term, TokenKind::kPlus, TokenKind::kMinus); }
+  ExprPtr parse_term() { return left_assoc(&Parser::parse_unary, TokenKind::kStar, TokenKind::kSlash); }
 
   ExprPtr parse_unary() {
     DepthGuard guard(*this);

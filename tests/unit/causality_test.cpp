@@ -120,16 +120,7 @@ TEST(Causality, TwoFlowSourcesOnAOneJunctionConflict) {
 }
 
 TEST(Causality, GyratorPassesFlowToEffort) {
-  auto d = compile(R"(model Motor {
-    param kt: N*m/A = 0.1; param L: H = 1; param J: kg*m^2 = 1;
-    input u: V;
-    Se src { e = u; }
-    I coil { state phi: Wb; H = phi^2 / (2*L); }
-    GY g { r = kt; }
-    I rotor { state p: N*m*s; H = p^2 / (2*J); }
-    1 i; 1 w;
-    bond src -> i; bond i -> coil; bond i -> g -> w; bond w -> rotor;
-  })");
+  auto d = compile(testing::kDcMotor);
   ASSERT_TRUE(d->ok()) << testing::rendered(*d);
   EXPECT_EQ(names(*d->graph, d->causality->integral), (V{"coil", "rotor"}));
   const ir::Graph& g = *d->graph;

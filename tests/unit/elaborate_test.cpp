@@ -229,7 +229,7 @@ TEST_F(ImportTest, ImportsAreRelativeToTheImportingFile) {
   std::string top = write("top.bg", "import \"lib/cell.bg\";\nmodel Top { Sf v { f = 0; } Cell c; bond v -> c.a; }");
   Compilation c(0);
   EXPECT_TRUE(run_pipeline(c, top, {})) << testing::rendered(c);
-  EXPECT_EQ(c.program.modules.size(), 2u);
+  EXPECT_EQ(c.sources.file_count(), 2u);
 }
 
 TEST_F(ImportTest, CyclesAreReportedWithTheChain) {

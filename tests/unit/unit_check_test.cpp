@@ -95,16 +95,7 @@ TEST(UnitCheck, NonlinearValveLaw) {
 }
 
 TEST(UnitCheck, TransformersAndGyratorsRelateTheirPorts) {
-  auto c = compile(R"(model Motor {
-    param kt: N*m/A = 0.1; param L: H = 1; param J: kg*m^2 = 1;
-    input u: V;
-    Se src { e = u; }
-    I coil { state phi: Wb; H = phi^2 / (2*L); }
-    GY g { r = kt; }
-    I rotor { state p: N*m*s; H = p^2 / (2*J); }
-    1 i; 1 w;
-    bond src -> i; bond i -> coil; bond i -> g -> w; bond w -> rotor;
-  })", Stage::kUnits);
+  auto c = compile(testing::kDcMotor, Stage::kUnits);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
   EXPECT_EQ(*c->graph->bonds[3].effort_unit, u("N") * u("m"));
 }

@@ -15,36 +15,37 @@ namespace bondc::test {
 
 // BONDC_TEST_ROBOT_TRAITS(Name, ns, urdf, frame) defines a struct with the
 // generated functions of namespace ns and the declared frame's functions.
-// (Kept defined: tests with build-time generated robots use it too.)
-#define BONDC_TEST_ROBOT_TRAITS(NAME, NS, URDF, FRAME)                                           \
-  struct NAME {                                                                             \
-    static constexpr int kDof = NS::kDof;                                                   \
-    using Vector = NS::Vector;                                                              \
-    static constexpr const char* kUrdf = URDF;                                              \
-    static constexpr const char* kFrame = #FRAME;                                           \
-    static constexpr const auto& kLower = NS::kLowerLimits;                                 \
-    static constexpr const auto& kUpper = NS::kUpperLimits;                                 \
-    static constexpr const auto& kHasLimits = NS::kHasPositionLimits;                       \
-    static constexpr const auto& kJointNames = NS::kJointNames;                             \
-    static NS::Matrix M(const Vector& q) noexcept { return NS::mass_matrix(q); }            \
-    static Vector g(const Vector& q) noexcept { return NS::gravity_torques(q); }            \
-    static double U(const Vector& q) noexcept { return NS::potential_energy(q); }           \
-    static Vector dT(const Vector& q, const Vector& qd) noexcept {                          \
-      return NS::kinetic_energy_gradient(q, qd);                                            \
-    }                                                                                       \
-    static auto links(const Vector& q) noexcept { return NS::link_poses(q); }               \
-    static constexpr const auto& kLinkNames = NS::kLinkNames;                               \
-    static Vector c(const Vector& q, const Vector& qd) noexcept {                           \
-      return NS::coriolis_torques(q, qd);                                                   \
-    }                                                                                       \
-    static Vector id(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {       \
-      return NS::inverse_dynamics(q, qd, qdd);                                              \
-    }                                                                                       \
-    static spatial::SE3 pose(const Vector& q) noexcept { return NS::pose_##FRAME(q); }      \
-    static NS::Jacobian Jb(const Vector& q) noexcept { return NS::body_jacobian_##FRAME(q); } \
-    static NS::Jacobian Jh(const Vector& q) noexcept {                                      \
-      return NS::hybrid_jacobian_##FRAME(q);                                                \
-    }                                                                                       \
+// (Kept defined: tests with build-time generated robots use it too.) A test
+// in an anonymous namespace may not read every constant; clang would warn.
+#define BONDC_TEST_ROBOT_TRAITS(NAME, NS, URDF, FRAME)                                              \
+  struct NAME {                                                                                     \
+    static constexpr int kDof = NS::kDof;                                                           \
+    using Vector = NS::Vector;                                                                      \
+    [[maybe_unused]] static constexpr const char* kUrdf = URDF;                                     \
+    [[maybe_unused]] static constexpr const char* kFrame = #FRAME;                                  \
+    [[maybe_unused]] static constexpr const auto& kLower = NS::kLowerLimits;                        \
+    [[maybe_unused]] static constexpr const auto& kUpper = NS::kUpperLimits;                        \
+    [[maybe_unused]] static constexpr const auto& kHasLimits = NS::kHasPositionLimits;              \
+    [[maybe_unused]] static constexpr const auto& kJointNames = NS::kJointNames;                    \
+    static NS::Matrix M(const Vector& q) noexcept { return NS::mass_matrix(q); }                    \
+    static Vector g(const Vector& q) noexcept { return NS::gravity_torques(q); }                    \
+    static double U(const Vector& q) noexcept { return NS::potential_energy(q); }                   \
+    static Vector dT(const Vector& q, const Vector& qd) noexcept {                                  \
+      return NS::kinetic_energy_gradient(q, qd);                                                    \
+    }                                                                                               \
+    static auto links(const Vector& q) noexcept { return NS::link_poses(q); }                       \
+    [[maybe_unused]] static constexpr const auto& kLinkNames = NS::kLinkNames;                      \
+    static Vector c(const Vector& q, const Vector& qd) noexcept {                                   \
+      return NS::coriolis_torques(q, qd);                                                           \
+    }                                                                                               \
+    static Vector id(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {               \
+      return NS::inverse_dynamics(q, qd, qdd);                                                      \
+    }                                                                                               \
+    static spatial::SE3 pose(const Vector& q) noexcept { return NS::pose_##FRAME(q); }              \
+    static NS::Jacobian Jb(const Vector& q) noexcept { return NS::body_jacobian_##FRAME(q); }       \
+    static NS::Jacobian Jh(const Vector& q) noexcept {                                              \
+      return NS::hybrid_jacobian_##FRAME(q);                                                        \
+    }                                                                                               \
   }
 
 BONDC_TEST_ROBOT_TRAITS(Iiwa14, bondc::robots::iiwa14, "models/robots/iiwa14.urdf", iiwa_link_ee);

@@ -495,8 +495,13 @@ class Generator {
   // Force transform to the parent: lambda_F = (R f, R m + p x (R f)), the
   // dual of the twist adjoint (eq. 3.4 transposed).
   static Six force_to_parent(Tape& t, const SE3S& x, const Six& f) {
+    // Operands are recorded one statement at a time: the order in which a
+    // call's arguments are evaluated is unspecified, and the tape (hence the
+    // generated text) must not depend on the compiler that built bondc.
     const V3 rf = detail::m_mul_v(t, x.R, f.lin);
-    return Six{rf, detail::v_add(t, detail::m_mul_v(t, x.R, f.ang), detail::v_cross(t, x.p, rf))};
+    const V3 rm = detail::m_mul_v(t, x.R, f.ang);
+    const V3 p_x_rf = detail::v_cross(t, x.p, rf);
+    return Six{rf, detail::v_add(t, rm, p_x_rf)};
   }
 
   // Motion transform to the child: i_v = Ad(lambda_H_i)^-1 lambda_v.
@@ -528,8 +533,12 @@ class Generator {
   // I v for a spatial inertia in (m, h, I_O) form:
   // (m v - h x w, h x v + I_O w).
   static Six inertia_times(Tape& t, const InertiaS& in, const Six& v) {
-    return Six{detail::v_sub(t, detail::v_scale(t, in.m, v.lin), detail::v_cross(t, in.h, v.ang)),
-               detail::v_add(t, detail::v_cross(t, in.h, v.lin), detail::m_mul_v(t, in.I, v.ang))};
+    const V3 mv = detail::v_scale(t, in.m, v.lin);
+    const V3 h_x_w = detail::v_cross(t, in.h, v.ang);
+    const V3 lin = detail::v_sub(t, mv, h_x_w);
+    const V3 h_x_v = detail::v_cross(t, in.h, v.lin);
+    const V3 Iw = detail::m_mul_v(t, in.I, v.ang);
+    return Six{lin, detail::v_add(t, h_x_v, Iw)};
   }
 
   void mass_matrix(std::ostringstream& out) {
@@ -625,7 +634,9 @@ class Generator {
       const int p = model_.joints()[u].parent;
       t.comment("body " + idx(i) + ": velocity and momentum");
       const Six vp = p < 0 ? zero_six() : v[static_cast<std::size_t>(p)];
-      v[u] = six_add(t, motion_to_child(t, x[u], vp), joint_motion(t, i, qd[u]));
+      const Six vp_i = motion_to_child(t, x[u], vp);
+      const Six sqd = joint_motion(t, i, qd[u]);
+      v[u] = six_add(t, vp_i, sqd);
       h[u] = inertia_times(t, const_inertia(model_.joints()[u].inertia), v[u]);
     }
     std::vector<Sym> grad(static_cast<std::size_t>(n_), constant(0.0));
@@ -634,9 +645,9 @@ class Generator {
       t.comment("body " + idx(i) + ": subtree momentum, dT/dq" + idx(i));
       const Six s_i = joint_motion(t, i, constant(1.0));
       // crm(v)(m) = (w x m_v + v x m_w, w x m_w).
-      const Six vxs{detail::v_add(t, detail::v_cross(t, v[u].ang, s_i.lin),
-                                  detail::v_cross(t, v[u].lin, s_i.ang)),
-                    detail::v_cross(t, v[u].ang, s_i.ang)};
+      const V3 w_x_sv = detail::v_cross(t, v[u].ang, s_i.lin);
+      const V3 v_x_sw = detail::v_cross(t, v[u].lin, s_i.ang);
+      const Six vxs{detail::v_add(t, w_x_sv, v_x_sw), detail::v_cross(t, v[u].ang, s_i.ang)};
       grad[u] = t.lin(0.0, {{1.0, detail::v_dot(t, h[u].lin, vxs.lin)},
                             {1.0, detail::v_dot(t, h[u].ang, vxs.ang)}});
       const int p = model_.joints()[u].parent;
@@ -690,19 +701,25 @@ class Generator {
       const Six vp = p < 0 ? zero_six() : v[static_cast<std::size_t>(p)];
       const Six ap = p < 0 ? base_a : a[static_cast<std::size_t>(p)];
       const Six sqd = joint_motion(t, i, qd[u]);
-      v[u] = six_add(t, motion_to_child(t, x[u], vp), sqd);
+      const Six vp_i = motion_to_child(t, x[u], vp);
+      v[u] = six_add(t, vp_i, sqd);
       // a_i = X a_p + S qdd + v_i x S qd, with crm(v)(m) = (w x m_v + v x m_w, w x m_w).
-      const Six cross{detail::v_add(t, detail::v_cross(t, v[u].ang, sqd.lin),
-                                    detail::v_cross(t, v[u].lin, sqd.ang)),
-                      detail::v_cross(t, v[u].ang, sqd.ang)};
-      a[u] = six_add(t, six_add(t, motion_to_child(t, x[u], ap), joint_motion(t, i, qdd[u])), cross);
+      const V3 w_x_sv = detail::v_cross(t, v[u].ang, sqd.lin);
+      const V3 v_x_sw = detail::v_cross(t, v[u].lin, sqd.ang);
+      const Six cross{detail::v_add(t, w_x_sv, v_x_sw), detail::v_cross(t, v[u].ang, sqd.ang)};
+      const Six ap_i = motion_to_child(t, x[u], ap);
+      const Six sqdd = joint_motion(t, i, qdd[u]);
+      const Six a_joint = six_add(t, ap_i, sqdd);
+      a[u] = six_add(t, a_joint, cross);
       const InertiaS in = const_inertia(model_.joints()[u].inertia);
       // f_i = I a_i + v_i x* I v_i, crf(v)(f) = (w x f_f, v x f_f + w x f_m).
       const Six iv = inertia_times(t, in, v[u]);
-      const Six bias{detail::v_cross(t, v[u].ang, iv.lin),
-                     detail::v_add(t, detail::v_cross(t, v[u].lin, iv.lin),
-                                   detail::v_cross(t, v[u].ang, iv.ang))};
-      f[u] = six_add(t, inertia_times(t, in, a[u]), bias);
+      const V3 w_x_fv = detail::v_cross(t, v[u].ang, iv.lin);
+      const V3 v_x_fv = detail::v_cross(t, v[u].lin, iv.lin);
+      const V3 w_x_fw = detail::v_cross(t, v[u].ang, iv.ang);
+      const Six bias{w_x_fv, detail::v_add(t, v_x_fv, w_x_fw)};
+      const Six ia = inertia_times(t, in, a[u]);
+      f[u] = six_add(t, ia, bias);
     }
     std::vector<Sym> tau(static_cast<std::size_t>(n_), constant(0.0));
     for (int i = n_ - 1; i >= 0; --i) {
