@@ -95,7 +95,14 @@ TEST(Cli, ReportOnBundledModels) {
   CliRun r = bondc("report models/bondgraphs -o " + dir.string());
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("0 with errors"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rigid_inertias.svg [derivative-causality]"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "quarter_car.svg"));
+  // A failing model is counted, its errors follow the table, the exit is 1.
+  CliRun bad = bondc("report models/bondgraphs/rc_circuit.bg tests/diagnostics/unit-mismatch.bg -o " + dir.string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("unit-mismatch.bg                  errors: 1 (below)"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("1 with errors"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("error: 'gravity' needs effort unit"), std::string::npos) << bad.out;
   fs::remove_all(dir);
 }
 

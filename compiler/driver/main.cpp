@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -77,8 +79,10 @@ const char* const kReportHelp =
     "\n"
     "For every .bg file given (directories: the .bg files directly in them;\n"
     "default models/bondgraphs), runs check and causality and draws an SVG\n"
-    "diagram into DIR (default out/diagrams). Prints one line per model.\n"
-    "Exits 1 if any model has errors.\n";
+    "diagram into DIR (default out/diagrams). Prints one line per model, with\n"
+    "the codes of its warnings in brackets ('bondc check FILE' shows them in\n"
+    "full); the errors of failing models follow the table. Exits 1 if any\n"
+    "model has errors.\n";
 
 struct Args {
   std::string command;
@@ -229,25 +233,34 @@ int cmd_report(const Args& args) {
   }
   std::cout << std::left << std::setw(34) << "model file" << std::setw(9) << "elements" << std::setw(7) << "bonds"
             << std::setw(10) << "integral" << std::setw(12) << "derivative" << std::setw(7) << "loops" << "result\n";
+  // The table stays short: warnings are named by code in the row (`bondc
+  // check FILE` shows them in full); errors are printed in full after it.
   int failed = 0;
+  std::vector<std::unique_ptr<Compilation>> with_errors;
   for (const std::string& file : files) {
-    Compilation c(args.pipeline.error_limit);
-    bondc::run_pipeline(c, file, args.pipeline);
-    print_diagnostics(c);
+    auto c = std::make_unique<Compilation>(args.pipeline.error_limit);
+    bondc::run_pipeline(*c, file, args.pipeline);
     std::string name = fs::path(file).filename().string();
     std::cout << std::setw(34) << name;
-    if (!c.ok() || !c.causality) {
+    if (!c->ok() || !c->causality) {
       ++failed;
-      std::cout << "errors: " << c.diags.error_count() << "\n";
+      std::cout << "errors: " << c->diags.error_count() << " (below)\n";
+      with_errors.push_back(std::move(c));
       continue;
     }
-    const bondc::Causality& k = *c.causality;
+    const bondc::Causality& k = *c->causality;
     std::string svg = (fs::path(outdir) / fs::path(file).stem()).string() + ".svg";
-    auto err = draw(c, svg);
-    std::cout << std::setw(9) << c.graph->elements.size() << std::setw(7) << c.graph->bonds.size() << std::setw(10)
-              << k.integral.size() << std::setw(12) << k.derivative.size() << std::setw(7) << k.algebraic_loops.size()
-              << (err ? "ok (no diagram: " + *err + ")" : "ok -> " + svg) << "\n";
+    auto err = draw(*c, svg);
+    std::set<std::string> warnings;
+    for (const bondc::Diagnostic& d : c->diags.diagnostics()) warnings.insert(d.code);
+    std::string result = err ? "ok (no diagram: " + *err + ")" : "ok -> " + svg;
+    for (const std::string& w : warnings) result += " [" + w + "]";
+    std::cout << std::setw(9) << c->graph->elements.size() << std::setw(7) << c->graph->bonds.size()
+              << std::setw(10) << k.integral.size() << std::setw(12) << k.derivative.size() << std::setw(7)
+              << k.algebraic_loops.size() << result << "\n";
   }
+  std::cout.flush();
+  for (const auto& c : with_errors) print_diagnostics(*c);
   std::cout << files.size() << " models, " << failed << " with errors; diagrams in " << outdir << "/\n";
   return failed ? kUserError : kOk;
 }
