@@ -18,13 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> golden_cases() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(fs::path(BONDC_SOURCE_DIR) / "tests" / "diagnostics"))
-    if (entry.path().extension() == ".bg") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> golden_cases() { return testing::bg_files_in("tests/diagnostics"); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

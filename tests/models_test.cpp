@@ -18,13 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> bundled_models() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(fs::path(BONDC_SOURCE_DIR) / "models" / "bondgraphs"))
-    if (entry.path().extension() == ".bg") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> bundled_models() { return testing::bg_files_in("models/bondgraphs"); }
 
 struct Expectation {
   int integral = -1, derivative = -1, loops = -1, conflicts = -1;

@@ -2,6 +2,8 @@
 // Helpers shared by the test suites: compile a model from a string and look
 // at what the compiler reported.
 
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -32,6 +34,16 @@ inline std::string rendered(const Compilation& c) {
   std::ostringstream s;
   c.diags.print(s);
   return s.str();
+}
+
+/// The stems of the .bg files directly in `dir` (relative to the source
+/// tree), sorted: the parameters of the file-driven test suites.
+inline std::vector<std::string> bg_files_in(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(BONDC_SOURCE_DIR) / dir))
+    if (entry.path().extension() == ".bg") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 /// A DC motor: voltage source, coil, gyrator (torque constant), rotor.
