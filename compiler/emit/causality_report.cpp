@@ -46,6 +46,8 @@ void write_causality_json(std::ostream& out, const ir::Graph& g, const Causality
     w.key("effort_set_by").value(end == Causality::End::kTail ? "tail" : end == Causality::End::kHead ? "head" : "none");
     w.key("effort_setter").value(name_of(g, setter_of(g, c, id)));
     w.key("stroke_at").value(name_of(g, c.stroke_element(g, id)));
+    static const char* const kPhases[] = {"source", "storage", "arbitrary"};
+    w.key("assigned_in").value(kPhases[static_cast<int>(c.phase[i])]);
     w.key("effort_unit").value(b.effort_unit ? b.effort_unit->str() : "?");
     w.key("flow_unit").value(b.flow_unit ? b.flow_unit->str() : "?");
     w.end_object();

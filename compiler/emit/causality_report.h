@@ -6,7 +6,8 @@
 /// JSON schema (version 1):
 ///   { "model": str, "bonds": [ { "id", "name", "tail", "head", "dim",
 ///       "effort_set_by": "tail"|"head", "effort_setter": element,
-///       "stroke_at": element, "effort_unit", "flow_unit" } ],
+///       "stroke_at": element, "assigned_in": "source"|"storage"|"arbitrary",
+///       "effort_unit", "flow_unit" } ],
 ///     "storage": [ { "element", "kind", "causality": "integral"|"derivative" } ],
 ///     "algebraic_loops": [ { "resistor", "bonds": [names] } ],
 ///     "summary": { "integral", "derivative", "algebraic_loops", "conflicts" } }

@@ -98,7 +98,6 @@ class Elaborator {
     const ast::Model* top = find_top();
     if (!top) return std::nullopt;
     graph_.model = top->name.text;
-    graph_.model_range = top->name.range;
     active_.insert(top);
     instantiate(*top, "", -1, nullptr, nullptr, 0);
     active_.erase(top);
@@ -412,7 +411,6 @@ class Elaborator {
         if (lo && hi) {
           param.lower = *lo;
           param.upper = *hi;
-          param.has_range = true;
           if (*lo > *hi) {
             diags_.error("bad-range", p.lower->range, "empty parameter range: lower bound exceeds upper bound");
           } else if (value && (*value < *lo || *value > *hi)) {

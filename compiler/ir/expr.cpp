@@ -18,13 +18,6 @@ bool Expr::is_signal() const {
   return false;
 }
 
-bool Expr::refers_to(Kind k, int i) const {
-  if (kind == k && index == i) return true;
-  for (const Expr& a : args)
-    if (a.refers_to(k, i)) return true;
-  return false;
-}
-
 namespace {
 constexpr std::array<Builtin, 18> kBuiltins = {{
     {"sin", 1}, {"cos", 1}, {"tan", 1}, {"asin", 1}, {"acos", 1}, {"atan", 1},

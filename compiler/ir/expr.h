@@ -45,8 +45,6 @@ struct Expr {
   /// True when the expression depends on something that varies in time
   /// (a state, an input, t or a port variable): a modulation.
   bool is_signal() const;
-  /// True when it refers to the given symbol kind and index anywhere.
-  bool refers_to(Kind kind, int index) const;
 };
 
 /// The built-in functions and their arity (-1: any number >= 1).

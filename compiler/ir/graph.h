@@ -47,9 +47,10 @@ struct Param {
   std::string name;  ///< qualified: "front.k"
   Unit unit;
   double value = 0.0;  ///< SI
+  /// The declared range `in [lower, upper]` (SI), which the passivity
+  /// verifier assumes; unbounded when none is declared.
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
-  bool has_range = false;
   SourceRange range;
 };
 
@@ -103,7 +104,6 @@ struct Instance {
 
 struct Graph {
   std::string model;  ///< the analysed (top) model's name
-  SourceRange model_range;
   std::vector<Param> params;
   std::vector<Input> inputs;
   std::vector<Element> elements;

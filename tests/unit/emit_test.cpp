@@ -44,6 +44,8 @@ TEST(CausalityJson, ListsBondsEndsAndStorage) {
   std::string json = out.str();
   EXPECT_NE(json.find("\"tail\": \"src\""), std::string::npos);
   EXPECT_NE(json.find("\"effort_set_by\": \"head\""), std::string::npos);
+  // The flow source fixes the causality of its bond in the first phase.
+  EXPECT_NE(json.find("\"stroke_at\": \"src\",\n      \"assigned_in\": \"source\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"element\": \"mass\",\n      \"kind\": \"I\",\n      \"causality\": \"derivative\""),
             std::string::npos);
   EXPECT_NE(json.find("\"element\": \"c.s\""), std::string::npos);
