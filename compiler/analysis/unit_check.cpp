@@ -31,7 +31,6 @@ struct Monomial {
   Unit c;
   Rational k;
   bool operator==(const Monomial&) const = default;
-  Unit at(const Unit& x) const { return c * x.pow(k); }
 };
 
 struct Typed {

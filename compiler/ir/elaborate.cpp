@@ -285,18 +285,18 @@ class Elaborator {
         }
         auto a = eval_constant(*e.args[0], scope);
         if (!a) return std::nullopt;
+        // sqrt and abs keep (a power of) the unit, sign drops it; the others
+        // take a dimensionless argument.
+        if (e.name == "sqrt") return Quantity{std::sqrt(a->value), a->unit.pow({1, 2})};
+        if (e.name == "abs") return Quantity{std::abs(a->value), a->unit};
+        if (e.name == "sign") return Quantity{double((a->value > 0) - (a->value < 0)), {}};
         static const std::map<std::string, double (*)(double), std::less<>> kFns = {
             {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
             {"tan", [](double x) { return std::tan(x); }},   {"asin", [](double x) { return std::asin(x); }},
             {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }},
             {"exp", [](double x) { return std::exp(x); }},   {"log", [](double x) { return std::log(x); }},
-            {"tanh", [](double x) { return std::tanh(x); }}, {"abs", [](double x) { return std::abs(x); }},
-            {"sign", [](double x) { return double((x > 0) - (x < 0)); }},
-            {"sqrt", [](double x) { return std::sqrt(x); }},
+            {"tanh", [](double x) { return std::tanh(x); }},
         };
-        if (e.name == "sqrt") return Quantity{std::sqrt(a->value), a->unit.pow({1, 2})};
-        if (e.name == "abs") return Quantity{std::abs(a->value), a->unit};
-        if (e.name == "sign") return Quantity{kFns.at("sign")(a->value), {}};
         if (!a->unit.is_dimensionless()) {
           diags_.error("unit-mismatch", e.args[0]->range,
                        "the argument of '" + std::string(e.name) + "' must be dimensionless, not '" + a->unit.str() + "'");
