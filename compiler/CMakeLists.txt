@@ -13,12 +13,20 @@ add_library(bondc_frontend STATIC
   ir/elaborate.cpp
   analysis/unit_check.cpp
   analysis/causality.cpp
+  symbolic/symbols.cpp
+  symbolic/lower.cpp
+  equations/equations.cpp
   emit/json.cpp
   emit/causality_report.cpp
   emit/dot_writer.cpp
+  emit/equations_report.cpp
   driver/pipeline.cpp
 )
 target_include_directories(bondc_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# GiNaC differentiates energies and laws symbolically (docs/design.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC)
 bondc_target_warnings(bondc_frontend)
 
 add_executable(bondc driver/main.cpp)

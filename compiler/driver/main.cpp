@@ -16,6 +16,7 @@
 #include "driver/pipeline.h"
 #include "emit/causality_report.h"
 #include "emit/dot_writer.h"
+#include "emit/equations_report.h"
 
 namespace {
 
@@ -37,6 +38,7 @@ const char* const kMainHelp =
     "                          units, causality); silent when all is well\n"
     "  causality FILE [--json] assign causality (SCAP) and print it\n"
     "  dot FILE -o OUT         draw the bond graph (.dot, .svg, .png, .pdf)\n"
+    "  equations FILE [--json] derive the port-Hamiltonian equations (or the DAE)\n"
     "  report [PATH...] [-o DIR]\n"
     "                          check, analyse and draw every model in the given\n"
     "                          files or directories (default models/bondgraphs)\n"
@@ -73,6 +75,17 @@ const char* const kDotHelp =
     "Graphviz source; .svg, .png and .pdf are rendered with Graphviz's dot.\n"
     "Storage in derivative causality is red, algebraic loops are orange,\n"
     "submodel instances are dashed clusters, multibonds are double lines.\n";
+
+const char* const kEquationsHelp =
+    "usage: bondc equations [--json] [--top NAME] FILE\n"
+    "\n"
+    "Derives the equations of the model from its causal bond graph: the state\n"
+    "and its energy H, the external ports (sources and top-level ports), the\n"
+    "port-Hamiltonian form x' = (J - R) dH/dx + (G - P) u, y = (G + P)^T dH/dx\n"
+    "+ (M + S) u when every resistor law is linear, and the explicit right-hand\n"
+    "sides. Storage in derivative causality and algebraic loops give a DAE,\n"
+    "with the reason for each residual. --json prints the same as JSON (schema\n"
+    "in compiler/emit/equations_report.h).\n";
 
 const char* const kReportHelp =
     "usage: bondc report [PATH...] [-o DIR]\n"
@@ -193,6 +206,21 @@ std::optional<std::string> draw(const Compilation& c, const std::string& output)
   return bondc::render_with_graphviz(dot.str(), output);
 }
 
+int cmd_equations(const Args& args) {
+  if (int rc = one_file(args)) return rc;
+  Compilation c(args.pipeline.error_limit);
+  PipelineOptions options = args.pipeline;
+  options.last = bondc::Stage::kEquations;
+  bondc::run_pipeline(c, args.positional[0], options);
+  print_diagnostics(c);
+  if (!c.ok() || !c.equations) return kUserError;
+  if (args.json)
+    bondc::write_equations_json(std::cout, *c.graph, *c.equations);
+  else
+    bondc::write_equations_text(std::cout, *c.graph, *c.equations);
+  return kOk;
+}
+
 int cmd_dot(const Args& args) {
   if (int rc = one_file(args)) return rc;
   if (args.output.empty()) return usage_error("missing '-o OUT' (a .dot, .svg, .png or .pdf file)", args.command);
@@ -283,6 +311,7 @@ int main(int argc, char** argv) {
       {"check", cmd_check, kCheckHelp},
       {"causality", cmd_causality, kCausalityHelp},
       {"dot", cmd_dot, kDotHelp},
+      {"equations", cmd_equations, kEquationsHelp},
       {"report", cmd_report, kReportHelp},
   };
   if (args.command.empty()) {

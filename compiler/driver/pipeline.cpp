@@ -22,7 +22,11 @@ bool run_pipeline(Compilation& c, const std::string& path, const PipelineOptions
   if (c.diags.has_errors() || options.last == Stage::kUnits) return c.ok();
 
   c.causality = assign_causality(*c.graph, c.diags);
-  return c.ok();
+  if (c.diags.has_errors() || options.last == Stage::kCausality) return c.ok();
+
+  c.symbols.emplace(*c.graph);
+  c.equations = equations::derive_equations(*c.graph, *c.causality, *c.symbols, c.diags);
+  return c.ok() && c.equations;
 }
 
 }  // namespace bondc

@@ -2,21 +2,23 @@
 /// @file
 /// The compiler pipeline as a sequence of named stages over one
 /// compilation: load (lex, parse, imports) -> elaborate -> units ->
-/// causality. It stops after the first stage that reported errors, since
+/// causality -> equations (on request). It stops after the first stage that reported errors, since
 /// later stages would only report consequences.
 
 #include <optional>
 #include <string>
 
 #include "analysis/causality.h"
+#include "equations/equations.h"
 #include "ir/elaborate.h"
 #include "ir/graph.h"
 #include "parse/module_loader.h"
 #include "support/diagnostics.h"
+#include "symbolic/symbols.h"
 
 namespace bondc {
 
-enum class Stage { kParse, kElaborate, kUnits, kCausality };
+enum class Stage { kParse, kElaborate, kUnits, kCausality, kEquations };
 
 struct PipelineOptions {
   std::string top;             ///< --top: the model to analyse
@@ -36,6 +38,8 @@ struct Compilation {
   LoadedProgram program;  ///< the syntax trees; released once elaborated
   std::optional<ir::Graph> graph;
   std::optional<Causality> causality;
+  std::optional<symbolic::Symbols> symbols;
+  std::optional<equations::Equations> equations;
   bool ok() const { return !diags.has_errors(); }
 };
 

@@ -1,0 +1,745 @@
+#include "equations/equations.h"
+
+#include <deque>
+#include <map>
+
+#include "symbolic/lower.h"
+
+namespace bondc::equations {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+using GiNaC::realsymbol;
+using ir::ElementKind;
+using SymbolIndex = std::map<ex, int, GiNaC::ex_is_less>;
+
+/// Whether the bond's half-arrow agrees with the element's natural power
+/// direction on that port: into storage, resistors and two-port p1; out of
+/// sources, top-level ports and two-port p2. Against it, the element's flow
+/// is the bond's flow negated (its effort is the bond's effort either way).
+int orientation(const ir::Graph& g, int element, int port) {
+  const ir::Element& el = g.elements[std::size_t(element)];
+  const ir::Bond& b = g.bonds[std::size_t(el.bonds[std::size_t(port)])];
+  bool natural_in = el.kind == ElementKind::kC || el.kind == ElementKind::kI || el.kind == ElementKind::kR ||
+                    (ir::is_two_port(el.kind) && port == 0);
+  bool in = b.head == element;
+  return in == natural_in ? 1 : -1;
+}
+
+matrix column(const std::vector<realsymbol>& v) {
+  matrix m(static_cast<unsigned>(v.size()), 1);
+  for (unsigned i = 0; i < v.size(); ++i) m(i, 0) = v[i];
+  return m;
+}
+
+std::vector<realsymbol> symbols(const std::string& base, int n) {
+  std::vector<realsymbol> out;
+  for (int k = 0; k < n; ++k) out.emplace_back(n == 1 ? base : base + "_" + std::to_string(k));
+  return out;
+}
+
+void collect_symbols(const ex& e, GiNaC::exset& out) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) out.insert(*it);
+}
+
+bool depends_on_any(const ex& e, const SymbolIndex& set) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it) && set.count(*it)) return true;
+  return false;
+}
+
+/// A port of the junction structure in (1): what it feeds in (`in`) and
+/// the bond expressions that come out (`out`), with its power sign.
+struct StructurePort {
+  std::string label;
+  std::vector<realsymbol> in;
+  std::vector<ex> out;  ///< bond expressions, resolved later
+  int sign = -1;        ///< +1 for sources and ports, -1 for storage and resistors
+};
+
+class Deriver {
+ public:
+  Deriver(const ir::Graph& g, const Causality& c, const symbolic::Symbols& s, DiagnosticEngine& d)
+      : g_(g), c_(c), s_(s), diags_(d) {}
+
+  std::optional<Equations> run() {
+    eq_.model = g_.model;
+    make_bond_variables();
+    bool ok = true;
+    for (std::size_t i = 0; i < g_.elements.size(); ++i) ok = element(int(i)) && ok;
+    if (!ok || !resolve_structure()) return std::nullopt;
+    build_psi();
+    close();
+    if (failed_) return std::nullopt;
+    ph_form();
+    return std::move(eq_);
+  }
+
+ private:
+  // --- bond variables and the causal assignments ------------------------
+
+  void make_bond_variables() {
+    for (const ir::Bond& b : g_.bonds) {
+      int n = std::max(b.dim, 1);
+      std::string name = symbolic::identifier(b.name);
+      effort_.push_back(symbols("e_" + name, n));
+      flow_.push_back(symbols("f_" + name, n));
+      for (int k = 0; k < n; ++k) {
+        unknown_.emplace(effort_.back()[std::size_t(k)], int(rhs_.size()));
+        rhs_.push_back(ex());
+        unknown_.emplace(flow_.back()[std::size_t(k)], int(rhs_.size()));
+        rhs_.push_back(ex());
+      }
+    }
+  }
+
+  void assign(const realsymbol& var, const ex& value) { rhs_[std::size_t(unknown_.at(var))] = value; }
+  void assign(const std::vector<realsymbol>& vars, const matrix& value) {
+    for (unsigned k = 0; k < vars.size(); ++k) assign(vars[k], value(k, 0));
+  }
+
+  const std::vector<realsymbol>& e_of(int element, int port) const {
+    return effort_[std::size_t(g_.elements[std::size_t(element)].bonds[std::size_t(port)])];
+  }
+  const std::vector<realsymbol>& f_of(int element, int port) const {
+    return flow_[std::size_t(g_.elements[std::size_t(element)].bonds[std::size_t(port)])];
+  }
+  /// The element's own flow on `port` (natural orientation), as bond flows.
+  matrix own_flow(int element, int port) const {
+    return column(f_of(element, port)).mul_scalar(orientation(g_, element, port));
+  }
+  bool sets_effort(int element, int port) const {
+    return c_.sets_effort(g_, g_.elements[std::size_t(element)].bonds[std::size_t(port)], element);
+  }
+
+  std::optional<matrix> lower(const ir::Expr& expr) {
+    symbolic::LowerContext cx;
+    cx.symbols = &s_;
+    symbolic::Lowered l = symbolic::lower(expr, cx);
+    if (!l.value) diags_.error("equation-shape", l.where, l.error);
+    return l.value;
+  }
+
+  bool element(int i) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    if (el.bonds.empty() || el.bonds[0] < 0) return true;
+    int n = std::max(el.dim, 1);
+    switch (el.kind) {
+      case ElementKind::kC:
+      case ElementKind::kI: return storage(i, n);
+      case ElementKind::kR: return resistor(i, n);
+      case ElementKind::kSe:
+      case ElementKind::kSf:
+      case ElementKind::kPort: return external(i, n);
+      case ElementKind::kTF:
+      case ElementKind::kMTF:
+      case ElementKind::kGY:
+      case ElementKind::kMGY: return two_port(i, n);
+      case ElementKind::kZero:
+      case ElementKind::kOne: junction(i); return true;
+    }
+    return true;
+  }
+
+  bool storage(int i, int n) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    bool is_c = el.kind == ElementKind::kC;
+    auto H = lower(*el.law);
+    if (!H) return false;
+    if (!symbolic::is_scalar(*H)) {
+      diags_.error("equation-shape", el.law_range, "the energy H of '" + el.name + "' must be a scalar");
+      return false;
+    }
+    bool integral = sets_effort(i, 0) == is_c;  // C imposes effort, I imposes flow
+    StructurePort port{el.name, {}, {}, -1};
+    for (int k = 0; k < n; ++k) {
+      StateVar v;
+      v.x = s_.state(i, k);
+      v.z = realsymbol("dH_" + GiNaC::ex_to<GiNaC::symbol>(v.x).get_name());
+      v.xdot = realsymbol("der_" + GiNaC::ex_to<GiNaC::symbol>(v.x).get_name());
+      v.dH = symbolic::scalar(*H).diff(v.x);  // e = dH/dx (C), f = dH/dp (I)
+      v.element = i;
+      v.component = k;
+      v.unit = el.state->unit;
+      v.initial = std::size_t(k) < el.state->initial.size() ? el.state->initial[std::size_t(k)] : 0.0;
+      v.independent = integral;
+      // Integral: the port takes z and gives x'. Derivative: takes x' and gives
+      // the variable that fixes the state through a constraint of (3).
+      port.in.push_back(integral ? v.z : v.xdot);
+      eq_.states.push_back(v);
+    }
+    eq_.H += symbolic::scalar(*H);
+    int sigma = orientation(g_, i, 0);
+    const auto& e = e_of(i, 0);
+    const auto& f = f_of(i, 0);
+    for (int k = 0; k < n; ++k) {
+      const realsymbol& w = port.in[std::size_t(k)];
+      // C: x' = own flow, e = dH/dx.  I: p' = e, own flow = dH/dp.
+      if (is_c == integral) assign(e[std::size_t(k)], w);
+      else assign(f[std::size_t(k)], sigma * w);
+      port.out.push_back(is_c == integral ? ex(sigma * f[std::size_t(k)]) : ex(e[std::size_t(k)]));
+    }
+    if (integral) storage_ports_.push_back(port);
+    else derivative_ports_.push_back(port);
+    return true;
+  }
+
+  bool resistor(int i, int n) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    ResistorPort r;
+    r.element = i;
+    r.sets_effort = sets_effort(i, 0);
+    r.v = symbols("v_" + symbolic::identifier(el.name), n);
+    int sigma = orientation(g_, i, 0);
+    StructurePort port{el.name, r.v, {}, -1};
+    for (int k = 0; k < n; ++k) {
+      if (r.sets_effort) {
+        assign(e_of(i, 0)[std::size_t(k)], r.v[std::size_t(k)]);
+        port.out.push_back(sigma * f_of(i, 0)[std::size_t(k)]);
+      } else {
+        assign(f_of(i, 0)[std::size_t(k)], sigma * r.v[std::size_t(k)]);
+        port.out.push_back(e_of(i, 0)[std::size_t(k)]);
+      }
+    }
+    eq_.resistors.push_back(r);
+    resistor_ports_.push_back(port);
+    return true;
+  }
+
+  bool external(int i, int n) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    ExternalPort p;
+    p.element = i;
+    p.name = el.name;
+    p.dim = n;
+    p.effort_in = sets_effort(i, 0);
+    const ir::Bond& b = g_.bonds[std::size_t(el.bonds[0])];
+    if (b.effort_unit) p.effort_unit = *b.effort_unit;
+    if (b.flow_unit) p.flow_unit = *b.flow_unit;
+    p.u = symbols("u_" + symbolic::identifier(el.name), n);
+    if (el.kind == ElementKind::kPort) {
+      for (const realsymbol& u : p.u) p.value.push_back(u);
+    } else {
+      auto law = lower(*el.law);
+      if (!law) return false;
+      if (law->rows() != unsigned(n) || law->cols() != 1) {
+        diags_.error("equation-shape", el.law_range,
+                     "the law of '" + el.name + "' has " + std::to_string(law->rows()) + "x" +
+                         std::to_string(law->cols()) + " components, its bond " + std::to_string(n));
+        return false;
+      }
+      for (int k = 0; k < n; ++k) p.value.push_back((*law)(unsigned(k), 0));
+      p.state_modulated = el.law->is_signal() && state_dependent(*el.law);
+    }
+    int sigma = orientation(g_, i, 0);
+    StructurePort port{el.name, p.u, {}, +1};
+    for (int k = 0; k < n; ++k) {
+      if (p.effort_in) {
+        assign(e_of(i, 0)[std::size_t(k)], p.u[std::size_t(k)]);
+        port.out.push_back(sigma * f_of(i, 0)[std::size_t(k)]);
+      } else {
+        assign(f_of(i, 0)[std::size_t(k)], sigma * p.u[std::size_t(k)]);
+        port.out.push_back(e_of(i, 0)[std::size_t(k)]);
+      }
+    }
+    eq_.ports.push_back(p);
+    external_ports_.push_back(port);
+    return true;
+  }
+
+  static bool state_dependent(const ir::Expr& e) {
+    if (e.kind == ir::Expr::Kind::kState) return true;
+    for (const ir::Expr& a : e.args)
+      if (state_dependent(a)) return true;
+    return false;
+  }
+
+  bool two_port(int i, int n) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    if (el.bonds.size() < 2 || el.bonds[1] < 0) return true;
+    auto r = lower(*el.law);
+    if (!r) return false;
+    matrix rm = *r;
+    if (symbolic::is_scalar(rm) && n > 1) {
+      matrix d(static_cast<unsigned>(n), static_cast<unsigned>(n));
+      for (unsigned k = 0; k < unsigned(n); ++k) d(k, k) = rm(0, 0);
+      rm = d;
+    }
+    if (rm.rows() != unsigned(n) || rm.cols() != unsigned(n)) {
+      diags_.error("equation-shape", el.law_range,
+                   "the modulus of '" + el.name + "' must be a scalar or a " + std::to_string(n) + "x" +
+                       std::to_string(n) + " matrix");
+      return false;
+    }
+    matrix e1 = column(e_of(i, 0)), e2 = column(e_of(i, 1));
+    matrix f1 = own_flow(i, 0), f2 = own_flow(i, 1);
+    int s1 = orientation(g_, i, 0), s2 = orientation(g_, i, 1);
+    bool gyrator = ir::is_gyrator(el.kind);
+    bool effort1 = sets_effort(i, 0);
+    auto inverse = [&](const matrix& m) -> std::optional<matrix> {
+      try {
+        return m.inverse();
+      } catch (const std::exception&) {
+        diags_.error("singular-modulus", el.law_range,
+                     "the modulus of '" + el.name + "' is singular, but the causality needs its inverse");
+        return std::nullopt;
+      }
+    };
+    if (!gyrator) {
+      // TF: f2 = r f1, e1 = r^T e2 (power conserving).
+      if (effort1) {
+        assign(e_of(i, 0), rm.transpose().mul(e2));
+        assign(f_of(i, 1), rm.mul(f1).mul_scalar(s2));
+      } else {
+        auto ri = inverse(rm);
+        if (!ri) return false;
+        assign(e_of(i, 1), ri->transpose().mul(e1));
+        assign(f_of(i, 0), ri->mul(f2).mul_scalar(s1));
+      }
+    } else {
+      // GY: e2 = r f1, e1 = r^T f2.
+      if (effort1) {
+        assign(e_of(i, 0), rm.transpose().mul(f2));
+        assign(e_of(i, 1), rm.mul(f1));
+      } else {
+        auto ri = inverse(rm);
+        if (!ri) return false;
+        assign(f_of(i, 1), ri->transpose().mul(e1).mul_scalar(s2));
+        assign(f_of(i, 0), ri->mul(e2).mul_scalar(s1));
+      }
+    }
+    return true;
+  }
+
+  void junction(int i) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    bool zero = el.kind == ElementKind::kZero;
+    // The strong bond: on a 0-junction the one that imposes the effort, on a
+    // 1-junction the one that imposes the flow (the junction sets its effort).
+    int strong = -1;
+    for (int b : el.bonds)
+      if (b >= 0 && c_.sets_effort(g_, b, i) != zero) strong = b;
+    if (strong < 0) return;  // a conflict, reported by causality
+    int n = std::max(el.dim, 1);
+    auto sign = [&](int b) { return g_.bonds[std::size_t(b)].head == i ? 1 : -1; };
+    for (int k = 0; k < n; ++k) {
+      auto& common = zero ? effort_ : flow_;
+      auto& summed = zero ? flow_ : effort_;
+      ex sum = 0;
+      for (int b : el.bonds) {
+        if (b < 0 || b == strong) continue;
+        assign(common[std::size_t(b)][std::size_t(k)], common[std::size_t(strong)][std::size_t(k)]);
+        sum += sign(b) * summed[std::size_t(b)][std::size_t(k)];
+      }
+      assign(summed[std::size_t(strong)][std::size_t(k)], -sign(strong) * sum);
+    }
+  }
+
+  // --- resolution in causal order ---------------------------------------
+
+  bool resolve_structure() {
+    std::size_t n = rhs_.size();
+    std::vector<std::vector<int>> users(n);
+    std::vector<int> pending(n, 0);
+    for (std::size_t v = 0; v < n; ++v) {
+      GiNaC::exset deps;
+      collect_symbols(rhs_[v], deps);
+      for (const ex& d : deps) {
+        auto it = unknown_.find(d);
+        if (it == unknown_.end()) continue;
+        users[std::size_t(it->second)].push_back(int(v));
+        ++pending[v];
+      }
+    }
+    std::deque<int> ready;
+    for (std::size_t v = 0; v < n; ++v)
+      if (pending[v] == 0) ready.push_back(int(v));
+    std::vector<ex> var(n);
+    for (const auto& [sym, id] : unknown_) var[std::size_t(id)] = sym;
+    std::size_t done = 0;
+    while (!ready.empty()) {
+      int v = ready.front();
+      ready.pop_front();
+      ++done;
+      GiNaC::exmap known;
+      GiNaC::exset deps;
+      collect_symbols(rhs_[std::size_t(v)], deps);
+      for (const ex& d : deps)
+        if (auto it = unknown_.find(d); it != unknown_.end()) known[d] = resolved_[it->second];
+      resolved_[v] = rhs_[std::size_t(v)].subs(known).expand();
+      for (int u : users[std::size_t(v)])
+        if (--pending[std::size_t(u)] == 0) ready.push_back(u);
+    }
+    if (done == n) return true;
+    for (std::size_t v = 0; v < n; ++v)
+      if (pending[v] > 0) {
+        diags_.error("singular-junction-structure", {},
+                     "the junction structure of '" + g_.model + "' has a loop of junctions and two-ports "
+                     "through '" + GiNaC::ex_to<GiNaC::symbol>(var[v]).get_name() +
+                     "' that no element closes; its equations are singular")
+            .note("a loop of bonds between junctions needs a storage or resistor on it, or one bond less");
+        return false;
+      }
+    return false;
+  }
+
+  ex structure(const ex& bond_expr) const {
+    GiNaC::exmap m;
+    GiNaC::exset deps;
+    collect_symbols(bond_expr, deps);
+    for (const ex& d : deps)
+      if (auto it = unknown_.find(d); it != unknown_.end()) m[d] = resolved_.at(it->second);
+    return bond_expr.subs(m).expand();
+  }
+
+  std::vector<const StructurePort*> all_ports() const {
+    std::vector<const StructurePort*> out;
+    for (const auto* group : {&storage_ports_, &derivative_ports_, &resistor_ports_, &external_ports_})
+      for (const StructurePort& p : *group) out.push_back(&p);
+    return out;
+  }
+
+  void build_psi() {
+    auto ports = all_ports();
+    std::vector<ex> in;
+    std::vector<std::pair<ex, int>> out;
+    for (const StructurePort* p : ports) {
+      for (std::size_t k = 0; k < p->in.size(); ++k) {
+        in.push_back(p->in[k]);
+        out.emplace_back(structure(p->out[k]), p->sign);
+        eq_.psi_labels.push_back(p->label + (p->in.size() > 1 ? "[" + std::to_string(k) + "]" : ""));
+      }
+    }
+    matrix psi(static_cast<unsigned>(in.size()), unsigned(in.size()));
+    for (unsigned r = 0; r < out.size(); ++r)
+      for (unsigned c = 0; c < in.size(); ++c)
+        psi(r, c) = (out[r].second * out[r].first.diff(GiNaC::ex_to<GiNaC::symbol>(in[c]))).normal();
+    eq_.psi = psi;
+  }
+
+  // --- closing the ports: explicit equations or the DAE -----------------
+
+  /// The law of resistor `r` applied to its input: its output values, or
+  /// nullopt when the law has to be solved for the output and is not
+  /// linear in it.
+  std::optional<std::vector<ex>> resistor_output(const ResistorPort& r, const std::vector<ex>& input) {
+    const ir::Element& el = g_.elements[std::size_t(r.element)];
+    int n = int(r.v.size());
+    bool law_gives_effort = el.law_kind == ir::LawKind::kEffort;
+    // The law in its own port symbols, then the input substituted.
+    std::vector<realsymbol> pe = symbols("pe", n), pf = symbols("pf", n);
+    symbolic::LowerContext cx;
+    cx.symbols = &s_;
+    cx.port = [&](int, bool effort) { return column(effort ? pe : pf); };
+    symbolic::Lowered law = symbolic::lower(*el.law, cx);
+    if (!law.value || law.value->rows() != unsigned(n) || law.value->cols() != 1) {
+      diags_.error("equation-shape", el.law_range,
+                   law.value ? "the law of '" + el.name + "' must have " + std::to_string(n) + " components"
+                             : law.error);
+      failed_ = true;
+      return std::nullopt;
+    }
+    // The resistor receives the flow when it sets the effort.
+    const std::vector<realsymbol>& own_in = r.sets_effort ? pf : pe;
+    const std::vector<realsymbol>& own_out = r.sets_effort ? pe : pf;
+    GiNaC::exmap bind;
+    for (int k = 0; k < n; ++k) bind[own_in[std::size_t(k)]] = input[std::size_t(k)];
+    std::vector<ex> out;
+    if (law_gives_effort == r.sets_effort) {
+      for (int k = 0; k < n; ++k) out.push_back((*law.value)(unsigned(k), 0).subs(bind));
+      return out;
+    }
+    // Invert: solve law(out) = in for out, which must enter linearly.
+    GiNaC::lst eqs, unknowns;
+    for (int k = 0; k < n; ++k) {
+      eqs.append((*law.value)(unsigned(k), 0) == own_in[std::size_t(k)]);
+      unknowns.append(own_out[std::size_t(k)]);
+    }
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        if ((*law.value)(unsigned(k), 0).expand().degree(own_out[std::size_t(j)]) > 1) return std::nullopt;
+    ex sol;
+    try {
+      sol = GiNaC::lsolve(eqs, unknowns);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (sol.nops() != unsigned(n)) return std::nullopt;
+    SymbolIndex unknown_out;
+    for (const realsymbol& o : own_out) unknown_out.emplace(o, 0);
+    for (int k = 0; k < n; ++k) {
+      ex value = sol.op(unsigned(k)).rhs().subs(bind);
+      if (depends_on_any(value, unknown_out)) return std::nullopt;
+      out.push_back(value.normal());
+    }
+    return out;
+  }
+
+  void close() {
+    GiNaC::exmap closing;  // z -> dH/dx, u -> source law, v -> resistor law
+    for (const StateVar& v : eq_.states)
+      if (v.independent) closing[v.z] = v.dH;
+    for (const ExternalPort& p : eq_.ports)
+      for (std::size_t k = 0; k < p.u.size(); ++k) closing[p.u[k]] = p.value[k];
+
+    // Resistors close in dependency order: one whose input (through the
+    // structure) needs another resistor's output waits for it. SCAP's loop
+    // resistors, and any still on a cycle, are torn.
+    std::vector<bool> torn(eq_.resistors.size(), false), closed(eq_.resistors.size(), false);
+    for (const Causality::AlgebraicLoop& loop : c_.algebraic_loops)
+      for (std::size_t r = 0; r < eq_.resistors.size(); ++r)
+        if (eq_.resistors[r].element == loop.resistor) torn[r] = true;
+    SymbolIndex open_v;
+    for (std::size_t r = 0; r < eq_.resistors.size(); ++r)
+      if (!torn[r])
+        for (const realsymbol& v : eq_.resistors[r].v) open_v.emplace(v, int(r));
+    std::vector<std::vector<ex>> inputs(eq_.resistors.size());
+    for (std::size_t r = 0; r < eq_.resistors.size(); ++r)
+      for (const ex& o : resistor_ports_[r].out) inputs[r].push_back(structure(o));
+
+    std::size_t remaining = eq_.resistors.size();
+    while (remaining > 0) {
+      bool progress = false;
+      for (std::size_t r = 0; r < eq_.resistors.size(); ++r) {
+        if (closed[r]) continue;
+        bool waits = false;
+        if (!torn[r])
+          for (const ex& in : inputs[r])
+            for (auto it = in.preorder_begin(); it != in.preorder_end(); ++it)
+              if (auto f = open_v.find(*it); f != open_v.end() && std::size_t(f->second) != r) waits = true;
+        if (waits) continue;
+        close_resistor(r, inputs[r], torn[r], closing, open_v);
+        closed[r] = true;
+        --remaining;
+        progress = true;
+      }
+      if (!progress) {
+        // A cycle of resistors SCAP did not name: tear the first open one.
+        for (std::size_t r = 0; r < eq_.resistors.size(); ++r)
+          if (!closed[r]) {
+            torn[r] = true;
+            break;
+          }
+      }
+    }
+
+    // States in order: independent ones from the storage ports, dependent ones
+    // get their derivative unknown.
+    std::size_t next_integral = 0;
+    std::vector<ex> integral_rhs;
+    for (const StructurePort& p : storage_ports_)
+      for (const ex& o : p.out) integral_rhs.push_back(final_value(o, closing));
+    for (const StateVar& v : eq_.states) eq_.xdot.push_back(v.independent ? integral_rhs[next_integral++] : ex(v.xdot));
+
+    // Constraints of the dependent states: dH/dx_d = what the graph imposes.
+    std::size_t d = 0;
+    for (const StateVar& v : eq_.states) {
+      if (v.independent) continue;
+      const StructurePort& p = derivative_ports_[d];
+      std::size_t k = std::size_t(v.component);
+      eq_.residuals.push_back((v.dH - final_value(p.out[k], closing)).normal());
+      eq_.residual_reasons.push_back("'" + g_.elements[std::size_t(v.element)].name +
+                                     "' is in derivative causality: its state follows the others");
+      if (k + 1 == p.out.size()) ++d;
+    }
+
+    for (ExternalPort& p : eq_.ports) {
+      const StructurePort& sp = external_ports_[std::size_t(&p - eq_.ports.data())];
+      p.power = 0;
+      for (std::size_t k = 0; k < sp.out.size(); ++k) {
+        p.y.push_back(final_value(sp.out[k], closing));
+        p.power += p.value[k] * p.y.back();
+      }
+      p.power = p.power.normal();
+    }
+    eq_.dissipated_power = 0;
+    for (ResistorPort& r : eq_.resistors) {
+      const StructurePort& sp = resistor_ports_[std::size_t(&r - eq_.resistors.data())];
+      for (std::size_t k = 0; k < r.v.size(); ++k) {
+        ex in = final_value(sp.out[k], closing);
+        ex out = final_value(r.v[k], closing);
+        r.e.push_back(r.sets_effort ? out : in);
+        r.f.push_back(r.sets_effort ? in : out);
+        eq_.dissipated_power += r.e.back() * r.f.back();
+      }
+    }
+    eq_.dissipated_power = eq_.dissipated_power.normal();
+  }
+
+  void close_resistor(std::size_t r, const std::vector<ex>& input, bool tear, GiNaC::exmap& closing,
+                      SymbolIndex& open_v) {
+    ResistorPort& rp = eq_.resistors[r];
+    // An input that depends on the resistor's own output is a loop too.
+    SymbolIndex own;
+    for (const realsymbol& v : rp.v) own.emplace(v, 0);
+    for (const ex& i : input)
+      if (depends_on_any(i, own)) tear = true;
+    std::vector<ex> in;
+    for (const ex& i : input) in.push_back(i.subs(closing).expand());
+    if (!tear) {
+      if (auto out = resistor_output(rp, in)) {
+        for (std::size_t k = 0; k < rp.v.size(); ++k) {
+          closing[rp.v[k]] = (*out)[k];
+          open_v.erase(rp.v[k]);
+        }
+        resubstitute(rp, closing);
+        return;
+      }
+      if (failed_) return;
+    }
+    // Torn: the output is an unknown of (3), the law a residual.
+    rp.torn = true;
+    const ir::Element& el = g_.elements[std::size_t(rp.element)];
+    std::vector<ex> v_as_ex(rp.v.begin(), rp.v.end());
+    bool law_gives_output = (el.law_kind == ir::LawKind::kEffort) == rp.sets_effort;
+    ResistorPort swapped = rp;
+    swapped.sets_effort = !rp.sets_effort;
+    // law(input) - output, or law(output) - input when written the other way.
+    auto law = law_gives_output ? resistor_output(rp, in) : resistor_output(swapped, v_as_ex);
+    if (!law) return;
+    for (std::size_t k = 0; k < rp.v.size(); ++k) {
+      eq_.w.push_back(rp.v[k]);
+      open_v.erase(rp.v[k]);
+      ex residual = law_gives_output ? ex(rp.v[k]) - (*law)[k] : in[k] - (*law)[k];
+      eq_.residuals.push_back(residual);
+      eq_.residual_reasons.push_back(
+          (tear ? "'" + el.name + "' closes an algebraic loop"
+                : "the law of '" + el.name + "' cannot be inverted symbolically for the causality it gets") +
+          ": its " + (rp.sets_effort ? "effort" : "flow") + " is an algebraic unknown");
+    }
+  }
+
+  void resubstitute(const ResistorPort& rp, GiNaC::exmap& closing) {
+    GiNaC::exmap m;
+    for (const realsymbol& v : rp.v) m[v] = closing[v];
+    for (auto& [sym, value] : closing) value = value.subs(m);
+    for (ex& r : eq_.residuals) r = r.subs(m);
+  }
+
+  ex final_value(const ex& bond_expr, const GiNaC::exmap& closing) const {
+    return structure(bond_expr).subs(closing).normal();
+  }
+
+  void ph_form() {
+    if (!derivative_ports_.empty()) {
+      eq_.ph_missing_reason = "storage in derivative causality";
+      return;
+    }
+    // Linear resistors v = K r_in (K independent of port variables).
+    std::size_t nz = 0, nv = 0, nu = 0;
+    for (const auto& p : storage_ports_) nz += p.in.size();
+    for (const auto& p : resistor_ports_) nv += p.in.size();
+    for (const auto& p : external_ports_) nu += p.in.size();
+    matrix K(static_cast<unsigned>(nv), static_cast<unsigned>(nv));
+    std::size_t row = 0;
+    for (std::size_t r = 0; r < eq_.resistors.size(); ++r) {
+      std::size_t n = eq_.resistors[r].v.size();
+      std::vector<realsymbol> probe = symbols("probe", int(n));
+      std::vector<ex> probe_ex(probe.begin(), probe.end());
+      ResistorPort rp = eq_.resistors[r];
+      rp.torn = false;
+      auto out = resistor_output(rp, probe_ex);
+      if (!out) {
+        eq_.ph_missing_reason = "the law of '" + g_.elements[std::size_t(rp.element)].name + "' is not linear";
+        return;
+      }
+      SymbolIndex probes;
+      GiNaC::exmap at_origin;
+      for (const realsymbol& p : probe) {
+        probes.emplace(p, 0);
+        at_origin[p] = 0;
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        ex o = (*out)[k].expand();
+        for (std::size_t j = 0; j < n; ++j) {
+          ex kj = o.diff(probe[j]);
+          if (depends_on_any(kj, probes) || !o.subs(at_origin).is_zero()) {
+            eq_.ph_missing_reason =
+                "the law of '" + g_.elements[std::size_t(rp.element)].name + "' is not linear through the origin";
+            return;
+          }
+          K(unsigned(row + k), unsigned(row + j)) = kj;
+        }
+      }
+      row += n;
+    }
+    // Phi blocks (without the power signs of psi): outputs x', r_in, y.
+    auto block = [&](const std::vector<StructurePort>& outs, const std::vector<StructurePort>& ins) {
+      std::size_t rows = 0, cols = 0;
+      for (const auto& p : outs) rows += p.out.size();
+      for (const auto& p : ins) cols += p.in.size();
+      matrix m(static_cast<unsigned>(rows), static_cast<unsigned>(cols));
+      std::size_t r = 0;
+      for (const auto& po : outs)
+        for (const ex& o : po.out) {
+          ex s = structure(o);
+          std::size_t c = 0;
+          for (const auto& pi : ins)
+            for (const realsymbol& in : pi.in) m(unsigned(r), unsigned(c++)) = s.diff(in).normal();
+          ++r;
+        }
+      return m;
+    };
+    matrix Axz = block(storage_ports_, storage_ports_), Axv = block(storage_ports_, resistor_ports_),
+           Axu = block(storage_ports_, external_ports_);
+    matrix Avz = block(resistor_ports_, storage_ports_), Avv = block(resistor_ports_, resistor_ports_),
+           Avu = block(resistor_ports_, external_ports_);
+    matrix Ayz = block(external_ports_, storage_ports_), Ayv = block(external_ports_, resistor_ports_),
+           Ayu = block(external_ports_, external_ports_);
+    matrix Q(static_cast<unsigned>(nv), static_cast<unsigned>(nz));
+    matrix T(static_cast<unsigned>(nv), static_cast<unsigned>(nu));
+    if (nv > 0) {
+      // v = K (Avz z + Avv v + Avu u)  =>  (I - K Avv) v = K Avz z + K Avu u.
+      matrix I(static_cast<unsigned>(nv), static_cast<unsigned>(nv));
+      for (unsigned k = 0; k < nv; ++k) I(k, k) = 1;
+      matrix lhs = I.sub(K.mul(Avv));
+      try {
+        matrix inv = lhs.inverse();
+        Q = inv.mul(K).mul(Avz);
+        T = inv.mul(K).mul(Avu);
+      } catch (const std::exception&) {
+        eq_.ph_missing_reason = "the resistive loop cannot be solved";
+        return;
+      }
+    }
+    auto simplify = [](matrix m) {
+      for (unsigned r = 0; r < m.rows(); ++r)
+        for (unsigned c = 0; c < m.cols(); ++c) m(r, c) = m(r, c).normal();
+      return m;
+    };
+    matrix A = nv ? Axz.add(Axv.mul(Q)) : Axz, B = nv ? Axu.add(Axv.mul(T)) : Axu;
+    matrix C = nv ? Ayz.add(Ayv.mul(Q)) : Ayz, D = nv ? Ayu.add(Ayv.mul(T)) : Ayu;
+    PhForm ph;
+    ph.J = simplify(A.sub(A.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
+    ph.R = simplify(A.add(A.transpose()).mul_scalar(GiNaC::numeric(-1, 2)));
+    ph.G = simplify(B.add(C.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
+    ph.P = simplify(C.transpose().sub(B).mul_scalar(GiNaC::numeric(1, 2)));
+    ph.M = simplify(D.sub(D.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
+    ph.S = simplify(D.add(D.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
+    eq_.ph = ph;
+  }
+
+  const ir::Graph& g_;
+  const Causality& c_;
+  const symbolic::Symbols& s_;
+  DiagnosticEngine& diags_;
+  Equations eq_;
+  bool failed_ = false;
+
+  std::vector<std::vector<realsymbol>> effort_, flow_;  // per bond, per component
+  SymbolIndex unknown_;                                 // bond variable -> id
+  std::vector<ex> rhs_;                                 // id -> assigned expression
+  std::map<int, ex> resolved_;                          // id -> in [z; x_d'; v; u]
+  std::vector<StructurePort> storage_ports_, derivative_ports_, resistor_ports_, external_ports_;
+};
+
+}  // namespace
+
+std::optional<Equations> derive_equations(const ir::Graph& graph, const Causality& causality,
+                                          const symbolic::Symbols& symbols, DiagnosticEngine& diags) {
+  return Deriver(graph, causality, symbols, diags).run();
+}
+
+}  // namespace bondc::equations

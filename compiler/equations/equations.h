@@ -1,0 +1,124 @@
+#pragma once
+/// @file
+/// Derivation of a model's equations from its causal bond graph.
+///
+/// The junction structure (junctions, TF, GY, MTF, MGY) is linear in the
+/// port variables of the elements around it. With every storage output
+/// (co-energy z = dH/dx), resistor output v_R and external input u kept as a
+/// symbol, each bond variable resolves, in causal order, to a linear
+/// combination of those symbols with coefficients that may depend on states,
+/// inputs and t (modulation). That map is the Dirac structure
+///
+///   [ x' ; r_in ; y ] = Phi(x, t) [ z ; v_R ; u ]                      (1)
+///
+/// from which the passivity check reads power continuity, and in which
+/// closing the resistive ports with linear laws gives the port-Hamiltonian
+/// form (van der Schaft and Jeltsema 2014, sec. 4.1):
+///
+///   x' = (J - R) dH/dx + (G - P) u,   y = (G + P)^T dH/dx + (M + S) u.    (2)
+///
+/// Closing every port with its law (z = dH/dx, v_R = phi(r_in), u = source
+/// law) gives the explicit equations x' = f(t, x, u). Storage in derivative
+/// causality and resistors that close an algebraic loop (or whose law cannot
+/// be inverted symbolically) leave a DAE instead:
+///
+///   x' = f(t, x, x_d', w, u),   0 = g(t, x, x_d', w, u),                  (3)
+///
+/// with the derivatives x_d' of the dependent states and the torn loop
+/// variables w as the algebraic unknowns.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "analysis/causality.h"
+#include "ir/graph.h"
+#include "support/diagnostics.h"
+#include "symbolic/symbols.h"
+
+namespace bondc::equations {
+
+/// One scalar state component.
+struct StateVar {
+  GiNaC::realsymbol x;   ///< the state ("spring_x")
+  GiNaC::realsymbol z;   ///< its co-energy dH/dx as a symbol ("dH_spring_x")
+  GiNaC::ex dH;          ///< dH/dx, differentiated symbolically
+  int element = -1;
+  int component = 0;
+  Unit unit;
+  double initial = 0.0;  ///< SI
+  /// False for storage in derivative causality: the state then follows
+  /// the others through a constraint of (3).
+  bool independent = true;
+  GiNaC::realsymbol xdot;  ///< the derivative, as an unknown of (3) (dependent states)
+};
+
+/// A source or a top-level port: where the environment supplies energy.
+struct ExternalPort {
+  int element = -1;
+  std::string name;
+  int dim = 1;
+  /// True when the environment imposes the effort (Se, a port receiving
+  /// effort); the conjugate output y is then the flow.
+  bool effort_in = true;
+  std::vector<GiNaC::realsymbol> u;  ///< the imposed variable in (1), one per component
+  std::vector<GiNaC::ex> value;      ///< its value: the source law, or u itself for a port
+  std::vector<GiNaC::ex> y;          ///< the conjugate variable, explicit
+  GiNaC::ex power;                   ///< power supplied to the model, u^T y, explicit
+  Unit effort_unit, flow_unit;
+  /// For sources: whether the law depends on states (an internal feedback,
+  /// which the passivity check flags); ports never do.
+  bool state_modulated = false;
+};
+
+struct ResistorPort {
+  int element = -1;
+  bool sets_effort = true;  ///< the resistor imposes the effort (receives the flow)
+  /// True when its output is an algebraic unknown of (3): it closes an
+  /// algebraic loop, or its law could not be inverted symbolically.
+  bool torn = false;
+  std::vector<GiNaC::realsymbol> v;  ///< its output in (1), one per component
+  std::vector<GiNaC::ex> e, f;       ///< its port effort and flow, explicit (power into it: e^T f)
+};
+
+/// The port-Hamiltonian form (2) when every resistor law is linear.
+struct PhForm {
+  GiNaC::matrix J, R, G, P, M, S;
+};
+
+struct Equations {
+  std::string model;
+  std::vector<StateVar> states;
+  GiNaC::ex H;  ///< total stored energy
+  std::vector<ExternalPort> ports;
+  std::vector<ResistorPort> resistors;
+
+  /// Explicit right-hand sides, one per state; for a dependent state its
+  /// derivative unknown `xdot`.
+  std::vector<GiNaC::ex> xdot;
+  /// Algebraic unknowns of (3) besides the dependent states' derivatives.
+  std::vector<GiNaC::realsymbol> w;
+  /// Residuals 0 = g of (3), with the reason for each.
+  std::vector<GiNaC::ex> residuals;
+  std::vector<std::string> residual_reasons;
+  bool is_dae() const { return !residuals.empty(); }
+
+  GiNaC::ex dissipated_power;  ///< sum of e^T f over resistors, explicit
+
+  /// The Dirac structure (1), sign-adjusted so that power continuity means
+  /// Psi + Psi^T = 0: rows and columns are [z ; v_R ; u] in that order.
+  GiNaC::matrix psi;
+  std::vector<std::string> psi_labels;
+
+  std::optional<PhForm> ph;  ///< nullopt when a resistor law is nonlinear
+  std::string ph_missing_reason;
+};
+
+/// Derives the equations of a causally complete graph. Problems (a law with
+/// the wrong shape, ...) are reported as errors; returns nullopt then.
+std::optional<Equations> derive_equations(const ir::Graph& graph, const Causality& causality,
+                                          const symbolic::Symbols& symbols, DiagnosticEngine& diags);
+
+}  // namespace bondc::equations
