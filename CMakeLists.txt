@@ -36,8 +36,9 @@ if(BONDC_BUILD_TESTS)
 endif()
 
 add_subdirectory(compiler)
-# Robot runtime and Simbody validation (issue 4) plug in when present.
-foreach(dir runtime validation)
+# Robot runtime, Simbody validation (issue 4) and dexterity analysis (issue 7)
+# plug in when present.
+foreach(dir runtime validation dexterity)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
