@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "emit/json.h"
+#include "symbolic/canonical.h"
 
 namespace bondc {
 namespace {
@@ -11,11 +12,7 @@ using equations::Equations;
 using equations::ExternalPort;
 using equations::StateVar;
 
-std::string str(const GiNaC::ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
+std::string str(const GiNaC::ex& e) { return symbolic::canonical_string(e); }
 
 std::string name_of(const GiNaC::ex& sym) { return GiNaC::ex_to<GiNaC::symbol>(sym).get_name(); }
 
@@ -23,7 +20,7 @@ std::string matrix_text(const GiNaC::matrix& m, const std::string& indent) {
   std::ostringstream s;
   for (unsigned r = 0; r < m.rows(); ++r) {
     s << indent << "[ ";
-    for (unsigned c = 0; c < m.cols(); ++c) s << (c ? ", " : "") << m(r, c);
+    for (unsigned c = 0; c < m.cols(); ++c) s << (c ? ", " : "") << str(m(r, c));
     s << " ]\n";
   }
   return s.str();
@@ -50,11 +47,11 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
   out << "state x (co-energy dH/dx):\n";
   for (const StateVar& v : eq.states)
     out << "  " << name_of(v.x) << " [" << v.unit.str() << "] = " << v.initial
-        << (v.independent ? "" : "  (dependent: derivative causality)") << "    dH/dx = " << v.dH << "\n";
-  out << "\nH = " << eq.H << "\n\nexternal ports (u imposed by the environment, y its conjugate):\n";
+        << (v.independent ? "" : "  (dependent: derivative causality)") << "    dH/dx = " << str(v.dH) << "\n";
+  out << "\nH = " << str(eq.H) << "\n\nexternal ports (u imposed by the environment, y its conjugate):\n";
   for (const ExternalPort& p : eq.ports) {
     out << "  " << p.name << ": u = " << list(p.u) << " (" << (p.effort_in ? "effort" : "flow") << ") = ";
-    for (std::size_t k = 0; k < p.value.size(); ++k) out << (k ? ", " : "") << p.value[k];
+    for (std::size_t k = 0; k < p.value.size(); ++k) out << (k ? ", " : "") << str(p.value[k]);
     out << "\n";
   }
   if (eq.ph) {
@@ -68,7 +65,7 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
   }
   out << "\n" << (eq.is_dae() ? "DAE" : "explicit equations") << ":\n";
   for (std::size_t i = 0; i < eq.states.size(); ++i)
-    if (eq.states[i].independent) out << "  der(" << name_of(eq.states[i].x) << ") = " << eq.xdot[i] << "\n";
+    if (eq.states[i].independent) out << "  der(" << name_of(eq.states[i].x) << ") = " << str(eq.xdot[i]) << "\n";
   if (eq.is_dae()) {
     out << "  algebraic unknowns: ";
     std::string sep;
@@ -83,15 +80,15 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
     }
     out << "\n";
     for (std::size_t i = 0; i < eq.residuals.size(); ++i)
-      out << "  0 = " << eq.residuals[i] << "    // " << eq.residual_reasons[i] << "\n";
+      out << "  0 = " << str(eq.residuals[i]) << "    // " << eq.residual_reasons[i] << "\n";
   }
   out << "\noutputs:\n";
   for (const ExternalPort& p : eq.ports)
     for (std::size_t k = 0; k < p.y.size(); ++k)
-      out << "  y_" << name_of(p.u[k]).substr(2) << " = " << p.y[k] << "\n";
+      out << "  y_" << name_of(p.u[k]).substr(2) << " = " << str(p.y[k]) << "\n";
   out << "\nsupplied power:\n";
-  for (const ExternalPort& p : eq.ports) out << "  " << p.name << ": " << p.power << "\n";
-  out << "dissipated power: " << eq.dissipated_power << "\n";
+  for (const ExternalPort& p : eq.ports) out << "  " << p.name << ": " << str(p.power) << "\n";
+  out << "dissipated power: " << str(eq.dissipated_power) << "\n";
   (void)g;
 }
 

@@ -415,7 +415,7 @@ class Deriver {
     matrix psi(static_cast<unsigned>(in.size()), unsigned(in.size()));
     for (unsigned r = 0; r < out.size(); ++r)
       for (unsigned c = 0; c < in.size(); ++c)
-        psi(r, c) = (out[r].second * out[r].first.diff(GiNaC::ex_to<GiNaC::symbol>(in[c]))).normal();
+        psi(r, c) = (out[r].second * out[r].first.diff(GiNaC::ex_to<GiNaC::symbol>(in[c]))).expand();
     eq_.psi = psi;
   }
 
@@ -472,7 +472,7 @@ class Deriver {
     for (int k = 0; k < n; ++k) {
       ex value = sol.op(unsigned(k)).rhs().subs(bind);
       if (depends_on_any(value, unknown_out)) return std::nullopt;
-      out.push_back(value.normal());
+      out.push_back(value.expand());
     }
     return out;
   }
@@ -539,7 +539,7 @@ class Deriver {
       if (v.independent) continue;
       const StructurePort& p = derivative_ports_[d];
       std::size_t k = std::size_t(v.component);
-      eq_.residuals.push_back((v.dH - final_value(p.out[k], closing)).normal());
+      eq_.residuals.push_back((v.dH - final_value(p.out[k], closing)).expand());
       eq_.residual_reasons.push_back("'" + g_.elements[std::size_t(v.element)].name +
                                      "' is in derivative causality: its state follows the others");
       if (k + 1 == p.out.size()) ++d;
@@ -552,7 +552,7 @@ class Deriver {
         p.y.push_back(final_value(sp.out[k], closing));
         p.power += p.value[k] * p.y.back();
       }
-      p.power = p.power.normal();
+      p.power = p.power.expand();
     }
     eq_.dissipated_power = 0;
     for (ResistorPort& r : eq_.resistors) {
@@ -565,7 +565,7 @@ class Deriver {
         eq_.dissipated_power += r.e.back() * r.f.back();
       }
     }
-    eq_.dissipated_power = eq_.dissipated_power.normal();
+    eq_.dissipated_power = eq_.dissipated_power.expand();
   }
 
   void close_resistor(std::size_t r, const std::vector<ex>& input, bool tear, GiNaC::exmap& closing,
@@ -619,7 +619,7 @@ class Deriver {
   }
 
   ex final_value(const ex& bond_expr, const GiNaC::exmap& closing) const {
-    return structure(bond_expr).subs(closing).normal();
+    return structure(bond_expr).subs(closing).expand();
   }
 
   void ph_form() {
@@ -677,7 +677,7 @@ class Deriver {
           ex s = structure(o);
           std::size_t c = 0;
           for (const auto& pi : ins)
-            for (const realsymbol& in : pi.in) m(unsigned(r), unsigned(c++)) = s.diff(in).normal();
+            for (const realsymbol& in : pi.in) m(unsigned(r), unsigned(c++)) = s.diff(in).expand();
           ++r;
         }
       return m;
@@ -706,7 +706,7 @@ class Deriver {
     }
     auto simplify = [](matrix m) {
       for (unsigned r = 0; r < m.rows(); ++r)
-        for (unsigned c = 0; c < m.cols(); ++c) m(r, c) = m(r, c).normal();
+        for (unsigned c = 0; c < m.cols(); ++c) m(r, c) = m(r, c).expand();
       return m;
     };
     matrix A = nv ? Axz.add(Axv.mul(Q)) : Axz, B = nv ? Axu.add(Axv.mul(T)) : Axu;

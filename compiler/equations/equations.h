@@ -100,7 +100,11 @@ struct Equations {
   std::vector<GiNaC::ex> xdot;
   /// Algebraic unknowns of (3) besides the dependent states' derivatives.
   std::vector<GiNaC::realsymbol> w;
-  /// Residuals 0 = g of (3), with the reason for each.
+  /// Residuals 0 = g of (3), with the reason for each: first one per
+  /// algebraic unknown in `w` (in its order), then one per dependent state
+  /// (in state order). Expressions are kept expanded (not normal()): GiNaC's
+  /// rational normal form depends on its hash order, which varies between
+  /// runs, and bondc's outputs must not.
   std::vector<GiNaC::ex> residuals;
   std::vector<std::string> residual_reasons;
   bool is_dae() const { return !residuals.empty(); }

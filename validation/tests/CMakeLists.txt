@@ -45,7 +45,7 @@ bondc_robot_test(robot_cvode_free_motion_test SOURCES cvode_free_motion_test.cpp
                       SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 # No gtest_main here: the binary replaces the global operator new.
 add_executable(robot_no_allocation_test no_allocation_test.cpp)
-target_link_libraries(robot_no_allocation_test PRIVATE bondc::generated_robots GTest::gtest)
+target_link_libraries(robot_no_allocation_test PRIVATE bondc::generated_robots bondc::allocation_counter GTest::gtest)
 bondc_target_warnings(robot_no_allocation_test)
 gtest_discover_tests(robot_no_allocation_test PROPERTIES LABELS robot)
 

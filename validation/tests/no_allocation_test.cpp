@@ -1,42 +1,12 @@
 // The generated robot code and the runtime's real-time parts never allocate:
-// this binary replaces the global operator new and counts calls around them.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// the allocation counter (tests/support) counts operator new calls around them.
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.h"
 #include "bondc/control/joint_pd_gravity.h"
 #include "bondc/spatial.h"
 #include "robots.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-
-// Out of line so that, once operator new and delete are inlined into their
-// callers, g++ does not pair a new-expression with free() and warn
-// (-Wmismatched-new-delete); the memory is malloc'ed and free'd consistently.
-[[gnu::noinline]] void* acquire(std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (void* p = acquire(size)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return acquire(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return acquire(size); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
 
 namespace bondc::test {
 namespace {
@@ -63,18 +33,18 @@ TEST(NoAllocation, GeneratedRobotCode) {
   const auto v2 = planar3.symmetric(1.0);
   const auto q3 = planar2.configuration();
   const auto v3 = planar2.symmetric(1.0);
-  const long before = g_allocations.load();
+  const long before = testing::allocation_count();
   exercise<Iiwa14>(q1, v1);
   exercise<Planar3R>(q2, v2);
   exercise<Planar2Link>(q3, v3);
   const auto poses = bondc::robots::iiwa14::link_poses(q1);
   g_sink = g_sink + poses.back().p.sum();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing::allocation_count() - before, 0);
 }
 
 TEST(NoAllocation, SpatialAlgebraAndController) {
   spatial::Twist xi{Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(0.4, 0.5, -0.6)};
-  const long before = g_allocations.load();
+  const long before = testing::allocation_count();
   const spatial::SE3 H = spatial::exp_se3(xi);
   const spatial::Twist back = spatial::log_se3(H);
   const spatial::Matrix6 ad = spatial::adjoint(H) * spatial::adjoint_inverse(H);
@@ -88,16 +58,16 @@ TEST(NoAllocation, SpatialAlgebraAndController) {
   pd.step(0.0, iiwa::Vector::Constant(0.1), iiwa::Vector::Zero(), tau);
   g_sink = g_sink + back.v.sum() + ad.sum() + quat.w + w.f.sum() + moved.w.sum() + tau.sum() +
            spatial::log_so3(spatial::exp_so3(xi.w)).sum() + spatial::unskew(spatial::skew(xi.v)).sum();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing::allocation_count() - before, 0);
 }
 
 // The counter works: a heap allocation is seen.
 TEST(NoAllocation, CounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = testing::allocation_count();
   auto* p = new double(1.0);
   g_sink = g_sink + *p;
   delete p;
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(testing::allocation_count() - before, 1);
 }
 
 }  // namespace

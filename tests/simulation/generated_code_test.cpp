@@ -1,0 +1,113 @@
+// The bundled models' generated code: up to date with the compiler, and free
+// of heap allocation in every function a simulator or controller calls.
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.h"
+#include "dc_motor.h"
+#include "hierarchical.h"
+#include "mass_spring_damper.h"
+#include "planar_mass.h"
+#include "quarter_car.h"
+#include "rc_circuit.h"
+#include "resistor_network.h"
+#include "rigid_inertias.h"
+#include "rlc_series.h"
+#include "two_tanks.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Regenerates every bundled model into a scratch directory and compares:
+// generated/models must be what this compiler writes.
+TEST(GeneratedCode, IsUpToDate) {
+  const fs::path scratch = fs::temp_directory_path() / ("bondc_generated_" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  int models = 0;
+  for (const auto& entry : fs::directory_iterator("models/bondgraphs")) {
+    if (entry.path().extension() != ".bg") continue;
+    ++models;
+    const std::string rel = "models/bondgraphs/" + entry.path().filename().string();
+    const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    for (const char* ext : {".h", ".cpp"}) {
+      const std::string file = entry.path().stem().string() + ext;
+      EXPECT_TRUE(slurp(scratch / file) == slurp(fs::path("generated/models") / file))
+          << "generated/models/" << file << " is stale: run "
+          << "`cmake --build build --target bondc_regenerate_models`";
+    }
+  }
+  fs::remove_all(scratch);
+  EXPECT_GE(models, 10);
+}
+
+volatile double g_sink = 0.0;
+
+template <class Model>
+long allocations_in_hot_path() {
+  Model m;
+  const typename Model::State x = Model::initial_state();
+  typename Model::Input u = Model::Input::Constant(0.5);
+  typename Model::Output y, e, f;
+  typename Model::PortPowers p;
+  const long before = bondc::testing::allocation_count();
+  double s = m.hamiltonian(0.1, x, u);
+  if constexpr (Model::kIsDae) {
+    typename Model::Residual r;
+    typename Model::Algebraic w = Model::Algebraic::Zero();
+    const typename Model::State xdot = Model::State::Zero();
+    m.residual(0.1, x, xdot, w, u, r);
+    m.outputs(0.1, x, xdot, w, u, y);
+    m.port_variables(0.1, x, xdot, w, u, e, f);
+    m.port_powers(0.1, x, xdot, w, u, p);
+    s += r.sum() + m.dissipated_power(0.1, x, xdot, w, u);
+  } else {
+    typename Model::State xdot;
+    m.derivatives(0.1, x, u, xdot);
+    m.outputs(0.1, x, u, y);
+    m.port_variables(0.1, x, u, e, f);
+    m.port_powers(0.1, x, u, p);
+    s += xdot.sum() + m.dissipated_power(0.1, x, u);
+  }
+  g_sink = g_sink + s + y.sum() + e.sum() + f.sum() + p.sum();
+  return bondc::testing::allocation_count() - before;
+}
+
+TEST(GeneratedCode, HotPathsDoNotAllocate) {
+  using namespace bondc::models;
+  EXPECT_EQ(allocations_in_hot_path<DcMotor>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<TwoMassChain>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<MassSpringDamper>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<PlanarMass>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<QuarterCar>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<RcCircuit>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<ResistorNetwork>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<RigidInertias>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<RlcSeries>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<TwoTanks>(), 0);
+}
+
+TEST(GeneratedCode, AllocationCounterSeesAllocations) {
+  const long before = bondc::testing::allocation_count();
+  auto* p = new double(1.0);
+  g_sink = g_sink + *p;
+  delete p;
+  EXPECT_EQ(bondc::testing::allocation_count() - before, 1);
+}
+
+}  // namespace
