@@ -29,8 +29,9 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC)
 bondc_target_warnings(bondc_frontend)
 
-add_executable(bondc driver/main.cpp)
-target_link_libraries(bondc PRIVATE bondc_frontend)
+# analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).
+add_executable(bondc driver/main.cpp driver/analyze_command.cpp)
+target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity)
 bondc_target_warnings(bondc)
 
 # URDF import and robot code generation (bondc-robotgen).

@@ -15,11 +15,16 @@ add_library(bondc_dexterity STATIC
   src/joint_coordinates_file.cpp
   src/task_hierarchy.cpp
   src/tasks_file.cpp
-  src/configuration_analysis.cpp)
+  src/configuration_analysis.cpp
+  src/report.cpp
+  src/trajectory_file.cpp
+  src/plot.cpp)
 add_library(bondc::dexterity ALIAS bondc_dexterity)
 target_include_directories(bondc_dexterity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # support/ (source manager, diagnostics, spelling) comes from the front end.
 target_link_libraries(bondc_dexterity PUBLIC bondc_robot bondc_frontend Eigen3::Eigen)
+target_compile_definitions(bondc_dexterity PRIVATE
+  BONDC_PLOT_SCRIPT_PATH="${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py")
 bondc_target_warnings(bondc_dexterity)
 
 if(BONDC_BUILD_TESTS)

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "driver/analyze_command.h"
 #include "driver/pipeline.h"
 #include "emit/causality_report.h"
 #include "emit/dot_writer.h"
@@ -39,6 +40,8 @@ const char* const kMainHelp =
     "  causality FILE [--json] assign causality (SCAP) and print it\n"
     "  dot FILE -o OUT         draw the bond graph (.dot, .svg, .png, .pdf)\n"
     "  equations FILE [--json] derive the port-Hamiltonian equations (or the DAE)\n"
+    "  analyze ROBOT --q VALUES\n"
+    "                          dexterity and task conflicts of a URDF robot\n"
     "  report [PATH...] [-o DIR]\n"
     "                          check, analyse and draw every model in the given\n"
     "                          files or directories (default models/bondgraphs)\n"
@@ -153,6 +156,10 @@ int parse_args(int argc, char** argv, Args& args) {
       return usage_error("unknown option '" + s + "'", args.command);
     } else if (args.command.empty()) {
       args.command = s;
+      if (s == "analyze") {  // parses its own options (driver/analyze_command.cpp)
+        args.positional.assign(a.begin() + static_cast<std::ptrdiff_t>(i) + 1, a.end());
+        break;
+      }
     } else {
       args.positional.push_back(s);
     }
@@ -235,6 +242,8 @@ int cmd_dot(const Args& args) {
   return c.ok() ? kOk : kUserError;
 }
 
+int cmd_analyze(const Args& args) { return bondc::run_analyze(args.positional); }
+
 int cmd_report(const Args& args) {
   std::vector<std::string> inputs = args.positional;
   if (inputs.empty()) inputs.push_back("models/bondgraphs");
@@ -312,6 +321,7 @@ int main(int argc, char** argv) {
       {"causality", cmd_causality, kCausalityHelp},
       {"dot", cmd_dot, kDotHelp},
       {"equations", cmd_equations, kEquationsHelp},
+      {"analyze", cmd_analyze, bondc::kAnalyzeHelp},
       {"report", cmd_report, kReportHelp},
   };
   if (args.command.empty()) {

@@ -8,8 +8,8 @@ namespace bondc::dexterity {
 SymmetricEigen3 symmetric_eigen(const Eigen::Matrix3d& A) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(A);
   SymmetricEigen3 e{eig.eigenvalues(), eig.eigenvectors()};
-  if (e.vectors.determinant() < 0.0) {
-    e.vectors.col(2) = -e.vectors.col(2);
+  for (int k = 0; k < 3; ++k) {
+    e.vectors.col(k) = with_positive_lead(e.vectors.col(k));
   }
   return e;
 }

@@ -37,6 +37,16 @@ ScaledTensor scale(const Eigen::MatrixXd& L, const Eigen::VectorXd& reference, d
 
 }  // namespace
 
+Eigen::VectorXd with_positive_lead(const Eigen::VectorXd& v) {
+  const double largest = v.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (std::abs(v[i]) >= largest - 1e-9) {
+      return v[i] < 0.0 ? Eigen::VectorXd(-v) : v;
+    }
+  }
+  return v;
+}
+
 RankReport analyse_rank(const Eigen::MatrixXd& Lambda_inv, int dof, double tolerance) {
   return analyse_rank(Lambda_inv, Lambda_inv.diagonal(), dof, tolerance);
 }
@@ -58,7 +68,7 @@ RankReport analyse_rank(const Eigen::MatrixXd& Lambda_inv, const Eigen::VectorXd
     for (Eigen::Index i = 0; i < F.size(); ++i) {
       F[i] *= t.s[i] > 0.0 ? t.s[i] : 1.0;
     }
-    r.degenerate_directions.push_back(F.normalized());
+    r.degenerate_directions.push_back(with_positive_lead(F.normalized()));
   }
   return r;
 }

@@ -183,11 +183,12 @@ TEST(Singular, IiwaStretchedUpright) {
   const robot::RobotModel model = load("models/robots/iiwa14.urdf");
   const ConfigurationAnalysis a =
       analyse(model, "iiwa_link_ee", JointCoordinates(model), Eigen::VectorXd::Zero(7));
-  // Upright, joints 1, 3, 5, 7 share the z axis and the arm cannot move
-  // along it: rank 4 (z translation and the rotation about z, and the
-  // combination of the four coaxial joints leave two directions).
+  // Upright, joints 1, 3, 5, 7 turn about the vertical axis (one direction,
+  // w_z) and joints 2, 4, 6 about parallel horizontal axes (v_x, w_y): rank 3
+  // of 6, and no force along y or z, nor a moment about x, moves the tip.
   EXPECT_TRUE(a.mobility.rank.singular());
-  EXPECT_LT(a.mobility.rank.rank, 6);
+  EXPECT_EQ(a.mobility.rank.rank, 3);
+  EXPECT_EQ(a.mobility.rank.degenerate_directions.size(), 3u);
   for (const Eigen::VectorXd& F : a.mobility.rank.degenerate_directions) {
     EXPECT_TRUE(F.allFinite());
     EXPECT_LE((a.mobility.Lambda_inv * F).cwiseAbs().maxCoeff(), 1e-12);

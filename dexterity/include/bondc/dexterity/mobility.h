@@ -21,11 +21,11 @@
 namespace bondc::dexterity {
 
 /// The eigen-decomposition of a symmetric 3x3 tensor: eigenvalues ascending,
-/// unit eigenvectors in the columns (a right-handed set).
+/// unit eigenvectors in the columns, each signed as with_positive_lead().
 struct SymmetricEigen3 {
   /// Eigenvalues, ascending.
   Eigen::Vector3d values = Eigen::Vector3d::Zero();
-  /// Eigenvectors, column k for values[k]; det = +1.
+  /// Eigenvectors, column k for values[k].
   Eigen::Matrix3d vectors = Eigen::Matrix3d::Identity();
 };
 

@@ -24,6 +24,11 @@ namespace bondc::dexterity {
 /// within about sqrt(1e-9) ~ 3e-5 rad of one.
 inline constexpr double kRankTolerance = 1e-9;
 
+/// `v` or -v, whichever has its largest-magnitude entry positive (the first
+/// of entries within 1e-9 of the largest): a direction's sign is arbitrary,
+/// and this makes reports reproducible.
+[[nodiscard]] Eigen::VectorXd with_positive_lead(const Eigen::VectorXd& v);
+
 /// What analyse_rank() found.
 struct RankReport {
   /// Number of independent task directions the robot can move in.
@@ -34,7 +39,8 @@ struct RankReport {
   Eigen::VectorXd scaled_eigenvalues;
   /// Unit-length co-vectors (wrench or momentum directions, (f, m) ordering
   /// for 6 rows) that produce no motion: Lambda^-1 F = 0 within the
-  /// tolerance. A wrench along one is held by the structure alone.
+  /// tolerance. A wrench along one is held by the structure alone. Signed
+  /// by with_positive_lead().
   std::vector<Eigen::VectorXd> degenerate_directions;
 
   /// True when the robot has lost a direction it has elsewhere (rank below
