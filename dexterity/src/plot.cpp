@@ -1,7 +1,6 @@
 #include "bondc/dexterity/plot.h"
 
 #include <cstdlib>
-#include <cstring>
 #include <vector>
 
 #include <spawn.h>
@@ -23,19 +22,21 @@ std::string run_plot_script(const std::string& directory) {
   const char* from_env = std::getenv("BONDC_PLOT_SCRIPT");
   std::string script = from_env != nullptr ? from_env : BONDC_PLOT_SCRIPT_PATH;
   std::string dir = directory;
-  std::vector<char*> argv = {const_cast<char*>("python3"), script.data(), dir.data(), nullptr};
-  pid_t pid = 0;
-  if (const int rc = posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ); rc != 0) {
-    return "cannot run python3 (" + std::string(std::strerror(rc)) +
-           "); install python3 and python3-matplotlib to get the plots";
+  // Debian's interpreter first: python3-matplotlib installs there, while a
+  // python3 earlier on PATH (pyenv, a virtual environment) may lack it.
+  bool ran = false;
+  for (const char* python : {"/usr/bin/python3", "python3"}) {
+    std::vector<char*> argv = {const_cast<char*>(python), script.data(), dir.data(), nullptr};
+    pid_t pid = 0;
+    if (posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0) continue;
+    ran = true;
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != kNoMatplotlib) return "the plot script " + script + " failed";
   }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
-  if (WIFEXITED(status) && WEXITSTATUS(status) == kNoMatplotlib) {
-    return "python3 has no matplotlib; install python3-matplotlib to get the plots";
-  }
-  return "the plot script " + script + " failed";
+  return ran ? "python3 has no matplotlib; install python3-matplotlib to get the plots"
+             : "cannot run python3; install python3 and python3-matplotlib to get the plots";
 }
 
 }  // namespace bondc::dexterity

@@ -8,7 +8,8 @@
 namespace bondc::dexterity {
 
 /// Runs the plot script on `directory` (which holds frame.csv and, with
-/// tasks, tasks.csv) without a shell. Returns an empty string when the PNGs
+/// tasks, tasks.csv) without a shell, with /usr/bin/python3 (Debian's, where
+/// python3-matplotlib installs) or else the python3 on PATH. Returns an empty string when the PNGs
 /// were written, otherwise what is missing and how to get it.
 [[nodiscard]] std::string run_plot_script(const std::string& directory);
 
