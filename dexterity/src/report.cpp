@@ -57,13 +57,17 @@ void matrix_text(std::ostream& out, const Eigen::MatrixXd& A, const std::vector<
   const double scale = A.cwiseAbs().maxCoeff();
   std::size_t label = 6;
   for (const std::string& r : rows) label = std::max(label, r.size() + 2);
-  out << "  " << padded("", label);
-  for (const std::string& c : columns) out << padded(c, kWidth);
-  out << "\n";
+  const auto line = [&out](std::string text) {
+    text.erase(text.find_last_not_of(' ') + 1);
+    out << text << "\n";
+  };
+  std::string heading = "  " + padded("", label);
+  for (const std::string& c : columns) heading += padded(c, kWidth);
+  line(heading);
   for (Eigen::Index r = 0; r < A.rows(); ++r) {
-    out << "  " << padded(rows[static_cast<std::size_t>(r)], label);
-    for (Eigen::Index c = 0; c < A.cols(); ++c) out << padded(number(A(r, c), scale), kWidth);
-    out << "\n";
+    std::string text = "  " + padded(rows[static_cast<std::size_t>(r)], label);
+    for (Eigen::Index c = 0; c < A.cols(); ++c) text += padded(number(A(r, c), scale), kWidth);
+    line(text);
   }
 }
 

@@ -10,6 +10,7 @@ add_executable(dexterity_tests
   mobility_test.cpp
   task_hierarchy_test.cpp
   files_test.cpp
+  analyze_cli_test.cpp
 )
 target_link_libraries(dexterity_tests PRIVATE bondc_dexterity bondc::generated_robots
                       GTest::gtest GTest::gtest_main)
