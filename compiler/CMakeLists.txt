@@ -36,3 +36,6 @@ bondc_target_warnings(bondc)
 
 # URDF import and robot code generation (bondc-robotgen).
 add_subdirectory(robot)
+
+# The real-time safety checker (bondc-rtcheck), on Clang's libtooling.
+add_subdirectory(rtcheck)

@@ -1,0 +1,186 @@
+#include "rtcheck/tool.h"
+
+#include <memory>
+#include <set>
+
+#include <clang/AST/ASTConsumer.h>
+#include <clang/ASTMatchers/ASTMatchFinder.h>
+#include <clang/ASTMatchers/ASTMatchers.h>
+#include <clang/Frontend/CompilerInstance.h>
+#include <clang/Frontend/FrontendAction.h>
+#include <clang/Lex/Lexer.h>
+#include <clang/Lex/Preprocessor.h>
+#include <clang/Tooling/ArgumentsAdjusters.h>
+#include <clang/Tooling/CompilationDatabase.h>
+#include <clang/Tooling/Tooling.h>
+
+#include "rtcheck/entry_pattern.h"
+#include "rtcheck/graph_builder.h"
+
+namespace bondc::rtcheck {
+
+namespace {
+
+using namespace clang;
+using namespace clang::ast_matchers;
+
+// Comments that start with "rtcheck:", outside system headers.
+class SuppressionCollector : public CommentHandler {
+ public:
+  explicit SuppressionCollector(Report& report) : report_(report) {}
+
+  bool HandleComment(Preprocessor& pp, SourceRange range) override {
+    SourceManager& sm = pp.getSourceManager();
+    if (sm.isInSystemHeader(range.getBegin())) return false;
+    StringRef text = Lexer::getSourceText(CharSourceRange::getCharRange(range), sm, pp.getLangOpts());
+    if (!text.contains("rtcheck:")) return false;
+    if (std::optional<SuppressionComment> c = parse_suppression(std::string_view(text.data(), text.size()))) {
+      Locator locate(sm);
+      report_.add_suppression(locate(range.getBegin()), *c);
+    }
+    return false;
+  }
+
+ private:
+  Report& report_;
+};
+
+// The functions with bodies, outside system headers, that an entry pattern
+// selects.
+class EntryFinder : public MatchFinder::MatchCallback {
+ public:
+  explicit EntryFinder(const std::vector<std::string>& patterns) : patterns_(patterns) {}
+
+  void run(const MatchFinder::MatchResult& result) override {
+    const auto* f = result.Nodes.getNodeAs<FunctionDecl>("f");
+    std::string name = plain_name(*f);
+    bool selected = false;
+    for (const std::string& p : patterns_) selected = selected || matches_entry(p, name);
+    if (!selected) return;
+    if (f->isDependentContext()) {
+      Locator locate(*result.SourceManager);
+      templates.push_back({locate(f->getLocation()), name});
+      return;
+    }
+    entries.push_back(f);
+  }
+
+  std::vector<const FunctionDecl*> entries;
+  std::vector<TemplateEntry> templates;  // patterns, never checked themselves
+
+ private:
+  const std::vector<std::string>& patterns_;
+};
+
+class Consumer : public ASTConsumer {
+ public:
+  Consumer(const Options& options, Report& report, RunStats& stats, std::string file)
+      : options_(options), report_(report), stats_(stats), file_(std::move(file)) {}
+
+  void HandleTranslationUnit(ASTContext& context) override {
+    if (context.getDiagnostics().hasErrorOccurred()) {
+      stats_.compile_errors = true;
+      return;
+    }
+    EntryFinder finder(options_.entries);
+    MatchFinder matcher;
+    matcher.addMatcher(
+        functionDecl(isDefinition(), unless(isImplicit()), unless(isExpansionInSystemHeader())).bind("f"), &finder);
+    matcher.matchAST(context);
+    if (finder.entries.empty()) {
+      stats_.files_without_entries.push_back(file_);
+      stats_.template_entries.insert(stats_.template_entries.end(), finder.templates.begin(), finder.templates.end());
+      return;
+    }
+    Locator locate(context.getSourceManager());
+    GraphBuilder builder(context, locate);
+    for (const FunctionDecl* f : finder.entries) builder.add_entry(*f);
+    CallGraph graph = builder.build();
+    stats_.entries += static_cast<int>(graph.entries.size());
+    stats_.functions += static_cast<int>(graph.functions.size());
+    report_.add(graph);
+  }
+
+ private:
+  const Options& options_;
+  Report& report_;
+  RunStats& stats_;
+  std::string file_;
+};
+
+class Action : public ASTFrontendAction {
+ public:
+  Action(const Options& options, Report& report, RunStats& stats)
+      : options_(options), report_(report), stats_(stats), comments_(report) {}
+
+  std::unique_ptr<ASTConsumer> CreateASTConsumer(CompilerInstance&, StringRef file) override {
+    return std::make_unique<Consumer>(options_, report_, stats_, file.str());
+  }
+
+  bool BeginSourceFileAction(CompilerInstance& ci) override {
+    ci.getPreprocessor().addCommentHandler(&comments_);
+    return true;
+  }
+
+  void EndSourceFileAction() override { getCompilerInstance().getPreprocessor().removeCommentHandler(&comments_); }
+
+ private:
+  const Options& options_;
+  Report& report_;
+  RunStats& stats_;
+  SuppressionCollector comments_;
+};
+
+class Factory : public tooling::FrontendActionFactory {
+ public:
+  Factory(const Options& options, Report& report, RunStats& stats) : options_(options), report_(report), stats_(stats) {}
+  std::unique_ptr<FrontendAction> create() override { return std::make_unique<Action>(options_, report_, stats_); }
+
+ private:
+  const Options& options_;
+  Report& report_;
+  RunStats& stats_;
+};
+
+// Without a compilation database: C++20, the project's runtime and
+// generated headers, and Eigen as a system library (findings inside it are
+// reported at the user's call).
+std::vector<std::string> default_arguments() {
+  return {"-xc++", "-std=c++20", "-isystem", BONDC_RTCHECK_EIGEN_DIR, "-I", BONDC_RTCHECK_RUNTIME_DIR,
+          "-I", BONDC_RTCHECK_GENERATED_DIR};
+}
+
+}  // namespace
+
+RunStats check_files(const Options& options, Report& report) {
+  RunStats stats;
+  std::unique_ptr<tooling::CompilationDatabase> database;
+  if (!options.database_dir.empty()) {
+    std::string error;
+    database = tooling::CompilationDatabase::loadFromDirectory(options.database_dir, error);
+    if (!database) {
+      stats.database_error = error;
+      return stats;
+    }
+    database = tooling::inferMissingCompileCommands(std::move(database));
+  } else {
+    std::vector<std::string> args = default_arguments();
+    args.insert(args.end(), options.compiler_args.begin(), options.compiler_args.end());
+    database = std::make_unique<tooling::FixedCompilationDatabase>(".", args);
+  }
+  tooling::ClangTool tool(*database, options.files);
+  // Clang's own headers (stddef.h, ...) are found from the resource
+  // directory, which the tool cannot infer from its own location.
+  tool.appendArgumentsAdjuster(tooling::getInsertArgumentAdjuster(
+      {"-resource-dir", BONDC_RTCHECK_RESOURCE_DIR}, tooling::ArgumentInsertPosition::BEGIN));
+  if (!options.database_dir.empty())
+    tool.appendArgumentsAdjuster(
+        tooling::getInsertArgumentAdjuster(options.compiler_args, tooling::ArgumentInsertPosition::END));
+  // Compiler warnings are not rtcheck's business; errors still stop a file.
+  tool.appendArgumentsAdjuster(tooling::getInsertArgumentAdjuster("-w"));
+  Factory factory(options, report, stats);
+  if (tool.run(&factory) != 0) stats.compile_errors = true;
+  return stats;
+}
+
+}  // namespace bondc::rtcheck
