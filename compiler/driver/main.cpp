@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "driver/analyze_command.h"
 #include "driver/pipeline.h"
 #include "emit/causality_report.h"
@@ -45,6 +47,9 @@ const char* const kMainHelp =
     "  report [PATH...] [-o DIR]\n"
     "                          check, analyse and draw every model in the given\n"
     "                          files or directories (default models/bondgraphs)\n"
+    "  rtcheck FILE... [--entry NAME...] [-- COMPILER-ARGS]\n"
+    "                          check that real-time C++ does not allocate, throw,\n"
+    "                          block or recurse (runs bondc-rtcheck; see its --help)\n"
     "\n"
     "common options:\n"
     "  --top NAME              analyse model NAME (default: the file's last model)\n"
@@ -302,9 +307,27 @@ int cmd_report(const Args& args) {
   return failed ? kUserError : kOk;
 }
 
+// `bondc rtcheck ARGS` runs bondc-rtcheck from bondc's directory with ARGS
+// (git style), so that bondc itself does not link libclang. It is not in the
+// command table: parse_args() would reject the tool's own options.
+int run_rtcheck(int argc, char** argv) {
+  std::error_code ec;
+  const fs::path tool = fs::read_symlink("/proc/self/exe", ec).parent_path() / "bondc-rtcheck";
+  if (ec || !fs::is_regular_file(tool, ec))
+    return usage_error("'rtcheck' needs bondc-rtcheck next to bondc (" + tool.string() +
+                           "); build it with the target bondc-rtcheck",
+                       "");
+  std::vector<char*> tool_args{const_cast<char*>(tool.c_str())};
+  tool_args.insert(tool_args.end(), argv + 2, argv + argc);
+  tool_args.push_back(nullptr);
+  execv(tool.c_str(), tool_args.data());
+  return usage_error("cannot run '" + tool.string() + "'", "");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "rtcheck") return run_rtcheck(argc, argv);
   Args args;
   if (int rc = parse_args(argc, argv, args)) return rc;
   if (args.command == "version") {
