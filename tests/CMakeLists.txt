@@ -24,3 +24,6 @@ target_compile_definitions(bondc_tests PRIVATE
 bondc_target_warnings(bondc_tests)
 add_dependencies(bondc_tests bondc)
 gtest_discover_tests(bondc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Real-time safety checker (bondc-rtcheck): corpus, CLI, generated code.
+add_subdirectory(rtcheck)
