@@ -19,28 +19,28 @@ struct Parsed {
   std::string diagnostics;  // as printed
 };
 
-inline Parsed<JointCoordinates> coordinates_from(const robot::RobotModel& model, const std::string& text,
-                                                 const std::string& name = "coords.txt") {
+// Runs `parse(model, sources, file, diags)` on `text` held as file `name`.
+template <class Result, class Parser>
+Parsed<Result> parse_text(const robot::RobotModel& model, const std::string& text, const std::string& name,
+                          Parser parse) {
   SourceManager sources;
   DiagnosticEngine diags(sources);
   const FileId file = sources.add(name, text);
-  Parsed<JointCoordinates> p{parse_joint_coordinates(model, sources, file, diags), {}};
+  Parsed<Result> p{parse(model, sources, file, diags), {}};
   std::ostringstream s;
   diags.print(s);
   p.diagnostics = s.str();
   return p;
 }
 
+inline Parsed<JointCoordinates> coordinates_from(const robot::RobotModel& model, const std::string& text,
+                                                 const std::string& name = "coords.txt") {
+  return parse_text<JointCoordinates>(model, text, name, parse_joint_coordinates);
+}
+
 inline Parsed<TaskHierarchy> tasks_from(const robot::RobotModel& model, const std::string& text,
                                         const std::string& name = "tasks.txt") {
-  SourceManager sources;
-  DiagnosticEngine diags(sources);
-  const FileId file = sources.add(name, text);
-  Parsed<TaskHierarchy> p{parse_tasks(model, sources, file, diags), {}};
-  std::ostringstream s;
-  diags.print(s);
-  p.diagnostics = s.str();
-  return p;
+  return parse_text<TaskHierarchy>(model, text, name, parse_tasks);
 }
 
 }  // namespace bondc::dexterity::test

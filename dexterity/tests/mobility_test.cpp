@@ -23,12 +23,9 @@ namespace {
 // The thresholds.
 constexpr double kInvariance = 1e-12;
 
-// The coordinate sets of appendix A.2 as joint-coordinates files.
-constexpr const char* kSet2 =
-    "joint1: 1.0 * sin(theta) [m]\n"
-    "joint2: 1.0 * sin(theta) [m]\n"
-    "joint3: 1.0 * sin(theta) [m]\n";
-constexpr const char* kSet3 = "joint3: 1.0 * sin(theta) [m]   # l3 = 1 m\n";
+// The coordinate sets of appendix A.2 as shipped.
+std::string set2_file() { return read_text("models/analysis/planar_3r_set2.coords"); }
+std::string set3_file() { return read_text("models/analysis/planar_3r_set3.coords"); }
 
 ConfigurationAnalysis analyse(const robot::RobotModel& model, const std::string& frame,
                               const JointCoordinates& coords, const Eigen::VectorXd& q,
@@ -46,8 +43,8 @@ class AppendixA2 : public ::testing::Test {
   robot::RobotModel model_ = load("models/robots/planar_3r.urdf");
   Eigen::VectorXd q_ = appendix_a2_configuration();
   JointCoordinates set1_{model_};
-  JointCoordinates set2_ = *coordinates_from(model_, kSet2).result;
-  JointCoordinates set3_ = *coordinates_from(model_, kSet3).result;
+  JointCoordinates set2_ = *coordinates_from(model_, set2_file()).result;
+  JointCoordinates set3_ = *coordinates_from(model_, set3_file()).result;
 };
 
 TEST_F(AppendixA2, CoordinateValuesAreThoseOfTheAppendix) {
@@ -211,7 +208,7 @@ TEST(ReflectedMass, IsTheInverseMobilityAlongAPrincipalDirection) {
 
 TEST(JointCharts, SingularChartIsAnErrorNotANumber) {
   const robot::RobotModel model = load("models/robots/planar_3r.urdf");
-  const JointCoordinates set2 = *coordinates_from(model, kSet2).result;
+  const JointCoordinates set2 = *coordinates_from(model, set2_file()).result;
   Eigen::VectorXd q = appendix_a2_configuration();
   q[2] = M_PI / 2.0;  // p3 = sin(theta3) has dp/dtheta = 0 here
   Data data(model);

@@ -20,15 +20,12 @@ namespace {
 constexpr double kConsistency = 1e-10;
 
 // Sec. 3.5.2: end-effector position, elbow position, end-effector orientation.
-constexpr const char* kIiwaTasks =
-    "task ee     frame=iiwa_link_ee parts=translation priority=1\n"
-    "task elbow  frame=iiwa_link_4  parts=translation priority=2\n"
-    "task orient frame=iiwa_link_ee parts=rotation    priority=3\n";
+std::string iiwa_tasks_file() { return read_text("models/analysis/iiwa14.tasks"); }
 
 class IiwaHierarchy : public ::testing::Test {
  protected:
   robot::RobotModel model_ = load("models/robots/iiwa14.urdf");
-  TaskHierarchy tasks_ = *tasks_from(model_, kIiwaTasks).result;
+  TaskHierarchy tasks_ = *tasks_from(model_, iiwa_tasks_file()).result;
   Data data_{model_};
 
   Eigen::VectorXd random_configuration(std::mt19937_64& rng) {

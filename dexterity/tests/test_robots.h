@@ -3,7 +3,9 @@
 // and the planar 3R configuration of appendix A.2.
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Core>
@@ -19,6 +21,15 @@ inline robot::RobotModel load(const std::string& path) {
   robot::UrdfLoadResult r = robot::load_urdf(path);
   EXPECT_TRUE(r) << r.error;
   return r ? *r.model : robot::RobotModel{};
+}
+
+// The text of a bundled file (paths relative to the source root).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << "cannot read " << path;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // theta = (pi/9, pi/4, pi/3) of appendix A.2, joint coordinate set 1.
