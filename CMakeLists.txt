@@ -17,6 +17,7 @@ option(BONDC_BUILD_TESTS "Build the GoogleTest suites" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BondcWarnings)
+include(BondcGenerate)
 
 if(BONDC_SANITIZE OR BONDC_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -33,12 +34,13 @@ endif()
 
 if(BONDC_BUILD_TESTS)
   enable_testing()  # before every subdirectory that registers tests
+  add_subdirectory(tests/support)
 endif()
 
 add_subdirectory(compiler)
 # Robot runtime, Simbody validation (issue 4) and dexterity analysis (issue 7)
 # plug in when present.
-foreach(dir runtime validation dexterity)
+foreach(dir runtime simulate generated/models validation dexterity)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -15,7 +15,10 @@ add_library(bondc_frontend STATIC
   analysis/causality.cpp
   symbolic/symbols.cpp
   symbolic/lower.cpp
+  symbolic/canonical.cpp
   equations/equations.cpp
+  codegen/cpp_expr_writer.cpp
+  codegen/model_codegen.cpp
   emit/json.cpp
   emit/causality_report.cpp
   emit/dot_writer.cpp
@@ -30,8 +33,13 @@ target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC)
 bondc_target_warnings(bondc_frontend)
 
 # analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).
-add_executable(bondc driver/main.cpp driver/analyze_command.cpp)
-target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity)
+add_executable(bondc driver/main.cpp driver/analyze_command.cpp driver/simulate_command.cpp)
+target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity bondc::simulate ${CMAKE_DL_LIBS})
+# simulate_command.cpp compiles generated code at run time with these headers.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_compile_definitions(bondc PRIVATE BONDC_EIGEN_INCLUDE="${eigen_include}"
+                                         BONDC_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include")
 bondc_target_warnings(bondc)
 
 # URDF import and robot code generation (bondc-robotgen).

@@ -12,8 +12,10 @@ add_executable(bondc_tests
   unit/causality_test.cpp
   unit/emit_test.cpp
   unit/robustness_test.cpp
+  unit/passivity_test.cpp
   diagnostics_test.cpp
   models_test.cpp
+  passivity_test.cpp
   cli_test.cpp
 )
 target_link_libraries(bondc_tests PRIVATE bondc_frontend GTest::gtest_main)
@@ -24,6 +26,19 @@ target_compile_definitions(bondc_tests PRIVATE
 bondc_target_warnings(bondc_tests)
 add_dependencies(bondc_tests bondc)
 gtest_discover_tests(bondc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Generated code of the bundled models, simulated with SUNDIALS; one more
+# model (a hand-reduced reference) is generated at build time through
+# bondc_generate(), as a user's project would.
+add_executable(bondc_simulation_tests
+  simulation/simulation_test.cpp
+  simulation/generated_code_test.cpp)
+bondc_generate(bondc_simulation_tests simulation/models/rigid_inertias_reduced.bg)
+target_link_libraries(bondc_simulation_tests PRIVATE
+  bondc::generated_models bondc::simulate bondc::allocation_counter GTest::gtest_main)
+target_compile_definitions(bondc_simulation_tests PRIVATE BONDC_EXE="$<TARGET_FILE:bondc>")
+bondc_target_warnings(bondc_simulation_tests)
+gtest_discover_tests(bondc_simulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Real-time safety checker (bondc-rtcheck): corpus, CLI, generated code.
 add_subdirectory(rtcheck)

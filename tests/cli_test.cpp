@@ -107,3 +107,42 @@ TEST(Cli, ReportOnBundledModels) {
 }
 
 }  // namespace
+
+namespace {
+
+// bondc simulate compiles the generated code with the system compiler,
+// loads it and writes the CSV; bad inputs are user errors, bad flags usage.
+TEST(Cli, SimulateWritesTheCsvAndTheEnergyBalance) {
+  fs::path csv = fs::temp_directory_path() / ("bondc_cli_sim_" + std::to_string(::getpid()) + ".csv");
+  CliRun r = bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 0.5 --dt-out 0.01 "
+                   "--input 'F=10*sin(2*pi*t)' --param c=4 --out " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("energy balance"), std::string::npos) << r.out;
+  std::ifstream f(csv);
+  std::string header;
+  std::getline(f, header);
+  EXPECT_EQ(header, "t,mass_p,spring_x,e_y_push,f_y_push,H,P_push,P_diss,E_supplied,E_dissipated");
+  int rows = 0;
+  for (std::string line; std::getline(f, line);) ++rows;
+  EXPECT_EQ(rows, 51);
+  fs::remove(csv);
+  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1 --input G=1 "
+                  "--out " + csv.string()).status, 1);
+  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1 --input 'F=sin(' "
+                  "--out " + csv.string()).status, 1);
+  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end -1 --dt-out 0.1 --out x.csv").status, 2);
+  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1").status, 2);
+  fs::remove(csv);
+}
+
+TEST(Cli, EquationsAndGenerate) {
+  CliRun eq = bondc("equations models/bondgraphs/rigid_inertias.bg");
+  EXPECT_EQ(eq.status, 0) << eq.out;
+  EXPECT_NE(eq.out.find("'load' is in derivative causality"), std::string::npos) << eq.out;
+  CliRun json = bondc("equations --json models/bondgraphs/mass_spring_damper.bg");
+  EXPECT_EQ(json.status, 0);
+  EXPECT_NE(json.out.find("\"form\": \"ode\""), std::string::npos) << json.out;
+  EXPECT_EQ(bondc("generate models/bondgraphs/rc_circuit.bg").status, 2);
+}
+
+}  // namespace

@@ -16,9 +16,11 @@
 #include <unistd.h>
 
 #include "driver/analyze_command.h"
+#include "driver/simulate_command.h"
 #include "driver/pipeline.h"
 #include "emit/causality_report.h"
 #include "emit/dot_writer.h"
+#include "codegen/model_codegen.h"
 #include "emit/equations_report.h"
 
 namespace {
@@ -42,6 +44,9 @@ const char* const kMainHelp =
     "  causality FILE [--json] assign causality (SCAP) and print it\n"
     "  dot FILE -o OUT         draw the bond graph (.dot, .svg, .png, .pdf)\n"
     "  equations FILE [--json] derive the port-Hamiltonian equations (or the DAE)\n"
+    "  generate FILE -o DIR    generate C++ (a header and a source) for the model\n"
+    "  simulate FILE --t-end T --dt-out H --out CSV\n"
+    "                          simulate the generated code with SUNDIALS\n"
     "  analyze ROBOT --q VALUES\n"
     "                          dexterity and task conflicts of a URDF robot\n"
     "  report [PATH...] [-o DIR]\n"
@@ -84,16 +89,16 @@ const char* const kDotHelp =
     "Storage in derivative causality is red, algebraic loops are orange,\n"
     "submodel instances are dashed clusters, multibonds are double lines.\n";
 
-const char* const kEquationsHelp =
-    "usage: bondc equations [--json] [--top NAME] FILE\n"
+const char* const kGenerateHelp =
+    "usage: bondc generate [--top NAME] FILE -o DIR\n"
     "\n"
-    "Derives the equations of the model from its causal bond graph: the state\n"
-    "and its energy H, the external ports (sources and top-level ports), the\n"
-    "port-Hamiltonian form x' = (J - R) dH/dx + (G - P) u, y = (G + P)^T dH/dx\n"
-    "+ (M + S) u when every resistor law is linear, and the explicit right-hand\n"
-    "sides. Storage in derivative causality and algebraic loops give a DAE,\n"
-    "with the reason for each residual. --json prints the same as JSON (schema\n"
-    "in compiler/emit/equations_report.h).\n";
+    "Writes DIR/<stem>.h and DIR/<stem>.cpp, <stem> being FILE's name without\n"
+    ".bg: a class named after the model with Params (the model's defaults,\n"
+    "units in comments), a fixed-size Eigen state, derivatives() (or residual()\n"
+    "for a DAE), outputs(), hamiltonian(), port_powers() and dissipated_power(),\n"
+    "all noexcept and free of heap allocation, plus the C table of\n"
+    "runtime/include/bondc/sim/model_abi.h. Compile with the runtime's include\n"
+    "directory and Eigen on the include path.\n";
 
 const char* const kReportHelp =
     "usage: bondc report [PATH...] [-o DIR]\n"
@@ -161,7 +166,7 @@ int parse_args(int argc, char** argv, Args& args) {
       return usage_error("unknown option '" + s + "'", args.command);
     } else if (args.command.empty()) {
       args.command = s;
-      if (s == "analyze") {  // parses its own options (driver/analyze_command.cpp)
+      if (s == "analyze" || s == "simulate") {  // parse their own options (driver/*_command.cpp)
         args.positional.assign(a.begin() + static_cast<std::ptrdiff_t>(i) + 1, a.end());
         break;
       }
@@ -218,18 +223,44 @@ std::optional<std::string> draw(const Compilation& c, const std::string& output)
   return bondc::render_with_graphviz(dot.str(), output);
 }
 
-int cmd_equations(const Args& args) {
+int cmd_generate(const Args& args) {
   if (int rc = one_file(args)) return rc;
+  if (args.output.empty()) return usage_error("missing '-o DIR' (the output directory)", args.command);
   Compilation c(args.pipeline.error_limit);
   PipelineOptions options = args.pipeline;
   options.last = bondc::Stage::kEquations;
   bondc::run_pipeline(c, args.positional[0], options);
   print_diagnostics(c);
   if (!c.ok() || !c.equations) return kUserError;
-  if (args.json)
-    bondc::write_equations_json(std::cout, *c.graph, *c.equations);
-  else
-    bondc::write_equations_text(std::cout, *c.graph, *c.equations);
+  bondc::codegen::ModelCodegenOptions o;
+  fs::path input(args.positional[0]);
+  o.stem = input.stem().string();
+  o.source_label = input.generic_string();
+  // Without the output directory, so that a copy generated elsewhere (the
+  // staleness test) is byte-identical.
+  o.command_line = "bondc generate " + input.generic_string() +
+                   (args.pipeline.top.empty() ? "" : " --top " + args.pipeline.top) + " -o DIR";
+  bondc::codegen::GeneratedModel m = bondc::codegen::generate_model(*c.graph, *c.equations, o);
+  if (!m.error.empty()) {
+    std::cerr << "bondc: error: " << m.error << "\n";
+    return kUserError;
+  }
+  std::error_code ec;
+  fs::create_directories(args.output, ec);
+  for (const auto& [ext, text] : {std::pair{".h", &m.header}, {".cpp", &m.source}}) {
+    fs::path out = fs::path(args.output) / (o.stem + ext);
+    // Rewrite only on change, so that build systems do not recompile.
+    std::ifstream old(out);
+    std::stringstream have;
+    have << old.rdbuf();
+    if (old && have.str() == *text) continue;
+    std::ofstream f(out);
+    f << *text;
+    if (!f) {
+      std::cerr << "bondc: error: cannot write '" << out.string() << "'\n";
+      return kUserError;
+    }
+  }
   return kOk;
 }
 
@@ -248,6 +279,7 @@ int cmd_dot(const Args& args) {
 }
 
 int cmd_analyze(const Args& args) { return bondc::run_analyze(args.positional); }
+int cmd_simulate(const Args& args) { return bondc::run_simulate(args.positional); }
 
 int cmd_report(const Args& args) {
   std::vector<std::string> inputs = args.positional;
@@ -344,7 +376,9 @@ int main(int argc, char** argv) {
       {"causality", cmd_causality, kCausalityHelp},
       {"dot", cmd_dot, kDotHelp},
       {"equations", cmd_equations, kEquationsHelp},
+      {"generate", cmd_generate, kGenerateHelp},
       {"analyze", cmd_analyze, bondc::kAnalyzeHelp},
+      {"simulate", cmd_simulate, bondc::kSimulateHelp},
       {"report", cmd_report, kReportHelp},
   };
   if (args.command.empty()) {
