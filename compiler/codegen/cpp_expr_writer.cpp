@@ -121,8 +121,12 @@ std::string CppExprWriter::print(const ex& e, std::vector<std::string>& lines) {
   if (GiNaC::is_a<GiNaC::mul>(e)) {
     std::vector<std::string> num, den;
     for (const ex& f : symbolic::sorted_operands(e)) {
-      if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
-          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+      // A reciprocal used in several places is computed once (a temporary
+      // multiplies); one used once stays a division.
+      auto shared = uses_.find(f);
+      bool reciprocal = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                        GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();
+      if (reciprocal && (shared == uses_.end() || shared->second < 2))
         den.push_back(operand(GiNaC::pow(f.op(0), -f.op(1))));
       else if (GiNaC::is_a<GiNaC::numeric>(f) && GiNaC::ex_to<GiNaC::numeric>(f).is_equal(-1))
         num.insert(num.begin(), "-1.0");

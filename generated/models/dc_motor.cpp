@@ -18,8 +18,10 @@ double DcMotor::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const St
 }
 
 void DcMotor::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  xdot[0] = -p_.Ra * x[0] / p_.La - p_.kt * x[1] / p_.Jr + p_.Va;
-  xdot[1] = -p_.br * x[1] / p_.Jr + x[0] * p_.kt / p_.La;
+  const double t0 = 1.0 / p_.La;
+  const double t1 = 1.0 / p_.Jr;
+  xdot[0] = -t0 * p_.Ra * x[0] - t1 * p_.kt * x[1] + p_.Va;
+  xdot[1] = -t1 * p_.br * x[1] + t0 * x[0] * p_.kt;
 }
 
 void DcMotor::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

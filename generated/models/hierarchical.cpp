@@ -20,10 +20,12 @@ double TwoMassChain::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] con
 }
 
 void TwoMassChain::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  xdot[0] = -x[1] / p_.m1 + p_.v_wall;
-  xdot[1] = -x[1] * p_.sd1_c / p_.m1 - x[1] * p_.sd2_c / p_.m1 - p_.sd2_k * x[2] + x[3] * p_.sd2_c / p_.m2 + p_.sd1_c * p_.v_wall + p_.sd1_k * x[0];
-  xdot[2] = -x[3] / p_.m2 + x[1] / p_.m1;
-  xdot[3] = -x[3] * p_.sd2_c / p_.m2 + u[0] + x[1] * p_.sd2_c / p_.m1 + p_.sd2_k * x[2];
+  const double t0 = 1.0 / p_.m1;
+  const double t1 = 1.0 / p_.m2;
+  xdot[0] = -t0 * x[1] + p_.v_wall;
+  xdot[1] = -t0 * x[1] * p_.sd1_c - t0 * x[1] * p_.sd2_c - p_.sd2_k * x[2] + t1 * x[3] * p_.sd2_c + p_.sd1_c * p_.v_wall + p_.sd1_k * x[0];
+  xdot[2] = -t1 * x[3] + t0 * x[1];
+  xdot[3] = -t1 * x[3] * p_.sd2_c + u[0] + t0 * x[1] * p_.sd2_c + p_.sd2_k * x[2];
 }
 
 void TwoMassChain::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
@@ -44,8 +46,10 @@ void TwoMassChain::port_powers([[maybe_unused]] double t, [[maybe_unused]] const
 }
 
 double TwoMassChain::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  const double t0 = (x[1] * x[1]);
-  return -2.0 * x[1] * x[3] * p_.sd2_c / (p_.m1 * p_.m2) - 2.0 * x[1] * p_.sd1_c * p_.v_wall / p_.m1 + t0 * p_.sd1_c / (p_.m1 * p_.m1) + t0 * p_.sd2_c / (p_.m1 * p_.m1) + (x[3] * x[3]) * p_.sd2_c / (p_.m2 * p_.m2) + p_.sd1_c * (p_.v_wall * p_.v_wall);
+  const double t0 = 1.0 / p_.m1;
+  const double t1 = 1.0 / (p_.m1 * p_.m1);
+  const double t2 = (x[1] * x[1]);
+  return -2.0 * t0 * x[1] * x[3] * p_.sd2_c / p_.m2 - 2.0 * t0 * x[1] * p_.sd1_c * p_.v_wall + t1 * t2 * p_.sd1_c + t1 * t2 * p_.sd2_c + (x[3] * x[3]) * p_.sd2_c / (p_.m2 * p_.m2) + p_.sd1_c * (p_.v_wall * p_.v_wall);
 }
 
 }  // namespace bondc::models

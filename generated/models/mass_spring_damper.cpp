@@ -18,8 +18,9 @@ double MassSpringDamper::hamiltonian([[maybe_unused]] double t, [[maybe_unused]]
 }
 
 void MassSpringDamper::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  xdot[0] = -p_.c * x[0] / p_.m - p_.k * x[1] + u[0];
-  xdot[1] = x[0] / p_.m;
+  const double t0 = 1.0 / p_.m;
+  xdot[0] = -p_.c * t0 * x[0] - p_.k * x[1] + u[0];
+  xdot[1] = t0 * x[0];
 }
 
 void MassSpringDamper::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

@@ -20,41 +20,46 @@ double PlanarMass::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const
 }
 
 void PlanarMass::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  xdot[0] = -p_.c * x[0] / p_.m - p_.k * x[2] + u[0];
-  xdot[1] = -p_.c * x[1] / p_.m - p_.g * p_.m - p_.k * x[3] + u[1];
-  xdot[2] = x[0] / p_.m;
-  xdot[3] = x[1] / p_.m;
+  const double t0 = 1.0 / p_.m;
+  xdot[0] = -p_.c * t0 * x[0] - p_.k * x[2] + u[0];
+  xdot[1] = -p_.c * t0 * x[1] - p_.g * p_.m - p_.k * x[3] + u[1];
+  xdot[2] = t0 * x[0];
+  xdot[3] = t0 * x[1];
 }
 
 void PlanarMass::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
-  const double t0 = x[0] / p_.m;
-  const double t1 = x[1] / p_.m;
-  y[0] = t0;
-  y[1] = t1;
-  y[2] = t0;
-  y[3] = t1;
+  const double t0 = 1.0 / p_.m;
+  const double t1 = t0 * x[0];
+  const double t2 = t0 * x[1];
+  y[0] = t1;
+  y[1] = t2;
+  y[2] = t1;
+  y[3] = t2;
 }
 
 void PlanarMass::port_variables([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& effort, [[maybe_unused]] Output& flow) const noexcept {
-  const double t0 = x[0] / p_.m;
-  const double t1 = x[1] / p_.m;
+  const double t0 = 1.0 / p_.m;
+  const double t1 = t0 * x[0];
+  const double t2 = t0 * x[1];
   effort[0] = 0.0;
-  flow[0] = t0;
+  flow[0] = t1;
   effort[1] = -p_.g * p_.m;
-  flow[1] = t1;
+  flow[1] = t2;
   effort[2] = u[0];
-  flow[2] = t0;
+  flow[2] = t1;
   effort[3] = u[1];
-  flow[3] = t1;
+  flow[3] = t2;
 }
 
 void PlanarMass::port_powers([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] PortPowers& power) const noexcept {
+  const double t0 = 1.0 / p_.m;
   power[0] = -p_.g * x[1];
-  power[1] = u[0] * x[0] / p_.m + u[1] * x[1] / p_.m;
+  power[1] = u[0] * t0 * x[0] + u[1] * t0 * x[1];
 }
 
 double PlanarMass::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return p_.c * (x[0] * x[0]) / (p_.m * p_.m) + p_.c * (x[1] * x[1]) / (p_.m * p_.m);
+  const double t0 = 1.0 / (p_.m * p_.m);
+  return p_.c * t0 * (x[0] * x[0]) + p_.c * t0 * (x[1] * x[1]);
 }
 
 }  // namespace bondc::models

@@ -20,10 +20,12 @@ double QuarterCar::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const
 }
 
 void QuarterCar::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  xdot[0] = -x[0] * p_.cs / p_.ms + p_.cs * x[1] / p_.mu + p_.ks * x[2];
-  xdot[1] = -p_.cs * x[1] / p_.mu - p_.ks * x[2] + x[0] * p_.cs / p_.ms + p_.kt * x[3];
-  xdot[2] = -x[0] / p_.ms + x[1] / p_.mu;
-  xdot[3] = -x[1] / p_.mu + u[0];
+  const double t0 = 1.0 / p_.ms;
+  const double t1 = 1.0 / p_.mu;
+  xdot[0] = -x[0] * p_.cs * t0 + p_.cs * t1 * x[1] + p_.ks * x[2];
+  xdot[1] = -p_.cs * t1 * x[1] - p_.ks * x[2] + x[0] * p_.cs * t0 + p_.kt * x[3];
+  xdot[2] = -x[0] * t0 + t1 * x[1];
+  xdot[3] = -t1 * x[1] + u[0];
 }
 
 void QuarterCar::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

@@ -17,24 +17,29 @@ double RcCircuit::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const 
 }
 
 void RcCircuit::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  xdot[0] = -x[0] / (p_.Cc * p_.Ra) + p_.V0 / p_.Ra;
+  const double t0 = 1.0 / p_.Ra;
+  xdot[0] = -t0 * x[0] / p_.Cc + t0 * p_.V0;
 }
 
 void RcCircuit::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
-  y[0] = -x[0] / (p_.Cc * p_.Ra) + p_.V0 / p_.Ra;
+  const double t0 = 1.0 / p_.Ra;
+  y[0] = -t0 * x[0] / p_.Cc + t0 * p_.V0;
 }
 
 void RcCircuit::port_variables([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& effort, [[maybe_unused]] Output& flow) const noexcept {
+  const double t0 = 1.0 / p_.Ra;
   effort[0] = p_.V0;
-  flow[0] = -x[0] / (p_.Cc * p_.Ra) + p_.V0 / p_.Ra;
+  flow[0] = -t0 * x[0] / p_.Cc + t0 * p_.V0;
 }
 
 void RcCircuit::port_powers([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] PortPowers& power) const noexcept {
-  power[0] = -p_.V0 * x[0] / (p_.Cc * p_.Ra) + (p_.V0 * p_.V0) / p_.Ra;
+  const double t0 = 1.0 / p_.Ra;
+  power[0] = -t0 * p_.V0 * x[0] / p_.Cc + t0 * (p_.V0 * p_.V0);
 }
 
 double RcCircuit::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return -2.0 * p_.V0 * x[0] / (p_.Cc * p_.Ra) + (p_.V0 * p_.V0) / p_.Ra + (x[0] * x[0]) / ((p_.Cc * p_.Cc) * p_.Ra);
+  const double t0 = 1.0 / p_.Ra;
+  return -2.0 * t0 * p_.V0 * x[0] / p_.Cc + t0 * (p_.V0 * p_.V0) + t0 * (x[0] * x[0]) / (p_.Cc * p_.Cc);
 }
 
 }  // namespace bondc::models

@@ -18,10 +18,11 @@ double ResistorNetwork::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] 
 }
 
 void ResistorNetwork::residual([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u, Residual& res) const noexcept {
-  const double t0 = x[1] / (p_.Cc * p_.Rb);
+  const double t0 = 1.0 / p_.Rb;
+  const double t1 = 1.0 / p_.Cc;
   res[0] = -p_.V0 + xdot[0] + w[0];
-  res[1] = -w[0] / p_.Rb + t0 + x[1] / (p_.Cc * p_.Rl) + xdot[1];
-  res[2] = -(-w[0] / p_.Rb + t0 + x[0] / p_.Ls) * p_.Ra + w[0];
+  res[1] = -t0 * w[0] + t1 * t0 * x[1] + t1 * x[1] / p_.Rl + xdot[1];
+  res[2] = (-t1 * t0 * x[1] - x[0] / p_.Ls + t0 * w[0]) * p_.Ra + w[0];
 }
 
 void ResistorNetwork::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
@@ -38,8 +39,10 @@ void ResistorNetwork::port_powers([[maybe_unused]] double t, [[maybe_unused]] co
 }
 
 double ResistorNetwork::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u) const noexcept {
-  const double t0 = (x[1] * x[1]);
-  return -x[1] * w[0] / (p_.Cc * p_.Rb) + t0 / ((p_.Cc * p_.Cc) * p_.Rb) + t0 / ((p_.Cc * p_.Cc) * p_.Rl) + x[0] * w[0] / p_.Ls;
+  const double t0 = 1.0 / p_.Rb;
+  const double t1 = 1.0 / (p_.Cc * p_.Cc);
+  const double t2 = (x[1] * x[1]);
+  return -t0 * x[1] * w[0] / p_.Cc + t1 * t0 * t2 + t1 * t2 / p_.Rl + x[0] * w[0] / p_.Ls;
 }
 
 }  // namespace bondc::models

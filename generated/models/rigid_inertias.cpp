@@ -18,8 +18,10 @@ double RigidInertias::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] co
 }
 
 void RigidInertias::residual([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u, Residual& res) const noexcept {
-  res[0] = -u[0] + p_.bl * x[0] / (p_.Jm * (p_.n * p_.n)) + xdot[1] / p_.n + xdot[0];
-  res[1] = -x[0] / (p_.Jm * p_.n) + x[1] / p_.Jl;
+  const double t0 = 1.0 / p_.Jm;
+  const double t1 = 1.0 / p_.n;
+  res[0] = -u[0] + t0 * p_.bl * x[0] / (p_.n * p_.n) + xdot[1] * t1 + xdot[0];
+  res[1] = -t0 * x[0] * t1 + x[1] / p_.Jl;
 }
 
 void RigidInertias::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
