@@ -18,7 +18,7 @@ constexpr int kFindings = 1;
 constexpr int kUsage = 2;
 
 const char* const kHelp =
-    "usage: bondc-rtcheck FILE... [--entry NAME...] [-p DIR] [-- COMPILER-ARGS]\n"
+    "usage: bondc-rtcheck FILE... [--entry NAME...] [-p DIR] [-j N] [-- COMPILER-ARGS]\n"
     "       (also: bondc rtcheck ...)\n"
     "\n"
     "Follows every call reachable from the entry points whose body is visible\n"
@@ -39,6 +39,7 @@ const char* const kHelp =
     "                   its tail ('step', 'Ctrl::step'); '*' matches anything\n"
     "                   ('bondc::robots::*')\n"
     "  -p DIR           take the compiler arguments from DIR/compile_commands.json\n"
+    "  -j N             check N files at once (default: one per hardware thread)\n"
     "  -- ARGS          extra compiler arguments (default: -std=c++20, Eigen, the\n"
     "                   runtime and generated/ headers)\n"
     "  -h, --help       this help\n"
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   bondc::rtcheck::Report report;
   bondc::rtcheck::RunStats stats = bondc::rtcheck::check_files(options, report);
   if (!stats.database_error.empty()) return usage_error(stats.database_error);
+  std::cerr << stats.compiler_output;
   bondc::rtcheck::Summary summary = report.print(std::cerr, stats.entries, stats.functions);
   for (const std::string& file : stats.files_without_entries)
     std::cerr << "bondc-rtcheck: error: no entry point in '" << file << "' (looked for " << joined(options.entries)

@@ -30,6 +30,11 @@ std::optional<std::string> parse_options(const std::vector<std::string>& args, O
     } else if (a == "-p") {
       if (i + 1 >= args.size()) return "option '-p' needs a directory (the one with compile_commands.json)";
       options.database_dir = args[++i];
+    } else if (a == "-j" || (a.rfind("-j", 0) == 0 && a.size() > 2)) {
+      std::string n = a.size() > 2 ? a.substr(2) : (i + 1 < args.size() ? args[++i] : "");
+      if (n.empty() || n.size() > 4 || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) == 0)
+        return "option '-j' needs a number of jobs, not '" + n + "'";
+      options.jobs = static_cast<unsigned>(std::stoi(n));
     } else if (!a.empty() && a[0] == '-') {
       return "unknown option '" + a + "'";
     } else if (in_entries && !looks_like_file(a)) {

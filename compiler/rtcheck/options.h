@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The command line of bondc-rtcheck:
-/// `bondc-rtcheck FILE... [--entry NAME...] [-p DIR] [-- COMPILER-ARGS]`.
+/// `bondc-rtcheck FILE... [--entry NAME...] [-p DIR] [-j N] [-- COMPILER-ARGS]`.
 
 #include <optional>
 #include <string>
@@ -20,6 +20,8 @@ struct Options {
   std::string database_dir;
   /// Everything after "--", appended to the compiler arguments.
   std::vector<std::string> compiler_args;
+  /// Files checked at once (-j N); 0: one per hardware thread.
+  unsigned jobs = 0;
   bool help = false;
 };
 

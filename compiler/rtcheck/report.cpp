@@ -12,6 +12,15 @@ void Report::add(const CallGraph& graph) {
     if (unverified_keys_.insert(u.key).second) unverified_.push_back(u);
 }
 
+void Report::merge(Report&& other) {
+  for (Finding& f : other.findings_)
+    if (finding_sites_.insert({f.where, f.category}).second) findings_.push_back(std::move(f));
+  for (Unverified& u : other.unverified_)
+    if (unverified_keys_.insert(u.key).second) unverified_.push_back(std::move(u));
+  suppressions_.merge(other.suppressions_);
+  malformed_.merge(other.malformed_);
+}
+
 void Report::add_suppression(const Location& where, const SuppressionComment& comment) {
   if (comment.suppression)
     suppressions_.emplace(std::make_pair(where.file, where.line), *comment.suppression);

@@ -31,6 +31,9 @@ class Report {
   /// unverified calls.
   void add(const CallGraph& graph);
 
+  /// Adds what `other` collected (another file's report), after this one's.
+  void merge(Report&& other);
+
   /// A comment that starts with "rtcheck:" at `where`.
   void add_suppression(const Location& where, const SuppressionComment& comment);
 

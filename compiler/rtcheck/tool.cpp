@@ -1,18 +1,23 @@
 #include "rtcheck/tool.h"
 
+#include <algorithm>
+#include <atomic>
 #include <memory>
-#include <set>
+#include <thread>
 
 #include <clang/AST/ASTConsumer.h>
 #include <clang/ASTMatchers/ASTMatchFinder.h>
 #include <clang/ASTMatchers/ASTMatchers.h>
 #include <clang/Frontend/CompilerInstance.h>
 #include <clang/Frontend/FrontendAction.h>
+#include <clang/Frontend/TextDiagnosticPrinter.h>
 #include <clang/Lex/Lexer.h>
 #include <clang/Lex/Preprocessor.h>
 #include <clang/Tooling/ArgumentsAdjusters.h>
 #include <clang/Tooling/CompilationDatabase.h>
 #include <clang/Tooling/Tooling.h>
+#include <llvm/Support/VirtualFileSystem.h>
+#include <llvm/Support/raw_ostream.h>
 
 #include "rtcheck/entry_pattern.h"
 #include "rtcheck/graph_builder.h"
@@ -150,6 +155,30 @@ std::vector<std::string> default_arguments() {
           "-I", BONDC_RTCHECK_GENERATED_DIR};
 }
 
+// One file: its own tool, file system view (so that no thread changes the
+// process's working directory) and compiler output.
+void check_file(const tooling::CompilationDatabase& database, const Options& options, const std::string& file,
+                Report& report, RunStats& stats) {
+  tooling::ClangTool tool(database, {file}, std::make_shared<PCHContainerOperations>(),
+                          llvm::vfs::createPhysicalFileSystem());
+  // Clang's own headers (stddef.h, ...) are found from the resource
+  // directory, which the tool cannot infer from its own location.
+  tool.appendArgumentsAdjuster(tooling::getInsertArgumentAdjuster(
+      {"-resource-dir", BONDC_RTCHECK_RESOURCE_DIR}, tooling::ArgumentInsertPosition::BEGIN));
+  if (!options.database_dir.empty())
+    tool.appendArgumentsAdjuster(
+        tooling::getInsertArgumentAdjuster(options.compiler_args, tooling::ArgumentInsertPosition::END));
+  // Compiler warnings are not rtcheck's business; errors still stop a file.
+  tool.appendArgumentsAdjuster(tooling::getInsertArgumentAdjuster("-w"));
+  llvm::raw_string_ostream diagnostics(stats.compiler_output);
+  auto diagnostic_options = llvm::makeIntrusiveRefCnt<DiagnosticOptions>();
+  TextDiagnosticPrinter printer(diagnostics, diagnostic_options.get());
+  tool.setDiagnosticConsumer(&printer);
+  Factory factory(options, report, stats);
+  if (tool.run(&factory) != 0) stats.compile_errors = true;
+  diagnostics.flush();
+}
+
 }  // namespace
 
 RunStats check_files(const Options& options, Report& report) {
@@ -168,18 +197,29 @@ RunStats check_files(const Options& options, Report& report) {
     args.insert(args.end(), options.compiler_args.begin(), options.compiler_args.end());
     database = std::make_unique<tooling::FixedCompilationDatabase>(".", args);
   }
-  tooling::ClangTool tool(*database, options.files);
-  // Clang's own headers (stddef.h, ...) are found from the resource
-  // directory, which the tool cannot infer from its own location.
-  tool.appendArgumentsAdjuster(tooling::getInsertArgumentAdjuster(
-      {"-resource-dir", BONDC_RTCHECK_RESOURCE_DIR}, tooling::ArgumentInsertPosition::BEGIN));
-  if (!options.database_dir.empty())
-    tool.appendArgumentsAdjuster(
-        tooling::getInsertArgumentAdjuster(options.compiler_args, tooling::ArgumentInsertPosition::END));
-  // Compiler warnings are not rtcheck's business; errors still stop a file.
-  tool.appendArgumentsAdjuster(tooling::getInsertArgumentAdjuster("-w"));
-  Factory factory(options, report, stats);
-  if (tool.run(&factory) != 0) stats.compile_errors = true;
+  const std::size_t n = options.files.size();
+  std::vector<Report> reports(n);
+  std::vector<RunStats> per_file(n);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < n;) check_file(*database, options, options.files[i], reports[i], per_file[i]);
+  };
+  const unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> threads(std::min<std::size_t>(jobs, n) - 1);
+  for (std::thread& t : threads) t = std::thread(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  for (std::size_t i = 0; i < n; ++i) {
+    report.merge(std::move(reports[i]));
+    RunStats& s = per_file[i];
+    stats.entries += s.entries;
+    stats.functions += s.functions;
+    stats.files_without_entries.insert(stats.files_without_entries.end(), s.files_without_entries.begin(),
+                                       s.files_without_entries.end());
+    stats.template_entries.insert(stats.template_entries.end(), s.template_entries.begin(), s.template_entries.end());
+    stats.compile_errors = stats.compile_errors || s.compile_errors;
+    stats.compiler_output += s.compiler_output;
+  }
   return stats;
 }
 

@@ -27,10 +27,13 @@ struct RunStats {
   /// Their selected functions that are uninstantiated templates.
   std::vector<TemplateEntry> template_entries;
   bool compile_errors = false;  ///< some file did not compile
+  std::string compiler_output;  ///< the compiler's errors, file by file
   std::string database_error;   ///< -p DIR had no usable compile_commands.json
 };
 
-/// Checks every file of `options`; findings and suppressions go to `report`.
+/// Checks every file of `options`, several at once (options.jobs); findings
+/// and suppressions go to `report`, in the order of the files whatever the
+/// order in which they finish.
 RunStats check_files(const Options& options, Report& report);
 
 }  // namespace bondc::rtcheck

@@ -70,6 +70,13 @@ TEST(Options, FilesEntriesAndCompilerArguments) {
   EXPECT_EQ(parse_options({}, bad), "no input files");
   EXPECT_EQ(parse_options({"a.cpp", "--entry", "b.cpp"}, bad), "option '--entry' needs at least one name");
   EXPECT_EQ(parse_options({"a.cpp", "-x"}, bad), "unknown option '-x'");
+  Options jobs;
+  ASSERT_FALSE(parse_options({"-j", "3", "a.cpp"}, jobs));
+  EXPECT_EQ(jobs.jobs, 3u);
+  ASSERT_FALSE(parse_options({"-j4", "a.cpp"}, jobs));
+  EXPECT_EQ(jobs.jobs, 4u);
+  EXPECT_EQ(parse_options({"a.cpp", "-j0"}, bad), "option '-j' needs a number of jobs, not '0'");
+  EXPECT_EQ(parse_options({"a.cpp", "-j", "many"}, bad), "option '-j' needs a number of jobs, not 'many'");
 }
 
 TEST(Rules, KnowsTheCLibraryAndTheStandardLibrary) {
