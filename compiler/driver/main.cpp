@@ -89,6 +89,17 @@ const char* const kDotHelp =
     "Storage in derivative causality is red, algebraic loops are orange,\n"
     "submodel instances are dashed clusters, multibonds are double lines.\n";
 
+const char* const kEquationsHelp =
+    "usage: bondc equations [--json] [--top NAME] FILE\n"
+    "\n"
+    "Derives the equations of the model from its causal bond graph: the state\n"
+    "and its energy H, the external ports (sources and top-level ports), the\n"
+    "port-Hamiltonian form x' = (J - R) dH/dx + (G - P) u, y = (G + P)^T dH/dx\n"
+    "+ (M + S) u when every resistor law is linear, and the explicit right-hand\n"
+    "sides. Storage in derivative causality and algebraic loops give a DAE,\n"
+    "with the reason for each residual. --json prints the same as JSON (schema\n"
+    "in compiler/emit/equations_report.h).\n";
+
 const char* const kGenerateHelp =
     "usage: bondc generate [--top NAME] FILE -o DIR\n"
     "\n"
@@ -221,6 +232,21 @@ std::optional<std::string> draw(const Compilation& c, const std::string& output)
     return std::nullopt;
   }
   return bondc::render_with_graphviz(dot.str(), output);
+}
+
+int cmd_equations(const Args& args) {
+  if (int rc = one_file(args)) return rc;
+  Compilation c(args.pipeline.error_limit);
+  PipelineOptions options = args.pipeline;
+  options.last = bondc::Stage::kEquations;
+  bondc::run_pipeline(c, args.positional[0], options);
+  print_diagnostics(c);
+  if (!c.ok() || !c.equations) return kUserError;
+  if (args.json)
+    bondc::write_equations_json(std::cout, *c.graph, *c.equations);
+  else
+    bondc::write_equations_text(std::cout, *c.graph, *c.equations);
+  return kOk;
 }
 
 int cmd_generate(const Args& args) {
