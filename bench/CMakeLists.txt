@@ -9,6 +9,10 @@ if(TARGET bondc_robot AND TARGET bondc_simbody_plant)
   add_subdirectory(robot)
 endif()
 
+if(TARGET bondc-rtcheck)
+  add_subdirectory(rtcheck)
+endif()
+
 if(TARGET bondc_generated_models AND TARGET bondc_simulate)
   add_executable(bench_models models/model_bench.cpp)
   target_link_libraries(bench_models PRIVATE bondc::generated_models bondc::simulate benchmark::benchmark)
