@@ -59,7 +59,6 @@ struct Hazard {
 /// A call whose effects cannot be checked: a function without a visible
 /// body that no rule knows, or an indirect call.
 struct Unverified {
-  int function = 0;
   std::string what;  ///< e.g. "'ext' has no visible body and is not noexcept"
   std::string key;   ///< one report per key (the callee, or the site)
   Location where;

@@ -237,8 +237,7 @@ void GraphBuilder::on_call(const CallExpr& e) {
   if (!callee) {
     if (isa<CXXPseudoDestructorExpr>(e.getCallee()->IgnoreParens())) return;
     Location at = locate_(where);
-    graph_.unverified.push_back(
-        {current_, "indirect call: its target is not known statically", "indirect call at " + to_string(at), at});
+    graph_.unverified.push_back({"indirect call: its target is not known statically", "indirect call at " + to_string(at), at});
     return;
   }
   if (unsigned id = callee->getBuiltinID()) {
@@ -303,9 +302,8 @@ void GraphBuilder::call(const FunctionDecl& callee, SourceLocation where) {
   if (callee.isDefaulted()) return;
   const auto* proto = callee.getType()->getAs<FunctionProtoType>();
   const bool nothrow = proto && proto->isNothrow();
-  graph_.unverified.push_back({current_,
-                               "'" + name + "' has no visible body" + (nothrow ? "" : " and is not noexcept"),
-                               name, locate_(where)});
+  graph_.unverified.push_back(
+      {"'" + name + "' has no visible body" + (nothrow ? "" : " and is not noexcept"), name, locate_(where)});
 }
 
 }  // namespace bondc::rtcheck
