@@ -41,8 +41,9 @@ std::string numeric_text(const GiNaC::numeric& n) {
 
 }  // namespace
 
-CppExprWriter::CppExprWriter(std::function<std::string(const GiNaC::symbol&)> symbol_text)
-    : symbol_text_(std::move(symbol_text)) {}
+CppExprWriter::CppExprWriter(std::function<std::string(const GiNaC::symbol&)> symbol_text,
+                             std::string temp_prefix)
+    : symbol_text_(std::move(symbol_text)), temp_prefix_(std::move(temp_prefix)) {}
 
 void CppExprWriter::count(const ex& e) {
   if (is_leaf(e)) return;
@@ -78,7 +79,7 @@ std::string CppExprWriter::text(const ex& e, std::vector<std::string>& lines) {
   if (it == uses_.end() || it->second < 2) return print(e, lines);
   if (auto t = temps_.find(e); t != temps_.end()) return t->second;
   std::string def = print(e, lines);
-  std::string name = "t" + std::to_string(temps_.size());
+  std::string name = temp_prefix_ + std::to_string(temps_.size());
   temps_.emplace(e, name);
   lines.push_back("const double " + name + " = " + def + ";");
   return name;

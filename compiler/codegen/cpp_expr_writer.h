@@ -20,7 +20,9 @@ class CppExprWriter {
   /// `symbol_text` gives the C++ spelling of a symbol ("x[0]", "p_.k");
   /// an empty string means the symbol has none (a bug in the caller, which
   /// `unbound()` reports).
-  explicit CppExprWriter(std::function<std::string(const GiNaC::symbol&)> symbol_text);
+  /// Temporaries are named `temp_prefix` 0, 1, ...
+  explicit CppExprWriter(std::function<std::string(const GiNaC::symbol&)> symbol_text,
+                         std::string temp_prefix = "t");
 
   /// Adds `target = value;` to the function body.
   void assign(const std::string& target, const GiNaC::ex& value);
@@ -38,6 +40,7 @@ class CppExprWriter {
   std::string print(const GiNaC::ex& e, std::vector<std::string>& lines);
 
   std::function<std::string(const GiNaC::symbol&)> symbol_text_;
+  std::string temp_prefix_;
   std::vector<std::pair<std::string, GiNaC::ex>> outputs_;  // target ("" = return), value
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> uses_;
   std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> temps_;

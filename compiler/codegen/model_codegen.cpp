@@ -155,11 +155,13 @@ class Generator {
     return signature + " {\n" + body + "}\n\n";
   }
 
-  CppExprWriter writer() {
-    return CppExprWriter([this](const GiNaC::symbol& s) {
-      auto it = symbol_.find(s.get_name());
-      return it == symbol_.end() ? std::string() : it->second;
-    });
+  CppExprWriter writer(const std::string& temp_prefix = "t") {
+    return CppExprWriter(
+        [this](const GiNaC::symbol& s) {
+          auto it = symbol_.find(s.get_name());
+          return it == symbol_.end() ? std::string() : it->second;
+        },
+        temp_prefix);
   }
 
   std::string source() {
@@ -193,9 +195,20 @@ class Generator {
       for (std::size_t j = 0; j < torn; ++j) w.assign("res[" + std::to_string(eq_.states.size() + j) + "]", eq_.residuals[j]);
       c << function("void " + q + "residual(" + args + ", Residual& res) const noexcept", w);
     } else {
+      // The co-energies dH/dx first, then x' through the interconnection (2).
+      CppExprWriter coenergy = writer("h");
+      for (const auto& st : eq_.states) {
+        std::string name = sym_name(st.z);
+        symbol_[name] = name;
+        coenergy.assign("[[maybe_unused]] const double " + name, st.dH);
+      }
       CppExprWriter w = writer();
-      for (std::size_t i = 0; i < eq_.states.size(); ++i) w.assign("xdot[" + std::to_string(i) + "]", eq_.xdot[i]);
-      c << function("void " + q + "derivatives(" + args + ", State& xdot) const noexcept", w);
+      for (std::size_t i = 0; i < eq_.states.size(); ++i)
+        w.assign("xdot[" + std::to_string(i) + "]", eq_.xdot_of_coenergy[i]);
+      std::string body = coenergy.body("  ") + w.body("  ");
+      for (const auto* u : {&coenergy.unbound(), &w.unbound()})
+        for (const std::string& name : *u) unbound_.push_back(name);
+      c << "void " + q + "derivatives(" + args + ", State& xdot) const noexcept {\n" + body + "}\n\n";
     }
     {
       CppExprWriter w = writer();

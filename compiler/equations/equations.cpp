@@ -74,10 +74,42 @@ class Deriver {
     close();
     if (failed_) return std::nullopt;
     ph_form();
+    expand_all();
     return std::move(eq_);
   }
 
  private:
+  /// Every stored expression in expanded form: a sum of products has one
+  /// structure whatever GiNaC's (run-dependent) term order, so printed and
+  /// generated forms are reproducible once operands are sorted.
+  void expand_all() {
+    auto all = [](std::vector<ex>& v) {
+      for (ex& e : v) e = e.expand();
+    };
+    auto mat = [](GiNaC::matrix& m) {
+      for (unsigned r = 0; r < m.rows(); ++r)
+        for (unsigned c = 0; c < m.cols(); ++c) m(r, c) = m(r, c).expand();
+    };
+    for (StateVar& v : eq_.states) v.dH = v.dH.expand();
+    eq_.H = eq_.H.expand();
+    for (ExternalPort& p : eq_.ports) {
+      all(p.value);
+      all(p.y);
+      p.power = p.power.expand();
+    }
+    for (ResistorPort& r : eq_.resistors) {
+      all(r.e);
+      all(r.f);
+    }
+    all(eq_.xdot);
+    all(eq_.xdot_of_coenergy);
+    all(eq_.residuals);
+    eq_.dissipated_power = eq_.dissipated_power.expand();
+    mat(eq_.psi);
+    if (eq_.ph)
+      for (GiNaC::matrix* m : {&eq_.ph->J, &eq_.ph->R, &eq_.ph->G, &eq_.ph->P, &eq_.ph->M, &eq_.ph->S}) mat(*m);
+  }
+
   // --- bond variables and the causal assignments ------------------------
 
   void make_bond_variables() {
@@ -499,6 +531,7 @@ class Deriver {
     for (std::size_t r = 0; r < eq_.resistors.size(); ++r)
       for (const ex& o : resistor_ports_[r].out) inputs[r].push_back(structure(o));
 
+    std::vector<std::size_t> close_order;
     std::size_t remaining = eq_.resistors.size();
     while (remaining > 0) {
       bool progress = false;
@@ -511,6 +544,7 @@ class Deriver {
               if (auto f = open_v.find(*it); f != open_v.end() && std::size_t(f->second) != r) waits = true;
         if (waits) continue;
         close_resistor(r, inputs[r], torn[r], closing, open_v);
+        close_order.push_back(r);
         closed[r] = true;
         --remaining;
         progress = true;
@@ -527,6 +561,7 @@ class Deriver {
 
     // States in order: independent ones from the storage ports, dependent ones
     // get their derivative unknown.
+    if (!eq_.is_dae() && !failed_) coenergy_form(close_order, inputs);
     std::size_t next_integral = 0;
     std::vector<ex> integral_rhs;
     for (const StructurePort& p : storage_ports_)
@@ -566,6 +601,23 @@ class Deriver {
       }
     }
     eq_.dissipated_power = eq_.dissipated_power.expand();
+  }
+
+  /// x' with the co-energies z kept as symbols (explicit models): the
+  /// closing again, in the order found, without z -> dH/dx.
+  void coenergy_form(const std::vector<std::size_t>& order, const std::vector<std::vector<ex>>& inputs) {
+    GiNaC::exmap closing;
+    for (const ExternalPort& p : eq_.ports)
+      for (std::size_t k = 0; k < p.u.size(); ++k) closing[p.u[k]] = p.value[k];
+    for (std::size_t r : order) {
+      std::vector<ex> in;
+      for (const ex& i : inputs[r]) in.push_back(i.subs(closing).expand());
+      auto out = resistor_output(eq_.resistors[r], in);
+      if (!out) return;
+      for (std::size_t k = 0; k < eq_.resistors[r].v.size(); ++k) closing[eq_.resistors[r].v[k]] = (*out)[k];
+    }
+    for (const StructurePort& p : storage_ports_)
+      for (const ex& o : p.out) eq_.xdot_of_coenergy.push_back(structure(o).subs(closing).expand());
   }
 
   void close_resistor(std::size_t r, const std::vector<ex>& input, bool tear, GiNaC::exmap& closing,

@@ -98,6 +98,11 @@ struct Equations {
   /// Explicit right-hand sides, one per state; for a dependent state its
   /// derivative unknown `xdot`.
   std::vector<GiNaC::ex> xdot;
+  /// For explicit models: x' in terms of the co-energies z (the states'
+  /// `z` symbols), the sources and the parameters, i.e. (2) with the ports
+  /// closed but dH/dx not substituted. Generated code computes dH/dx once and
+  /// then these, as a hand-written model would. Empty for a DAE.
+  std::vector<GiNaC::ex> xdot_of_coenergy;
   /// Algebraic unknowns of (3) besides the dependent states' derivatives.
   std::vector<GiNaC::realsymbol> w;
   /// Residuals 0 = g of (3), with the reason for each: first one per

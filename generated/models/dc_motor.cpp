@@ -18,10 +18,10 @@ double DcMotor::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const St
 }
 
 void DcMotor::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.La;
-  const double t1 = 1.0 / p_.Jr;
-  xdot[0] = -t0 * p_.Ra * x[0] - t1 * p_.kt * x[1] + p_.Va;
-  xdot[1] = -t1 * p_.br * x[1] + t0 * x[0] * p_.kt;
+  [[maybe_unused]] const double dH_arm_ind_lam = x[0] / p_.La;
+  [[maybe_unused]] const double dH_rotor_p = x[1] / p_.Jr;
+  xdot[0] = -p_.Ra * dH_arm_ind_lam - dH_rotor_p * p_.kt + p_.Va;
+  xdot[1] = -p_.br * dH_rotor_p + dH_arm_ind_lam * p_.kt;
 }
 
 void DcMotor::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

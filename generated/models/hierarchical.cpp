@@ -20,12 +20,14 @@ double TwoMassChain::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] con
 }
 
 void TwoMassChain::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.m1;
-  const double t1 = 1.0 / p_.m2;
-  xdot[0] = -t0 * x[1] + p_.v_wall;
-  xdot[1] = -t0 * x[1] * p_.sd1_c - t0 * x[1] * p_.sd2_c - p_.sd2_k * x[2] + t1 * x[3] * p_.sd2_c + p_.sd1_c * p_.v_wall + p_.sd1_k * x[0];
-  xdot[2] = -t1 * x[3] + t0 * x[1];
-  xdot[3] = -t1 * x[3] * p_.sd2_c + u[0] + t0 * x[1] * p_.sd2_c + p_.sd2_k * x[2];
+  [[maybe_unused]] const double dH_sd1_spring_x = p_.sd1_k * x[0];
+  [[maybe_unused]] const double dH_mass1_p = x[1] / p_.m1;
+  [[maybe_unused]] const double dH_sd2_spring_x = p_.sd2_k * x[2];
+  [[maybe_unused]] const double dH_mass2_p = x[3] / p_.m2;
+  xdot[0] = -dH_mass1_p + p_.v_wall;
+  xdot[1] = -dH_mass1_p * p_.sd1_c - dH_mass1_p * p_.sd2_c - dH_sd2_spring_x + dH_mass2_p * p_.sd2_c + dH_sd1_spring_x + p_.sd1_c * p_.v_wall;
+  xdot[2] = -dH_mass2_p + dH_mass1_p;
+  xdot[3] = -dH_mass2_p * p_.sd2_c + u[0] + dH_mass1_p * p_.sd2_c + dH_sd2_spring_x;
 }
 
 void TwoMassChain::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

@@ -18,9 +18,10 @@ double MassSpringDamper::hamiltonian([[maybe_unused]] double t, [[maybe_unused]]
 }
 
 void MassSpringDamper::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.m;
-  xdot[0] = -p_.c * t0 * x[0] - p_.k * x[1] + u[0];
-  xdot[1] = t0 * x[0];
+  [[maybe_unused]] const double dH_mass_p = x[0] / p_.m;
+  [[maybe_unused]] const double dH_spring_x = p_.k * x[1];
+  xdot[0] = -p_.c * dH_mass_p - dH_spring_x + u[0];
+  xdot[1] = dH_mass_p;
 }
 
 void MassSpringDamper::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

@@ -16,15 +16,20 @@ PlanarMass::State PlanarMass::initial_state() noexcept {
 }
 
 double PlanarMass::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return 0.5 * ((x[0] * x[0]) + (x[1] * x[1])) / p_.m + 0.5 * p_.k * ((x[2] * x[2]) + (x[3] * x[3]));
+  const double t0 = 1.0 / p_.m;
+  return 0.5 * p_.k * (x[2] * x[2]) + 0.5 * p_.k * (x[3] * x[3]) + 0.5 * t0 * (x[0] * x[0]) + 0.5 * t0 * (x[1] * x[1]);
 }
 
 void PlanarMass::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.m;
-  xdot[0] = -p_.c * t0 * x[0] - p_.k * x[2] + u[0];
-  xdot[1] = -p_.c * t0 * x[1] - p_.g * p_.m - p_.k * x[3] + u[1];
-  xdot[2] = t0 * x[0];
-  xdot[3] = t0 * x[1];
+  const double h0 = 1.0 / p_.m;
+  [[maybe_unused]] const double dH_mass_p_0 = h0 * x[0];
+  [[maybe_unused]] const double dH_mass_p_1 = h0 * x[1];
+  [[maybe_unused]] const double dH_spring_x_0 = p_.k * x[2];
+  [[maybe_unused]] const double dH_spring_x_1 = p_.k * x[3];
+  xdot[0] = -p_.c * dH_mass_p_0 - dH_spring_x_0 + u[0];
+  xdot[1] = -p_.c * dH_mass_p_1 - dH_spring_x_1 - p_.g * p_.m + u[1];
+  xdot[2] = dH_mass_p_0;
+  xdot[3] = dH_mass_p_1;
 }
 
 void PlanarMass::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

@@ -20,12 +20,14 @@ double QuarterCar::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const
 }
 
 void QuarterCar::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.ms;
-  const double t1 = 1.0 / p_.mu;
-  xdot[0] = -x[0] * p_.cs * t0 + p_.cs * t1 * x[1] + p_.ks * x[2];
-  xdot[1] = -p_.cs * t1 * x[1] - p_.ks * x[2] + x[0] * p_.cs * t0 + p_.kt * x[3];
-  xdot[2] = -x[0] * t0 + t1 * x[1];
-  xdot[3] = -t1 * x[1] + u[0];
+  [[maybe_unused]] const double dH_body_mass_p = x[0] / p_.ms;
+  [[maybe_unused]] const double dH_wheel_mass_p = x[1] / p_.mu;
+  [[maybe_unused]] const double dH_spring_x = p_.ks * x[2];
+  [[maybe_unused]] const double dH_tyre_x = p_.kt * x[3];
+  xdot[0] = -p_.cs * dH_body_mass_p + p_.cs * dH_wheel_mass_p + dH_spring_x;
+  xdot[1] = -p_.cs * dH_wheel_mass_p - dH_spring_x + p_.cs * dH_body_mass_p + dH_tyre_x;
+  xdot[2] = -dH_body_mass_p + dH_wheel_mass_p;
+  xdot[3] = -dH_wheel_mass_p + u[0];
 }
 
 void QuarterCar::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

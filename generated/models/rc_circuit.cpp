@@ -17,8 +17,9 @@ double RcCircuit::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const 
 }
 
 void RcCircuit::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
+  [[maybe_unused]] const double dH_cap_q = x[0] / p_.Cc;
   const double t0 = 1.0 / p_.Ra;
-  xdot[0] = -t0 * x[0] / p_.Cc + t0 * p_.V0;
+  xdot[0] = -t0 * dH_cap_q + t0 * p_.V0;
 }
 
 void RcCircuit::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

@@ -22,7 +22,7 @@ void ResistorNetwork::residual([[maybe_unused]] double t, [[maybe_unused]] const
   const double t1 = 1.0 / p_.Cc;
   res[0] = -p_.V0 + xdot[0] + w[0];
   res[1] = -t0 * w[0] + t1 * t0 * x[1] + t1 * x[1] / p_.Rl + xdot[1];
-  res[2] = (-t1 * t0 * x[1] - x[0] / p_.Ls + t0 * w[0]) * p_.Ra + w[0];
+  res[2] = -t1 * p_.Ra * t0 * x[1] - p_.Ra * x[0] / p_.Ls + p_.Ra * t0 * w[0] + w[0];
 }
 
 void ResistorNetwork::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

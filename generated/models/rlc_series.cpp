@@ -18,9 +18,10 @@ double RlcSeries::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const 
 }
 
 void RlcSeries::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.Ls;
-  xdot[0] = t0 * x[1];
-  xdot[1] = -t0 * p_.Rs * x[1] - x[0] / p_.Cs + u[0];
+  [[maybe_unused]] const double dH_cap_q = x[0] / p_.Cs;
+  [[maybe_unused]] const double dH_ind_lam = x[1] / p_.Ls;
+  xdot[0] = dH_ind_lam;
+  xdot[1] = -p_.Rs * dH_ind_lam - dH_cap_q + u[0];
 }
 
 void RlcSeries::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {

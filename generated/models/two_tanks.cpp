@@ -18,15 +18,15 @@ double TwoTanks::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const S
 }
 
 void TwoTanks::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  const double t0 = 1.0 / p_.A2;
-  const double t1 = t0 * p_.g * p_.rho * x[1];
-  const double t2 = -t1 + p_.g * p_.rho * x[0] / p_.A1;
-  const double t3 = 1.0 / p_.rho;
-  const double t4 = std::sqrt(std::abs(t2) * t3);
-  const double t5 = std::sqrt(2.0);
-  const double t6 = static_cast<double>((t2 > 0.0) - (t2 < 0.0));
-  xdot[0] = -t4 * t5 * p_.a_valve * p_.cd * t6 + u[0];
-  xdot[1] = t4 * t5 * p_.a_valve * p_.cd * t6 - std::sqrt(std::abs(t1) * t3) * t5 * p_.a_out * p_.cd * static_cast<double>((t1 > 0.0) - (t1 < 0.0));
+  [[maybe_unused]] const double dH_tank1_V = p_.g * p_.rho * x[0] / p_.A1;
+  [[maybe_unused]] const double dH_tank2_V = p_.g * p_.rho * x[1] / p_.A2;
+  const double t0 = -dH_tank2_V + dH_tank1_V;
+  const double t1 = 1.0 / p_.rho;
+  const double t2 = std::sqrt(std::abs(t0) * t1);
+  const double t3 = std::sqrt(2.0);
+  const double t4 = static_cast<double>((t0 > 0.0) - (t0 < 0.0));
+  xdot[0] = -t2 * t3 * p_.a_valve * p_.cd * t4 + u[0];
+  xdot[1] = t2 * t3 * p_.a_valve * p_.cd * t4 - std::sqrt(std::abs(dH_tank2_V) * t1) * t3 * p_.a_out * p_.cd * static_cast<double>((dH_tank2_V > 0.0) - (dH_tank2_V < 0.0));
 }
 
 void TwoTanks::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
