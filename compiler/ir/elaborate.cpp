@@ -8,6 +8,7 @@
 #include <memory>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include "support/spelling.h"
 
@@ -31,9 +32,9 @@ constexpr int proxy_ref(int k) { return -2 - k; }
 constexpr int proxy_index(int ref) { return -2 - ref; }
 
 struct Symbol {
-  enum class Kind { kParam, kInput, kElement, kInstance, kPort, kReserved };
+  enum class Kind { kParam, kInput, kElement, kInstance, kPort, kGuard, kReserved };
   Kind kind;
-  int index;  // param, input, element, scope (instance) or proxy/element (port)
+  int index;  // param, input, element, scope (instance), proxy/element (port) or guard
   SourceRange range;
 };
 
@@ -58,6 +59,7 @@ const char* symbol_kind_name(Symbol::Kind k) {
     case Symbol::Kind::kElement: return "element";
     case Symbol::Kind::kInstance: return "submodel instance";
     case Symbol::Kind::kPort: return "port";
+    case Symbol::Kind::kGuard: return "guard";
     case Symbol::Kind::kReserved: return "reserved declaration";
   }
   return "name";
@@ -72,7 +74,7 @@ std::string a_symbol_kind(Symbol::Kind k) {
 const std::vector<std::string>& allowed_fields(ElementKind k) {
   static const std::map<ElementKind, std::vector<std::string>> table = {
       {ElementKind::kSe, {"e"}},     {ElementKind::kSf, {"f"}},
-      {ElementKind::kC, {"state", "H"}}, {ElementKind::kI, {"state", "H"}},
+      {ElementKind::kC, {"state", "H", "guard"}}, {ElementKind::kI, {"state", "H", "guard"}},
       {ElementKind::kR, {"e", "f"}}, {ElementKind::kTF, {"r"}},
       {ElementKind::kGY, {"r"}},     {ElementKind::kMTF, {"r"}},
       {ElementKind::kMGY, {"r"}},    {ElementKind::kZero, {}},
@@ -367,13 +369,11 @@ class Elaborator {
                    "robot elements are reserved syntax in bondc 0.1: URDF import is not available yet")
           .note("the robot element (joint multibond, frames) comes with the robot-model release");
     }
-    for (const ast::Guard& g : model.guards) {
-      declare(scope, g.name, {Symbol::Kind::kReserved, -1, g.name.range});
-      diags_.error("reserved-syntax", g.range,
-                   "runtime guards ('guard " + g.kind.text + "') are reserved syntax in bondc 0.1")
-          .note("energy tanks come with the passivity-verification release");
-    }
+    for (const ast::Declaration& d : model.declarations) declare_state(scope, d);
+    std::size_t first_guard = graph_.guards.size();
+    for (const ast::Guard& g : model.guards) declare_guard(scope, g);
     for (const ast::Declaration& d : model.declarations) resolve_fields(scope, d);
+    warn_unused_guards(first_guard);
     for (const ast::Bond& b : model.bonds) declare_bonds(scope, b);
   }
 
@@ -411,6 +411,7 @@ class Elaborator {
         if (lo && hi) {
           param.lower = *lo;
           param.upper = *hi;
+          param.has_range = true;
           if (*lo > *hi) {
             diags_.error("bad-range", p.lower->range, "empty parameter range: lower bound exceeds upper bound");
           } else if (value && (*value < *lo || *value > *hi)) {
@@ -430,6 +431,107 @@ class Elaborator {
                             "model '" + model.name.text + "' has no parameter '" + name + "'");
       if (auto s = closest_spelling(name, names)) d.note("did you mean '" + *s + "'?");
       d.note(model.name.range, "model '" + model.name.text + "' declared here");
+    }
+  }
+
+  // --- guards ------------------------------------------------------------------
+  // `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`: constants, x0 in
+  // sqrt(J) and the limits in J (a plain number is read in that unit, as a
+  // parameter default is in the parameter's).
+  void declare_guard(Scope& scope, const ast::Guard& g) {
+    if (g.kind.text != "tank") {
+      diags_.error("unknown-kind", g.kind.range, "unknown guard kind '" + g.kind.text + "'")
+          .note("the one guard kind is 'tank', an energy tank");
+      declare(scope, g.name, {Symbol::Kind::kGuard, -1, g.name.range});
+      return;
+    }
+    ir::Guard guard;
+    guard.name = scope.prefix + g.name.text;
+    guard.instance = scope.instance;
+    guard.range = g.range;
+    guard.name_range = g.name.range;
+    struct Slot {
+      const char* name;
+      ScaledUnit unit;
+      double* value;
+      const ast::Field* field;
+    };
+    Slot slots[] = {{"x0", {1.0, Unit::joule().pow({1, 2})}, &guard.x0, nullptr},
+                    {"T_min", {1.0, Unit::joule()}, &guard.T_min, nullptr},
+                    {"T_max", {1.0, Unit::joule()}, &guard.T_max, nullptr}};
+    for (const ast::Field& f : g.fields) {
+      Slot* slot = nullptr;
+      for (Slot& s : slots)
+        if (!f.is_state && f.name.text == s.name) slot = &s;
+      if (!slot) {
+        diags_.error("unknown-field", f.is_state ? f.range : f.name.range,
+                     "energy tank '" + g.name.text + "' has no field '" + (f.is_state ? "state" : f.name.text) + "'")
+            .note("its fields are 'x0', 'T_min', 'T_max'");
+      } else if (slot->field) {
+        diags_.error("duplicate-field", f.range, "'" + g.name.text + "' already has '" + slot->name + "'")
+            .note(slot->field->range, "previous one is here");
+      } else {
+        slot->field = &f;
+      }
+    }
+    bool ok = true;
+    for (Slot& s : slots) {
+      if (!s.field) {
+        diags_.error("missing-field", g.name.range,
+                     "energy tank '" + g.name.text + "' needs a field '" + s.name + " = ...'")
+            .note("x0 (in sqrt(J)) is the initial tank state, T_min and T_max (in J) its limits");
+        ok = false;
+        continue;
+      }
+      auto v = value_in_unit(*s.field->value, scope, s.unit, std::string("'") + s.name + "'");
+      if (v) *s.value = *v;
+      ok = ok && v;
+    }
+    ok = ok && tank_limits_valid(guard, slots[0].field->value->range, slots[1].field->value->range,
+                                 slots[2].field->value->range);
+    int index = ok ? static_cast<int>(graph_.guards.size()) : -1;
+    if (declare(scope, g.name, {Symbol::Kind::kGuard, index, g.name.range}) && ok) graph_.guards.push_back(guard);
+  }
+
+  // 0 < T_min < T_max and T_min <= x0^2/2 <= T_max, x0 > 0: the tank state
+  // x_t = sqrt(2 T) divides the modulation power, so it must stay away from 0.
+  bool tank_limits_valid(const ir::Guard& g, SourceRange x0, SourceRange t_min, SourceRange t_max) {
+    auto text = [](double v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    double level = g.x0 * g.x0 / 2;
+    if (!(g.T_min > 0) || !std::isfinite(g.T_min)) {
+      diags_.error("bad-guard", t_min, "T_min of energy tank '" + g.name + "' must be positive and finite, not " +
+                                           text(g.T_min) + " J")
+          .note("the tank state x_t = sqrt(2 T) divides the modulation power; T_min keeps it away from 0");
+      return false;
+    }
+    if (!(g.T_max > g.T_min)) {
+      diags_.error("bad-guard", t_max, "T_max of energy tank '" + g.name + "' (" + text(g.T_max) +
+                                           " J) must exceed T_min (" + text(g.T_min) + " J)");
+      return false;
+    }
+    if (!(g.x0 > 0) || !std::isfinite(g.x0) || level < g.T_min || level > g.T_max) {
+      diags_.error("bad-guard", x0, "the initial energy x0^2/2 = " + text(level) + " J of energy tank '" + g.name +
+                                        "' lies outside [T_min, T_max] = [" + text(g.T_min) + ", " + text(g.T_max) +
+                                        "] J")
+          .note("x0 is the positive initial tank state in sqrt(J): x0 = sqrt(2 * T0) starts the tank at T0");
+      return false;
+    }
+    return true;
+  }
+
+  void warn_unused_guards(std::size_t first) {
+    for (std::size_t k = first; k < graph_.guards.size(); ++k) {
+      bool used = std::any_of(graph_.elements.begin(), graph_.elements.end(),
+                              [&](const ir::Element& e) { return e.guard == int(k); });
+      if (!used)
+        diags_.warning("unused-guard", graph_.guards[k].name_range,
+                       "energy tank '" + graph_.guards[k].name + "' guards no storage element")
+            .note("name it in the storage it pays for: 'C spring { ...; guard = " +
+                  graph_.guards[k].name.substr(graph_.guards[k].name.rfind('.') + 1) + "; }'");
     }
   }
 
@@ -670,16 +772,57 @@ class Elaborator {
     return out;
   }
 
-  void resolve_fields(Scope& scope, const ast::Declaration& d) {
-    auto kind = ir::parse_kind(d.type.text);
+  // The element declared by `d` (not a duplicate of its name), or -1.
+  static int element_of(const Scope& scope, const ast::Declaration& d) {
     auto it = scope.names.find(d.name.text);
-    if (!kind || it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
+    if (!ir::parse_kind(d.type.text) || it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
         it->second.range.begin.offset != d.name.range.begin.offset)
-      return;
-    int index = it->second.index;
+      return -1;
+    return it->second.index;
+  }
+
+  // The state of a storage element, set before any law is resolved: a law
+  // may read the state of an element declared further down ('mass.p').
+  void declare_state(const Scope& scope, const ast::Declaration& d) {
+    int index = element_of(scope, d);
+    if (index < 0 || !ir::is_storage(*ir::parse_kind(d.type.text))) return;
+    auto field = std::find_if(d.fields.begin(), d.fields.end(), [](const ast::Field& f) { return f.is_state; });
+    if (field == d.fields.end()) return;
+    const ast::Field* state = &*field;
+    ir::Element& el = graph_.elements[static_cast<std::size_t>(index)];
+    ir::State st;
+    st.name = state->name.text;
+    st.range = state->range;
+    auto unit = state->unit ? eval_unit(*state->unit) : std::nullopt;
+    st.unit = unit ? unit->unit : Unit{};
+    // A multibond state takes a list of initial values, one per dimension.
+    ScaledUnit su = unit.value_or(ScaledUnit{});
+    std::string what = "the initial value of '" + st.name + "'";
+    const std::size_t dim = static_cast<std::size_t>(std::max(el.dim, 1));
+    st.initial.assign(dim, 0.0);
+    if (state->value && state->value->kind == ast::Expr::Kind::kList) {
+      if (state->value->args.size() != dim) {
+        diags_.error("dimension-mismatch", state->value->range,
+                     "'" + d.name.text + "' has dimension " + std::to_string(dim) + ", but " +
+                         std::to_string(state->value->args.size()) + " initial values are given");
+      } else {
+        for (std::size_t i = 0; i < dim; ++i)
+          st.initial[i] = value_in_unit(*state->value->args[i], scope, su, what).value_or(0.0);
+      }
+    } else if (state->value) {
+      st.initial.assign(dim, value_in_unit(*state->value, scope, su, what).value_or(0.0));
+    }
+    el.state = std::move(st);
+  }
+
+  void resolve_fields(Scope& scope, const ast::Declaration& d) {
+    int index = element_of(scope, d);
+    if (index < 0) return;
+    auto kind = ir::parse_kind(d.type.text);
     const std::vector<std::string>& allowed = allowed_fields(*kind);
     const ast::Field* law = nullptr;
     const ast::Field* state = nullptr;
+    const ast::Field* guard = nullptr;
     for (const ast::Field& f : d.fields) {
       std::string key = f.is_state ? "state" : f.name.text;
       bool known = std::find(allowed.begin(), allowed.end(), key) != allowed.end();
@@ -693,52 +836,30 @@ class Elaborator {
           diag.note("its fields are " + join(allowed));
         continue;
       }
-      const ast::Field*& slot = f.is_state ? state : law;
+      const ast::Field*& slot = f.is_state ? state : key == "guard" ? guard : law;
       if (slot) {
         diags_.error("duplicate-field", f.range, "'" + d.name.text + "' already has " +
-                                                     (f.is_state ? "a state" : "a law"))
+                                                     (f.is_state ? "a state" : key == "guard" ? "a guard" : "a law"))
             .note(slot->range, "previous one is here");
         continue;
       }
       slot = &f;
     }
-    ir::Element& el = graph_.elements[static_cast<std::size_t>(index)];
     if (ir::is_storage(*kind)) {
       if (!state) {
         diags_.error("missing-field", d.name.range,
                      std::string(ir::kind_name(*kind)) + " element '" + d.name.text + "' needs a state")
             .note(std::string("declare it as 'state ") + (*kind == ElementKind::kC ? "q: m" : "p: N*s") +
                   ";' and give its energy 'H = ...'");
-      } else {
-        ir::State st;
-        st.name = state->name.text;
-        st.range = state->range;
-        auto unit = state->unit ? eval_unit(*state->unit) : std::nullopt;
-        st.unit = unit ? unit->unit : Unit{};
-        // A multibond state takes a list of initial values, one per dimension.
-        ScaledUnit su = unit.value_or(ScaledUnit{});
-        std::string what = "the initial value of '" + st.name + "'";
-        const std::size_t dim = static_cast<std::size_t>(std::max(el.dim, 1));
-        st.initial.assign(dim, 0.0);
-        if (state->value && state->value->kind == ast::Expr::Kind::kList) {
-          if (state->value->args.size() != dim) {
-            diags_.error("dimension-mismatch", state->value->range,
-                         "'" + d.name.text + "' has dimension " + std::to_string(dim) + ", but " +
-                             std::to_string(state->value->args.size()) + " initial values are given");
-          } else {
-            for (std::size_t i = 0; i < dim; ++i)
-              st.initial[i] = value_in_unit(*state->value->args[i], scope, su, what).value_or(0.0);
-          }
-        } else if (state->value) {
-          st.initial.assign(dim, value_in_unit(*state->value, scope, su, what).value_or(0.0));
-        }
-        el.state = std::move(st);
       }
     }
+    if (guard) resolve_guard_field(scope, index, *guard);
     if (allowed.empty()) return;
     if (!law) {
       if (!ir::is_storage(*kind) || state) {
-        std::string need = *kind == ElementKind::kR ? "'e = ...' or 'f = ...'" : "'" + allowed.back() + " = ...'";
+        std::string need = *kind == ElementKind::kR ? "'e = ...' or 'f = ...'"
+                           : ir::is_storage(*kind)  ? "'H = ...'"
+                                                    : "'" + allowed.back() + " = ...'";
         diags_.error("missing-field", d.name.range,
                      std::string(ir::kind_name(*kind)) + " element '" + d.name.text + "' needs a law " + need);
       }
@@ -755,6 +876,30 @@ class Elaborator {
     target.law_kind = lk;
     target.law_range = law->range;
     if (expr) target.law = std::move(*expr);
+  }
+
+  // `guard = NAME;` in a storage element: NAME is a guard of the same model.
+  void resolve_guard_field(const Scope& scope, int element, const ast::Field& field) {
+    const ast::Expr& value = *field.value;
+    if (value.kind != ast::Expr::Kind::kName) {
+      diags_.error("bad-guard", value.range, "'guard = ...' takes the name of a guard declared in this model")
+          .note("declare one with 'guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }'");
+      return;
+    }
+    auto it = scope.names.find(value.name);
+    if (it == scope.names.end()) {
+      undefined(scope, {std::string(value.name), value.range}, "guard", {}, {Symbol::Kind::kGuard});
+      return;
+    }
+    if (it->second.kind != Symbol::Kind::kGuard) {
+      diags_.error("bad-guard", value.range,
+                   "'" + std::string(value.name) + "' is " + a_symbol_kind(it->second.kind) + ", not a guard")
+          .note(it->second.range, "'" + std::string(value.name) + "' declared here");
+      return;
+    }
+    ir::Element& el = graph_.elements[static_cast<std::size_t>(element)];
+    el.guard = it->second.index;
+    el.guard_range = field.range;
   }
 
   // --- bonds ---------------------------------------------------------------------
@@ -877,6 +1022,7 @@ class Elaborator {
       }
       case Symbol::Kind::kParam:
       case Symbol::Kind::kInput:
+      case Symbol::Kind::kGuard:
         diags_.error("not-a-node", ep.node.range,
                      "'" + ep.node.text + "' is " + a_symbol_kind(sym.kind) + "; bonds connect elements and ports")
             .note(sym.range, "'" + ep.node.text + "' declared here");

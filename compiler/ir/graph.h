@@ -51,6 +51,9 @@ struct Param {
   /// verifier assumes; unbounded when none is declared.
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
+  /// False when no range is declared: the verifier then takes the
+  /// parameter as fixed at its value (dsl/reference.md, 4.1).
+  bool has_range = false;
   SourceRange range;
 };
 
@@ -82,6 +85,25 @@ struct Element {
   std::optional<Expr> law;
   SourceRange law_range;
   PortCausality port_causality = PortCausality::kFree;  ///< kPort only
+  /// C and I: the runtime guard (index into Graph::guards) named by the
+  /// field `guard = NAME;`, -1 for none; `guard_range` is that field.
+  int guard = -1;
+  SourceRange guard_range;
+};
+
+/// A runtime guard `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`:
+/// an energy tank (Duindam and Stramigioli 2004) with state x_t and energy
+/// T = x_t^2/2 that pays for the modulation of the storage elements naming
+/// it (docs/design.md, "Energy tanks", gives the semantics code generation
+/// implements).
+struct Guard {
+  std::string name;  ///< qualified
+  double x0 = 0.0;     ///< initial tank state, sqrt(J)
+  double T_min = 0.0;  ///< lower tank limit, J: below it modulation is suspended
+  double T_max = 0.0;  ///< upper tank limit, J (may be inf): above it the tank stops absorbing
+  int instance = -1;   ///< submodel instance it belongs to; -1 for the top model
+  SourceRange range;       ///< the whole declaration
+  SourceRange name_range;  ///< the name
 };
 
 /// A bond: positive power flows from `tail` to `head` (the half-arrow).
@@ -109,6 +131,7 @@ struct Graph {
   std::vector<Element> elements;
   std::vector<Bond> bonds;
   std::vector<Instance> instances;
+  std::vector<Guard> guards;
 
   /// The element at the other end of `bond` from `element`.
   int other_end(int bond, int element) const {

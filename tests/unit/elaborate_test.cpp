@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <unistd.h>
 
@@ -196,9 +197,55 @@ TEST(Elaborate, MatrixModulusFixesBothDimensions) {
 TEST(Elaborate, ReservedSyntaxIsReported) {
   auto c = compile(R"(model M {
     robot iiwa = urdf("models/robots/iiwa14.urdf");
-    guard tank T { level = 1; }
   })", Stage::kElaborate);
-  EXPECT_EQ(codes(*c), (V{"reserved-syntax", "reserved-syntax"}));
+  EXPECT_EQ(codes(*c), (V{"reserved-syntax"}));
+}
+
+TEST(Elaborate, LawsReadStatesOfElementsDeclaredLater) {
+  auto c = compile(R"(model M {
+    Se fb { e = -mass.p; }
+    I mass { state p: N*s; H = p^2 / 2; }
+    1 v;
+    bond fb -> v -> mass;
+  })", Stage::kElaborate);
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+}
+
+TEST(Elaborate, EnergyTankGuardsAStorage) {
+  auto c = compile(R"(model M {
+    param E0: mJ = 500;
+    param k: N/m = 10 in [0, inf];
+    guard tank T { x0 = sqrt(2 * E0); T_min = 100 * 1e-3; T_max = inf; }
+    C spring { state x: m; H = k * x^2 / 2; guard = T; }
+    I mass { state p: N*s; H = p^2 / 2; }
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->graph);
+  const ir::Graph& g = *c->graph;
+  ASSERT_EQ(g.guards.size(), 1u);
+  EXPECT_EQ(g.guards[0].name, "T");
+  EXPECT_DOUBLE_EQ(g.guards[0].x0, 1.0);     // sqrt(2 * 0.5 J)
+  EXPECT_DOUBLE_EQ(g.guards[0].T_min, 0.1);  // a plain number is in J
+  EXPECT_EQ(g.guards[0].T_max, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(g.elements[std::size_t(element(g, "spring"))].guard, 0);
+  EXPECT_EQ(g.elements[std::size_t(element(g, "mass"))].guard, -1);
+  EXPECT_FALSE(g.params[0].has_range);
+  EXPECT_TRUE(g.params[1].has_range);
+}
+
+TEST(Elaborate, GuardFieldsAndReferencesAreChecked) {
+  auto c = compile(R"(model M {
+    param k: N/m = 10;
+    guard tank T { x0 = 1; T_min = 0.1; }
+    guard valve V { x0 = 1; }
+    guard tank U { x0 = 1 * k; T_min = 0.1; T_max = 1; level = 2; }
+    C spring { state x: m; H = k * x^2 / 2; guard = k; }
+    C other { state y: m; H = k * y^2 / 2; guard = W; }
+    R damper { e = k * f; guard = T; }
+    1 j;
+    bond j -> spring; bond j -> other; bond j -> damper;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"missing-field", "unknown-kind", "unknown-field", "unit-mismatch", "bad-guard",
+                          "undefined-name", "unknown-field"}));
 }
 
 TEST(Elaborate, ParameterRangesAndValues) {
