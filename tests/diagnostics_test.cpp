@@ -37,6 +37,7 @@ TEST_P(GoldenDiagnostics, MatchesExpectedOutput) {
   fs::path err = fs::path("tests/diagnostics") / (GetParam() + ".err");
   // A first line "// golden: --top NAME" selects the analysed model.
   PipelineOptions options;
+  options.last = Stage::kEquations;  // through the equation pass
   std::string source = read(bg);
   const std::string directive = "// golden: --top ";
   if (source.rfind(directive, 0) == 0) options.top = source.substr(directive.size(), source.find('\n') - directive.size());

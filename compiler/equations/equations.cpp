@@ -123,6 +123,7 @@ class Deriver {
         rhs_.push_back(ex());
         unknown_.emplace(flow_.back()[std::size_t(k)], int(rhs_.size()));
         rhs_.push_back(ex());
+        bond_of_.insert(bond_of_.end(), 2, int(effort_.size()) - 1);
       }
     }
   }
@@ -150,7 +151,7 @@ class Deriver {
     symbolic::LowerContext cx;
     cx.symbols = &s_;
     symbolic::Lowered l = symbolic::lower(expr, cx);
-    if (!l.value) diags_.error("equation-shape", l.where, l.error);
+    if (!l.value) diags_.error("invalid-law", l.where, l.error);
     return l.value;
   }
 
@@ -181,7 +182,7 @@ class Deriver {
     auto H = lower(*el.law);
     if (!H) return false;
     if (!symbolic::is_scalar(*H)) {
-      diags_.error("equation-shape", el.law_range, "the energy H of '" + el.name + "' must be a scalar");
+      diags_.error("invalid-law", el.law_range, "the energy H of '" + el.name + "' must be a scalar");
       return false;
     }
     bool integral = sets_effort(i, 0) == is_c;  // C imposes effort, I imposes flow
@@ -257,7 +258,7 @@ class Deriver {
       auto law = lower(*el.law);
       if (!law) return false;
       if (law->rows() != unsigned(n) || law->cols() != 1) {
-        diags_.error("equation-shape", el.law_range,
+        diags_.error("invalid-law", el.law_range,
                      "the law of '" + el.name + "' has " + std::to_string(law->rows()) + "x" +
                          std::to_string(law->cols()) + " components, its bond " + std::to_string(n));
         return false;
@@ -300,7 +301,7 @@ class Deriver {
       rm = d;
     }
     if (rm.rows() != unsigned(n) || rm.cols() != unsigned(n)) {
-      diags_.error("equation-shape", el.law_range,
+      diags_.error("invalid-law", el.law_range,
                    "the modulus of '" + el.name + "' must be a scalar or a " + std::to_string(n) + "x" +
                        std::to_string(n) + " matrix");
       return false;
@@ -388,8 +389,6 @@ class Deriver {
     std::deque<int> ready;
     for (std::size_t v = 0; v < n; ++v)
       if (pending[v] == 0) ready.push_back(int(v));
-    std::vector<ex> var(n);
-    for (const auto& [sym, id] : unknown_) var[std::size_t(id)] = sym;
     std::size_t done = 0;
     while (!ready.empty()) {
       int v = ready.front();
@@ -407,10 +406,10 @@ class Deriver {
     if (done == n) return true;
     for (std::size_t v = 0; v < n; ++v)
       if (pending[v] > 0) {
-        diags_.error("singular-junction-structure", {},
-                     "the junction structure of '" + g_.model + "' has a loop of junctions and two-ports "
-                     "through '" + GiNaC::ex_to<GiNaC::symbol>(var[v]).get_name() +
-                     "' that no element closes; its equations are singular")
+        const ir::Bond& b = g_.bonds[std::size_t(bond_of_[v])];
+        diags_.error("singular-junction-structure", b.range,
+                     "bond '" + b.name + "' is on a loop of junctions and two-ports that no element closes: "
+                     "its " + (v % 2 == 0 ? "effort" : "flow") + " is not determined")
             .note("a loop of bonds between junctions needs a storage or resistor on it, or one bond less");
         return false;
       }
@@ -467,7 +466,7 @@ class Deriver {
     cx.port = [&](int, bool effort) { return column(effort ? pe : pf); };
     symbolic::Lowered law = symbolic::lower(*el.law, cx);
     if (!law.value || law.value->rows() != unsigned(n) || law.value->cols() != 1) {
-      diags_.error("equation-shape", el.law_range,
+      diags_.error("invalid-law", el.law_range,
                    law.value ? "the law of '" + el.name + "' must have " + std::to_string(n) + " components"
                              : law.error);
       failed_ = true;
@@ -783,6 +782,7 @@ class Deriver {
   std::vector<std::vector<realsymbol>> effort_, flow_;  // per bond, per component
   SymbolIndex unknown_;                                 // bond variable -> id
   std::vector<ex> rhs_;                                 // id -> assigned expression
+  std::vector<int> bond_of_;                            // id -> bond
   std::map<int, ex> resolved_;                          // id -> in [z; x_d'; v; u]
   std::vector<StructurePort> storage_ports_, derivative_ports_, resistor_ports_, external_ports_;
 };
@@ -791,7 +791,13 @@ class Deriver {
 
 std::optional<Equations> derive_equations(const ir::Graph& graph, const Causality& causality,
                                           const symbolic::Symbols& symbols, DiagnosticEngine& diags) {
-  return Deriver(graph, causality, symbols, diags).run();
+  try {
+    return Deriver(graph, causality, symbols, diags).run();
+  } catch (const std::exception& e) {
+    // GiNaC reports what it cannot evaluate (a pole, an overflow) by throwing.
+    diags.error("invalid-law", {}, "the equations of '" + graph.model + "' cannot be derived: " + e.what());
+    return std::nullopt;
+  }
 }
 
 }  // namespace bondc::equations

@@ -247,8 +247,16 @@ class Lowerer {
 
 Lowered lower(const ir::Expr& expr, const LowerContext& cx) {
   Lowerer l(cx);
-  auto m = l.run(expr);
-  return l.result(std::move(m));
+  try {
+    auto m = l.run(expr);
+    return l.result(std::move(m));
+  } catch (const std::exception& e) {
+    // GiNaC throws on what has no value: log(0), 1/0, a pole of tan.
+    Lowered out;
+    out.error = std::string("this law has no value: ") + e.what();
+    out.where = expr.range;
+    return out;
+  }
 }
 
 }  // namespace bondc::symbolic
