@@ -17,12 +17,25 @@ add_library(bondc_frontend STATIC
   symbolic/lower.cpp
   symbolic/canonical.cpp
   equations/equations.cpp
+  passivity/interval.cpp
+  passivity/bounds.cpp
+  passivity/psd.cpp
+  passivity/witness.cpp
+  passivity/modulation.cpp
+  passivity/report.cpp
+  passivity/context.cpp
+  passivity/structure.cpp
+  passivity/source.cpp
+  passivity/storage.cpp
+  passivity/resistor.cpp
+  passivity/verify.cpp
   codegen/cpp_expr_writer.cpp
   codegen/model_codegen.cpp
   emit/json.cpp
   emit/causality_report.cpp
   emit/dot_writer.cpp
   emit/equations_report.cpp
+  emit/passivity_report.cpp
   driver/pipeline.cpp
 )
 target_include_directories(bondc_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,6 +22,7 @@
 #include "emit/dot_writer.h"
 #include "codegen/model_codegen.h"
 #include "emit/equations_report.h"
+#include "emit/passivity_report.h"
 
 namespace {
 
@@ -44,6 +45,8 @@ const char* const kMainHelp =
     "  causality FILE [--json] assign causality (SCAP) and print it\n"
     "  dot FILE -o OUT         draw the bond graph (.dot, .svg, .png, .pdf)\n"
     "  equations FILE [--json] derive the port-Hamiltonian equations (or the DAE)\n"
+    "  passivity FILE [--json] [--require-passive]\n"
+    "                          verify passivity with respect to the external ports\n"
     "  generate FILE -o DIR    generate C++ (a header and a source) for the model\n"
     "  simulate FILE --t-end T --dt-out H --out CSV\n"
     "                          simulate the generated code with SUNDIALS\n"
@@ -89,6 +92,21 @@ const char* const kDotHelp =
     "Storage in derivative causality is red, algebraic loops are orange,\n"
     "submodel instances are dashed clusters, multibonds are double lines.\n";
 
+const char* const kPassivityHelp =
+    "usage: bondc passivity [--json] [--require-passive] [--top NAME] FILE\n"
+    "\n"
+    "Verifies passivity with respect to the model's external ports (sources\n"
+    "and top-level ports): the junction structure is power continuous, every\n"
+    "storage energy is bounded below and not modulated from outside its port,\n"
+    "every resistor is dissipative (e*f >= 0) over the declared parameter\n"
+    "ranges, and no source reads a state. Prints every obstacle with its source\n"
+    "location, one line per check, and the verdict: passive, passive-with-guard\n"
+    "(a modulated storage is paid from an energy tank) or not-proved. --json\n"
+    "prints the same as JSON (schema in compiler/emit/passivity_report.h).\n"
+    "\n"
+    "exit status: 0 when the model compiles, whatever the verdict; with\n"
+    "--require-passive, 1 when the verdict is not-proved.\n";
+
 const char* const kEquationsHelp =
     "usage: bondc equations [--json] [--top NAME] FILE\n"
     "\n"
@@ -126,6 +144,7 @@ struct Args {
   std::vector<std::string> positional;
   std::string output;
   bool json = false;
+  bool require_passive = false;
   bool help = false;
   PipelineOptions pipeline;
 };
@@ -154,6 +173,8 @@ int parse_args(int argc, char** argv, Args& args) {
       args.command = "version";
     } else if (s == "--json") {
       args.json = true;
+    } else if (s == "--require-passive") {
+      args.require_passive = true;
     } else if (s == "-o" || s == "--output") {
       const std::string* v = need_value("-o");
       if (!v) return kUsage;
@@ -234,14 +255,32 @@ std::optional<std::string> draw(const Compilation& c, const std::string& output)
   return bondc::render_with_graphviz(dot.str(), output);
 }
 
+// Runs the pipeline on the one input file up to `last` and prints the
+// diagnostics; false when the model has errors.
+bool compile_until(const Args& args, Compilation& c, bondc::Stage last) {
+  PipelineOptions options = args.pipeline;
+  options.last = last;
+  bondc::run_pipeline(c, args.positional[0], options);
+  print_diagnostics(c);
+  return c.ok();
+}
+
+int cmd_passivity(const Args& args) {
+  if (int rc = one_file(args)) return rc;
+  Compilation c(args.pipeline.error_limit);
+  if (!compile_until(args, c, bondc::Stage::kPassivity) || !c.passivity) return kUserError;
+  if (args.json)
+    bondc::write_passivity_json(std::cout, c.sources, *c.graph, *c.equations, *c.passivity);
+  else
+    bondc::write_passivity_text(std::cout, c.sources, *c.graph, *c.equations, *c.passivity);
+  bool proved = c.passivity->verdict != bondc::passivity::Verdict::kNotProved;
+  return args.require_passive && !proved ? kUserError : kOk;
+}
+
 int cmd_equations(const Args& args) {
   if (int rc = one_file(args)) return rc;
   Compilation c(args.pipeline.error_limit);
-  PipelineOptions options = args.pipeline;
-  options.last = bondc::Stage::kEquations;
-  bondc::run_pipeline(c, args.positional[0], options);
-  print_diagnostics(c);
-  if (!c.ok() || !c.equations) return kUserError;
+  if (!compile_until(args, c, bondc::Stage::kEquations) || !c.equations) return kUserError;
   if (args.json)
     bondc::write_equations_json(std::cout, *c.graph, *c.equations);
   else
@@ -402,6 +441,7 @@ int main(int argc, char** argv) {
       {"causality", cmd_causality, kCausalityHelp},
       {"dot", cmd_dot, kDotHelp},
       {"equations", cmd_equations, kEquationsHelp},
+      {"passivity", cmd_passivity, kPassivityHelp},
       {"generate", cmd_generate, kGenerateHelp},
       {"analyze", cmd_analyze, bondc::kAnalyzeHelp},
       {"simulate", cmd_simulate, bondc::kSimulateHelp},

@@ -26,7 +26,10 @@ bool run_pipeline(Compilation& c, const std::string& path, const PipelineOptions
 
   c.symbols.emplace(*c.graph);
   c.equations = equations::derive_equations(*c.graph, *c.causality, *c.symbols, c.diags);
-  return c.ok() && c.equations;
+  if (!c.ok() || !c.equations || options.last == Stage::kEquations) return c.ok() && c.equations;
+
+  c.passivity = passivity::verify_passivity(*c.graph, *c.symbols, *c.equations);
+  return true;
 }
 
 }  // namespace bondc

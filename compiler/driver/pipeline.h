@@ -2,7 +2,7 @@
 /// @file
 /// The compiler pipeline as a sequence of named stages over one
 /// compilation: load (lex, parse, imports) -> elaborate -> units ->
-/// causality -> equations (on request). It stops after the first stage that reported errors, since
+/// causality -> equations -> passivity (on request). It stops after the first stage that reported errors, since
 /// later stages would only report consequences.
 
 #include <optional>
@@ -13,12 +13,13 @@
 #include "ir/elaborate.h"
 #include "ir/graph.h"
 #include "parse/module_loader.h"
+#include "passivity/verify.h"
 #include "support/diagnostics.h"
 #include "symbolic/symbols.h"
 
 namespace bondc {
 
-enum class Stage { kParse, kElaborate, kUnits, kCausality, kEquations };
+enum class Stage { kParse, kElaborate, kUnits, kCausality, kEquations, kPassivity };
 
 struct PipelineOptions {
   std::string top;             ///< --top: the model to analyse
@@ -40,6 +41,7 @@ struct Compilation {
   std::optional<Causality> causality;
   std::optional<symbolic::Symbols> symbols;
   std::optional<equations::Equations> equations;
+  std::optional<passivity::Report> passivity;
   bool ok() const { return !diags.has_errors(); }
 };
 

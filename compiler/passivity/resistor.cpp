@@ -1,0 +1,95 @@
+// Resistors: dissipative when e^T f >= 0 for every value of their port
+// variables (and of the states, inputs and parameters their law reads).
+
+#include "passivity/checks.h"
+#include "passivity/psd.h"
+#include "symbolic/lower.h"
+
+namespace bondc::passivity {
+namespace {
+
+std::vector<GiNaC::realsymbol> port_symbols(const std::string& name, int n) {
+  std::vector<GiNaC::realsymbol> out;
+  for (int k = 0; k < n; ++k) out.emplace_back(n == 1 ? name : name + "_" + std::to_string(k));
+  return out;
+}
+
+}  // namespace
+
+void check_resistor(const Context& cx, int element, Report& out) {
+  const ir::Element& el = cx.graph.elements[std::size_t(element)];
+  if (!el.law) return;
+  int n = std::max(el.dim, 1);
+  std::vector<GiNaC::realsymbol> e = port_symbols("e", n), f = port_symbols("f", n);
+  symbolic::LowerContext lcx;
+  lcx.symbols = &cx.symbols;
+  lcx.port = [&](int, bool effort) {
+    const auto& v = effort ? e : f;
+    GiNaC::matrix m(unsigned(v.size()), 1);
+    for (unsigned k = 0; k < v.size(); ++k) m(k, 0) = v[k];
+    return m;
+  };
+  symbolic::Lowered law = symbolic::lower(*el.law, lcx);
+  if (!law.value || law.value->rows() != unsigned(n) || law.value->cols() != 1) return;
+  bool gives_effort = el.law_kind == ir::LawKind::kEffort;
+  const std::vector<GiNaC::realsymbol>& in = gives_effort ? f : e;
+  const char* in_name = gives_effort ? "f" : "e";
+  const char* out_name = gives_effort ? "e" : "f";
+
+  // Linear through the origin: out = K in, and e^T f = in^T K in. Linear
+  // means a polynomial of degree 1 in the port variables, not a zero second
+  // derivative: sign(f) has derivative 0 but is no linear law.
+  GiNaC::matrix K(static_cast<unsigned>(n), static_cast<unsigned>(n));
+  GiNaC::exmap origin;
+  GiNaC::lst vars;
+  for (const auto& s : in) {
+    origin[s] = 0;
+    vars.append(s);
+  }
+  bool linear = true;
+  GiNaC::ex power = 0;
+  std::vector<GiNaC::ex> at_origin;
+  for (unsigned r = 0; r < unsigned(n); ++r) {
+    GiNaC::ex o = (*law.value)(r, 0).expand();
+    power += o * in[r];
+    at_origin.push_back(o.subs(origin).normal());
+    linear = linear && at_origin.back().is_zero() && o.is_polynomial(vars);
+    for (unsigned c = 0; c < unsigned(n); ++c) {
+      K(r, c) = o.diff(in[c]).normal();
+      for (const auto& s : in) linear = linear && !K(r, c).has(s);
+    }
+  }
+
+  if (linear) {
+    PsdProof psd = prove_psd(K, cx.domain);
+    if (psd.proved) {
+      out.checks.push_back({Check::Subject::kResistor, element, Status::kProved,
+                            n == 1 ? "linear, coefficient >= 0" : "linear, coefficient matrix positive semi-definite"});
+      return;
+    }
+    if (auto w = find_negative(psd.open_minors, cx.graph, cx.symbols)) {
+      out.checks.push_back({Check::Subject::kResistor, element, Status::kNotProved, "negative resistance"});
+      Diagnostic& d = out.obstacle("passivity-negative-resistance", el.law_range,
+                                   "resistor '" + el.name + "' can supply energy: its law is linear and " +
+                                       (n == 1 ? "its coefficient" : "the symmetric part of its coefficient matrix") +
+                                       " can be negative");
+      add_witness_notes(cx, d, *w, n == 1 ? std::string("d") + out_name + "/d" + in_name + " =" : "the principal minor");
+      return;
+    }
+  } else if (proves_nonnegative(power, cx.domain)) {
+    out.checks.push_back({Check::Subject::kResistor, element, Status::kProved, "e*f >= 0"});
+    return;
+  }
+  out.checks.push_back({Check::Subject::kResistor, element, Status::kNotProved, "e*f >= 0 not shown"});
+  Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.law_range,
+                               "resistor '" + el.name + "' is not shown to be dissipative (e*f >= 0)");
+  add_note(d, "e*f = " + text(power.expand()) + ", with " + assumptions(cx, power));
+  for (unsigned r = 0; r < unsigned(n); ++r)
+    if (!at_origin[r].is_zero()) {
+      add_note(d, std::string("at ") + in_name + " = 0 its law gives " + out_name + " = " + text(at_origin[r]) +
+                      ": a dissipative law passes through the origin");
+      break;
+    }
+}
+
+}  // namespace bondc::passivity

@@ -1,0 +1,153 @@
+// Storage: its energy must not be modulated from outside its port (or the
+// modulation must be paid from an energy tank), and it must be bounded below.
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+
+#include "passivity/checks.h"
+#include "passivity/psd.h"
+
+namespace bondc::passivity {
+namespace {
+
+std::string signal_name(const Context& cx, const Modulation& m) {
+  switch (m.kind) {
+    case Modulation::Signal::kInput: return "the input '" + cx.graph.inputs[std::size_t(m.index)].name + "'";
+    case Modulation::Signal::kTime: return "the time 't'";
+    case Modulation::Signal::kState: {
+      int owner = cx.symbols.state_element(m.index);
+      return "the state of '" + cx.graph.elements[std::size_t(owner)].name + "'";
+    }
+  }
+  return "a signal";
+}
+
+/// H = 1/2 x^T Q x + b^T x + c with Q, b, c free of x.
+struct Quadratic {
+  GiNaC::matrix Q;
+  std::vector<GiNaC::ex> b;
+  GiNaC::ex c;
+};
+
+std::optional<Quadratic> as_quadratic(const GiNaC::ex& H, const std::vector<GiNaC::realsymbol>& x) {
+  GiNaC::lst vars;
+  for (const auto& s : x) vars.append(s);
+  GiNaC::ex expanded = H.expand();
+  if (!expanded.is_polynomial(vars)) return std::nullopt;
+  auto n = static_cast<unsigned>(x.size());
+  Quadratic q{GiNaC::matrix(n, n), {}, 0};
+  GiNaC::exmap origin;
+  for (const auto& s : x) origin[s] = 0;
+  for (unsigned r = 0; r < n; ++r) {
+    GiNaC::ex g = expanded.diff(x[r]);
+    q.b.push_back(g.subs(origin).normal());
+    for (unsigned c = 0; c < n; ++c) {
+      q.Q(r, c) = g.diff(x[c]).normal();
+      for (const auto& s : x)
+        if (q.Q(r, c).has(s)) return std::nullopt;
+    }
+  }
+  q.c = expanded.subs(origin);
+  return q;
+}
+
+// The constant part of a quadratic: finite for each value of the
+// parameters, or bounded below over the signals it depends on.
+bool constant_bounded(const Context& cx, const GiNaC::ex& c) {
+  Bound b = bound(c, cx.domain);
+  return b.defined && (cx.domain.depends_on_parameters_only(c) || b.range.lo > -std::numeric_limits<double>::infinity());
+}
+
+/// Returns the check's detail when H is shown bounded below, else reports
+/// the obstacle and returns nullopt.
+std::optional<std::string> bounded_below(const Context& cx, int element, const GiNaC::ex& H, Report& out) {
+  const ir::Element& el = cx.graph.elements[std::size_t(element)];
+  Bound b = best_bound(H, cx.domain);
+  if (b.defined && b.range.lo > -std::numeric_limits<double>::infinity())
+    return "bounded below: H >= " + text(b.range.lo);
+  int n = std::max(el.dim, 1);
+  std::vector<GiNaC::realsymbol> x;  // copies of a realsymbol are the same symbol; a GiNaC::symbol slice is not
+  for (int k = 0; k < n; ++k) x.push_back(cx.symbols.state(element, k));
+  if (n == 1 && proves_even_polynomial_bounded_below(H, x[0], cx.domain))
+    return "bounded below: even polynomial with a positive leading coefficient";
+
+  if (auto q = as_quadratic(H, x)) {
+    bool centred = std::all_of(q->b.begin(), q->b.end(), [](const GiNaC::ex& v) { return v.is_zero(); });
+    PsdProof psd = prove_psd(q->Q, cx.domain);
+    if (psd.proved && centred && constant_bounded(cx, q->c))
+      return "bounded below: quadratic with a positive semi-definite Hessian";
+    // With a linear term, Q > 0 gives the minimum c - b^T Q^-1 b / 2, finite
+    // for each value of the parameters (but not uniformly over signals).
+    bool parameters_only = cx.domain.depends_on_parameters_only(q->c);
+    for (unsigned r = 0; r < unsigned(n); ++r) {
+      parameters_only = parameters_only && cx.domain.depends_on_parameters_only(q->b[r]);
+      for (unsigned k = 0; k < unsigned(n); ++k)
+        parameters_only = parameters_only && cx.domain.depends_on_parameters_only(q->Q(r, k));
+    }
+    if (!centred && parameters_only && constant_bounded(cx, q->c) && proves_positive_definite(q->Q, cx.domain))
+      return "bounded below: quadratic with a positive definite Hessian";
+    if (auto w = find_negative(psd.open_minors, cx.graph, cx.symbols)) {
+      out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "indefinite Hessian"});
+      Diagnostic& d = out.obstacle("passivity-indefinite-storage", el.law_range,
+                                   "the energy of '" + el.name + "' is not bounded below: its Hessian " +
+                                       (n == 1 ? "(the stiffness) " : "") + "can be indefinite");
+      add_witness_notes(cx, d, *w, n == 1 ? "d2H/d" + x[0].get_name() + "^2 =" : "the principal minor");
+      return std::nullopt;
+    }
+  }
+  out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "not shown bounded below"});
+  Diagnostic& d = out.obstacle("passivity-unbounded-storage", el.law_range,
+                               "the energy of '" + el.name + "' is not shown to be bounded below");
+  add_note(d, "H = " + text(H) + ", with " + assumptions(cx, H));
+  add_note(d, "the prover accepts quadratic forms with a positive semi-definite matrix, even polynomials with a "
+              "positive leading coefficient, and sums of terms bounded below (even powers, abs, exp, cos, "
+              "x*tanh(x/c), ...)");
+  return std::nullopt;
+}
+
+}  // namespace
+
+void check_storage(const Context& cx, int element, Report& out) {
+  const ir::Element& el = cx.graph.elements[std::size_t(element)];
+  auto H = storage_energy(cx.graph, cx.symbols, element);
+  if (!H) return;
+  std::vector<Modulation> modulations = storage_modulations(cx.graph, cx.symbols, element);
+  const ir::Guard* guard = el.guard >= 0 ? &cx.graph.guards[std::size_t(el.guard)] : nullptr;
+
+  std::string by;
+  for (const Modulation& m : modulations) by += (by.empty() ? "" : ", ") + signal_name(cx, m);
+  if (!modulations.empty() && guard) {
+    Diagnostic& d = out.remark("passivity-guarded-storage", el.guard_range,
+                               "the modulation of '" + el.name + "' by " + by + " is paid from energy tank '" +
+                                   guard->name + "'");
+    for (const Modulation& m : modulations) add_note(d, "dH/d" + text(m.symbol) + " = " + text(m.dH));
+    add_note(d, guard->name_range,
+             "tank '" + guard->name + "' starts at " + text(guard->x0 * guard->x0 / 2) + " J; modulation stops at T_min = " +
+                 text(guard->T_min) + " J, absorption at T_max = " + text(guard->T_max) + " J");
+    out.guarded.push_back({element, el.guard, modulations});
+  } else if (!modulations.empty()) {
+    Diagnostic& d = out.obstacle("passivity-modulated-storage", el.law_range,
+                                 "the energy of '" + el.name + "' depends on " + by +
+                                     ": it changes by dH/ds * s' outside every port");
+    for (const Modulation& m : modulations) add_note(d, "dH/d" + text(m.symbol) + " = " + text(m.dH));
+    add_note(d, "guard it with an energy tank: 'guard tank T { x0 = ...; T_min = ...; T_max = ...; }' and "
+                "'guard = T;' in '" + el.name + "'");
+  } else if (guard) {
+    out.remark("passivity-unneeded-guard", el.guard_range,
+               "energy tank '" + guard->name + "' guards '" + el.name + "', whose energy nothing modulates");
+  }
+
+  auto lower = bounded_below(cx, element, *H, out);
+  if (!lower) return;
+  if (modulations.empty()) {
+    out.checks.push_back({Check::Subject::kStorage, element, Status::kProved, *lower});
+  } else if (guard) {
+    out.checks.push_back({Check::Subject::kStorage, element, Status::kGuarded,
+                          "modulated by " + by + ", paid from tank '" + guard->name + "'; " + *lower});
+  } else {
+    out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "modulated by " + by + "; " + *lower});
+  }
+}
+
+}  // namespace bondc::passivity

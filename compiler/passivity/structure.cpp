@@ -1,0 +1,93 @@
+// The interconnection: power continuity of the Dirac structure and the
+// matrices of the port-Hamiltonian form.
+
+#include "passivity/checks.h"
+#include "passivity/psd.h"
+
+namespace bondc::passivity {
+namespace {
+
+constexpr std::size_t kShownEntries = 3;
+
+bool is_zero(const GiNaC::matrix& m) {
+  for (unsigned r = 0; r < m.rows(); ++r)
+    for (unsigned c = 0; c < m.cols(); ++c)
+      if (!m(r, c).normal().is_zero()) return false;
+  return true;
+}
+
+}  // namespace
+
+void check_power_continuity(const Context& cx, Report& out) {
+  const GiNaC::matrix& psi = cx.equations.psi;
+  GiNaC::matrix sum = psi.add(psi.transpose());
+  std::vector<std::string> entries;
+  for (unsigned r = 0; r < sum.rows(); ++r)
+    for (unsigned c = r; c < sum.cols(); ++c) {
+      GiNaC::ex v = sum(r, c).normal();
+      if (!v.is_zero())
+        entries.push_back("(" + cx.equations.psi_labels[r] + ", " + cx.equations.psi_labels[c] + "): " + text(v));
+    }
+  std::string ports = std::to_string(psi.rows()) + " port variables";
+  if (entries.empty()) {
+    out.checks.push_back({Check::Subject::kPowerContinuity, -1, Status::kProved, "Psi + Psi^T = 0 over " + ports});
+    return;
+  }
+  out.checks.push_back({Check::Subject::kPowerContinuity, -1, Status::kNotProved,
+                        std::to_string(entries.size()) + " nonzero entries of Psi + Psi^T"});
+  Diagnostic& d = out.obstacle("passivity-power-continuity", {},
+                               "the junction structure of '" + cx.graph.model +
+                                   "' is not power continuous: Psi + Psi^T has " + std::to_string(entries.size()) +
+                                   " nonzero entries over " + ports);
+  for (std::size_t k = 0; k < entries.size() && k < kShownEntries; ++k) add_note(d, "entry " + entries[k]);
+  add_note(d, "power is created or lost inside the interconnection, outside every element and port");
+}
+
+void check_ph_form(const Context& cx, bool rest_proved, Report& out) {
+  if (!cx.equations.ph) {
+    out.checks.push_back({Check::Subject::kPhForm, -1, Status::kNotApplicable,
+                          "no matrix form: " + cx.equations.ph_missing_reason});
+    return;
+  }
+  const equations::PhForm& ph = *cx.equations.ph;
+  if (!is_zero(ph.J.add(ph.J.transpose()))) {
+    out.checks.push_back({Check::Subject::kPhForm, -1, Status::kNotProved, "J + J^T != 0"});
+    out.obstacle("passivity-ph-form", {},
+                 "the interconnection matrix J of '" + cx.graph.model + "' is not skew-symmetric");
+    return;
+  }
+  // W = [R P; P^T S]: the dissipation z^T R z + 2 z^T P u + u^T S u.
+  unsigned nz = ph.R.rows(), nu = ph.S.rows();
+  GiNaC::matrix W(nz + nu, nz + nu);
+  for (unsigned r = 0; r < nz + nu; ++r)
+    for (unsigned c = 0; c < nz + nu; ++c)
+      W(r, c) = r < nz ? (c < nz ? ph.R(r, c) : ph.P(r, c - nz)) : (c < nz ? ph.P(c, r - nz) : ph.S(r - nz, c - nz));
+  PsdProof proof = prove_psd(W, cx.domain);
+  const std::string what = nu ? "[R P; P^T S]" : "R";
+  if (proof.proved) {
+    out.checks.push_back({Check::Subject::kPhForm, -1, Status::kProved,
+                          "J = -J^T, " + what + " positive semi-definite"});
+    return;
+  }
+  if (!rest_proved) {
+    out.checks.push_back({Check::Subject::kPhForm, -1, Status::kNotProved,
+                          "J = -J^T; " + what + " not shown positive semi-definite"});
+    return;
+  }
+  // Power continuity and dissipative resistors imply W >= 0 (docs/design.md):
+  // a counterexample means the derived equations contradict the graph.
+  auto witness = find_negative(proof.open_minors, cx.graph, cx.symbols);
+  if (!witness) {
+    out.checks.push_back({Check::Subject::kPhForm, -1, Status::kImplied,
+                          "J = -J^T; " + what + " positive semi-definite, as power continuity and the "
+                                                "dissipative resistors imply"});
+    return;
+  }
+  out.checks.push_back({Check::Subject::kPhForm, -1, Status::kNotProved, what + " has a negative principal minor"});
+  Diagnostic& d = out.obstacle("passivity-ph-form", {},
+                               "the dissipation matrix " + what + " of '" + cx.graph.model +
+                                   "' is not positive semi-definite, although every resistor is dissipative");
+  add_witness_notes(cx, d, *witness, "the principal minor");
+}
+
+}  // namespace bondc::passivity
