@@ -12,8 +12,10 @@ add_executable(bondc_tests
   unit/causality_test.cpp
   unit/emit_test.cpp
   unit/robustness_test.cpp
+  unit/passivity_test.cpp
   diagnostics_test.cpp
   models_test.cpp
+  passivity_test.cpp
   cli_test.cpp
 )
 target_link_libraries(bondc_tests PRIVATE bondc_frontend GTest::gtest_main)

@@ -64,6 +64,29 @@ TEST(Cli, CheckExitCodes) {
   EXPECT_NE(missing.out.find("bondc: error: cannot open 'no/such/file.bg'"), std::string::npos);
 }
 
+TEST(Cli, PassivityVerdictsAndExitCodes) {
+  CliRun passive = bondc("passivity models/bondgraphs/mass_spring_damper.bg");
+  EXPECT_EQ(passive.status, 0) << passive.out;
+  EXPECT_NE(passive.out.find("\nverdict: passive\n"), std::string::npos) << passive.out;
+  CliRun guarded = bondc("passivity --require-passive models/bondgraphs/tank_guarded_spring.bg");
+  EXPECT_EQ(guarded.status, 0) << guarded.out;
+  EXPECT_NE(guarded.out.find("verdict: passive-with-guard (energy tank T)"), std::string::npos) << guarded.out;
+  // not-proved is a result, not an error, unless passivity is required.
+  EXPECT_EQ(bondc("passivity tests/passivity/negative-resistance.bg").status, 0);
+  CliRun required = bondc("passivity --require-passive tests/passivity/negative-resistance.bg");
+  EXPECT_EQ(required.status, 1);
+  EXPECT_NE(required.out.find("[passivity-negative-resistance]"), std::string::npos) << required.out;
+  CliRun json = bondc("passivity --json models/bondgraphs/rc_circuit.bg");
+  ASSERT_EQ(json.status, 0) << json.out;
+  EXPECT_EQ(json.out.front(), '{');
+  EXPECT_NE(json.out.find("\"verdict\": \"passive\""), std::string::npos);
+  EXPECT_EQ(bondc("passivity tests/diagnostics/undefined-name.bg").status, 1);
+  EXPECT_EQ(bondc("passivity").status, 2);
+  CliRun help = bondc("passivity --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--require-passive"), std::string::npos);
+}
+
 TEST(Cli, CausalityJson) {
   CliRun r = bondc("causality --json models/bondgraphs/rc_circuit.bg");
   ASSERT_EQ(r.status, 0) << r.out;
