@@ -1,5 +1,6 @@
 #include "passivity/bounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -229,15 +230,39 @@ class Prover {
   std::map<ex, Bound, GiNaC::ex_is_less> cache_;
 };
 
+// An upper estimate of the number of terms of e.expand(): sums add,
+// products multiply, positive integer powers raise; a function argument
+// expands on its own and counts as one term outside.
+double expanded_terms(const ex& e) {
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    bool sum = GiNaC::is_a<GiNaC::add>(e);
+    double n = sum ? 0 : 1;
+    for (const ex& op : e) n = sum ? n + expanded_terms(op) : n * expanded_terms(op);
+    return n;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer())
+    return std::pow(expanded_terms(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double());
+  double inner = 1;
+  for (const ex& op : e) inner = std::max(inner, expanded_terms(op));
+  return inner > kMaxExpandedTerms ? inner : 1;
+}
+
 }  // namespace
+
+std::optional<GiNaC::ex> expanded_if_small(const GiNaC::ex& e) {
+  if (expanded_terms(e) > kMaxExpandedTerms) return std::nullopt;
+  return e.expand();
+}
 
 Bound bound(const GiNaC::ex& e, const Domain& domain) { return Prover(domain).bound(e); }
 
 Bound best_bound(const GiNaC::ex& e, const Domain& domain) {
   Prover prover(domain);
   Bound as_written = prover.bound(e);
-  Bound expanded = prover.bound(e.expand());
-  return {as_written.range.meet(expanded.range), as_written.defined};
+  auto expanded = expanded_if_small(e);
+  if (!expanded) return as_written;
+  return {as_written.range.meet(prover.bound(*expanded).range), as_written.defined};
 }
 
 bool proves_nonnegative(const GiNaC::ex& e, const Domain& domain) {
@@ -263,7 +288,9 @@ bool proves_even_polynomial_bounded_below(const GiNaC::ex& e, const GiNaC::ex& x
     }
     if (set_aside) return proves_even_polynomial_bounded_below(rest, x, domain);
   }
-  ex p = e.expand();
+  auto expanded = expanded_if_small(e);
+  if (!expanded) return false;
+  const ex& p = *expanded;
   if (!p.is_polynomial(x)) return false;
   int degree = p.degree(x);
   if (degree < 2 || degree % 2 != 0) return false;

@@ -21,6 +21,7 @@
 /// function the prover does not know), and a claim needs it true.
 
 #include <map>
+#include <optional>
 
 #include <ginac/ginac.h>
 
@@ -54,12 +55,21 @@ struct Bound {
   bool defined = false;
 };
 
+/// Expansions with more terms than this are not attempted: (a+b+c+d)^40
+/// would not finish. Hostile laws must not hang the verifier.
+inline constexpr double kMaxExpandedTerms = 1e5;
+
+/// e.expand(), or nullopt when a cheap upper estimate of the number of its
+/// terms exceeds kMaxExpandedTerms.
+std::optional<GiNaC::ex> expanded_if_small(const GiNaC::ex& e);
+
 /// An enclosure of `e` over `domain`.
 Bound bound(const GiNaC::ex& e, const Domain& domain);
 
 /// The tighter of the enclosures of `e` and of its expanded form (both are
 /// sound, so is their intersection; expanding separates x*(c*x + d*tanh(x))
-/// into terms the pairing rule sees). `defined` is that of `e` as written.
+/// into terms the pairing rule sees), or of `e` alone when its expansion
+/// is too large. `defined` is that of `e` as written.
 Bound best_bound(const GiNaC::ex& e, const Domain& domain);
 
 /// True when e >= 0 at every point of the domain (and e is defined there).

@@ -11,8 +11,11 @@ Context make_context(const ir::Graph& graph, const symbolic::Symbols& symbols, c
   Context cx{graph, symbols, eq, {}};
   for (std::size_t p = 0; p < graph.params.size(); ++p) {
     const ir::Param& param = graph.params[p];
-    cx.domain.set_parameter(symbols.param(int(p)), param.has_range ? Interval{param.lower, param.upper}
-                                                                   : Interval::point(param.value));
+    Interval range = param.has_range ? Interval{param.lower, param.upper} : Interval::point(param.value);
+    // A range that holds no real number (NaN, [inf, inf]) assumes nothing.
+    bool real = range.lo <= range.hi && range.lo < std::numeric_limits<double>::infinity() &&
+                range.hi > -std::numeric_limits<double>::infinity();
+    cx.domain.set_parameter(symbols.param(int(p)), real ? range : Interval::entire());
   }
   cx.domain.set(symbols.time(), {0, std::numeric_limits<double>::infinity()});
   return cx;

@@ -50,11 +50,12 @@ void check_resistor(const Context& cx, int element, Report& out) {
   GiNaC::ex power = 0;
   std::vector<GiNaC::ex> at_origin;
   for (unsigned r = 0; r < unsigned(n); ++r) {
-    GiNaC::ex o = (*law.value)(r, 0).expand();
+    auto small = expanded_if_small((*law.value)(r, 0));
+    GiNaC::ex o = small.value_or((*law.value)(r, 0));
     power += o * in[r];
-    at_origin.push_back(o.subs(origin).normal());
-    linear = linear && at_origin.back().is_zero() && o.is_polynomial(vars);
-    for (unsigned c = 0; c < unsigned(n); ++c) {
+    at_origin.push_back(small ? o.subs(origin).normal() : o.subs(origin));
+    linear = linear && small && at_origin.back().is_zero() && o.is_polynomial(vars);
+    for (unsigned c = 0; c < unsigned(n) && linear; ++c) {
       K(r, c) = o.diff(in[c]).normal();
       for (const auto& s : in) linear = linear && !K(r, c).has(s);
     }
@@ -83,7 +84,7 @@ void check_resistor(const Context& cx, int element, Report& out) {
   out.checks.push_back({Check::Subject::kResistor, element, Status::kNotProved, "e*f >= 0 not shown"});
   Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.law_range,
                                "resistor '" + el.name + "' is not shown to be dissipative (e*f >= 0)");
-  add_note(d, "e*f = " + text(power.expand()) + ", with " + assumptions(cx, power));
+  add_note(d, "e*f = " + text(expanded_if_small(power).value_or(power)) + ", with " + assumptions(cx, power));
   for (unsigned r = 0; r < unsigned(n); ++r)
     if (!at_origin[r].is_zero()) {
       add_note(d, std::string("at ") + in_name + " = 0 its law gives " + out_name + " = " + text(at_origin[r]) +

@@ -33,8 +33,9 @@ struct Quadratic {
 std::optional<Quadratic> as_quadratic(const GiNaC::ex& H, const std::vector<GiNaC::realsymbol>& x) {
   GiNaC::lst vars;
   for (const auto& s : x) vars.append(s);
-  GiNaC::ex expanded = H.expand();
-  if (!expanded.is_polynomial(vars)) return std::nullopt;
+  auto small = expanded_if_small(H);
+  if (!small || !small->is_polynomial(vars)) return std::nullopt;
+  const GiNaC::ex& expanded = *small;
   auto n = static_cast<unsigned>(x.size());
   Quadratic q{GiNaC::matrix(n, n), {}, 0};
   GiNaC::exmap origin;

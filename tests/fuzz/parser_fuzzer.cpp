@@ -1,7 +1,8 @@
 // libFuzzer target: any byte string goes through the whole front end
-// (lexer, parser, imports, elaboration, units, causality; the equation pass
-// and code generation on graphs of up to 64 elements, which keeps each run
-// short) and every output (diagnostics, causality JSON, DOT, equations). Crashes, sanitizer reports, hangs and
+// (lexer, parser, imports, elaboration, units, causality; the equation pass,
+// passivity verification and code generation on graphs of up to 64
+// elements, which keeps each run short) and every output (diagnostics,
+// causality JSON, DOT, equations, the passivity report). Crashes, sanitizer reports, hangs and
 // stack exhaustion are bugs. Seed corpus: models/bondgraphs and
 // tests/diagnostics.
 
@@ -15,6 +16,7 @@
 #include "emit/equations_report.h"
 #include "emit/causality_report.h"
 #include "emit/dot_writer.h"
+#include "emit/passivity_report.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   bondc::Compilation c(20);
@@ -29,6 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto eq = bondc::equations::derive_equations(*c.graph, *c.causality, symbols, c.diags);
     if (eq) {
       bondc::write_equations_json(sink, *c.graph, *eq);
+      bondc::write_passivity_text(sink, c.sources, *c.graph, *eq,
+                                  bondc::passivity::verify_passivity(*c.graph, symbols, *eq));
       bondc::codegen::ModelCodegenOptions o;
       o.stem = "fuzz";
       sink << bondc::codegen::generate_model(*c.graph, *eq, o).source;

@@ -451,6 +451,18 @@ TEST(PassivityModels, NegativeResistanceNamesTheParameterAndItsRange) {
   EXPECT_TRUE(d.notes[0].range.valid());
 }
 
+TEST(PassivityModels, AParameterThatIsNotANumberAssumesNothing) {
+  Report r = verdict_of(R"(model M {
+    param k: N/m = 0 / 0;
+    port a;
+    C spring { state x: m; H = k * x^2 / 2; }
+    bond a -> spring;
+  })");
+  EXPECT_EQ(r.verdict, Verdict::kNotProved);
+  ASSERT_EQ(r.findings.size(), 1u);
+  EXPECT_EQ(r.findings[0].code, "passivity-unbounded-storage");
+}
+
 TEST(PassivityModels, ADissipativeLawMustPassThroughTheOrigin) {
   Report r = verdict_of(R"(model M {
     param c: N*s/m = 2 in [0, 5];
