@@ -50,8 +50,18 @@ class Generator {
       }
     }
     for (std::size_t i = 0; i < eq.states.size(); ++i) {
-      symbol_[sym_name(eq.states[i].x)] = "x[" + std::to_string(i) + "]";
-      symbol_[sym_name(eq.states[i].xdot)] = "xdot[" + std::to_string(i) + "]";
+      const auto& st = eq.states[i];
+      symbol_[sym_name(st.x)] = "x[" + std::to_string(i) + "]";
+      symbol_[sym_name(st.xdot)] = "xdot[" + std::to_string(i) + "]";
+      states_.push_back({sym_name(st.x), st.unit.str(), st.initial, st.independent,
+                         st.independent ? "" : " (dependent: derivative causality)"});
+    }
+    // Each tank adds its effective time and its state after the storage.
+    for (const equations::Tank& tk : eq.tanks) {
+      symbol_[sym_name(tk.tau)] = "x[" + std::to_string(states_.size()) + "]";
+      states_.push_back({sym_name(tk.tau), "s", 0.0, true, " (effective time of the storage tank " + tk.name + " guards)"});
+      symbol_[sym_name(tk.x)] = "x[" + std::to_string(states_.size()) + "]";
+      states_.push_back({sym_name(tk.x), "J^(1/2)", tk.x0, true, " (tank " + tk.name + ", energy x^2/2)"});
     }
     for (std::size_t j = 0; j < eq.w.size(); ++j) symbol_[sym_name(eq.w[j])] = "w[" + std::to_string(j) + "]";
     symbol_["t"] = "t";
@@ -62,6 +72,16 @@ class Generator {
 
   GeneratedModel run() {
     GeneratedModel out;
+    if (dae() && !eq_.tanks.empty()) {
+      out.error = "energy tanks in a DAE model are not supported by this version";
+      return out;
+    }
+    for (const equations::Tank& tk : eq_.tanks)
+      if (!tk.unsupported.empty()) {
+        out.error = "cannot generate the energy tank '" + tk.name + "': " + tk.unsupported +
+                    "; this version guards storage modulated by time (t) only";
+        return out;
+      }
     out.class_name = cls_;
     out.header = header();
     out.source = source();
@@ -88,21 +108,18 @@ class Generator {
     h << banner() << "#pragma once\n\n#include <Eigen/Core>\n\n#include \"bondc/sim/model_abi.h\"\n\n";
     h << "namespace " << o_.cpp_namespace << " {\n\n";
     h << "/// " << g_.model << ": " << (dae() ? "a DAE" : "an explicit port-Hamiltonian ODE") << " with "
-      << eq_.states.size() << " states and " << eq_.ports.size() << " external ports.\n";
+      << states_.size() << " states and " << eq_.ports.size() << " external ports.\n";
     if (dae())
       for (const std::string& r : eq_.residual_reasons) h << "/// DAE because " << r << ".\n";
     h << "///\n/// State x (SI units):\n";
-    for (std::size_t i = 0; i < eq_.states.size(); ++i) {
-      const auto& s = eq_.states[i];
-      h << "///   x[" << i << "] " << sym_name(s.x) << " [" << s.unit.str() << "]"
-        << (s.independent ? "" : " (dependent: derivative causality)") << "\n";
-    }
+    for (std::size_t i = 0; i < states_.size(); ++i)
+      h << "///   x[" << i << "] " << states_[i].name << " [" << states_[i].unit << "]" << states_[i].note << "\n";
     h << "/// Inputs u:" << (inputs_.empty() ? " none" : "") << "\n";
     for (std::size_t i = 0; i < inputs_.size(); ++i) h << "///   u[" << i << "] " << inputs_[i] << "\n";
     h << "/// Outputs y (the conjugate variable at each external port):\n";
     for (std::size_t i = 0; i < outputs_.size(); ++i) h << "///   y[" << i << "] " << outputs_[i] << "\n";
     h << "class " << cls_ << " {\n public:\n";
-    h << "  static constexpr int kStates = " << eq_.states.size() << ";\n";
+    h << "  static constexpr int kStates = " << states_.size() << ";\n";
     h << "  static constexpr int kAlgebraic = " << eq_.w.size() << ";\n";
     h << "  static constexpr int kInputs = " << inputs_.size() << ";\n";
     h << "  static constexpr int kPorts = " << eq_.ports.size() << ";\n";
@@ -170,12 +187,15 @@ class Generator {
     c << banner() << "#include \"" << o_.stem << ".h\"\n\n#include <cmath>\n\n";
     c << "namespace " << o_.cpp_namespace << " {\n\n";
     c << q << "State " << q << "initial_state() noexcept {\n  State x;\n";
-    for (std::size_t i = 0; i < eq_.states.size(); ++i)
-      c << "  x[" << i << "] = " << double_literal(eq_.states[i].initial) << ";\n";
+    for (std::size_t i = 0; i < states_.size(); ++i)
+      c << "  x[" << i << "] = " << double_literal(states_[i].initial) << ";\n";
     c << "  return x;\n}\n\n";
     {
       CppExprWriter w = writer();
-      w.ret(eq_.H);
+      // The tanks' energy is part of the total: it is what they can still pay.
+      GiNaC::ex total = eq_.H;
+      for (const equations::Tank& tk : eq_.tanks) total += GiNaC::numeric(1, 2) * GiNaC::pow(tk.x, 2);
+      w.ret(total);
       c << function("double " + q + "hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const State& x, "
                     "[[maybe_unused]] const Input& u) const noexcept", w);
     }
@@ -205,7 +225,7 @@ class Generator {
       CppExprWriter w = writer();
       for (std::size_t i = 0; i < eq_.states.size(); ++i)
         w.assign("xdot[" + std::to_string(i) + "]", eq_.xdot_of_coenergy[i]);
-      std::string body = coenergy.body("  ") + w.body("  ");
+      std::string body = coenergy.body("  ") + w.body("  ") + tanks_body(false);
       for (const auto* u : {&coenergy.unbound(), &w.unbound()})
         for (const std::string& name : *u) unbound_.push_back(name);
       c << "void " + q + "derivatives(" + args + ", State& xdot) const noexcept {\n" + body + "}\n\n";
@@ -236,12 +256,50 @@ class Generator {
     }
     {
       CppExprWriter w = writer();
-      w.ret(eq_.dissipated_power);
-      c << function("double " + q + "dissipated_power(" + args + ") const noexcept", w);
+      w.assign("double dissipated", eq_.dissipated_power);
+      c << "double " + q + "dissipated_power(" + args + ") const noexcept {\n" + w.body("  ") + tanks_body(true) +
+               "  return dissipated;\n}\n\n";
+      for (const std::string& name : w.unbound()) unbound_.push_back(name);
     }
     c << "}  // namespace " << o_.cpp_namespace << "\n\n";
     c << abi();
     return c.str();
+  }
+
+  /// The tanks' part of derivatives() (their rates) or of
+  /// dissipated_power() (what a full tank does not absorb), as described at
+  /// equations::Tank.
+  std::string tanks_body(bool dissipation) {
+    std::string out;
+    for (std::size_t k = 0; k < eq_.tanks.size(); ++k) {
+      const equations::Tank& tk = eq_.tanks[k];
+      std::string id = symbolic::identifier(tk.name);
+      std::string xt = symbol_.at(sym_name(tk.x)), tau = symbol_.at(sym_name(tk.tau));
+      CppExprWriter w = writer(id + "_t");
+      w.assign("const double " + id + "_P_mod", tk.P_mod);
+      out += "  // Energy tank " + tk.name + ": the guarded storage's modulation power P_mod is paid from\n"
+             "  // (or returned to) the tank; below T_min it suspends the modulation, above T_max it\n"
+             "  // stops absorbing.\n";
+      out += w.body("  ");
+      for (const std::string& name : w.unbound()) unbound_.push_back(name);
+      out += "  const double " + id + "_T = 0.5 * " + xt + " * " + xt + ";\n";
+      out += "  const bool " + id + "_full = " + id + "_T >= " + double_literal(tk.T_max) + " && " + id + "_P_mod < 0.0;\n";
+      if (dissipation) {
+        out += "  if (" + id + "_full) dissipated -= " + id + "_P_mod;\n";
+        continue;
+      }
+      std::string rate = "xdot[" + tau.substr(2);  // x[i] -> xdot[i]
+      std::string xrate = "xdot[" + xt.substr(2);
+      // s ramps from 1 at 2 T_min down to 0 at T_min while the modulation
+      // draws on the tank: a continuous right-hand side, so the solver keeps
+      // T >= T_min instead of stepping across a switch.
+      out += "  const double " + id + "_s = " + id + "_P_mod > 0.0 ? std::fmin(1.0, std::fmax(0.0, (" + id + "_T - " +
+             double_literal(tk.T_min) + ") / " + double_literal(tk.T_min) + ")) : 1.0;\n";
+      out += "  " + rate + " = " + id + "_s;\n";
+      out += "  " + xrate + " = " + id + "_full || !(" + xt + " > 0.0) ? 0.0 : -" + id + "_s * " + id + "_P_mod / " +
+             xt + ";\n";
+    }
+    return out;
   }
 
   static std::string maybe_unused(const std::string& args) {
@@ -260,9 +318,9 @@ class Generator {
     std::ostringstream a;
     std::string ns = o_.cpp_namespace + "::" + cls_;
     std::vector<std::string> state_names, state_units, port_names, param_names;
-    for (const auto& s : eq_.states) {
-      state_names.push_back(sym_name(s.x));
-      state_units.push_back(s.unit.str());
+    for (const auto& st : states_) {
+      state_names.push_back(st.name);
+      state_units.push_back(st.unit);
     }
     for (const auto& p : eq_.ports) port_names.push_back(p.name);
     for (const ir::Param& p : g_.params) param_names.push_back(symbolic::identifier(p.name));
@@ -313,11 +371,11 @@ class Generator {
       return "const char* const " + name + "[] = " + quoted_list(items) + ";\n";
     };
     std::vector<std::string> independent, initial, defaults, differential;
-    for (const auto& s : eq_.states) {
-      independent.push_back(s.independent ? "1" : "0");
-      initial.push_back(double_literal(s.initial));
+    for (const auto& st : states_) {
+      independent.push_back(st.independent ? "1" : "0");
+      initial.push_back(double_literal(st.initial));
       // Dependent states are fixed by constraints: algebraic for IDA.
-      differential.push_back(s.independent ? "1" : "0");
+      differential.push_back(st.independent ? "1" : "0");
     }
     for (std::size_t j = 0; j < eq_.w.size(); ++j) differential.push_back("0");
     for (const ir::Param& p : g_.params) defaults.push_back(double_literal(p.value));
@@ -351,6 +409,13 @@ class Generator {
   const ModelCodegenOptions& o_;
   std::string cls_;
   std::map<std::string, std::string> symbol_;  // symbol name -> C++ text
+  struct GeneratedState {
+    std::string name, unit;
+    double initial;
+    bool independent;
+    std::string note;  ///< for the header's state list
+  };
+  std::vector<GeneratedState> states_;  // storage states, then (tau, x_t) per tank
   std::vector<std::string> inputs_, input_names_, outputs_;
   std::vector<std::string> unbound_;
 };

@@ -82,6 +82,13 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
     for (std::size_t i = 0; i < eq.residuals.size(); ++i)
       out << "  0 = " << str(eq.residuals[i]) << "    // " << eq.residual_reasons[i] << "\n";
   }
+  for (const equations::Tank& t : eq.tanks) {
+    out << "\nenergy tank " << t.name << " (x_t = " << name_of(t.x) << ", T = x_t^2/2, x_t(0) = " << t.x0
+        << ", T_min = " << t.T_min << " J, T_max = " << t.T_max << " J) guards";
+    for (int e : t.guarded) out << " '" << g.elements[std::size_t(e)].name << "'";
+    out << ":\n  der(" << name_of(t.tau) << ") = s,  der(" << name_of(t.x) << ") = -s*P_mod/" << name_of(t.x)
+        << ",  s = clamp((T - T_min)/T_min, 0, 1) while P_mod > 0, else 1\n  P_mod = " << str(t.P_mod) << "\n";
+  }
   out << "\noutputs:\n";
   for (const ExternalPort& p : eq.ports)
     for (std::size_t k = 0; k < p.y.size(); ++k)
@@ -89,7 +96,6 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
   out << "\nsupplied power:\n";
   for (const ExternalPort& p : eq.ports) out << "  " << p.name << ": " << str(p.power) << "\n";
   out << "dissipated power: " << str(eq.dissipated_power) << "\n";
-  (void)g;
 }
 
 void write_equations_json(std::ostream& out, const ir::Graph& g, const Equations& eq) {
@@ -181,6 +187,22 @@ void write_equations_json(std::ostream& out, const ir::Graph& g, const Equations
   }
   w.end_array();
   w.key("dissipated_power").value(str(eq.dissipated_power));
+  w.key("tanks").begin_array();
+  for (const equations::Tank& t : eq.tanks) {
+    w.begin_object();
+    w.key("name").value(t.name);
+    w.key("tau").value(name_of(t.tau));
+    w.key("x").value(name_of(t.x));
+    w.key("x0").value(t.x0);
+    w.key("T_min").value(t.T_min);
+    w.key("T_max").value(t.T_max);
+    w.key("P_mod").value(str(t.P_mod));
+    w.key("guards").begin_array();
+    for (int e : t.guarded) w.value(g.elements[std::size_t(e)].name);
+    w.end_array();
+    w.end_object();
+  }
+  w.end_array();
   w.end_object();
   w.finish();
 }

@@ -14,7 +14,8 @@
 ///     "ph": null | { "J": [[..]], "R", "G", "P", "M", "S" }, "ph_missing",
 ///     "xdot": [..], "algebraic": [..], "residuals": [ { "expr", "reason" } ],
 ///     "resistors": [ { "element", "torn", "e": [..], "f": [..] } ],
-///     "dissipated_power" }
+///     "dissipated_power",
+///     "tanks": [ { "name", "tau", "x", "x0", "T_min", "T_max", "P_mod", "guards": [..] } ] }
 /// Expressions are strings in GiNaC's syntax (`^` for powers).
 
 #include <ostream>

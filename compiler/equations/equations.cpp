@@ -105,6 +105,7 @@ class Deriver {
     all(eq_.xdot_of_coenergy);
     all(eq_.residuals);
     eq_.dissipated_power = eq_.dissipated_power.expand();
+    for (Tank& t : eq_.tanks) t.P_mod = t.P_mod.expand();
     mat(eq_.psi);
     if (eq_.ph)
       for (GiNaC::matrix* m : {&eq_.ph->J, &eq_.ph->R, &eq_.ph->G, &eq_.ph->P, &eq_.ph->M, &eq_.ph->S}) mat(*m);
@@ -185,6 +186,7 @@ class Deriver {
       diags_.error("invalid-law", el.law_range, "the energy H of '" + el.name + "' must be a scalar");
       return false;
     }
+    if (el.guard >= 0 && !guard_storage(i, *H)) return false;
     bool integral = sets_effort(i, 0) == is_c;  // C imposes effort, I imposes flow
     StructurePort port{el.name, {}, {}, -1};
     for (int k = 0; k < n; ++k) {
@@ -217,6 +219,42 @@ class Deriver {
     if (integral) storage_ports_.push_back(port);
     else derivative_ports_.push_back(port);
     return true;
+  }
+
+  /// A guarded storage sees its tank's effective time instead of t.
+  bool guard_storage(int i, GiNaC::matrix& H) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    Tank* tank = nullptr;
+    for (Tank& t : eq_.tanks)
+      if (t.guard == el.guard) tank = &t;
+    if (!tank) {
+      const ir::Guard& gd = g_.guards[std::size_t(el.guard)];
+      Tank t;
+      t.guard = el.guard;
+      t.name = gd.name;
+      std::string id = symbolic::identifier(gd.name);
+      t.tau = realsymbol(id + "_tau");
+      t.x = realsymbol(id + "_x");
+      t.P_mod = 0;
+      t.x0 = gd.x0;
+      t.T_min = gd.T_min;
+      t.T_max = gd.T_max;
+      eq_.tanks.push_back(t);
+      tank = &eq_.tanks.back();
+    }
+    H(0, 0) = H(0, 0).subs(s_.time() == tank->tau);
+    tank->P_mod += H(0, 0).diff(tank->tau);
+    tank->guarded.push_back(i);
+    if (depends_on_input(*el.law) && tank->unsupported.empty())
+      tank->unsupported = "'" + el.name + "' is modulated by an input, whose rate the tank would need";
+    return true;
+  }
+
+  static bool depends_on_input(const ir::Expr& e) {
+    if (e.kind == ir::Expr::Kind::kInput) return true;
+    for (const ir::Expr& a : e.args)
+      if (depends_on_input(a)) return true;
+    return false;
   }
 
   bool resistor(int i, int n) {

@@ -83,6 +83,34 @@ struct ResistorPort {
   std::vector<GiNaC::ex> e, f;       ///< its port effort and flow, explicit (power into it: e^T f)
 };
 
+/// An energy tank (Duindam and Stramigioli 2004) guarding storage whose
+/// energy is modulated in time. The guarded energies see an effective time
+/// tau instead of t; the tank has state x_t and energy T = x_t^2 / 2. The
+/// modulation power P_mod = sum of dH/dtau over the guarded storage is routed
+/// through an MTF of modulus P_mod / x_t (per unit of tau'), so
+///
+///   tau' = s,   x_t' = -s P_mod / x_t,
+///   s = clamp((T - T_min) / T_min, 0, 1) while P_mod > 0, else 1,
+///
+/// (the modulation slows down over the tank's last T_min joules and stops at
+/// T_min; the ramp keeps the right-hand side continuous, so T >= T_min holds
+/// for the numerical solution too), and H + T changes only through the ports
+/// and the resistors. Above T_max
+/// the tank stops absorbing (x_t' = 0 when P_mod < 0); the energy the
+/// modulation then takes from the storage counts as dissipated.
+struct Tank {
+  int guard = -1;  ///< index into Graph::guards
+  std::string name;
+  GiNaC::realsymbol tau;  ///< effective time of the guarded storage, s
+  GiNaC::realsymbol x;    ///< tank state, sqrt(J)
+  GiNaC::ex P_mod;        ///< dH/dtau of the guarded storage, W per unit tau'
+  double x0 = 0.0, T_min = 0.0, T_max = 0.0;
+  std::vector<int> guarded;  ///< storage elements it pays for
+  /// Why code cannot be generated for this tank (empty when it can): this
+  /// version pays for modulation by time only, not by inputs.
+  std::string unsupported;
+};
+
 /// The port-Hamiltonian form (2) when every resistor law is linear.
 struct PhForm {
   GiNaC::matrix J, R, G, P, M, S;
@@ -94,6 +122,9 @@ struct Equations {
   GiNaC::ex H;  ///< total stored energy
   std::vector<ExternalPort> ports;
   std::vector<ResistorPort> resistors;
+  /// Energy tanks; their (tau, x_t) follow the storage states in the
+  /// generated state vector, and H above excludes their energy.
+  std::vector<Tank> tanks;
 
   /// Explicit right-hand sides, one per state; for a dependent state its
   /// derivative unknown `xdot`.

@@ -38,7 +38,8 @@ void DcMotor::port_powers([[maybe_unused]] double t, [[maybe_unused]] const Stat
 }
 
 double DcMotor::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return p_.Ra * (x[0] * x[0]) / (p_.La * p_.La) + p_.br * (x[1] * x[1]) / (p_.Jr * p_.Jr);
+  double dissipated = p_.Ra * (x[0] * x[0]) / (p_.La * p_.La) + p_.br * (x[1] * x[1]) / (p_.Jr * p_.Jr);
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -51,7 +51,8 @@ double TwoMassChain::dissipated_power([[maybe_unused]] double t, [[maybe_unused]
   const double t0 = 1.0 / p_.m1;
   const double t1 = 1.0 / (p_.m1 * p_.m1);
   const double t2 = (x[1] * x[1]);
-  return -2.0 * t0 * x[1] * x[3] * p_.sd2_c / p_.m2 - 2.0 * t0 * x[1] * p_.sd1_c * p_.v_wall + t1 * t2 * p_.sd1_c + t1 * t2 * p_.sd2_c + (x[3] * x[3]) * p_.sd2_c / (p_.m2 * p_.m2) + p_.sd1_c * (p_.v_wall * p_.v_wall);
+  double dissipated = -2.0 * t0 * x[1] * x[3] * p_.sd2_c / p_.m2 - 2.0 * t0 * x[1] * p_.sd1_c * p_.v_wall + t1 * t2 * p_.sd1_c + t1 * t2 * p_.sd2_c + (x[3] * x[3]) * p_.sd2_c / (p_.m2 * p_.m2) + p_.sd1_c * (p_.v_wall * p_.v_wall);
+  return dissipated;
 }
 
 }  // namespace bondc::models

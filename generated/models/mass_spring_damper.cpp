@@ -38,7 +38,8 @@ void MassSpringDamper::port_powers([[maybe_unused]] double t, [[maybe_unused]] c
 }
 
 double MassSpringDamper::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return p_.c * (x[0] * x[0]) / (p_.m * p_.m);
+  double dissipated = p_.c * (x[0] * x[0]) / (p_.m * p_.m);
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -64,7 +64,8 @@ void PlanarMass::port_powers([[maybe_unused]] double t, [[maybe_unused]] const S
 
 double PlanarMass::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
   const double t0 = 1.0 / (p_.m * p_.m);
-  return p_.c * t0 * (x[0] * x[0]) + p_.c * t0 * (x[1] * x[1]);
+  double dissipated = p_.c * t0 * (x[0] * x[0]) + p_.c * t0 * (x[1] * x[1]);
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -44,7 +44,8 @@ void QuarterCar::port_powers([[maybe_unused]] double t, [[maybe_unused]] const S
 }
 
 double QuarterCar::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return -2.0 * x[0] * p_.cs * x[1] / (p_.ms * p_.mu) + (x[0] * x[0]) * p_.cs / (p_.ms * p_.ms) + p_.cs * (x[1] * x[1]) / (p_.mu * p_.mu);
+  double dissipated = -2.0 * x[0] * p_.cs * x[1] / (p_.ms * p_.mu) + (x[0] * x[0]) * p_.cs / (p_.ms * p_.ms) + p_.cs * (x[1] * x[1]) / (p_.mu * p_.mu);
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -40,7 +40,8 @@ void RcCircuit::port_powers([[maybe_unused]] double t, [[maybe_unused]] const St
 
 double RcCircuit::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
   const double t0 = 1.0 / p_.Ra;
-  return -2.0 * t0 * p_.V0 * x[0] / p_.Cc + t0 * (p_.V0 * p_.V0) + t0 * (x[0] * x[0]) / (p_.Cc * p_.Cc);
+  double dissipated = -2.0 * t0 * p_.V0 * x[0] / p_.Cc + t0 * (p_.V0 * p_.V0) + t0 * (x[0] * x[0]) / (p_.Cc * p_.Cc);
+  return dissipated;
 }
 
 }  // namespace bondc::models

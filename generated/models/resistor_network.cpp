@@ -42,7 +42,8 @@ double ResistorNetwork::dissipated_power([[maybe_unused]] double t, [[maybe_unus
   const double t0 = 1.0 / p_.Rb;
   const double t1 = 1.0 / (p_.Cc * p_.Cc);
   const double t2 = (x[1] * x[1]);
-  return -t0 * x[1] * w[0] / p_.Cc + t1 * t0 * t2 + t1 * t2 / p_.Rl + x[0] * w[0] / p_.Ls;
+  double dissipated = -t0 * x[1] * w[0] / p_.Cc + t1 * t0 * t2 + t1 * t2 / p_.Rl + x[0] * w[0] / p_.Ls;
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -38,7 +38,8 @@ void RigidInertias::port_powers([[maybe_unused]] double t, [[maybe_unused]] cons
 }
 
 double RigidInertias::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const State& xdot, [[maybe_unused]] const Algebraic& w, [[maybe_unused]] const Input& u) const noexcept {
-  return p_.bl * (x[0] * x[0]) / ((p_.Jm * p_.Jm) * (p_.n * p_.n));
+  double dissipated = p_.bl * (x[0] * x[0]) / ((p_.Jm * p_.Jm) * (p_.n * p_.n));
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -38,7 +38,8 @@ void RlcSeries::port_powers([[maybe_unused]] double t, [[maybe_unused]] const St
 }
 
 double RlcSeries::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return p_.Rs * (x[1] * x[1]) / (p_.Ls * p_.Ls);
+  double dissipated = p_.Rs * (x[1] * x[1]) / (p_.Ls * p_.Ls);
+  return dissipated;
 }
 
 }  // namespace bondc::models

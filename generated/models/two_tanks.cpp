@@ -51,7 +51,8 @@ double TwoTanks::dissipated_power([[maybe_unused]] double t, [[maybe_unused]] co
   const double t5 = std::sqrt(std::abs(t3) * t4);
   const double t6 = std::sqrt(2.0);
   const double t7 = static_cast<double>((t3 > 0.0) - (t3 < 0.0));
-  return t5 * t6 * t2 * p_.a_valve * p_.cd * p_.g * p_.rho * t7 * x[0] + std::sqrt(std::abs(t1) * t4) * t6 * t0 * p_.a_out * p_.cd * p_.g * p_.rho * static_cast<double>((t1 > 0.0) - (t1 < 0.0)) * x[1] - t5 * t6 * t0 * p_.a_valve * p_.cd * p_.g * p_.rho * t7 * x[1];
+  double dissipated = t5 * t6 * t2 * p_.a_valve * p_.cd * p_.g * p_.rho * t7 * x[0] + std::sqrt(std::abs(t1) * t4) * t6 * t0 * p_.a_out * p_.cd * p_.g * p_.rho * static_cast<double>((t1 > 0.0) - (t1 < 0.0)) * x[1] - t5 * t6 * t0 * p_.a_valve * p_.cd * p_.g * p_.rho * t7 * x[1];
+  return dissipated;
 }
 
 }  // namespace bondc::models

@@ -20,6 +20,7 @@
 #include "resistor_network.h"
 #include "rigid_inertias.h"
 #include "rlc_series.h"
+#include "tank_guarded_spring.h"
 #include "two_tanks.h"
 
 namespace {
@@ -100,6 +101,7 @@ TEST(GeneratedCode, HotPathsDoNotAllocate) {
   EXPECT_EQ(allocations_in_hot_path<RigidInertias>(), 0);
   EXPECT_EQ(allocations_in_hot_path<RlcSeries>(), 0);
   EXPECT_EQ(allocations_in_hot_path<TwoTanks>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<TankGuardedSpring>(), 0);
 }
 
 TEST(GeneratedCode, AllocationCounterSeesAllocations) {

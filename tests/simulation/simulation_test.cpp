@@ -16,6 +16,7 @@
 #include "dc_motor.h"
 #include "hierarchical.h"
 #include "mass_spring_damper.h"
+#include "modulated_spring.h"
 #include "planar_mass.h"
 #include "quarter_car.h"
 #include "rc_circuit.h"
@@ -23,6 +24,7 @@
 #include "rigid_inertias.h"
 #include "rigid_inertias_reduced.h"
 #include "rlc_series.h"
+#include "tank_guarded_spring.h"
 #include "two_tanks.h"
 
 namespace {
@@ -195,7 +197,10 @@ INSTANTIATE_TEST_SUITE_P(
         BundledModel{"resistor_network", bondc_model_ResistorNetwork, 0.5, constant({})},
         BundledModel{"rigid_inertias", bondc_model_RigidInertias, 2.0, constant({1.0})},
         BundledModel{"rlc_series", bondc_model_RlcSeries, 0.01, constant({1.0})},
-        BundledModel{"two_tanks", bondc_model_TwoTanks, 20.0, constant({1e-3})}),
+        BundledModel{"two_tanks", bondc_model_TwoTanks, 20.0, constant({1e-3})},
+        // H includes the tank's energy: the modulation only moves energy between them.
+        BundledModel{"tank_guarded_spring", bondc_model_TankGuardedSpring, 10.0,
+                     [](double time, double* u) { u[0] = -0.5 * std::sin(10.0 * time); }}),
     [](const auto& test) { return std::string(test.param.name); });
 
 // Storage in derivative causality (IDA) against the same drive train with
@@ -255,6 +260,34 @@ TEST(Dae, ResistorNetworkMatchesTheEliminatedLoop) {
   ASSERT_TRUE(ode.result.ok) << ode.result.error;
   EXPECT_LE(relative_error(dae["ind_lam"], ode["ind_lam"]), 1e-6);
   EXPECT_LE(relative_error(dae["cap_q"], ode["cap_q"]), 1e-6);
+}
+
+// The energy tank: with the stiffness pumped at parametric resonance and the
+// environment pulling at the natural frequency, the energy supplied at the
+// port never falls below minus the initial energy (storage and tank), and
+// the tank never goes below T_min. Without the tank the storage gains more
+// energy from the modulation than the tank ever held.
+TEST(Tank, GuardBoundsTheEnergyTheEnvironmentCanExtract) {
+  const double T_min = 0.1, T0 = 2.0;
+  auto pull = [](double time, double* u) { u[0] = -0.5 * std::sin(10.0 * time); };
+  Trajectory guarded = run(*bondc_model_TankGuardedSpring(), options(10.0, 0.001), pull);
+  ASSERT_TRUE(guarded.result.ok) << guarded.result.error;
+  const double initial = guarded.result.energy.H0;  // storage and tank
+  double min_supplied = 0.0, min_tank = T0;
+  for (std::size_t i = 0; i < guarded["t"].size(); ++i) {
+    min_supplied = std::min(min_supplied, guarded["E_supplied"][i]);
+    min_tank = std::min(min_tank, 0.5 * guarded["T_x"][i] * guarded["T_x"][i]);
+  }
+  EXPECT_GE(min_supplied, -initial - 1e-6);
+  // To the solver's tolerance on x_t (rtol 1e-10 of |x_t| <= 2 sqrt(J)).
+  EXPECT_GE(min_tank, T_min - 1e-9);
+  EXPECT_LE(min_tank, T_min + 1e-2) << "the run never drained the tank: the guard was not exercised";
+
+  Trajectory free = run(*bondc_model_ModulatedSpring(), options(10.0, 0.001), pull);
+  ASSERT_TRUE(free.result.ok) << free.result.error;
+  const auto& e = free.result.energy;
+  const double from_modulation = e.H_end - e.H0 - (e.supplied - e.dissipated);
+  EXPECT_GT(from_modulation, T0) << "unguarded, the modulation should inject more than the tank's energy";
 }
 
 TEST(Simulator, AdamsAgreesWithBdf) {
