@@ -100,7 +100,7 @@ Interval keep_sign(Interval r, const Interval& arg) {
 }  // namespace
 
 Interval Interval::entire() { return {-kInf, kInf}; }
-Interval Interval::around(double approx) { return {next_down(approx), next_up(approx)}; }
+Interval Interval::around(double approx) { return {next_down(next_down(approx)), next_up(next_up(approx))}; }
 double Interval::magnitude() const { return std::max(-lo, hi); }
 Interval Interval::meet(const Interval& o) const { return {std::max(lo, o.lo), std::min(hi, o.hi)}; }
 

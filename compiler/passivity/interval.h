@@ -21,8 +21,9 @@ struct Interval {
 
   static Interval entire();
   static Interval point(double v) { return {v, v}; }
-  /// The interval of the double nearest to an exact value known only as
-  /// `approx` (a conversion within one ulp): widened by one ulp either side.
+  /// An interval around an exact value known only as `approx`, a conversion
+  /// within one ulp (GiNaC's to_double of a rational or long float): two
+  /// ulps either side, so that a power of two in between is no trap.
   static Interval around(double approx);
 
   bool contains_zero() const { return lo <= 0 && hi >= 0; }

@@ -116,8 +116,13 @@ void check_storage(const Context& cx, int element, Report& out) {
   std::vector<Modulation> modulations = storage_modulations(cx.graph, cx.symbols, element);
   const ir::Guard* guard = el.guard >= 0 ? &cx.graph.guards[std::size_t(el.guard)] : nullptr;
 
-  std::string by;
-  for (const Modulation& m : modulations) by += (by.empty() ? "" : ", ") + signal_name(cx, m);
+  std::string by, power;
+  for (const Modulation& m : modulations) {
+    by += (by.empty() ? "" : ", ") + signal_name(cx, m);
+    std::string s = text(m.symbol);
+    power += (power.empty() ? "" : " + ") +
+             (m.kind == Modulation::Signal::kTime ? "dH/dt" : "dH/d" + s + " * " + s + "'");
+  }
   if (!modulations.empty() && guard) {
     Diagnostic& d = out.remark("passivity-guarded-storage", el.guard_range,
                                "the modulation of '" + el.name + "' by " + by + " is paid from energy tank '" +
@@ -130,7 +135,7 @@ void check_storage(const Context& cx, int element, Report& out) {
   } else if (!modulations.empty()) {
     Diagnostic& d = out.obstacle("passivity-modulated-storage", el.law_range,
                                  "the energy of '" + el.name + "' depends on " + by +
-                                     ": it changes by dH/ds * s' outside every port");
+                                     ": it changes by " + power + " outside every port");
     for (const Modulation& m : modulations) add_note(d, "dH/d" + text(m.symbol) + " = " + text(m.dH));
     add_note(d, "guard it with an energy tank: 'guard tank T { x0 = ...; T_min = ...; T_max = ...; }' and "
                 "'guard = T;' in '" + el.name + "'");
