@@ -4,6 +4,7 @@
 // configurations are reported with their degenerate directions, never as NaN.
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -107,7 +108,7 @@ TEST(FrameInvariance, RotationalBlockIgnoresWhereTheFrameSitsOnTheBody) {
   std::mt19937_64 rng(42u);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const JointCoordinates coords(model);
-  double worst_eps = 0.0, smallest_p_change = INFINITY;
+  double worst_eps = 0.0, smallest_p_change = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 50; ++k) {
     const std::string body = "iiwa_link_" + std::to_string(3 + k % 5);
     const std::string name = "offset_" + std::to_string(k);
