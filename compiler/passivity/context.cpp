@@ -63,7 +63,7 @@ void add_witness_notes(const Context& cx, Diagnostic& d, const Witness& w, const
                  " end of its declared range [" + text(param.lower) + ", " + text(param.upper) + "]");
   }
   add_note(d, (w.moved.empty() ? "at the parameters' values, " : std::string("there, ")) + what + " " +
-                  text(w.expression) + " = " + text(w.value) + " < 0");
+                  text(w.expression) + " = " + text(GiNaC::ex_to<GiNaC::numeric>(w.value).to_double()) + " < 0");
 }
 
 }  // namespace bondc::passivity

@@ -10,7 +10,9 @@
 ///     passivity-power-continuity      Psi + Psi^T != 0 (the Dirac structure)
 ///     passivity-ph-form               J not skew, or [R P; P^T S] not PSD
 ///                                     although every resistor is dissipative
-///     passivity-negative-resistance   a linear resistor can supply energy
+///     passivity-negative-resistance   a resistor shown to supply energy (a
+///                                     counterexample: a parameter value or a
+///                                     trial value of its port variable)
 ///     passivity-unproved-dissipation  a resistor's e*f >= 0 not shown
 ///     passivity-indefinite-storage    a quadratic energy can be indefinite
 ///     passivity-unbounded-storage     an energy not shown bounded below

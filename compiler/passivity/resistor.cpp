@@ -61,6 +61,14 @@ void check_resistor(const Context& cx, int element, Report& out) {
     }
   }
 
+  auto origin_note = [&](Diagnostic& d) {
+    for (unsigned r = 0; r < unsigned(n); ++r)
+      if (!at_origin[r].is_zero()) {
+        add_note(d, std::string("at ") + in_name + " = 0 its law gives " + out_name + " = " + text(at_origin[r]) +
+                        ": a dissipative law passes through the origin");
+        return;
+      }
+  };
   if (linear) {
     PsdProof psd = prove_psd(K, cx.domain);
     if (psd.proved) {
@@ -80,17 +88,21 @@ void check_resistor(const Context& cx, int element, Report& out) {
   } else if (proves_nonnegative(power, cx.domain)) {
     out.checks.push_back({Check::Subject::kResistor, element, Status::kProved, "e*f >= 0"});
     return;
+  } else if (auto w = find_negative_port_value(power, in, cx.graph, cx.symbols)) {
+    out.checks.push_back({Check::Subject::kResistor, element, Status::kNotProved, "negative resistance"});
+    Diagnostic& d = out.obstacle("passivity-negative-resistance", el.law_range,
+                                 "resistor '" + el.name + "' can supply energy: e*f < 0 for some " + in_name);
+    add_note(d, "e*f = " + text(expanded_if_small(power).value_or(power)));
+    add_note(d, std::string("at ") + in_name + " = " + text(w->at) + " (SI) with the parameters at their values, e*f = " +
+                    text(GiNaC::ex_to<GiNaC::numeric>(w->value).to_double()) + " < 0");
+    origin_note(d);
+    return;
   }
   out.checks.push_back({Check::Subject::kResistor, element, Status::kNotProved, "e*f >= 0 not shown"});
   Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.law_range,
                                "resistor '" + el.name + "' is not shown to be dissipative (e*f >= 0)");
   add_note(d, "e*f = " + text(expanded_if_small(power).value_or(power)) + ", with " + assumptions(cx, power));
-  for (unsigned r = 0; r < unsigned(n); ++r)
-    if (!at_origin[r].is_zero()) {
-      add_note(d, std::string("at ") + in_name + " = 0 its law gives " + out_name + " = " + text(at_origin[r]) +
-                      ": a dissipative law passes through the origin");
-      break;
-    }
+  origin_note(d);
 }
 
 }  // namespace bondc::passivity

@@ -31,6 +31,39 @@ std::optional<std::vector<int>> parameters_of(const GiNaC::ex& e, const std::map
 
 }  // namespace
 
+std::optional<PortWitness> find_negative_port_value(const GiNaC::ex& e, const std::vector<GiNaC::realsymbol>& port,
+                                                    const ir::Graph& graph, const symbolic::Symbols& symbols) {
+  std::map<GiNaC::ex, int, GiNaC::ex_is_less> index;
+  for (std::size_t p = 0; p < graph.params.size(); ++p) index.emplace(symbols.param(int(p)), int(p));
+  GiNaC::exmap at;
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+    auto p = index.find(*it);
+    bool is_port = std::any_of(port.begin(), port.end(), [&](const GiNaC::realsymbol& s) { return it->is_equal(s); });
+    if (p == index.end() && !is_port) return std::nullopt;
+    if (p != index.end()) {
+      double value = graph.params[std::size_t(p->second)].value;
+      if (!std::isfinite(value)) return std::nullopt;
+      at[*it] = exact_rational(value);
+    }
+  }
+  for (const GiNaC::numeric& magnitude : {GiNaC::numeric(1, 1000), GiNaC::numeric(1, 10), GiNaC::numeric(1),
+                                          GiNaC::numeric(10), GiNaC::numeric(1000)})
+    for (int sign : {1, -1}) {
+      GiNaC::numeric v = sign * magnitude;
+      for (const GiNaC::realsymbol& s : port) at[s] = v;
+      try {
+        GiNaC::ex value = e.subs(at).normal();
+        if (GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_rational() &&
+            GiNaC::ex_to<GiNaC::numeric>(value).is_negative())
+          return PortWitness{v, value};
+      } catch (const std::exception&) {
+        // A pole at this value: try the next.
+      }
+    }
+  return std::nullopt;
+}
+
 std::optional<Witness> find_negative(const std::vector<GiNaC::ex>& expressions, const ir::Graph& graph,
                                      const symbolic::Symbols& symbols) {
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> index;

@@ -36,6 +36,17 @@ struct Witness {
 std::optional<Witness> find_negative(const std::vector<GiNaC::ex>& expressions, const ir::Graph& graph,
                                      const symbolic::Symbols& symbols);
 
+/// A value at which a resistor's power e*f, with the parameters at their
+/// values, is exactly negative: every component of the port variable `port`
+/// set to v, for v in +-1e-3, +-0.1, +-1, +-10, +-1e3 (SI). Only for an
+/// expression of parameters and `port` alone.
+struct PortWitness {
+  GiNaC::numeric at;  ///< the value of the port variable
+  GiNaC::ex value;    ///< the expression's exact value there
+};
+std::optional<PortWitness> find_negative_port_value(const GiNaC::ex& e, const std::vector<GiNaC::realsymbol>& port,
+                                                    const ir::Graph& graph, const symbolic::Symbols& symbols);
+
 /// The exact rational a double denotes.
 GiNaC::numeric exact_rational(double v);
 

@@ -299,6 +299,17 @@ TEST(PassivityWitness, NeedsACorner) {
   EXPECT_EQ(w->moved.size(), 2u);
 }
 
+TEST(PassivityWitness, TrialPortValues) {
+  ir::Graph g = graph_with_params({param("g", 0.5, 0.1, 1)});
+  symbolic::Symbols s(g);
+  realsymbol e("e"), x("x");
+  auto w = find_negative_port_value(s.param(0) * (pow(e, 4) - pow(e, 2)), {e}, g, s);  // < 0 for |e| < 1
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->at, numeric(1, 1000));
+  EXPECT_FALSE(find_negative_port_value(s.param(0) * e * GiNaC::tanh(e), {e}, g, s));
+  EXPECT_FALSE(find_negative_port_value(-pow(e, 2) * pow(x, 2), {e}, g, s));  // x is no parameter
+}
+
 TEST(PassivityWitness, ExactRationals) {
   EXPECT_EQ(exact_rational(0.5), numeric(1, 2));
   EXPECT_EQ(exact_rational(-3), numeric(-3));
@@ -474,9 +485,11 @@ TEST(PassivityModels, ADissipativeLawMustPassThroughTheOrigin) {
     bond v -> mass; bond v -> damper;
   })");
   ASSERT_EQ(r.findings.size(), 1u);
-  EXPECT_EQ(r.findings[0].code, "passivity-unproved-dissipation");
-  ASSERT_EQ(r.findings[0].notes.size(), 2u);
-  EXPECT_EQ(r.findings[0].notes[1].message, "at f = 0 its law gives e = F0: a dissipative law passes through the origin");
+  EXPECT_EQ(r.findings[0].code, "passivity-negative-resistance");  // e*f < 0 at f = -1/1000
+  ASSERT_EQ(r.findings[0].notes.size(), 3u);
+  EXPECT_EQ(r.findings[0].notes[1].message,
+            "at f = -1/1000 (SI) with the parameters at their values, e*f = -0.000998 < 0");
+  EXPECT_EQ(r.findings[0].notes[2].message, "at f = 0 its law gives e = F0: a dissipative law passes through the origin");
 }
 
 }  // namespace
