@@ -20,5 +20,9 @@ target_compile_definitions(dexterity_tests PRIVATE
   BONDC_EXE="$<TARGET_FILE:bondc>")
 add_dependencies(dexterity_tests bondc)
 bondc_target_warnings(dexterity_tests)
+# Listed when CTest runs, not after the link: the process loads GiNaC (through
+# the front end), whose CLN leaks in a static initialiser, and only the test
+# run has scripts/lsan.supp in its environment under ASan.
 gtest_discover_tests(dexterity_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS dexterity TIMEOUT 120 DISCOVERY_TIMEOUT 60)
