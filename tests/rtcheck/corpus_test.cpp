@@ -27,6 +27,9 @@ struct Case {
   std::string name;  // file stem
 };
 
+// gtest names the parameter in test listings.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.dir << "/" << c.name << ".cpp"; }
+
 std::vector<Case> corpus() {
   std::vector<Case> cases;
   for (const char* dir : {"violations", "clean", "third_party"})
