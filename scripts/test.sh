@@ -24,15 +24,19 @@ if [ "${BONDC_QUICK:-0}" = 1 ]; then
   exit 0
 fi
 
+# Sanitizer settings for everything that runs an instrumented binary from
+# here on: the build itself (gtest lists each test binary's tests after
+# linking it), ctest and the fuzzer. CLN's static allocation is suppressed.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0
+
 step "build (clang++-14, ASan + UBSan, fuzzer)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DBONDC_FUZZ=ON -DBONDC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j "$jobs"
 step "tests under ASan + UBSan"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 seconds=${FUZZ_SECONDS:-60}
 step "parser fuzzer, ${seconds} s"
@@ -42,7 +46,7 @@ cp models/bondgraphs/*.bg models/bondgraphs/lib/*.bg tests/diagnostics/*.bg "$co
 # libFuzzer writes the inputs it finds to the first directory; crashes go
 # to build-asan/fuzz-artifacts/ and fail this step.
 mkdir -p build-asan/fuzz-artifacts
-build-asan/tests/fuzz/bondc_parser_fuzzer "$corpus" \
+ASAN_OPTIONS=detect_leaks=1 build-asan/tests/fuzz/bondc_parser_fuzzer "$corpus" \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
   -artifact_prefix=build-asan/fuzz-artifacts/ -print_final_stats=1 2>build-asan/fuzz.log || {
   tail -50 build-asan/fuzz.log

@@ -184,7 +184,7 @@ class Generator {
   std::string source() {
     std::ostringstream c;
     std::string q = cls_ + "::";
-    c << banner() << "#include \"" << o_.stem << ".h\"\n\n#include <cmath>\n\n";
+    c << banner() << "#include \"" << o_.stem << ".h\"\n\n#include <cmath>\n\n#include \"bondc/sim/model_abi_adapter.h\"\n\n";
     c << "namespace " << o_.cpp_namespace << " {\n\n";
     c << q << "State " << q << "initial_state() noexcept {\n  State x;\n";
     for (std::size_t i = 0; i < states_.size(); ++i)
@@ -329,37 +329,7 @@ class Generator {
     for (std::size_t i = 0; i < g_.params.size(); ++i)
       a << "  p." << param_names[i] << " = a[" << i << "];\n";
     a << (g_.params.empty() ? "  (void)a;\n" : "") << "  return p;\n}\n\n";
-    a << "template <class Vector>\nvoid store(const Vector& v, double* out) noexcept {\n"
-         "  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i];\n}\n\n";
-    a << "using VecX = Eigen::Map<const Model::State>;\n";
-    a << "using VecU = Eigen::Map<const Model::Input>;\n\n";
-    a << "double abi_hamiltonian(const double* params, double t, const double* x, const double* u) {\n"
-         "  return Model(params_from(params)).hamiltonian(t, VecX(x), VecU(u));\n}\n\n";
-    std::string call_args = dae()
-        ? "t, VecX(y), VecX(yp), Eigen::Map<const Model::Algebraic>(y + Model::kStates), VecU(u)"
-        : "t, VecX(y), VecU(u)";
-    std::string sig = "(const double* params, double t, const double* y, const double* yp, const double* u";
-    std::string ignore_yp = dae() ? "" : "  (void)yp;\n";
-    a << "void abi_outputs" << sig << ", double* out) {\n" << ignore_yp
-      << "  Model::Output v;\n"
-      << "  Model(params_from(params)).outputs(" << call_args << ", v);\n  store(v, out);\n}\n\n";
-    a << "void abi_port_variables" << sig << ", double* effort, double* flow) {\n" << ignore_yp
-      << "  Model::Output e, f;\n  Model(params_from(params)).port_variables(" << call_args
-      << ", e, f);\n  store(e, effort);\n  store(f, flow);\n}\n\n";
-    a << "void abi_port_powers" << sig << ", double* power) {\n" << ignore_yp
-      << "  Model::PortPowers v;\n  Model(params_from(params)).port_powers(" << call_args
-      << ", v);\n  store(v, power);\n}\n\n";
-    a << "double abi_dissipated_power" << sig << ") {\n" << ignore_yp
-      << "  return Model(params_from(params)).dissipated_power(" << call_args << ");\n}\n\n";
-    if (dae()) {
-      a << "void abi_residual" << sig << ", double* res) {\n  Model::Residual r;\n"
-        << "  Model(params_from(params)).residual(" << call_args << ", r);\n"
-        << "  store(r, res);\n}\n\n";
-    } else {
-      a << "void abi_derivatives(const double* params, double t, const double* x, const double* u, double* xdot) {\n"
-        << "  Model::State v;\n  Model(params_from(params)).derivatives(t, VecX(x), VecU(u), v);\n"
-        << "  store(v, xdot);\n}\n\n";
-    }
+    a << "using Abi = bondc::sim::AbiAdapter<Model, params_from>;\n\n";
     auto array = [&](const char* type, const std::string& name, const std::vector<std::string>& items) {
       if (items.empty()) return std::string();
       std::string s = "const " + std::string(type) + " " + name + "[] = {";
@@ -387,18 +357,13 @@ class Generator {
     auto ptr = [](const std::vector<std::string>& v, const char* name) {
       return v.empty() ? std::string("nullptr") : std::string(name);
     };
-    a << "\nconst bondc_model_abi kAbi = {\n"
-      << "    BONDC_MODEL_ABI_VERSION, \"" << g_.model << "\",\n"
-      << "    Model::kStates, Model::kAlgebraic, Model::kInputs, Model::kPorts, " << g_.params.size()
-      << ", Model::kOutputs, " << (dae() ? 1 : 0) << ",\n"
-      << "    " << ptr(state_names, "kStateNames") << ", " << ptr(state_names, "kStateUnits") << ", "
-      << ptr(state_names, "kIndependent") << ", " << ptr(state_names, "kInitial") << ",\n"
-      << "    " << ptr(input_names_, "kInputNames") << ", " << ptr(port_names, "kPortNames") << ", "
-      << ptr(outputs_, "kOutputNames") << ", " << ptr(param_names, "kParamNames") << ", "
-      << ptr(param_names, "kParamDefaults") << ",\n"
-      << "    " << (dae() ? "nullptr, abi_residual" : "abi_derivatives, nullptr") << ", "
-      << ptr(differential, "kDifferential") << ",\n"
-      << "    abi_hamiltonian, abi_outputs, abi_port_variables, abi_port_powers, abi_dissipated_power,\n};\n\n";
+    a << "\nconst bondc_model_abi kAbi = Abi::table(\n"
+      << "    \"" << g_.model << "\", " << g_.params.size() << ", " << ptr(state_names, "kStateNames") << ", "
+      << ptr(state_names, "kStateUnits") << ", " << ptr(state_names, "kIndependent") << ",\n    "
+      << ptr(state_names, "kInitial") << ", " << ptr(input_names_, "kInputNames") << ", "
+      << ptr(port_names, "kPortNames") << ", " << ptr(outputs_, "kOutputNames") << ",\n    "
+      << ptr(param_names, "kParamNames") << ", " << ptr(param_names, "kParamDefaults") << ", "
+      << ptr(differential, "kDifferential") << ");\n\n";
     a << "}  // namespace\n\n";
     a << "extern \"C\" const bondc_model_abi* " << abi_function_name(cls_) << "(void) { return &kAbi; }\n";
     return a.str();

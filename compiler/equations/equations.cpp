@@ -245,16 +245,9 @@ class Deriver {
     H(0, 0) = H(0, 0).subs(s_.time() == tank->tau);
     tank->P_mod += H(0, 0).diff(tank->tau);
     tank->guarded.push_back(i);
-    if (depends_on_input(*el.law) && tank->unsupported.empty())
+    if (reads(*el.law, ir::Expr::Kind::kInput) && tank->unsupported.empty())
       tank->unsupported = "'" + el.name + "' is modulated by an input, whose rate the tank would need";
     return true;
-  }
-
-  static bool depends_on_input(const ir::Expr& e) {
-    if (e.kind == ir::Expr::Kind::kInput) return true;
-    for (const ir::Expr& a : e.args)
-      if (depends_on_input(a)) return true;
-    return false;
   }
 
   bool resistor(int i, int n) {
@@ -302,7 +295,7 @@ class Deriver {
         return false;
       }
       for (int k = 0; k < n; ++k) p.value.push_back((*law)(unsigned(k), 0));
-      p.state_modulated = el.law->is_signal() && state_dependent(*el.law);
+      p.state_modulated = reads(*el.law, ir::Expr::Kind::kState);
     }
     int sigma = orientation(g_, i, 0);
     StructurePort port{el.name, p.u, {}, +1};
@@ -320,10 +313,11 @@ class Deriver {
     return true;
   }
 
-  static bool state_dependent(const ir::Expr& e) {
-    if (e.kind == ir::Expr::Kind::kState) return true;
+  /// Whether `e` reads anything of `kind` (a state, an input).
+  static bool reads(const ir::Expr& e, ir::Expr::Kind kind) {
+    if (e.kind == kind) return true;
     for (const ir::Expr& a : e.args)
-      if (state_dependent(a)) return true;
+      if (reads(a, kind)) return true;
     return false;
   }
 

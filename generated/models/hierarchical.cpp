@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "bondc/sim/model_abi_adapter.h"
+
 namespace bondc::models {
 
 TwoMassChain::State TwoMassChain::initial_state() noexcept {
@@ -75,50 +77,7 @@ Model::Params params_from(const double* a) noexcept {
   return p;
 }
 
-template <class Vector>
-void store(const Vector& v, double* out) noexcept {
-  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i];
-}
-
-using VecX = Eigen::Map<const Model::State>;
-using VecU = Eigen::Map<const Model::Input>;
-
-double abi_hamiltonian(const double* params, double t, const double* x, const double* u) {
-  return Model(params_from(params)).hamiltonian(t, VecX(x), VecU(u));
-}
-
-void abi_outputs(const double* params, double t, const double* y, const double* yp, const double* u, double* out) {
-  (void)yp;
-  Model::Output v;
-  Model(params_from(params)).outputs(t, VecX(y), VecU(u), v);
-  store(v, out);
-}
-
-void abi_port_variables(const double* params, double t, const double* y, const double* yp, const double* u, double* effort, double* flow) {
-  (void)yp;
-  Model::Output e, f;
-  Model(params_from(params)).port_variables(t, VecX(y), VecU(u), e, f);
-  store(e, effort);
-  store(f, flow);
-}
-
-void abi_port_powers(const double* params, double t, const double* y, const double* yp, const double* u, double* power) {
-  (void)yp;
-  Model::PortPowers v;
-  Model(params_from(params)).port_powers(t, VecX(y), VecU(u), v);
-  store(v, power);
-}
-
-double abi_dissipated_power(const double* params, double t, const double* y, const double* yp, const double* u) {
-  (void)yp;
-  return Model(params_from(params)).dissipated_power(t, VecX(y), VecU(u));
-}
-
-void abi_derivatives(const double* params, double t, const double* x, const double* u, double* xdot) {
-  Model::State v;
-  Model(params_from(params)).derivatives(t, VecX(x), VecU(u), v);
-  store(v, xdot);
-}
+using Abi = bondc::sim::AbiAdapter<Model, params_from>;
 
 const char* const kStateNames[] = {"sd1_spring_x", "mass1_p", "sd2_spring_x", "mass2_p"};
 const char* const kStateUnits[] = {"m", "kg*m/s", "m", "kg*m/s"};
@@ -131,14 +90,10 @@ const char* const kParamNames[] = {"m1", "m2", "k1", "c1", "v_wall", "sd1_k", "s
 const double kParamDefaults[] = {1.0, 0.5, 2000.0, 15.0, 0.0, 2000.0, 15.0, 1000.0, 20.0};
 const int kDifferential[] = {1, 1, 1, 1};
 
-const bondc_model_abi kAbi = {
-    BONDC_MODEL_ABI_VERSION, "TwoMassChain",
-    Model::kStates, Model::kAlgebraic, Model::kInputs, Model::kPorts, 9, Model::kOutputs, 0,
-    kStateNames, kStateUnits, kIndependent, kInitial,
-    kInputNames, kPortNames, kOutputNames, kParamNames, kParamDefaults,
-    abi_derivatives, nullptr, kDifferential,
-    abi_hamiltonian, abi_outputs, abi_port_variables, abi_port_powers, abi_dissipated_power,
-};
+const bondc_model_abi kAbi = Abi::table(
+    "TwoMassChain", 9, kStateNames, kStateUnits, kIndependent,
+    kInitial, kInputNames, kPortNames, kOutputNames,
+    kParamNames, kParamDefaults, kDifferential);
 
 }  // namespace
 

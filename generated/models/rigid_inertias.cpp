@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "bondc/sim/model_abi_adapter.h"
+
 namespace bondc::models {
 
 RigidInertias::State RigidInertias::initial_state() noexcept {
@@ -57,46 +59,7 @@ Model::Params params_from(const double* a) noexcept {
   return p;
 }
 
-template <class Vector>
-void store(const Vector& v, double* out) noexcept {
-  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i];
-}
-
-using VecX = Eigen::Map<const Model::State>;
-using VecU = Eigen::Map<const Model::Input>;
-
-double abi_hamiltonian(const double* params, double t, const double* x, const double* u) {
-  return Model(params_from(params)).hamiltonian(t, VecX(x), VecU(u));
-}
-
-void abi_outputs(const double* params, double t, const double* y, const double* yp, const double* u, double* out) {
-  Model::Output v;
-  Model(params_from(params)).outputs(t, VecX(y), VecX(yp), Eigen::Map<const Model::Algebraic>(y + Model::kStates), VecU(u), v);
-  store(v, out);
-}
-
-void abi_port_variables(const double* params, double t, const double* y, const double* yp, const double* u, double* effort, double* flow) {
-  Model::Output e, f;
-  Model(params_from(params)).port_variables(t, VecX(y), VecX(yp), Eigen::Map<const Model::Algebraic>(y + Model::kStates), VecU(u), e, f);
-  store(e, effort);
-  store(f, flow);
-}
-
-void abi_port_powers(const double* params, double t, const double* y, const double* yp, const double* u, double* power) {
-  Model::PortPowers v;
-  Model(params_from(params)).port_powers(t, VecX(y), VecX(yp), Eigen::Map<const Model::Algebraic>(y + Model::kStates), VecU(u), v);
-  store(v, power);
-}
-
-double abi_dissipated_power(const double* params, double t, const double* y, const double* yp, const double* u) {
-  return Model(params_from(params)).dissipated_power(t, VecX(y), VecX(yp), Eigen::Map<const Model::Algebraic>(y + Model::kStates), VecU(u));
-}
-
-void abi_residual(const double* params, double t, const double* y, const double* yp, const double* u, double* res) {
-  Model::Residual r;
-  Model(params_from(params)).residual(t, VecX(y), VecX(yp), Eigen::Map<const Model::Algebraic>(y + Model::kStates), VecU(u), r);
-  store(r, res);
-}
+using Abi = bondc::sim::AbiAdapter<Model, params_from>;
 
 const char* const kStateNames[] = {"motor_p", "load_p"};
 const char* const kStateUnits[] = {"kg*m^2/s", "kg*m^2/s"};
@@ -109,14 +72,10 @@ const char* const kParamNames[] = {"Jm", "Jl", "n", "bl"};
 const double kParamDefaults[] = {0.00015, 0.8, 50.0, 0.05};
 const int kDifferential[] = {1, 0};
 
-const bondc_model_abi kAbi = {
-    BONDC_MODEL_ABI_VERSION, "RigidInertias",
-    Model::kStates, Model::kAlgebraic, Model::kInputs, Model::kPorts, 4, Model::kOutputs, 1,
-    kStateNames, kStateUnits, kIndependent, kInitial,
-    kInputNames, kPortNames, kOutputNames, kParamNames, kParamDefaults,
-    nullptr, abi_residual, kDifferential,
-    abi_hamiltonian, abi_outputs, abi_port_variables, abi_port_powers, abi_dissipated_power,
-};
+const bondc_model_abi kAbi = Abi::table(
+    "RigidInertias", 4, kStateNames, kStateUnits, kIndependent,
+    kInitial, kInputNames, kPortNames, kOutputNames,
+    kParamNames, kParamDefaults, kDifferential);
 
 }  // namespace
 

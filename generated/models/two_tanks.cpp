@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "bondc/sim/model_abi_adapter.h"
+
 namespace bondc::models {
 
 TwoTanks::State TwoTanks::initial_state() noexcept {
@@ -73,50 +75,7 @@ Model::Params params_from(const double* a) noexcept {
   return p;
 }
 
-template <class Vector>
-void store(const Vector& v, double* out) noexcept {
-  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i];
-}
-
-using VecX = Eigen::Map<const Model::State>;
-using VecU = Eigen::Map<const Model::Input>;
-
-double abi_hamiltonian(const double* params, double t, const double* x, const double* u) {
-  return Model(params_from(params)).hamiltonian(t, VecX(x), VecU(u));
-}
-
-void abi_outputs(const double* params, double t, const double* y, const double* yp, const double* u, double* out) {
-  (void)yp;
-  Model::Output v;
-  Model(params_from(params)).outputs(t, VecX(y), VecU(u), v);
-  store(v, out);
-}
-
-void abi_port_variables(const double* params, double t, const double* y, const double* yp, const double* u, double* effort, double* flow) {
-  (void)yp;
-  Model::Output e, f;
-  Model(params_from(params)).port_variables(t, VecX(y), VecU(u), e, f);
-  store(e, effort);
-  store(f, flow);
-}
-
-void abi_port_powers(const double* params, double t, const double* y, const double* yp, const double* u, double* power) {
-  (void)yp;
-  Model::PortPowers v;
-  Model(params_from(params)).port_powers(t, VecX(y), VecU(u), v);
-  store(v, power);
-}
-
-double abi_dissipated_power(const double* params, double t, const double* y, const double* yp, const double* u) {
-  (void)yp;
-  return Model(params_from(params)).dissipated_power(t, VecX(y), VecU(u));
-}
-
-void abi_derivatives(const double* params, double t, const double* x, const double* u, double* xdot) {
-  Model::State v;
-  Model(params_from(params)).derivatives(t, VecX(x), VecU(u), v);
-  store(v, xdot);
-}
+using Abi = bondc::sim::AbiAdapter<Model, params_from>;
 
 const char* const kStateNames[] = {"tank1_V", "tank2_V"};
 const char* const kStateUnits[] = {"m^3", "m^3"};
@@ -129,14 +88,10 @@ const char* const kParamNames[] = {"rho", "g", "A1", "A2", "cd", "a_valve", "a_o
 const double kParamDefaults[] = {1000.0, 9.81, 0.5, 0.5, 0.6, 0.0001, 5e-05};
 const int kDifferential[] = {1, 1};
 
-const bondc_model_abi kAbi = {
-    BONDC_MODEL_ABI_VERSION, "TwoTanks",
-    Model::kStates, Model::kAlgebraic, Model::kInputs, Model::kPorts, 7, Model::kOutputs, 0,
-    kStateNames, kStateUnits, kIndependent, kInitial,
-    kInputNames, kPortNames, kOutputNames, kParamNames, kParamDefaults,
-    abi_derivatives, nullptr, kDifferential,
-    abi_hamiltonian, abi_outputs, abi_port_variables, abi_port_powers, abi_dissipated_power,
-};
+const bondc_model_abi kAbi = Abi::table(
+    "TwoTanks", 7, kStateNames, kStateUnits, kIndependent,
+    kInitial, kInputNames, kPortNames, kOutputNames,
+    kParamNames, kParamDefaults, kDifferential);
 
 }  // namespace
 
