@@ -160,19 +160,28 @@ TEST_F(PassivityBounds, EvenPolynomials) {
 }
 
 // Random expressions over signals x, y and parameters a in [0, 1], d in
-// [-1, 1], m in [0.1, 100]: at random points (exact rationals, evaluated
-// with 40 digits) every value must lie in the claimed bounds.
+// [-1, 1], m in [0.1, 100]: at random points of the domain (exact rationals,
+// evaluated with 40 digits) every value must lie in the claimed bounds. The
+// domain's 0.1 is the double just above 1/10, so m is drawn from [0.2, 100].
 class RandomExpressions {
  public:
   RandomExpressions(const std::vector<ex>& leaves, std::uint64_t seed) : leaves_(leaves), rng_(seed) {}
+  // Operands are drawn in sequence: the order in which `a + b` evaluates
+  // its operands is unspecified, and g++ and clang++ differ.
   ex draw(int depth) {
     int choice = std::uniform_int_distribution<int>(0, depth <= 0 ? 1 : 13)(rng_);
     switch (choice) {
       case 0: return leaves_[std::uniform_int_distribution<std::size_t>(0, leaves_.size() - 1)(rng_)];
       case 1: return numeric(std::uniform_int_distribution<int>(-6, 6)(rng_), 2);
-      case 2: return draw(depth - 1) + draw(depth - 1);
+      case 2: {
+        ex a = draw(depth - 1);
+        return a + draw(depth - 1);
+      }
       case 3:
-      case 4: return draw(depth - 1) * draw(depth - 1);
+      case 4: {
+        ex a = draw(depth - 1);
+        return a * draw(depth - 1);
+      }
       case 5: return pow(draw(depth - 1), std::uniform_int_distribution<int>(2, 3)(rng_));
       case 6: return GiNaC::tanh(draw(depth - 1));
       case 7: return GiNaC::atan(draw(depth - 1));
@@ -208,7 +217,7 @@ TEST_F(PassivityBounds, RandomExpressionsStayWithinTheirBounds) {
     ++claims;
     for (int point = 0; point < 12; ++point) {
       GiNaC::exmap at{{x, rational(-40, 40, 4)}, {y, rational(-40, 40, 4)}, {a, rational(0, 8, 8)},
-                      {d, rational(-8, 8, 8)}, {m, rational(1, 1000, 10)}};
+                      {d, rational(-8, 8, 8)}, {m, rational(2, 1000, 10)}};
       ex v = expr.subs(at).evalf();
       ASSERT_TRUE(GiNaC::is_a<numeric>(v) && GiNaC::ex_to<numeric>(v).is_real()) << expr << " at " << v;
       numeric value = GiNaC::ex_to<numeric>(v);
