@@ -47,14 +47,18 @@ void check_resistor(const Context& cx, int element, Report& out) {
     vars.append(s);
   }
   bool linear = true;
+  bool defined = true;  // the law has a value for every port value (e = c/f has none at f = 0)
   GiNaC::ex power = 0;
   std::vector<GiNaC::ex> at_origin;
   for (unsigned r = 0; r < unsigned(n); ++r) {
     auto small = expanded_if_small((*law.value)(r, 0));
     GiNaC::ex o = small.value_or((*law.value)(r, 0));
+    defined = defined && bound((*law.value)(r, 0), cx.domain).defined;
     power += o * in[r];
-    at_origin.push_back(small ? o.subs(origin).normal() : o.subs(origin));
-    linear = linear && small && at_origin.back().is_zero() && o.is_polynomial(vars);
+    // A law polynomial in its port variable can be evaluated at 0 (no pole).
+    bool polynomial = small && o.is_polynomial(vars);
+    at_origin.push_back(polynomial ? o.subs(origin).normal() : GiNaC::ex(0));
+    linear = linear && polynomial && at_origin.back().is_zero();
     for (unsigned c = 0; c < unsigned(n) && linear; ++c) {
       K(r, c) = o.diff(in[c]).normal();
       for (const auto& s : in) linear = linear && !K(r, c).has(s);
@@ -85,7 +89,7 @@ void check_resistor(const Context& cx, int element, Report& out) {
       add_witness_notes(cx, d, *w, n == 1 ? std::string("d") + out_name + "/d" + in_name + " =" : "the principal minor");
       return;
     }
-  } else if (proves_nonnegative(power, cx.domain)) {
+  } else if (defined && proves_nonnegative(power, cx.domain)) {
     out.checks.push_back({Check::Subject::kResistor, element, Status::kProved, "e*f >= 0"});
     return;
   } else if (auto w = find_negative_port_value(power, in, cx.graph, cx.symbols)) {
@@ -102,6 +106,9 @@ void check_resistor(const Context& cx, int element, Report& out) {
   Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.law_range,
                                "resistor '" + el.name + "' is not shown to be dissipative (e*f >= 0)");
   add_note(d, "e*f = " + text(expanded_if_small(power).value_or(power)) + ", with " + assumptions(cx, power));
+  if (!defined)
+    add_note(d, std::string("the law has no value for some ") + in_name +
+                    " (a division by a value that may be 0, the root or logarithm of one that may be negative)");
   origin_note(d);
 }
 

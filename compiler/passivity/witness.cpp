@@ -15,6 +15,23 @@ GiNaC::numeric exact_rational(double v) {
 
 namespace {
 
+// The exact value of `e` at `at`, when e is a rational function of the
+// substituted symbols alone: its numerator and denominator are then
+// polynomials, whose substitution cannot meet a pole. (GiNaC throws at a
+// pole and leaks what it had built, so a pole is never evaluated.)
+std::optional<GiNaC::numeric> exact_value(const GiNaC::ex& e, const GiNaC::exmap& at) {
+  GiNaC::lst vars;
+  for (const auto& [symbol, value] : at) vars.append(symbol);
+  GiNaC::ex fraction = e.normal().numer_denom();
+  GiNaC::ex num = fraction.op(0), den = fraction.op(1);
+  if (!num.is_polynomial(vars) || !den.is_polynomial(vars)) return std::nullopt;
+  GiNaC::ex n = num.subs(at), d = den.subs(at);
+  if (!GiNaC::is_a<GiNaC::numeric>(n) || !GiNaC::is_a<GiNaC::numeric>(d) || d.is_zero()) return std::nullopt;
+  GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(n) / GiNaC::ex_to<GiNaC::numeric>(d);
+  if (!v.is_rational()) return std::nullopt;
+  return v;
+}
+
 // The parameters an expression depends on, or nullopt when it depends on
 // any other symbol.
 std::optional<std::vector<int>> parameters_of(const GiNaC::ex& e, const std::map<GiNaC::ex, int, GiNaC::ex_is_less>& index) {
@@ -52,14 +69,8 @@ std::optional<PortWitness> find_negative_port_value(const GiNaC::ex& e, const st
     for (int sign : {1, -1}) {
       GiNaC::numeric v = sign * magnitude;
       for (const GiNaC::realsymbol& s : port) at[s] = v;
-      try {
-        GiNaC::ex value = e.subs(at).normal();
-        if (GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_rational() &&
-            GiNaC::ex_to<GiNaC::numeric>(value).is_negative())
-          return PortWitness{v, value};
-      } catch (const std::exception&) {
-        // A pole at this value: try the next.
-      }
+      auto value = exact_value(e, at);
+      if (value && value->is_negative()) return PortWitness{v, *value};
     }
   return std::nullopt;
 }
@@ -88,14 +99,8 @@ std::optional<Witness> find_negative(const std::vector<GiNaC::ex>& expressions, 
       GiNaC::exmap at;
       for (int p : *involved) at[symbols.param(p)] = exact_rational(graph.params[std::size_t(p)].value);
       for (const auto& [p, v] : moved) at[symbols.param(p)] = exact_rational(v);
-      try {
-        GiNaC::ex value = e.subs(at).normal();
-        if (GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_rational() &&
-            GiNaC::ex_to<GiNaC::numeric>(value).is_negative())
-          return Witness{moved, e, value};
-      } catch (const std::exception&) {
-        // A pole at this point (division by zero): not a counterexample.
-      }
+      auto value = exact_value(e, at);
+      if (value && value->is_negative()) return Witness{moved, e, *value};
       return std::nullopt;
     };
     if (auto w = try_point({})) return w;

@@ -471,6 +471,24 @@ TEST(PassivityModels, NegativeResistanceNamesTheParameterAndItsRange) {
   EXPECT_TRUE(d.notes[0].range.valid());
 }
 
+TEST(PassivityModels, LawsWithPolesAreNeitherEvaluatedNorProved) {
+  // e*f simplifies to c > 0, but e = c/f has no value at f = 0; H = k/x has
+  // none at x = 0. (GiNaC throws at a pole: the checks must not meet one.)
+  Report r = verdict_of(R"(model M {
+    param c: N*m/s = 1 in [1, 2];
+    param k: J*m = 1 in [1, 2];
+    port a;
+    C gas { state x: m; H = k / x; }
+    R r { e = c / f; }
+    0 j;
+    bond a -> j; bond j -> gas; bond j -> r;
+  })");
+  EXPECT_EQ(r.verdict, Verdict::kNotProved);
+  ASSERT_EQ(r.findings.size(), 2u);
+  EXPECT_EQ(r.findings[0].code, "passivity-unbounded-storage");
+  EXPECT_EQ(r.findings[1].code, "passivity-unproved-dissipation");
+}
+
 TEST(PassivityModels, AParameterThatIsNotANumberAssumesNothing) {
   Report r = verdict_of(R"(model M {
     param k: N/m = 0 / 0;
