@@ -36,9 +36,6 @@ class Symbols {
   /// Element owning state component `i`, and the component within it.
   int state_element(int i) const { return state_element_[std::size_t(i)]; }
 
-  /// Fresh symbol (bond variables, co-energies, algebraic unknowns).
-  GiNaC::realsymbol make(const std::string& name) const { return GiNaC::realsymbol(name); }
-
  private:
   GiNaC::realsymbol t_{"t"};
   std::vector<GiNaC::realsymbol> params_;
