@@ -1,6 +1,7 @@
 #include "bondc/simulate/simulator.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <limits>
 #include <memory>
@@ -158,6 +159,13 @@ struct Sundials {
   Sundials& operator=(const Sundials&) = delete;
 };
 
+/// SUNDIALS' *GetReturnFlagName functions return a string the caller frees.
+std::string flag_name(char* name) {
+  std::string out = name ? name : "unknown flag";
+  std::free(name);
+  return out;
+}
+
 std::string number(double v) {
   std::ostringstream s;
   s << std::setprecision(17) << v;
@@ -248,7 +256,7 @@ SimulationResult simulate(const bondc_model_abi& m, const SimulationOptions& o, 
     if (!dependent_states) {
       int ic = IDACalcIC(s.ida, IDA_YA_YDP_INIT, std::min(o.dt_out, o.t_end));
       if (ic < 0)
-        return fail("IDACalcIC found no consistent initial values (" + std::string(IDAGetReturnFlagName(ic)) + ")");
+        return fail("IDACalcIC found no consistent initial values (" + flag_name(IDAGetReturnFlagName(ic)) + ")");
       IDAGetConsistentIC(s.ida, s.y, s.yp);
     }
     IDAQuadInit(s.ida, ida_quad, s.q);
@@ -311,7 +319,7 @@ SimulationResult simulate(const bondc_model_abi& m, const SimulationOptions& o, 
       r.t_reached = tcur;
       csv.flush();
       return fail(std::string(dae ? "IDA" : "CVODE") + " failed at t = " + number(tcur) + " s (" +
-                  (dae ? IDAGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag)) + "): state '" + name +
+                  flag_name(dae ? IDAGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag)) + "): state '" + name +
                   "' = " + number(y[worst]) + " went bad; the CSV holds the rows up to t = " +
                   number(double(k - 1) * o.dt_out) + " s");
     }
