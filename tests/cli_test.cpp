@@ -169,3 +169,20 @@ TEST(Cli, EquationsAndGenerate) {
 }
 
 }  // namespace
+
+namespace {
+
+// Coulomb friction is not linear although GiNaC differentiates sign(f) to 0:
+// the pH matrix form must not show it as R = 0.
+TEST(Cli, EquationsKeepNonlinearFrictionOutOfR) {
+  fs::path bg = fs::temp_directory_path() / ("bondc_coulomb_" + std::to_string(::getpid()) + ".bg");
+  std::ofstream(bg) << "model Coulomb {\n  param m: kg = 1;\n  param Fc: N = 2;\n  param F0: N = 1;\n"
+                       "  Se push { e = F0; }\n  I mass { state p: N*s = 0; H = p^2 / (2 * m); }\n"
+                       "  R fric { e = Fc * sign(f); }\n  1 v;\n  bond push -> v -> mass;\n  bond v -> fric;\n}\n";
+  CliRun r = bondc("equations " + bg.string());
+  fs::remove(bg);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("the law of 'fric' is not linear"), std::string::npos) << r.out;
+}
+
+}  // namespace

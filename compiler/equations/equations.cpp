@@ -738,7 +738,11 @@ class Deriver {
         ex o = (*out)[k].expand();
         for (std::size_t j = 0; j < n; ++j) {
           ex kj = o.diff(probe[j]);
-          if (depends_on_any(kj, probes) || !o.subs(at_origin).is_zero()) {
+          // A polynomial of degree 1: sign(f) differentiates to 0 but is not linear.
+          GiNaC::lst vars;
+          for (const realsymbol& p : probe) vars.append(p);
+          if (!o.is_polynomial(vars) || depends_on_any(kj, probes) ||
+              !o.subs(at_origin).is_zero()) {
             eq_.ph_missing_reason =
                 "the law of '" + g_.elements[std::size_t(rp.element)].name + "' is not linear through the origin";
             return;
