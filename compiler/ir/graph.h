@@ -89,6 +89,10 @@ struct Element {
   /// field `guard = NAME;`, -1 for none; `guard_range` is that field.
   int guard = -1;
   SourceRange guard_range;
+  /// Effort units the element fixes itself, per port and per component
+  /// (e.g. a robot frame's wrench: N, N, N, N*m, N*m, N*m); empty when the
+  /// element's law fixes them. The unit checker pins the bonds to these.
+  std::vector<std::vector<Unit>> port_effort_units;
 };
 
 /// A runtime guard `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`:
@@ -113,8 +117,12 @@ struct Bond {
   int head = -1;
   SourceRange range;
   int dim = 1;
-  std::optional<Unit> effort_unit;  ///< inferred; flow unit is W / effort
+  /// Inferred when every component has the same unit; flow unit is W / effort.
+  std::optional<Unit> effort_unit;
   std::optional<Unit> flow_unit;
+  /// Inferred effort unit of each component (size dim when all are known,
+  /// else empty); a multibond may mix units, as a twist (m/s, rad/s) does.
+  std::vector<Unit> effort_units;
 };
 
 struct Instance {
