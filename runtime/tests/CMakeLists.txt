@@ -9,7 +9,8 @@ gtest_discover_tests(runtime_spatial_test PROPERTIES LABELS robot)
 # Controller kernels (bondc/control): each against a direct evaluation of the
 # dissertation's formulas on random inputs, some on the generated iiwa.
 add_executable(runtime_control_test
-  control/cartesian_impedance_test.cpp)
+  control/cartesian_impedance_test.cpp
+  control/damping_design_test.cpp)
 target_include_directories(runtime_control_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(runtime_control_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_control_test)

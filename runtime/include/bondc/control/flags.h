@@ -24,6 +24,9 @@ enum class Flag : std::uint32_t {
   /// value, a negative eigenvalue of a matrix that must be semi-definite, a
   /// scaling factor).
   kClamped = 1u << 2,
+  /// A matrix that must be positive semi-definite (a damping designed by
+  /// eq. 3.34) had negative eigenvalues; they were set to zero.
+  kIndefinite = 1u << 10,
   /// A constrained task mass or inertia is unbounded along a direction
   /// (no consistent motion there); its stiffness was removed.
   kUnbounded = 1u << 3,

@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// Joint damping from Cartesian task dampers, completed on the automatically
+/// detected nullspace (sec. 3.4.3, eqs. 3.36-3.40).
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "bondc/control/flags.h"
+#include "bondc/control/task_inertia.h"
+
+namespace bondc::control {
+
+/// Nullspace damper beta^ns of table F.1 (kg m^2/s, i.e. N m s/rad).
+inline constexpr double kDefaultNullspaceDamping = 1.2;
+
+/// Adds a task's damping mapped into joint space, J^T B J (eq. 3.36), to the
+/// superposition B_q^su (eq. 3.37). `J` is the task Jacobian whose rows `B`
+/// is expressed in (6 x N, body Jacobian for body-frame B).
+template <int N>
+void add_task_damping(Eigen::Matrix<double, N, N>& B_q_su, const Eigen::Matrix<double, 6, N>& J,
+                      const Eigen::Matrix<double, 6, 6>& B) noexcept {
+  B_q_su.noalias() += J.transpose() * B * J;
+}
+
+/// The completed joint damping.
+template <int N>
+struct JointDamping {
+  /// B_q' (eq. 3.40), symmetric positive definite when beta_ns > 0.
+  Eigen::Matrix<double, N, N> B_q = Eigen::Matrix<double, N, N>::Zero();
+  /// Dimension of the nullspace found and damped with beta_ns.
+  int nullspace_dimension = 0;
+  /// kNonFiniteInput: B_q is beta_ns I (nullspace_dimension N), or zero when
+  /// beta_ns itself is not finite and positive.
+  Flags flags;
+};
+
+/// Eqs. (3.38)-(3.40): diagonalises B_q^su = U diag(beta) U^T and replaces
+/// every beta_s that is zero, i.e. at most `tolerance` times the largest
+/// beta (numerically zero: the rounding in J^T B J and in the solver leaves
+/// ~N eps times the largest; the default is kRankTolerance, which on B's
+/// eigenvalues is ~3e-5 on J's singular values, as for the projectors) by
+/// `beta_ns`. The added damping beta_ns U_0 U_0^T acts only on joint
+/// velocities that move no task: U_0 spans the common nullspace of every
+/// J^i with positive-definite B^i, so (B_q' - B_q^su) J^{iT} = 0.
+template <int N>
+[[nodiscard]] JointDamping<N> complete_nullspace_damping(const Eigen::Matrix<double, N, N>& B_q_su,
+                                                         double beta_ns = kDefaultNullspaceDamping,
+                                                         double tolerance = kRankTolerance) noexcept {
+  JointDamping<N> out;
+  if (!std::isfinite(beta_ns) || !(beta_ns >= 0.0)) {
+    out.flags = Flag::kNonFiniteInput;
+    return out;
+  }
+  if (!B_q_su.allFinite()) {
+    out.B_q = beta_ns * Eigen::Matrix<double, N, N>::Identity();
+    out.nullspace_dimension = N;
+    out.flags = Flag::kNonFiniteInput;
+    return out;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(0.5 * (B_q_su + B_q_su.transpose()));
+  Eigen::Matrix<double, N, 1> beta = eig.eigenvalues();   // eq. (3.38)
+  const double largest = beta[N - 1];
+  for (int s = 0; s < N; ++s) {
+    if (!(beta[s] > tolerance * largest)) {               // eq. (3.39)
+      beta[s] = beta_ns;
+      ++out.nullspace_dimension;
+    }
+  }
+  out.B_q = eig.eigenvectors() * beta.asDiagonal() * eig.eigenvectors().transpose();  // eq. (3.40)
+  return out;
+}
+
+}  // namespace bondc::control

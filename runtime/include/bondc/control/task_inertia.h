@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// The task inertia Lambda = (J M^-1 J^T)^-1 of eq. (3.13) as a generalised
+/// inverse that stays bounded at singularities and does not depend on units.
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include "bondc/control/flags.h"
+
+namespace bondc::control {
+
+/// Threshold on the eigenvalues of the Jacobi-scaled mobility tensor (the
+/// same as the dexterity analysis, bondc/dexterity/rank.h): rounding leaves
+/// about 1e-15 at an exact singularity; 1e-9 keeps six orders of margin and
+/// truncates directions within about sqrt(1e-9) ~ 3e-5 rad of one.
+inline constexpr double kRankTolerance = 1e-9;
+
+/// What task_inertia() computes.
+template <int D>
+struct TaskInertia {
+  /// Lambda = S C^+ S: the generalised inverse of the mobility tensor.
+  Eigen::Matrix<double, D, D> lambda = Eigen::Matrix<double, D, D>::Zero();
+  /// Number of directions kept (eigenvalues of C above the tolerance).
+  int rank = 0;
+  /// kSingular: a direction the unconstrained task has was truncated
+  /// (a kinematic singularity or, for a consistent tensor, a task conflict).
+  /// kNonFiniteInput: lambda is zero and rank 0.
+  Flags flags;
+};
+
+/// The generalised inverse of a symmetric positive semi-definite mobility
+/// tensor `lambda_inv` (D = 3 or 6, rows in blocks of three of one unit: v
+/// then w), after Jacobi scaling: with S = diag(lambda_inv)^-1/2 the tensor
+/// C = S lambda_inv S is dimensionless with a unit diagonal, its eigenvalues
+/// below `tolerance` are truncated, and Lambda = S C^+ S. A row whose
+/// diagonal entry is at most `tolerance` times the largest entry of
+/// `reference` in its block of three is dropped (S_ii = 0); `reference` is
+/// the diagonal of the tensor without constraints (for a consistent tensor
+/// Lambda^{ic}(q)^-1, that of J^i M^-1 J^{iT}), so that the rounding noise a
+/// projection leaves is not read as mobility.
+///
+/// The result satisfies Lambda lambda_inv Lambda = Lambda exactly in exact
+/// arithmetic (C^+ C C^+ = C^+), which is what makes the projectors built from
+/// it idempotent at singularities too. Truncation is discontinuous where an
+/// eigenvalue crosses the tolerance; see docs/design.md for why the projector
+/// is not damped instead.
+template <int D>
+[[nodiscard]] TaskInertia<D> task_inertia(const Eigen::Matrix<double, D, D>& lambda_inv,
+                                          const Eigen::Matrix<double, D, 1>& reference,
+                                          double tolerance = kRankTolerance) noexcept {
+  static_assert(D == 3 || D == 6, "mobility tensors have 3 or 6 rows");
+  TaskInertia<D> out;
+  if (!lambda_inv.allFinite() || !reference.allFinite()) {
+    out.flags = Flag::kNonFiniteInput;
+    return out;
+  }
+  Eigen::Matrix<double, D, 1> s = Eigen::Matrix<double, D, 1>::Zero();
+  int available = 0;  // rows the unconstrained task has
+  for (int i = 0; i < D; ++i) {
+    const int first = i - i % 3;
+    const double block_max = reference.template segment<3>(first).maxCoeff();
+    if (block_max > 0.0 && reference[i] > tolerance * block_max) {
+      ++available;
+    }
+    if (block_max > 0.0 && lambda_inv(i, i) > tolerance * block_max) {
+      s[i] = 1.0 / std::sqrt(lambda_inv(i, i));
+    }
+  }
+  Eigen::Matrix<double, D, D> C = s.asDiagonal() * lambda_inv * s.asDiagonal();
+  C = (0.5 * (C + C.transpose())).eval();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> eig(C);
+  Eigen::Matrix<double, D, 1> inverted = Eigen::Matrix<double, D, 1>::Zero();
+  for (int k = 0; k < D; ++k) {
+    if (eig.eigenvalues()[k] > tolerance) {
+      inverted[k] = 1.0 / eig.eigenvalues()[k];
+      ++out.rank;
+    }
+  }
+  out.lambda = s.asDiagonal() * (eig.eigenvectors() * inverted.asDiagonal() * eig.eigenvectors().transpose()) *
+               s.asDiagonal();
+  if (out.rank < available) {
+    out.flags = Flag::kSingular;
+  }
+  return out;
+}
+
+/// task_inertia() of a tensor that is its own reference.
+template <int D>
+[[nodiscard]] TaskInertia<D> task_inertia(const Eigen::Matrix<double, D, D>& lambda_inv,
+                                          double tolerance = kRankTolerance) noexcept {
+  return task_inertia<D>(lambda_inv, lambda_inv.diagonal(), tolerance);
+}
+
+}  // namespace bondc::control
