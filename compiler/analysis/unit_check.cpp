@@ -1,8 +1,10 @@
 #include "analysis/unit_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace bondc {
 namespace {
@@ -126,30 +128,91 @@ class UnitSolver {
 
 class UnitChecker {
  public:
-  UnitChecker(ir::Graph& g, DiagnosticEngine& diags) : g_(g), diags_(diags), solver_(g.bonds.size()) {}
+  UnitChecker(ir::Graph& g, DiagnosticEngine& diags)
+      : g_(g), diags_(diags), offset_(offsets(g)), solver_(static_cast<std::size_t>(offset_.back())) {}
 
-  // Structure first (junctions, two-ports), then storage, whose energies are
-  // checked to be in joules and so are the most trustworthy, then sources:
-  // a conflict is then reported at the law that is most likely wrong.
+  // Structure first (junctions, two-ports), then the units elements fix
+  // themselves (robot ports, kernels: given, not derived from a law), then
+  // the one unit per port of a matrix modulus, then storage, whose energies
+  // are checked to be in joules and so are the most trustworthy, then
+  // sources: a conflict is then reported at the law that is most likely
+  // wrong.
   void run() {
     auto pass = [&](auto wanted) {
       for (std::size_t e = 0; e < g_.elements.size(); ++e)
         if (wanted(g_.elements[e].kind)) constrain(static_cast<int>(e));
     };
     pass([](ElementKind k) { return ir::is_junction(k) || ir::is_two_port(k); });
+    for (std::size_t e = 0; e < g_.elements.size(); ++e) pin(static_cast<int>(e));
+    tie_matrix_ports();
     pass([](ElementKind k) { return ir::is_storage(k); });
     pass([](ElementKind k) { return k == ElementKind::kSe || k == ElementKind::kSf || k == ElementKind::kR; });
     solve_resistors();
     for (std::size_t b = 0; b < g_.bonds.size(); ++b) {
-      if (auto u = solver_.value(static_cast<int>(b))) {
-        g_.bonds[b].effort_unit = *u;
-        g_.bonds[b].flow_unit = Unit::watt() / *u;
+      ir::Bond& bond = g_.bonds[b];
+      bond.effort_units.clear();
+      bond.effort_unit.reset();
+      bond.flow_unit.reset();
+      std::vector<Unit> units;
+      for (int k = 0; k < dim(static_cast<int>(b)); ++k) {
+        auto u = solver_.value(var(static_cast<int>(b), k));
+        if (!u) break;
+        units.push_back(*u);
       }
+      if (static_cast<int>(units.size()) != dim(static_cast<int>(b))) continue;
+      if (std::all_of(units.begin(), units.end(), [&](const Unit& x) { return x == units[0]; })) {
+        bond.effort_unit = units[0];
+        bond.flow_unit = Unit::watt() / units[0];
+      }
+      bond.effort_units = std::move(units);
     }
   }
 
  private:
   ir::Element& el(int e) { return g_.elements[static_cast<std::size_t>(e)]; }
+  const ir::Bond& bond_at(int b) const { return g_.bonds[static_cast<std::size_t>(b)]; }
+
+  // --- variables: one effort unit per component of every bond ---------------------
+  // Bond b's components are the variables offset_[b] .. offset_[b+1]-1; the
+  // last entry is the number of variables.
+  static std::vector<int> offsets(const ir::Graph& g) {
+    std::vector<int> off(g.bonds.size() + 1, 0);
+    for (std::size_t b = 0; b < g.bonds.size(); ++b) off[b + 1] = off[b] + std::max(g.bonds[b].dim, 1);
+    return off;
+  }
+  int dim(int bond) const {
+    const auto b = static_cast<std::size_t>(bond);
+    return offset_[b + 1] - offset_[b];
+  }
+  int var(int bond, int k) const { return offset_[static_cast<std::size_t>(bond)] + k; }
+  std::string unit_str(int bond, int k) {
+    auto u = solver_.value(var(bond, k));
+    return u ? u->str() : std::string("?");
+  }
+  // A bond is mixed while its components neither are all unknown nor all
+  // share one known unit. Only then do diagnostics name a component: a
+  // uniform multibond keeps the messages of a scalar bond.
+  bool mixed(int bond) {
+    std::optional<Unit> first = solver_.value(var(bond, 0));
+    for (int k = 1; k < dim(bond); ++k) {
+      std::optional<Unit> u = solver_.value(var(bond, k));
+      if (u.has_value() != first.has_value() || (u && !(*u == *first))) return true;
+    }
+    return false;
+  }
+  std::string bond_ref(int bond, int k, bool component) const {
+    return (component ? "component " + std::to_string(k) + " of " : std::string()) + "bond '" + bond_at(bond).name +
+           "'";
+  }
+  // True when the element fixes the units of its port `port` itself.
+  bool pinned(const ir::Element& e, std::size_t port) const {
+    return port < e.port_effort_units.size() && !e.port_effort_units[port].empty();
+  }
+  bool any_pinned(const ir::Element& e) const {
+    for (std::size_t p = 0; p < e.port_effort_units.size(); ++p)
+      if (pinned(e, p)) return true;
+    return false;
+  }
 
   // --- expressions -----------------------------------------------------------
   Shape shape_of_symbol(int element) { return dim_shape(el(element).dim); }
@@ -379,28 +442,90 @@ class UnitChecker {
     return false;
   }
 
-  void fix(int element, int bond, const Unit& effort, const std::string& why) {
+  // Fixes the effort unit of every component of `bond`; one conflict (the
+  // first component) is reported, the other components are still fixed.
+  void fix(int element, int bond, const std::vector<Unit>& effort, const std::string& why) {
     if (bond < 0) return;
-    if (solver_.set(bond, effort, element)) return;
-    conflict(element, bond, effort, why);
+    bool uniform = std::all_of(effort.begin(), effort.end(), [&](const Unit& u) { return u == effort[0]; });
+    bool reported = false;
+    for (int k = 0; k < dim(bond) && k < static_cast<int>(effort.size()); ++k) {
+      const Unit& u = effort[static_cast<std::size_t>(k)];
+      if (solver_.set(var(bond, k), u, element) || reported) continue;
+      reported = true;
+      conflict(element, bond, k, !uniform || mixed(bond), u, why);
+    }
+  }
+  void fix(int element, int bond, const Unit& effort, const std::string& why) {
+    if (bond >= 0) fix(element, bond, std::vector<Unit>(static_cast<std::size_t>(dim(bond)), effort), why);
   }
 
-  void conflict(int element, int bond, const Unit& effort, const std::string& why) {
-    auto have = solver_.value(bond);
-    int origin = solver_.origin(bond);
+  void conflict(int element, int bond, int k, bool component, const Unit& effort, const std::string& why) {
+    int origin = solver_.origin(var(bond, k));
     const ir::Element& e = el(element);
-    auto d = diags_.error("unit-mismatch", e.law_range.valid() ? e.law_range : e.name_range,
-                          "'" + e.name + "' needs effort unit '" + effort.str() + "' on bond '" +
-                              g_.bonds[static_cast<std::size_t>(bond)].name + "' (" + why + "), but it is '" +
-                              (have ? have->str() : std::string("?")) + "'");
+    // An element that fixes its units itself is wrong, if at all, as a whole:
+    // its law (if any) was not typed.
+    const bool at_law = e.law_range.valid() && !any_pinned(e);
+    auto d = diags_.error("unit-mismatch", at_law ? e.law_range : e.name_range,
+                          "'" + e.name + "' needs effort unit '" + effort.str() + "' on " +
+                              bond_ref(bond, k, component) + " (" + why + "), but it is '" + unit_str(bond, k) + "'");
     if (origin >= 0 && origin != element)
       d.note(el(origin).name_range, "'" + el(origin).name + "' fixes it");
     d.note("effort times flow must be power (W) on every bond; check the units of both elements");
   }
 
+  // Relates every component of `bond` to its component 0: one unit for all
+  // (a resistor law, a matrix modulus). False after reporting a conflict.
+  bool tie(int element, int bond, const std::string& who, const std::string& why) {
+    for (int k = 1; k < dim(bond); ++k) {
+      if (solver_.relate(var(bond, k), var(bond, 0), Unit{}, 1, element)) continue;
+      const ir::Element& e = el(element);
+      auto d = diags_.error("unit-mismatch", e.law_range.valid() ? e.law_range : e.name_range,
+                            who + " needs one effort unit on all components of bond '" + bond_at(bond).name +
+                                "', but component " + std::to_string(k) + " is '" + unit_str(bond, k) +
+                                "' and component 0 is '" + unit_str(bond, 0) + "'");
+      const int ok = solver_.origin(var(bond, k)), o0 = solver_.origin(var(bond, 0));
+      if (ok >= 0 && ok == o0 && ok != element)
+        d.note(el(ok).name_range, "'" + el(ok).name + "' fixes the units of components " + std::to_string(k) +
+                                      " and 0 of bond '" + bond_at(bond).name + "'");
+      else
+        for (int c : {k, 0}) {
+          int origin = solver_.origin(var(bond, c));
+          if (origin >= 0 && origin != element)
+            d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the unit of " + bond_ref(bond, c, true));
+        }
+      d.note(why);
+      return false;
+    }
+    return true;
+  }
+
+  // Units an element fixes itself (Element::port_effort_units): its bonds
+  // are pinned to them, and its law is not typed for those ports.
+  void pin(int index) {
+    const ir::Element& e = el(index);
+    for (std::size_t p = 0; p < e.bonds.size(); ++p) {
+      if (!pinned(e, p) || e.bonds[p] < 0) continue;
+      const std::vector<Unit>& units = e.port_effort_units[p];
+      int bond = e.bonds[p];
+      std::string port = ir::is_two_port(e.kind) ? "port p" + std::to_string(p + 1) : "its port";
+      if (static_cast<int>(units.size()) != dim(bond)) {
+        diags_.error("dimension-mismatch", bond_at(bond).range,
+                     "'" + e.name + "' fixes " + std::to_string(units.size()) + " effort units on " + port +
+                         ", but this bond has dimension " + std::to_string(dim(bond)))
+            .note(e.name_range, "'" + e.name + "' declared here");
+        continue;
+      }
+      fix(index, bond, units, "the unit it fixes on " + port);
+    }
+  }
+
   void constrain(int index) {
     ir::Element& e = el(index);
     int bond = e.bonds.empty() ? -1 : e.bonds[0];
+    // An element that fixes its port units itself was pinned (pin()); its
+    // law, if any, is not typed: for a two-port the modulus concerns both
+    // ports, so one pinned port is enough.
+    if (!ir::is_junction(e.kind) && (ir::is_two_port(e.kind) ? any_pinned(e) : pinned(e, 0))) return;
     switch (e.kind) {
       case ElementKind::kC:
       case ElementKind::kI: {
@@ -438,13 +563,17 @@ class UnitChecker {
         return;
       }
       case ElementKind::kR:
-        if (e.law && bond >= 0) resistors_.push_back(index);
+        // A vector law has one unit for all entries, so its components do.
+        if (e.law && bond >= 0 &&
+            tie(index, bond, "resistor '" + e.name + "'",
+                "the entries of a vector or matrix share one unit, so the components of a resistor's multibond do"))
+          resistors_.push_back(index);
         return;
       case ElementKind::kTF:
       case ElementKind::kGY:
       case ElementKind::kMTF:
       case ElementKind::kMGY: {
-        if (!e.law || e.bonds[0] < 0 || e.bonds[1] < 0) return;
+        if (!e.law || e.bonds.size() < 2 || e.bonds[0] < 0 || e.bonds[1] < 0) return;
         auto t = type(*e.law, index);
         if (!t) return;
         if (t->shape.scalar() == false && !t->shape.matrix) {
@@ -452,34 +581,32 @@ class UnitChecker {
                                                            "; it must be a scalar or a matrix");
           return;
         }
-        // TF: e1 = r e2 (E1 = [r] E2); GY: e1 = r f2 (E1 E2 = [r] W).
-        bool ok = ir::is_gyrator(e.kind) ? solver_.relate(e.bonds[0], e.bonds[1], t->unit.c * Unit::watt(), -1, index)
-                                         : solver_.relate(e.bonds[0], e.bonds[1], t->unit.c, 1, index);
-        if (!ok) {
-          diags_.error("unit-mismatch", e.law->range,
-                       "the modulus of '" + e.name + "' (unit '" + t->unit.c.str() +
-                           "') contradicts the units of the bonds on its two ports")
-              .note(g_.bonds[static_cast<std::size_t>(e.bonds[0])].range, "port p1")
-              .note(g_.bonds[static_cast<std::size_t>(e.bonds[1])].range, "port p2");
-        }
+        relate_ports(index, *t);
         return;
       }
       case ElementKind::kZero:
       case ElementKind::kOne:
         // A 0-junction shares the effort, a 1-junction the flow; with E*F = W
-        // both share the effort unit.
+        // both share the effort unit, component by component.
         for (std::size_t k = 1; k < e.bonds.size(); ++k) {
-          if (!solver_.relate(e.bonds[k], e.bonds[0], Unit{}, 1, index)) {
-            auto d = diags_.error("unit-mismatch", g_.bonds[static_cast<std::size_t>(e.bonds[k])].range,
-                                  "bonds on junction '" + e.name + "' carry different units: '" +
-                                      solver_.value(e.bonds[k]).value_or(Unit{}).str() + "' and '" +
-                                      solver_.value(e.bonds[0]).value_or(Unit{}).str() + "'");
+          const int a = e.bonds[k], b = e.bonds[0];
+          bool reported = false;
+          for (int c = 0; c < std::min(dim(a), dim(b)); ++c) {
+            if (solver_.relate(var(a, c), var(b, c), Unit{}, 1, index) || reported) continue;
+            reported = true;
+            const bool component = mixed(a) || mixed(b);
+            auto d = diags_.error("unit-mismatch", bond_at(a).range,
+                                  "bonds on junction '" + e.name + "' carry different units" +
+                                      (component ? " in component " + std::to_string(c) : std::string()) + ": '" +
+                                      solver_.value(var(a, c)).value_or(Unit{}).str() + "' and '" +
+                                      solver_.value(var(b, c)).value_or(Unit{}).str() + "'");
             d.note(e.name_range, std::string("a ") + ir::kind_name(e.kind) + "-junction shares " +
                                      (e.kind == ElementKind::kZero ? "the effort" : "the flow") + " of all its bonds");
-            for (int b : {e.bonds[k], e.bonds[0]}) {
-              int origin = solver_.origin(b);
-              if (origin >= 0) d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the units of bond '" +
-                                                                 g_.bonds[static_cast<std::size_t>(b)].name + "'");
+            for (int x : {a, b}) {
+              int origin = solver_.origin(var(x, c));
+              if (origin >= 0)
+                d.note(el(origin).name_range,
+                       "'" + el(origin).name + "' fixes the units of " + bond_ref(x, c, component));
             }
           }
         }
@@ -488,19 +615,61 @@ class UnitChecker {
     }
   }
 
+  // TF: e1 = r e2 (E1 = [r] E2); GY: e1 = r f2 (E1 E2 = [r] W). A scalar
+  // modulus relates the ports component by component. A matrix modulus
+  // (one unit for all entries) makes every component of p1 depend on every
+  // component of p2: both ports then carry one unit each, related once, so
+  // the relations stay linear in the dimensions (which may differ).
+  void relate_ports(int index, const Typed& t) {
+    const ir::Element& e = el(index);
+    const int p1 = e.bonds[0], p2 = e.bonds[1];
+    const bool gy = ir::is_gyrator(e.kind);
+    const Unit c = gy ? t.unit.c * Unit::watt() : t.unit.c;
+    const int s = gy ? -1 : 1;
+    int n = std::min(dim(p1), dim(p2));
+    if (t.shape.matrix) {
+      matrix_moduli_.push_back(index);  // tie_matrix_ports(), after the pins
+      n = 1;
+    }
+    for (int k = 0; k < n; ++k) {
+      if (solver_.relate(var(p1, k), var(p2, k), c, s, index)) continue;
+      const bool component = mixed(p1) || mixed(p2);
+      diags_.error("unit-mismatch", e.law->range,
+                   "the modulus of '" + e.name + "' (unit '" + t.unit.c.str() + "') contradicts the units of " +
+                       (component ? "component " + std::to_string(k) + " of " : std::string()) +
+                       "the bonds on its two ports")
+          .note(bond_at(p1).range, "port p1")
+          .note(bond_at(p2).range, "port p2");
+      return;
+    }
+  }
+
+  // The components of each port of a matrix-modulus two-port share one unit
+  // (relate_ports() related component 0 of p1 to component 0 of p2). Tied
+  // after the pins, so that a pinned mixed bond on such a two-port is
+  // reported at its modulus, the law more likely wrong.
+  void tie_matrix_ports() {
+    const std::string why = "a matrix modulus has one unit for all entries and relates every component of one "
+                            "port to every component of the other";
+    for (int index : matrix_moduli_)
+      for (int bond : el(index).bonds) tie(index, bond, "the modulus of '" + el(index).name + "'", why);
+  }
+
   // Resistor laws come last. Where other elements fixed the bond's units,
   // the law is typed with them and must map the input unit to the output
   // unit (so e = Fc*tanh(f/v0) works). Elsewhere the law itself fixes them:
   // typed with an unknown input unit X it has unit c X^k, and E F = W gives
   // E^(k+1) = c W^k for e = phi(f), or E^(k+1) = W/c for f = psi(e). One
   // pass suffices: a law that fixes a bond's units fixes them for every
-  // resistor on the same junction class before that one is reached.
+  // resistor on the same junction class before that one is reached. The
+  // components of a resistor's bond are tied (constrain()), so component 0
+  // stands for all of them.
   void solve_resistors() {
     for (int index : resistors_) {
       const ir::Element& e = el(index);
       const int bond = e.bonds[0];
       const bool effort_law = e.law_kind == ir::LawKind::kEffort;
-      std::optional<Unit> known = solver_.value(bond);
+      std::optional<Unit> known = solver_.value(var(bond, 0));
       if (known) port_unit_ = effort_law ? Unit::watt() / *known : *known;
       auto t = type(*e.law, index);
       port_unit_.reset();
@@ -513,7 +682,7 @@ class UnitChecker {
                               "the law of resistor '" + e.name + "' gives '" + t->unit.c.str() + "' for " +
                                   (effort_law ? "its effort" : "its flow") + ", but the bond carries '" +
                                   output.str() + "'");
-        int origin = solver_.origin(bond);
+        int origin = solver_.origin(var(bond, 0));
         if (origin >= 0) d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the bond's units");
         d.note(std::string("a resistor law must map the bond's ") + (effort_law ? "flow" : "effort") + " unit '" +
                input.str() + "' to its " + (effort_law ? "effort" : "flow") + " unit");
@@ -522,14 +691,16 @@ class UnitChecker {
       Rational k1 = t->unit.k + Rational{1, 1};
       if (k1.is_zero()) continue;  // e = c/f: the law fixes no unit
       Unit rhs = effort_law ? t->unit.c * Unit::watt().pow(t->unit.k) : Unit::watt() / t->unit.c;
-      solver_.set(bond, rhs.pow(Rational{1, 1} / k1), index);
+      solver_.set(var(bond, 0), rhs.pow(Rational{1, 1} / k1), index);
     }
   }
 
   ir::Graph& g_;
   DiagnosticEngine& diags_;
+  std::vector<int> offset_;              // first variable of each bond, then the number of variables
   UnitSolver solver_;
   std::vector<int> resistors_;           // R elements, in declaration order
+  std::vector<int> matrix_moduli_;       // two-ports with a matrix modulus, in declaration order
   std::optional<Unit> port_unit_;        // set while typing a law on a known bond
 };
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "analysis/unit_check.h"
 #include "test_support.h"
 
 namespace bondc {
@@ -147,6 +148,272 @@ TEST(UnitCheck, ResistorLawUsesTheKnownBondUnit) {
     1 v; bond v -> x; bond v -> fr;
   })", Stage::kUnits);
   EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+}
+
+}  // namespace
+}  // namespace bondc
+
+// Component-wise units: multibonds that mix units, as twists and wrenches
+// do. The language has no element that fixes mixed units yet (robots will),
+// so these tests elaborate a model, pin units on some elements in the IR
+// (Element::port_effort_units) and run the unit checker on it.
+namespace bondc {
+namespace {
+
+Unit unit(const char* s) { return lookup_unit_symbol(s)->unit; }
+const Unit kN = unit("N");
+const Unit kNm = unit("N") * unit("m");
+const std::vector<Unit> kWrench{kN, kN, kN, kNm, kNm, kNm};
+
+// Elaborates `text`, lets `patch` edit the IR, then checks units.
+template <class Patch>
+std::unique_ptr<Compilation> check_patched(const std::string& text, Patch patch) {
+  auto c = testing::compile(text, Stage::kElaborate);
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+  if (!c->graph) return c;
+  patch(*c->graph);
+  check_units(*c->graph, c->diags);
+  return c;
+}
+
+void pin(ir::Graph& g, const std::string& element, std::vector<std::vector<Unit>> units) {
+  int e = testing::element(g, element);
+  ASSERT_GE(e, 0) << element;
+  g.elements[static_cast<std::size_t>(e)].port_effort_units = std::move(units);
+}
+
+const ir::Bond& bond(const ir::Graph& g, const std::string& name) {
+  for (const ir::Bond& b : g.bonds)
+    if (b.name == name) return b;
+  ADD_FAILURE() << "no bond " << name;
+  return g.bonds.front();
+}
+
+std::string messages(const Compilation& c) {
+  std::string out;
+  for (const Diagnostic& d : c.diags.diagnostics()) out += d.message + "\n";
+  return out;
+}
+
+// A frame's wrench through a 1- and a 0-junction to a wall, beside a scalar
+// mass and a uniform 6-D push: each bond gets the units of its components.
+constexpr const char* kWrenchChain = R"(model M {
+  param m: kg = 1;
+  input F: N;
+  Sf frame[6] { f = 0; }
+  1 v[6];
+  0 n[6];
+  Se wall[6] { e = 0; }
+  Sf load[6] { f = 0; }
+  bond b_frame: frame -> v; bond b_vn: v -> n; bond b_wall: n -> wall; bond b_load: n -> load;
+  Se push[6] { e = [F, F, F, F, F, F]; }
+  I body[6] { state p: N*s; H = dot(p, p) / (2*m); }
+  1 w[6];
+  bond b_push: push -> w; bond b_body: w -> body;
+  Se src { e = F; }
+  I mass { state p: N*s; H = p^2 / (2*m); }
+  1 j;
+  bond b_src: src -> j; bond b_mass: j -> mass;
+})";
+
+TEST(UnitCheckComponents, MixedUnitsPropagateThroughJunctions) {
+  auto c = check_patched(kWrenchChain, [](ir::Graph& g) {
+    pin(g, "frame", {kWrench});
+    pin(g, "load", {kWrench});  // a second element fixing the same units agrees
+  });
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  for (const char* name : {"b_frame", "b_vn", "b_wall", "b_load"}) {
+    const ir::Bond& b = bond(g, name);
+    EXPECT_EQ(b.effort_units, kWrench) << name;
+    EXPECT_FALSE(b.effort_unit) << name << ": mixed bonds have no single effort unit";
+    EXPECT_FALSE(b.flow_unit) << name;
+  }
+  for (const char* name : {"b_push", "b_body"}) {
+    const ir::Bond& b = bond(g, name);
+    EXPECT_EQ(b.effort_units, std::vector<Unit>(6, kN)) << name;
+    ASSERT_TRUE(b.effort_unit) << name;
+    EXPECT_EQ(*b.effort_unit, kN);
+    EXPECT_EQ(*b.flow_unit, unit("m") / unit("s"));
+  }
+  EXPECT_EQ(bond(g, "b_mass").effort_units, std::vector<Unit>{kN});
+  EXPECT_EQ(*bond(g, "b_mass").effort_unit, kN);
+}
+
+TEST(UnitCheckComponents, UnknownComponentsLeaveEffortUnitsEmpty) {
+  // Nothing fixes the wrench chain: no units, neither per component nor as one.
+  auto c = check_patched(kWrenchChain, [](ir::Graph&) {});
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_TRUE(bond(*c->graph, "b_vn").effort_units.empty());
+  EXPECT_FALSE(bond(*c->graph, "b_vn").effort_unit);
+  EXPECT_EQ(bond(*c->graph, "b_body").effort_units.size(), 6u);
+}
+
+TEST(UnitCheckComponents, ConflictBetweenPinsNamesTheComponent) {
+  auto c = check_patched(kWrenchChain, [](ir::Graph& g) {
+    pin(g, "frame", {kWrench});
+    pin(g, "load", {{kN, kN, kN, kN, kNm, kNm}});
+  });
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  const Diagnostic& d = c->diags.diagnostics()[0];
+  EXPECT_EQ(d.message,
+            "'load' needs effort unit 'N' on component 3 of bond 'b_load' (the unit it fixes on its port), "
+            "but it is '" + kNm.str() + "'");
+  ASSERT_FALSE(d.notes.empty());
+  EXPECT_EQ(d.notes[0].message, "'frame' fixes it");
+  // Pinned units are not the element's law: the error points at its name.
+  EXPECT_NE(testing::rendered(*c).find("test.bg:8:6: error: 'load' needs"), std::string::npos)
+      << testing::rendered(*c);
+}
+
+TEST(UnitCheckComponents, UniformLawOnAMixedBondNamesTheComponent) {
+  auto c = check_patched(R"(model M {
+    param m: kg = 1;
+    Sf frame[6] { f = 0; }
+    I body[6] { state p: N*s; H = dot(p, p) / (2*m); }
+    1 v[6];
+    bond b: frame -> v; bond v -> body;
+  })", [](ir::Graph& g) { pin(g, "frame", {kWrench}); });
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(c->diags.diagnostics()[0].message,
+            "'body' needs effort unit 'N' on component 3 of bond 'b1' (dp/dt), but it is '" + kNm.str() + "'");
+}
+
+TEST(UnitCheckComponents, ConflictAcrossAJunctionAndATransformerNamesTheComponent) {
+  // Junctions and two-ports relate before any element fixes a unit, so the
+  // second pin reports the conflict, at the component where it arises.
+  auto c = check_patched(R"(model M {
+    Sf a[6] { f = 0; }
+    TF t[6] { r = 1; }
+    Se z[6] { e = 0; }
+    1 v[6];
+    bond a -> v; bond ba: v -> t; bond t -> z;
+  })", [](ir::Graph& g) {
+    pin(g, "a", {kWrench});
+    pin(g, "z", {{kN, kN, kN, kNm, kNm, kN}});  // t scales by 1: component 5 disagrees
+  });
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_NE(messages(*c).find("component 5 of bond"), std::string::npos) << messages(*c);
+}
+
+TEST(UnitCheckComponents, ScalarTransformerScalesEachComponent) {
+  auto c = check_patched(R"(model M {
+    param l: m = 0.5;
+    Sf frame[6] { f = 0; }
+    TF arm[6] { r = l; }
+    Se env[6] { e = 0; }
+    bond b1: env -> arm; bond b2: arm -> frame;
+  })", [](ir::Graph& g) { pin(g, "frame", {kWrench}); });
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  // e1 = r e2: E1 = m * E2, component by component.
+  const Unit kNm2 = kNm * unit("m");
+  EXPECT_EQ(bond(*c->graph, "b1").effort_units, (std::vector<Unit>{kNm, kNm, kNm, kNm2, kNm2, kNm2}));
+  EXPECT_EQ(bond(*c->graph, "b2").effort_units, kWrench);
+}
+
+TEST(UnitCheckComponents, ScalarTransformerConflictNamesTheComponent) {
+  auto c = check_patched(R"(model M {
+    param l: m = 0.5;
+    Sf frame[6] { f = 0; }
+    TF arm[6] { r = l; }
+    Se env[6] { e = 0; }
+    bond b1: env -> arm; bond b2: arm -> frame;
+  })", [](ir::Graph& g) {
+    pin(g, "frame", {kWrench});
+    pin(g, "env", {{kNm, kNm, kNm, kNm * unit("m"), kNm * unit("m"), kNm}});
+  });
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(c->diags.diagnostics()[0].message,
+            "'env' needs effort unit '" + kNm.str() + "' on component 5 of bond 'b1' (the unit it fixes on its port), "
+            "but it is '" + (kNm * unit("m")).str() + "'");
+}
+
+TEST(UnitCheckComponents, MatrixModulusNeedsOneUnitPerPort) {
+  // A matrix modulus mixes all components of p2 into each of p1.
+  auto c = check_patched(R"(model M {
+    Sf frame[2] { f = 0; }
+    TF t { r = [[1, 0], [0, 1]]; }
+    Se env[2] { e = 0; }
+    bond env -> t; bond b: t -> frame;
+  })", [](ir::Graph& g) { pin(g, "frame", {{kN, kNm}}); });
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(c->diags.diagnostics()[0].message,
+            "the modulus of 't' needs one effort unit on all components of bond 'b', but component 1 is '" +
+                kNm.str() + "' and component 0 is 'N'");
+  ASSERT_FALSE(c->diags.diagnostics()[0].notes.empty());
+  EXPECT_EQ(c->diags.diagnostics()[0].notes[0].message, "'frame' fixes the units of components 1 and 0 of bond 'b'");
+}
+
+TEST(UnitCheckComponents, ResistorComponentsShareAUnit) {
+  auto c = check_patched(R"(model M {
+    param c: N*s/m = 1;
+    Sf frame[2] { f = 0; }
+    R d[2] { e = c * f; }
+    1 v[2];
+    bond frame -> v; bond b: v -> d;
+  })", [](ir::Graph& g) { pin(g, "frame", {{kN, kNm}}); });
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(c->diags.diagnostics()[0].message,
+            "resistor 'd' needs one effort unit on all components of bond 'b', but component 1 is '" + kNm.str() +
+                "' and component 0 is 'N'");
+}
+
+// A robot frame: the MTF J_b(q) maps n = 3 joint velocities (two revolute
+// joints, one prismatic) to a 6-D twist. Its modulus is no language
+// expression, so it pins both ports and has no law.
+constexpr const char* kFrame = R"(model M {
+  Sf joints[3] { f = 0; }
+  1 q[3];
+  MTF frame { r = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0], [0, 0, 0], [0, 0, 0]]; }
+  0 w[6];
+  Se tool[6] { e = 0; }
+  bond bj: joints -> q; bond bq: q -> frame; bond bf: frame -> w; bond bt: w -> tool;
+})";
+
+TEST(UnitCheckComponents, NonSquarePinnedTwoPort) {
+  auto c = check_patched(kFrame, [](ir::Graph& g) {
+    pin(g, "frame", {{kNm, kNm, kN}, kWrench});
+    g.elements[static_cast<std::size_t>(testing::element(g, "frame"))].law.reset();
+  });
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  EXPECT_EQ(bond(g, "bq").dim, 3);
+  EXPECT_EQ(bond(g, "bf").dim, 6);
+  EXPECT_EQ(bond(g, "bj").effort_units, (std::vector<Unit>{kNm, kNm, kN}));
+  EXPECT_EQ(bond(g, "bq").effort_units, (std::vector<Unit>{kNm, kNm, kN}));
+  EXPECT_EQ(bond(g, "bf").effort_units, kWrench);
+  EXPECT_EQ(bond(g, "bt").effort_units, kWrench);
+  EXPECT_FALSE(bond(g, "bt").effort_unit);
+}
+
+TEST(UnitCheckComponents, PinnedTwoPortIgnoresItsLaw) {
+  // The same frame with its (uniform, dimensionless) matrix still in place:
+  // typed, it would force one unit on each port; pinned, it is not typed.
+  auto c = check_patched(kFrame, [](ir::Graph& g) { pin(g, "frame", {{kNm, kNm, kN}, kWrench}); });
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+}
+
+TEST(UnitCheckComponents, PinnedUnitsMustMatchTheDimension) {
+  auto c = check_patched(kFrame, [](ir::Graph& g) {
+    pin(g, "frame", {{kNm, kNm}, kWrench});
+  });
+  ASSERT_EQ(codes(*c), (V{"dimension-mismatch"}));
+  EXPECT_EQ(c->diags.diagnostics()[0].message,
+            "'frame' fixes 2 effort units on port p1, but this bond has dimension 3");
+}
+
+TEST(UnitCheckComponents, UniformMultibondKeepsTheScalarMessage) {
+  auto c = testing::compile(R"(model M {
+    param m: kg = 1;
+    input u: V;
+    Se a[2] { e = [u, u]; }
+    I body[2] { state p: N*s; H = dot(p, p) / (2*m); }
+    1 v[2];
+    bond a -> v; bond v -> body;
+  })", Stage::kUnits);
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(c->diags.diagnostics()[0].message,
+            "'a' needs effort unit 'V' on bond 'b0' (its effort law), but it is 'N'");
 }
 
 }  // namespace
