@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <optional>
+#include <string>
 
 #include "emit/json.h"
 
@@ -20,6 +22,23 @@ int setter_of(const ir::Graph& g, const Causality& c, int bond) {
     case Causality::End::kUnassigned: break;
   }
   return -1;
+}
+
+// "[N, N, N, N*m, N*m, N*m]": the units of a bond's components, or of
+// their flows (W divided by each effort unit).
+std::string unit_list(const ir::Bond& b, bool flow) {
+  std::string out = "[";
+  for (std::size_t k = 0; k < b.effort_units.size(); ++k)
+    out += (k ? ", " : "") + (flow ? Unit::watt() / b.effort_units[k] : b.effort_units[k]).str();
+  return out + "]";
+}
+
+// A bond's effort unit as one string: the unit, "mixed" when its components
+// differ, "?" when some are unknown.
+std::string single_unit(const ir::Bond& b, bool flow) {
+  const std::optional<Unit>& u = flow ? b.flow_unit : b.effort_unit;
+  if (u) return u->str();
+  return b.effort_units.empty() ? "?" : "mixed";
 }
 
 bool is_derivative(const Causality& c, int e) {
@@ -48,8 +67,13 @@ void write_causality_json(std::ostream& out, const ir::Graph& g, const Causality
     w.key("stroke_at").value(name_of(g, c.stroke_element(g, id)));
     static const char* const kPhases[] = {"source", "storage", "arbitrary"};
     w.key("assigned_in").value(kPhases[static_cast<int>(c.phase[i])]);
-    w.key("effort_unit").value(b.effort_unit ? b.effort_unit->str() : "?");
-    w.key("flow_unit").value(b.flow_unit ? b.flow_unit->str() : "?");
+    w.key("effort_unit").value(single_unit(b, false));
+    w.key("flow_unit").value(single_unit(b, true));
+    for (bool flow : {false, true}) {
+      w.key(flow ? "flow_units" : "effort_units").begin_array();
+      for (const Unit& u : b.effort_units) w.value((flow ? Unit::watt() / u : u).str());
+      w.end_array();
+    }
     w.end_object();
   }
   w.end_array();
@@ -96,6 +120,7 @@ void write_causality_text(std::ostream& out, const ir::Graph& g, const Causality
     if (b.dim > 1) out << " [" << b.dim << "]";
     out << "   effort set by " << name_of(g, setter_of(g, c, id));
     if (b.effort_unit) out << "   (" << b.effort_unit->str() << ", " << b.flow_unit->str() << ")";
+    else if (!b.effort_units.empty()) out << "   (" << unit_list(b, false) << ", " << unit_list(b, true) << ")";
     out << '\n';
   }
   out << "storage: " << c.integral.size() << " integral, " << c.derivative.size() << " derivative";

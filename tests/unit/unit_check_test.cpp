@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+
+#include "analysis/causality.h"
 #include "analysis/unit_check.h"
+#include "emit/causality_report.h"
 #include "test_support.h"
 
 namespace bondc {
@@ -414,6 +419,25 @@ TEST(UnitCheckComponents, UniformMultibondKeepsTheScalarMessage) {
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
   EXPECT_EQ(c->diags.diagnostics()[0].message,
             "'a' needs effort unit 'V' on bond 'b0' (its effort law), but it is 'N'");
+}
+
+TEST(UnitCheckComponents, CausalityReportsListMixedUnits) {
+  auto c = check_patched(kWrenchChain, [](ir::Graph& g) { pin(g, "frame", {kWrench}); });
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  Causality causality = assign_causality(*c->graph, c->diags);
+  std::ostringstream text, json;
+  write_causality_text(text, *c->graph, causality);
+  write_causality_json(json, *c->graph, causality);
+  // Units print by dimension: a torque N*m prints as J.
+  EXPECT_NE(text.str().find("([N, N, N, J, J, J], [m/s, m/s, m/s, 1/s, 1/s, 1/s])"), std::string::npos)
+      << text.str();
+  EXPECT_NE(text.str().find("(N, m/s)"), std::string::npos) << text.str();
+  EXPECT_NE(json.str().find(R"("effort_unit": "mixed")"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find(R"("effort_unit": "N")"), std::string::npos) << json.str();
+  std::string s = json.str();
+  s.erase(std::remove_if(s.begin(), s.end(), [](char ch) { return ch == ' ' || ch == '\n'; }), s.end());
+  EXPECT_NE(s.find(R"("effort_units":["N","N","N","J","J","J"])"), std::string::npos) << json.str();
+  EXPECT_NE(s.find(R"("flow_units":["m/s","m/s","m/s","1/s","1/s","1/s"])"), std::string::npos) << json.str();
 }
 
 }  // namespace
