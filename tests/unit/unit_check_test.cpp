@@ -301,14 +301,17 @@ TEST(UnitCheckComponents, ConflictAcrossAJunctionAndATransformerNamesTheComponen
   EXPECT_NE(messages(*c).find("component 5 of bond"), std::string::npos) << messages(*c);
 }
 
+// A scalar TF (r in m) between a pinned wrench and a source of zero.
+constexpr const char* kArm = R"(model M {
+  param l: m = 0.5;
+  Sf frame[6] { f = 0; }
+  TF arm[6] { r = l; }
+  Se env[6] { e = 0; }
+  bond b1: env -> arm; bond b2: arm -> frame;
+})";
+
 TEST(UnitCheckComponents, ScalarTransformerScalesEachComponent) {
-  auto c = check_patched(R"(model M {
-    param l: m = 0.5;
-    Sf frame[6] { f = 0; }
-    TF arm[6] { r = l; }
-    Se env[6] { e = 0; }
-    bond b1: env -> arm; bond b2: arm -> frame;
-  })", [](ir::Graph& g) { pin(g, "frame", {kWrench}); });
+  auto c = check_patched(kArm, [](ir::Graph& g) { pin(g, "frame", {kWrench}); });
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
   // e1 = r e2: E1 = m * E2, component by component.
   const Unit kNm2 = kNm * unit("m");
@@ -316,14 +319,23 @@ TEST(UnitCheckComponents, ScalarTransformerScalesEachComponent) {
   EXPECT_EQ(bond(*c->graph, "b2").effort_units, kWrench);
 }
 
-TEST(UnitCheckComponents, ScalarTransformerConflictNamesTheComponent) {
+TEST(UnitCheckComponents, ScalarGyratorInvertsEachComponent) {
   auto c = check_patched(R"(model M {
-    param l: m = 0.5;
+    param k: m = 0.5;
     Sf frame[6] { f = 0; }
-    TF arm[6] { r = l; }
+    GY g[6] { r = k; }
     Se env[6] { e = 0; }
-    bond b1: env -> arm; bond b2: arm -> frame;
-  })", [](ir::Graph& g) {
+    bond b1: env -> g; bond b2: g -> frame;
+  })", [](ir::Graph& g) { pin(g, "frame", {kWrench}); });
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  // e1 = r f2: E1 = [r] W / E2, component by component.
+  std::vector<Unit> want;
+  for (const Unit& e2 : kWrench) want.push_back(unit("m") * Unit::watt() / e2);
+  EXPECT_EQ(bond(*c->graph, "b1").effort_units, want);
+}
+
+TEST(UnitCheckComponents, ScalarTransformerConflictNamesTheComponent) {
+  auto c = check_patched(kArm, [](ir::Graph& g) {
     pin(g, "frame", {kWrench});
     pin(g, "env", {{kNm, kNm, kNm, kNm * unit("m"), kNm * unit("m"), kNm}});
   });
