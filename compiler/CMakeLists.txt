@@ -11,6 +11,7 @@ add_library(bondc_frontend STATIC
   ir/expr.cpp
   ir/graph.cpp
   ir/elaborate.cpp
+  ir/robot_element.cpp
   analysis/unit_check.cpp
   analysis/causality.cpp
   symbolic/symbols.cpp
@@ -42,7 +43,8 @@ target_include_directories(bondc_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # GiNaC differentiates energies and laws symbolically (docs/design.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
-target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC)
+# Robot elements load their URDF at elaboration (compiler/robot).
+target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC bondc::robot)
 bondc_target_warnings(bondc_frontend)
 
 # analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).

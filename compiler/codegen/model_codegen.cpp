@@ -1,9 +1,11 @@
 #include "codegen/model_codegen.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
+#include "bondc/robot/codegen.h"
 #include "codegen/cpp_expr_writer.h"
 #include "symbolic/symbols.h"
 
@@ -64,6 +66,20 @@ class Generator {
       states_.push_back({sym_name(tk.x), "J^(1/2)", tk.x0, true, " (tank " + tk.name + ", energy x^2/2)"});
     }
     for (std::size_t j = 0; j < eq.w.size(); ++j) symbol_[sym_name(eq.w[j])] = "w[" + std::to_string(j) + "]";
+    // A robot's terms come from its generated dynamics (robot_terms_<id>()).
+    for (const equations::RobotTerms& r : eq.robots) {
+      std::string v = "r_" + robot_id(r) + ".";
+      symbol_[sym_name(r.H)] = v + "H";
+      for (std::size_t k = 0; k < dof(r); ++k) {
+        symbol_[sym_name(eq.states[std::size_t(r.q_state) + k].z)] = v + "dH_dq[" + std::to_string(k) + "]";
+        symbol_[sym_name(eq.states[std::size_t(r.p_state) + k].z)] = v + "qd[" + std::to_string(k) + "]";
+      }
+      for (const auto& f : r.frames)
+        for (unsigned row = 0; row < f.J.rows(); ++row)
+          for (unsigned col = 0; col < f.J.cols(); ++col)
+            symbol_[sym_name(f.J(row, col))] =
+                v + "J_" + symbolic::identifier(f.frame) + "(" + std::to_string(row) + ", " + std::to_string(col) + ")";
+    }
     symbol_["t"] = "t";
     for (const equations::ExternalPort& p : eq.ports)
       for (std::size_t k = 0; k < p.u.size(); ++k)
@@ -72,6 +88,10 @@ class Generator {
 
   GeneratedModel run() {
     GeneratedModel out;
+    if (dae() && !eq_.robots.empty()) {
+      out.error = "a robot in a DAE model is not supported by this version: " + eq_.residual_reasons.front();
+      return out;
+    }
     if (dae() && !eq_.tanks.empty()) {
       out.error = "energy tanks in a DAE model are not supported by this version";
       return out;
@@ -166,8 +186,77 @@ class Generator {
     return h.str();
   }
 
+  std::string robot_id(const equations::RobotTerms& r) const {
+    return symbolic::identifier(g_.robots[std::size_t(r.robot)].name);
+  }
+  std::size_t dof(const equations::RobotTerms& r) const {
+    return std::size_t(g_.elements[std::size_t(g_.robots[std::size_t(r.robot)].q_storage)].dim);
+  }
+
+  /// The robots' kinematics and dynamics (one namespace per robot, from
+  /// bondc-robotgen's generator) and, per robot, the function that evaluates
+  /// its terms of the equations from the state.
+  std::string robots_code() {
+    std::string out;
+    for (const equations::RobotTerms& r : eq_.robots) {
+      const ir::Robot& robot = g_.robots[std::size_t(r.robot)];
+      std::string id = robot_id(r), ns = o_.cpp_namespace + "::" + cls_ + "_" + id;
+      robot::CodegenOptions opts;
+      for (const auto& f : r.frames)
+        if (std::find(opts.frames.begin(), opts.frames.end(), f.frame) == opts.frames.end()) opts.frames.push_back(f.frame);
+      opts.gravity = {robot.gravity[0], robot.gravity[1], robot.gravity[2]};
+      opts.cpp_namespace = ns;
+      opts.source_label = robot.model->source();
+      opts.command_line = "part of the model above";
+      robot::CodegenResult gen = robot::generate_robot_header(*robot.model, opts);
+      if (!gen.error.empty()) {
+        unbound_.push_back(gen.error);
+        continue;
+      }
+      std::string text = gen.header;
+      if (auto k = text.find("#pragma once\n"); k != std::string::npos) text.erase(k, 13);
+      out += "\n// Kinematics and dynamics of robot " + robot.name + ".\n" + text + "\n";
+      std::string n = std::to_string(dof(r)), terms = "RobotTerms_" + id;
+      std::ostringstream c;
+      c << "namespace " << o_.cpp_namespace << " {\nnamespace {\n\n";
+      c << "/// Robot " << robot.name << "'s terms of the port-Hamiltonian form at the state (q, p).\n";
+      c << "struct " << terms << " {\n";
+      c << "  Eigen::Matrix<double, " << n << ", 1> qd;     ///< dH/dp = M(q)^-1 p, the joint velocities\n";
+      c << "  Eigen::Matrix<double, " << n << ", 1> dH_dq;  ///< dH/dq = g(q) - dT/dq at constant q'\n";
+      c << "  double H = 0.0;                         ///< 1/2 p^T q' + U_g(q), J\n";
+      for (const std::string& f : opts.frames)
+        c << "  Eigen::Matrix<double, 6, " << n << "> J_" << symbolic::identifier(f) << ";  ///< body Jacobian of frame "
+          << f << "\n";
+      c << "};\n\n";
+      c << terms << " robot_terms_" << id << "(const " << cls_ << "::State& x) noexcept {\n";
+      c << "  namespace robot = " << ns << ";\n";
+      c << "  const robot::Vector q = x.segment<" << n << ">(" << r.q_state << ");\n";
+      c << "  const robot::Vector p = x.segment<" << n << ">(" << r.p_state << ");\n";
+      c << "  " << terms << " r;\n";
+      c << "  r.qd = robot::mass_matrix(q).llt().solve(p);  // M(q) is symmetric positive definite\n";
+      c << "  r.dH_dq = robot::gravity_torques(q) - robot::kinetic_energy_gradient(q, r.qd);\n";
+      c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(q);\n";
+      for (const std::string& f : opts.frames)
+        c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f) << "(q);\n";
+      c << "  return r;\n}\n\n}  // namespace\n}  // namespace " << o_.cpp_namespace << "\n";
+      out += c.str();
+    }
+    return out;
+  }
+
+  /// `body` with the robot terms it reads evaluated first.
+  std::string with_robot_terms(const std::string& body) const {
+    std::string prelude;
+    for (const equations::RobotTerms& r : eq_.robots) {
+      std::string id = robot_id(r);
+      if (body.find("r_" + id + ".") != std::string::npos)
+        prelude += "  const RobotTerms_" + id + " r_" + id + " = robot_terms_" + id + "(x);\n";
+    }
+    return prelude + body;
+  }
+
   std::string function(const std::string& signature, CppExprWriter& w) {
-    std::string body = w.body("  ");
+    std::string body = with_robot_terms(w.body("  "));
     for (const std::string& u : w.unbound()) unbound_.push_back(u);
     return signature + " {\n" + body + "}\n\n";
   }
@@ -184,7 +273,9 @@ class Generator {
   std::string source() {
     std::ostringstream c;
     std::string q = cls_ + "::";
-    c << banner() << "#include \"" << o_.stem << ".h\"\n\n#include <cmath>\n\n#include \"bondc/sim/model_abi_adapter.h\"\n\n";
+    c << banner() << "#include \"" << o_.stem << ".h\"\n\n#include <cmath>\n\n";
+    if (!eq_.robots.empty()) c << "#include <Eigen/Cholesky>\n\n";
+    c << "#include \"bondc/sim/model_abi_adapter.h\"\n" << robots_code() << "\n";
     c << "namespace " << o_.cpp_namespace << " {\n\n";
     c << q << "State " << q << "initial_state() noexcept {\n  State x;\n";
     for (std::size_t i = 0; i < states_.size(); ++i)
@@ -218,6 +309,7 @@ class Generator {
       // The co-energies dH/dx first, then x' through the interconnection (2).
       CppExprWriter coenergy = writer("h");
       for (const auto& st : eq_.states) {
+        if (g_.elements[std::size_t(st.element)].robot >= 0) continue;  // from robot_terms_<id>()
         std::string name = sym_name(st.z);
         symbol_[name] = name;
         coenergy.assign("[[maybe_unused]] const double " + name, st.dH);
@@ -225,7 +317,7 @@ class Generator {
       CppExprWriter w = writer();
       for (std::size_t i = 0; i < eq_.states.size(); ++i)
         w.assign("xdot[" + std::to_string(i) + "]", eq_.xdot_of_coenergy[i]);
-      std::string body = coenergy.body("  ") + w.body("  ") + tanks_body(false);
+      std::string body = with_robot_terms(coenergy.body("  ") + w.body("  ") + tanks_body(false));
       for (const auto* u : {&coenergy.unbound(), &w.unbound()})
         for (const std::string& name : *u) unbound_.push_back(name);
       c << "void " + q + "derivatives(" + args + ", State& xdot) const noexcept {\n" + body + "}\n\n";
@@ -257,7 +349,7 @@ class Generator {
     {
       CppExprWriter w = writer();
       w.assign("double dissipated", eq_.dissipated_power);
-      c << "double " + q + "dissipated_power(" + args + ") const noexcept {\n" + w.body("  ") + tanks_body(true) +
+      c << "double " + q + "dissipated_power(" + args + ") const noexcept {\n" + with_robot_terms(w.body("  ")) + tanks_body(true) +
                "  return dissipated;\n}\n\n";
       for (const std::string& name : w.unbound()) unbound_.push_back(name);
     }

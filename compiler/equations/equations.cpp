@@ -177,10 +177,32 @@ class Deriver {
     return true;
   }
 
+  RobotTerms& robot_terms(int robot) {
+    for (RobotTerms& r : eq_.robots)
+      if (r.robot == robot) return r;
+    RobotTerms r;
+    r.robot = robot;
+    r.H = realsymbol("H_" + symbolic::identifier(g_.robots[std::size_t(robot)].name));
+    eq_.robots.push_back(r);
+    return eq_.robots.back();
+  }
+
+  /// The energy of a storage element: its law, or for a robot's storage
+  /// pair the robot's energy symbol (counted once, on p).
+  std::optional<matrix> energy(int i) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    if (el.robot < 0) return lower(*el.law);
+    RobotTerms& r = robot_terms(el.robot);
+    int first = int(eq_.states.size());
+    bool is_q = g_.robots[std::size_t(el.robot)].q_storage == i;
+    (is_q ? r.q_state : r.p_state) = first;
+    return matrix{{is_q ? ex(0) : ex(r.H)}};
+  }
+
   bool storage(int i, int n) {
     const ir::Element& el = g_.elements[std::size_t(i)];
     bool is_c = el.kind == ElementKind::kC;
-    auto H = lower(*el.law);
+    auto H = energy(i);
     if (!H) return false;
     if (!symbolic::is_scalar(*H)) {
       diags_.error("invalid-law", el.law_range, "the energy H of '" + el.name + "' must be a scalar");
@@ -194,10 +216,16 @@ class Deriver {
       v.x = s_.state(i, k);
       v.z = realsymbol("dH_" + GiNaC::ex_to<GiNaC::symbol>(v.x).get_name());
       v.xdot = realsymbol("der_" + GiNaC::ex_to<GiNaC::symbol>(v.x).get_name());
-      v.dH = symbolic::scalar(*H).diff(v.x);  // e = dH/dx (C), f = dH/dp (I)
+      // e = dH/dx (C), f = dH/dp (I); a robot's from its dynamics.
+      v.dH = el.robot < 0 ? symbolic::scalar(*H).diff(v.x) : ex(v.z);
       v.element = i;
       v.component = k;
       v.unit = el.state->unit;
+      if (el.robot >= 0 && !el.port_effort_units.empty()) {
+        // Per joint: q in rad or m, p in N*m*s or N*s.
+        const Unit& torque = el.port_effort_units[0][std::size_t(k)];
+        v.unit = is_c ? Unit::joule() / torque : torque * Unit::second();
+      }
       v.initial = std::size_t(k) < el.state->initial.size() ? el.state->initial[std::size_t(k)] : 0.0;
       v.independent = integral;
       // Integral: the port takes z and gives x'. Derivative: takes x' and gives
@@ -288,6 +316,8 @@ class Deriver {
     } else {
       auto law = lower(*el.law);
       if (!law) return false;
+      // A source of exactly 0 (a wall, a short) is zero on every component.
+      if (n > 1 && symbolic::is_scalar(*law) && (*law)(0, 0).is_zero()) law = matrix(unsigned(n), 1);
       if (law->rows() != unsigned(n) || law->cols() != 1) {
         diags_.error("invalid-law", el.law_range,
                      "the law of '" + el.name + "' has " + std::to_string(law->rows()) + "x" +
@@ -321,9 +351,34 @@ class Deriver {
     return false;
   }
 
+  /// A robot frame: f2 = J_b f1 (joint velocities to the body twist), e1 =
+  /// J_b^T e2 (the wrench to joint torques), with J_b's entries as symbols.
+  bool robot_frame(int i) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    if (!sets_effort(i, 0)) {
+      diags_.error("frame-causality", el.range,
+                   "the frame port '" + el.name + "' would impose the twist of its frame on the robot")
+          .note("the body Jacobian maps joint velocities to the twist and cannot be inverted: bond the frame "
+                "to an element that takes the twist and returns a wrench (a spring, a damper, a wrench source)");
+      return false;
+    }
+    RobotTerms& r = robot_terms(el.robot);
+    const auto n = unsigned(g_.bonds[std::size_t(el.bonds[0])].dim);  // the joints
+    std::string id = "J_" + symbolic::identifier(el.name);
+    RobotTerms::FrameJacobian fj{i, el.robot_frame, matrix(6, n)};
+    for (unsigned row = 0; row < 6; ++row)
+      for (unsigned col = 0; col < n; ++col)
+        fj.J(row, col) = realsymbol(id + "_" + std::to_string(row) + "_" + std::to_string(col));
+    assign(e_of(i, 0), fj.J.transpose().mul(column(e_of(i, 1))));
+    assign(f_of(i, 1), fj.J.mul(own_flow(i, 0)).mul_scalar(orientation(g_, i, 1)));
+    r.frames.push_back(fj);
+    return true;
+  }
+
   bool two_port(int i, int n) {
     const ir::Element& el = g_.elements[std::size_t(i)];
     if (el.bonds.size() < 2 || el.bonds[1] < 0) return true;
+    if (!el.robot_frame.empty()) return robot_frame(i);
     auto r = lower(*el.law);
     if (!r) return false;
     matrix rm = *r;

@@ -111,6 +111,28 @@ struct Tank {
   std::string unsupported;
 };
 
+/// What a robot element (ir::Robot) contributes that the symbolic pipeline
+/// does not derive: its energy and co-energies come from the robot's
+/// generated kinematics and dynamics, so they enter (1)-(3) as symbols that
+/// generated code evaluates first, from the state (q, p):
+///
+///   dH/dp = q' = M(q)^-1 p,   dH/dq = g(q) - dT/dq|_{q'},
+///   H = 1/2 p^T q' + U_g(q),  J_b(q) of every frame port,
+///
+/// (the states' `z` symbols are dH/dq and dH/dp; their `dH` is the symbol).
+struct RobotTerms {
+  int robot = -1;  ///< index into Graph::robots
+  GiNaC::realsymbol H;  ///< the robot's energy
+  /// First index in Equations::states of q and of p (n components each).
+  int q_state = -1, p_state = -1;
+  struct FrameJacobian {
+    int element = -1;   ///< the frame's MTF
+    std::string frame;  ///< frame of the RobotModel
+    GiNaC::matrix J;    ///< 6 x n symbols, the body Jacobian's entries
+  };
+  std::vector<FrameJacobian> frames;
+};
+
 /// The port-Hamiltonian form (2) when every resistor law is linear.
 struct PhForm {
   GiNaC::matrix J, R, G, P, M, S;
@@ -125,6 +147,9 @@ struct Equations {
   /// Energy tanks; their (tau, x_t) follow the storage states in the
   /// generated state vector, and H above excludes their energy.
   std::vector<Tank> tanks;
+  /// Robot elements, whose terms generated code takes from the robot's
+  /// kinematics and dynamics.
+  std::vector<RobotTerms> robots;
 
   /// Explicit right-hand sides, one per state; for a dependent state its
   /// derivative unknown `xdot`.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <map>
@@ -10,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "bondc/robot/urdf_loader.h"
+#include "ir/robot_element.h"
 #include "support/spelling.h"
 
 namespace bondc {
@@ -32,9 +35,9 @@ constexpr int proxy_ref(int k) { return -2 - k; }
 constexpr int proxy_index(int ref) { return -2 - ref; }
 
 struct Symbol {
-  enum class Kind { kParam, kInput, kElement, kInstance, kPort, kGuard, kReserved };
+  enum class Kind { kParam, kInput, kElement, kInstance, kPort, kGuard, kRobot, kReserved };
   Kind kind;
-  int index;  // param, input, element, scope (instance), proxy/element (port) or guard
+  int index;  // param, input, element, scope (instance), proxy/element (port), guard or robot
   SourceRange range;
 };
 
@@ -60,6 +63,7 @@ const char* symbol_kind_name(Symbol::Kind k) {
     case Symbol::Kind::kInstance: return "submodel instance";
     case Symbol::Kind::kPort: return "port";
     case Symbol::Kind::kGuard: return "guard";
+    case Symbol::Kind::kRobot: return "robot";
     case Symbol::Kind::kReserved: return "reserved declaration";
   }
   return "name";
@@ -363,12 +367,7 @@ class Elaborator {
     declare_params(model, scope, overrides, parent);
     for (const ast::Port& port : model.ports) declare_port(scope, port);
     for (const ast::Declaration& d : model.declarations) declare_node(scope, d, depth);
-    for (const ast::Robot& r : model.robots) {
-      declare(scope, r.name, {Symbol::Kind::kReserved, -1, r.name.range});
-      diags_.error("reserved-syntax", r.range,
-                   "robot elements are reserved syntax in bondc 0.1: URDF import is not available yet")
-          .note("the robot element (joint multibond, frames) comes with the robot-model release");
-    }
+    for (const ast::Robot& r : model.robots) declare_robot(scope, r);
     for (const ast::Declaration& d : model.declarations) declare_state(scope, d);
     std::size_t first_guard = graph_.guards.size();
     for (const ast::Guard& g : model.guards) declare_guard(scope, g);
@@ -902,6 +901,128 @@ class Elaborator {
     el.guard_range = field.range;
   }
 
+
+  // --- robots --------------------------------------------------------------------
+  static constexpr std::uintmax_t kMaxUrdfBytes = 64u << 20;
+
+  void declare_robot(Scope& scope, const ast::Robot& r) {
+    namespace fs = std::filesystem;
+    const std::string& file = diags_.sources().path(r.range.begin.file);
+    std::string path = (fs::path(file).parent_path() / r.urdf_path).lexically_normal().string();
+    // Only regular files (a path to /dev/zero would never finish loading).
+    std::error_code ec;
+    robot::UrdfLoadResult loaded;
+    if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > kMaxUrdfBytes || ec)
+      loaded.error = path + ": error: no such URDF file (or not a regular file of at most 64 MiB)";
+    else
+      loaded = robot::load_urdf(path);
+    if (!loaded) {
+      std::string what = loaded.error;  // "FILE: error: WHAT"
+      if (auto k = what.find(": error: "); k != std::string::npos) what = what.substr(k + 9);
+      diags_.error("bad-urdf", r.path_range, "cannot load robot '" + r.name.text + "': " + what)
+          .note("URDF paths are relative to the model's file: this one is '" + path + "'");
+      declare(scope, r.name, {Symbol::Kind::kReserved, -1, r.name.range});
+      return;
+    }
+    ir::RobotSpec spec;
+    spec.name = scope.prefix + r.name.text;
+    spec.model = std::make_shared<robot::RobotModel>(std::move(*loaded.model));
+    spec.instance = scope.instance;
+    spec.range = r.range;
+    spec.name_range = r.name.range;
+    const auto n = static_cast<std::size_t>(spec.model->dof());
+    spec.q0.assign(n, 0.0);
+    const ScaledUnit accel{1.0, Unit::base(Unit::kMetre) / Unit::second().pow({2, 1})};
+    static const std::vector<std::string> fields = {"gravity", "damping", "q0"};
+    for (const ast::Field& f : r.fields) {
+      const std::string key = f.is_state ? "state" : f.name.text;
+      if (key == "gravity") {
+        constant_vector(*f.value, scope, 3, accel, "the gravity of robot '" + r.name.text + "'", spec.gravity.data());
+      } else if (key == "damping") {
+        if (auto v = value_in_unit(*f.value, scope, ScaledUnit{}, "the damping factor")) {
+          if (*v < 0.0 || !std::isfinite(*v))
+            diags_.error("bad-range", f.value->range, "the damping factor must be finite and at least 0")
+                .note("it scales the URDF's viscous joint damping: 1 keeps it, 0 removes the damper");
+          else
+            spec.damping_scale = *v;
+        }
+      } else if (key == "q0") {
+        // Joint coordinates in rad or m: a number is SI. The robot starts at rest.
+        constant_vector(*f.value, scope, n, ScaledUnit{}, "'q0' of robot '" + r.name.text + "'", spec.q0.data());
+      } else {
+        auto diag = diags_.error("unknown-field", f.is_state ? f.range : f.name.range,
+                                 "robot '" + r.name.text + "' has no field '" + key + "'");
+        if (f.is_state)
+          diag.note("a robot's state is (q, p); it starts at rest, at the joint positions given as q0");
+        else if (auto sp = closest_spelling(key, fields))
+          diag.note("did you mean '" + *sp + "'?");
+        diag.note("robot fields are " + join(fields));
+      }
+    }
+    if (!declare(scope, r.name, {Symbol::Kind::kRobot, static_cast<int>(graph_.robots.size()), r.name.range})) return;
+    ir::add_robot(graph_, std::move(spec));
+  }
+
+  // A constant vector field `[a, b, ...]` of `n` entries in `unit`.
+  void constant_vector(const ast::Expr& e, const Scope& scope, std::size_t n, const ScaledUnit& unit,
+                       const std::string& what, double* out) {
+    if (e.kind != ast::Expr::Kind::kList || e.args.size() != n) {
+      diags_.error("shape-mismatch", e.range, what + " must be a list of " + std::to_string(n) + " constants");
+      return;
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (auto v = value_in_unit(*e.args[k], scope, unit, what)) out[k] = *v;
+  }
+
+  // `robot.frame("link"[, offset])`: an MTF from the joint junction to a new
+  // twist/wrench port. The offset [x, y, z] (m) or [x, y, z, roll, pitch,
+  // yaw] (m, rad; URDF's fixed-axis order) places the frame in the link.
+  std::optional<End> robot_endpoint(const Scope& scope, const ast::Endpoint& ep, int robot_index) {
+    ir::Robot& robot = graph_.robots[static_cast<std::size_t>(robot_index)];
+    if (!ep.is_frame) {
+      if (ep.port.text.empty()) return End{robot.junction, -1};
+      diags_.error("unknown-port", ep.port.range,
+                   "robot '" + ep.node.text + "' has no port '" + ep.port.text + "'")
+          .note("bond to '" + ep.node.text + "' for its joints (q', tau) or to " + ep.node.text +
+                ".frame(\"LINK\") for a body twist and wrench");
+      return std::nullopt;
+    }
+    auto& model = const_cast<robot::RobotModel&>(*robot.model);  // frames are added during elaboration only
+    if (!model.find_frame(ep.frame)) {
+      std::vector<std::string> names;
+      for (const robot::Frame& f : model.frames())
+        if (f.is_link) names.push_back(f.name);
+      auto diag = diags_.error("unknown-frame", ep.range,
+                               "robot '" + ep.node.text + "' has no link '" + ep.frame + "' (URDF " +
+                                   model.source() + ")");
+      if (auto sp = closest_spelling(ep.frame, names)) diag.note("did you mean '" + *sp + "'?");
+      diag.note("frames are named after URDF links: " + join(names));
+      return std::nullopt;
+    }
+    std::string frame = ep.frame;
+    if (ep.frame_offset) {
+      double v[6] = {0, 0, 0, 0, 0, 0};
+      const ast::Expr& o = *ep.frame_offset;
+      std::size_t m = o.kind == ast::Expr::Kind::kList && o.args.size() == 6 ? 6 : 3;
+      std::size_t before = diags_.error_count();
+      constant_vector(o, scope, m, ScaledUnit{}, "the offset of frame '" + ep.frame + "'", v);
+      if (diags_.error_count() != before) return std::nullopt;
+      frame = ep.frame + "_offset" + std::to_string(++frame_offsets_);
+      // URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
+      spatial::SE3 offset;
+      offset.R = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+      offset.p = {v[0], v[1], v[2]};
+      std::string error = model.add_frame(frame, ep.frame, offset);
+      if (!error.empty()) {
+        diags_.error("unknown-frame", ep.range, error);
+        return std::nullopt;
+      }
+    }
+    return End{ir::add_robot_frame(graph_, robot_index, frame, ep.range), 1};
+  }
+
   // --- bonds ---------------------------------------------------------------------
   void already_bonded(const ast::Endpoint& ep, int bond, const std::string& what) {
     auto d = diags_.error("port-count", ep.range, what + " is already connected");
@@ -917,8 +1038,11 @@ class Elaborator {
       return std::nullopt;
     }
     const Symbol& sym = it->second;
+    if (sym.kind == Symbol::Kind::kRobot) return robot_endpoint(scope, ep, sym.index);
     if (ep.is_frame) {
-      diags_.error("reserved-syntax", ep.range, "frame ports of robots are reserved syntax in bondc 0.1");
+      diags_.error("unknown-frame", ep.range, "'" + ep.node.text + "' is " + a_symbol_kind(sym.kind) +
+                                                  ", not a robot: only robots have frames")
+          .note(sym.range, "'" + ep.node.text + "' declared here");
       return std::nullopt;
     }
     switch (sym.kind) {
@@ -1027,6 +1151,7 @@ class Elaborator {
                      "'" + ep.node.text + "' is " + a_symbol_kind(sym.kind) + "; bonds connect elements and ports")
             .note(sym.range, "'" + ep.node.text + "' declared here");
         return std::nullopt;
+      case Symbol::Kind::kRobot:  // handled above
       case Symbol::Kind::kReserved: return std::nullopt;
     }
     return std::nullopt;
@@ -1244,6 +1369,10 @@ class Elaborator {
       if (ir::is_junction(el.kind)) {
         for (std::size_t k = 1; k < el.bonds.size(); ++k) unite(el.bonds[0], el.bonds[k]);
         if (el.dim && !el.bonds.empty()) fix(el.bonds[0], el.dim, ei);
+      } else if (!el.robot_frame.empty()) {
+        // Joint velocities in, body twist out (f2 = J_b(q) f1).
+        fix(el.bonds[0], graph_.robots[static_cast<std::size_t>(el.robot)].model->dof(), ei);
+        fix(el.bonds[1], 6, ei);
       } else if (ir::is_two_port(el.kind)) {
         auto shape = el.law ? matrix_shape(*el.law) : std::nullopt;
         if (shape) {
@@ -1294,6 +1423,7 @@ class Elaborator {
   std::vector<Proxy> proxies_;
   std::map<std::string, SourceRange> bond_names_;
   std::vector<bool> dead_;
+  int frame_offsets_ = 0;  // frames added with an offset, for unique names
   std::set<int> excused_;  // elements (and proxy refs) named in a bond that failed
   ir::Graph graph_;
 };

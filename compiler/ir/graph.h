@@ -6,7 +6,9 @@
 /// diagram draws as a cluster). Later passes (units, causality, equations,
 /// passivity, code generation) read and annotate this structure.
 
+#include <array>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +16,10 @@
 #include "ir/expr.h"
 #include "support/source_manager.h"
 #include "support/units.h"
+
+namespace bondc::robot {
+class RobotModel;
+}
 
 namespace bondc::ir {
 
@@ -93,6 +99,33 @@ struct Element {
   /// (e.g. a robot frame's wrench: N, N, N, N*m, N*m, N*m); empty when the
   /// element's law fixes them. The unit checker pins the bonds to these.
   std::vector<std::vector<Unit>> port_effort_units;
+  /// The robot (index into Graph::robots) this element is part of, -1 for
+  /// none; its laws then come from the robot's kinematics and dynamics.
+  int robot = -1;
+  /// For a robot's frame MTF: the frame of the RobotModel whose body
+  /// Jacobian J_b(q) is the modulus (f2 = J_b f1: joint velocities to the
+  /// body twist (v, w); e1 = J_b^T e2: the wrench (f, m) to joint torques).
+  std::string robot_frame;
+};
+
+/// A robot `robot NAME = urdf("FILE") { ... }`: one port-Hamiltonian element
+/// with state (q, p) and energy H = 1/2 p^T M(q)^-1 p + U_g(q), elaborated
+/// into a 1-junction on the joint velocities q' (the joint port, named NAME)
+/// that joins a storage for q (effort dH/dq) and one for p (flow
+/// dH/dp = q'), the URDF's viscous joint damping as an R, and one MTF per
+/// frame port (docs/design.md, "The robot element").
+struct Robot {
+  std::string name;  ///< qualified
+  /// The kinematic and inertial model, with the frames the model's bonds
+  /// declare (a frame with an offset is added under its own name).
+  std::shared_ptr<const robot::RobotModel> model;
+  std::array<double, 3> gravity{0.0, 0.0, -9.81};  ///< world frame, m/s^2
+  int junction = -1;   ///< the 1-junction on q'
+  int q_storage = -1;  ///< C element with state q
+  int p_storage = -1;  ///< I element with state p
+  int damper = -1;     ///< R element, -1 without damping
+  int instance = -1;
+  SourceRange range;
 };
 
 /// A runtime guard `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`:
@@ -140,6 +173,7 @@ struct Graph {
   std::vector<Bond> bonds;
   std::vector<Instance> instances;
   std::vector<Guard> guards;
+  std::vector<Robot> robots;
 
   /// The element at the other end of `bond` from `element`.
   int other_end(int bond, int element) const {

@@ -42,6 +42,10 @@ class DiagnosticEngine {
   explicit DiagnosticEngine(const SourceManager& sources, std::size_t error_limit = 20)
       : sources_(sources), error_limit_(error_limit) {}
 
+  /// The files the diagnostics point into (elaboration resolves paths written
+  /// in a file, such as a robot's URDF, against that file's directory).
+  const SourceManager& sources() const { return sources_; }
+
   /// Builder returned by report(): attach notes with note().
   class Builder {
    public:

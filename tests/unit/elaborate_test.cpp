@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "bondc/robot/robot_model.h"
 #include "test_support.h"
 
 namespace bondc {
@@ -194,11 +195,69 @@ TEST(Elaborate, MatrixModulusFixesBothDimensions) {
   EXPECT_EQ(c->graph->bonds[1].dim, 3);
 }
 
-TEST(Elaborate, ReservedSyntaxIsReported) {
+// A robot becomes a 1-junction on its joint velocities with the (q, p)
+// storage pair, the URDF's damping and one MTF per frame port.
+TEST(Elaborate, RobotBecomesJunctionStorageDamperAndFrames) {
+  auto c = compile(R"(model M {
+    robot iiwa = urdf("models/robots/iiwa14.urdf") { q0 = [0, 0.5, 0, -1, 0, 0.5, 0]; }
+    R ee_damper[6] { e = 10 * f; }
+    bond iiwa.frame("iiwa_link_ee") -> ee_damper;
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->graph) << testing::rendered(*c);
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  ASSERT_EQ(g.robots.size(), 1u);
+  const ir::Robot& r = g.robots[0];
+  const auto& el = [&](int i) -> const ir::Element& { return g.elements[std::size_t(i)]; };
+  EXPECT_EQ(el(r.junction).kind, ir::ElementKind::kOne);
+  EXPECT_EQ(el(r.junction).name, "iiwa");
+  EXPECT_EQ(el(r.q_storage).kind, ir::ElementKind::kC);
+  EXPECT_EQ(el(r.p_storage).kind, ir::ElementKind::kI);
+  ASSERT_GE(r.damper, 0);
+  EXPECT_EQ(el(r.damper).kind, ir::ElementKind::kR);
+  EXPECT_EQ(el(r.q_storage).state->initial, (std::vector<double>{0, 0.5, 0, -1, 0, 0.5, 0}));
+  // Joint junction: q, p, damper and the frame's MTF.
+  EXPECT_EQ(el(r.junction).bonds.size(), 4u);
+  int frame = -1;
+  for (std::size_t i = 0; i < g.elements.size(); ++i)
+    if (!g.elements[i].robot_frame.empty()) frame = int(i);
+  ASSERT_GE(frame, 0);
+  EXPECT_EQ(el(frame).robot_frame, "iiwa_link_ee");
+  EXPECT_EQ(g.bonds[std::size_t(el(frame).bonds[0])].dim, 7);  // joint velocities in
+  EXPECT_EQ(g.bonds[std::size_t(el(frame).bonds[1])].dim, 6);  // body twist out
+}
+
+TEST(Elaborate, RobotWithoutDampingHasNoDamper) {
+  auto c = compile(R"(model M {
+    robot arm = urdf("models/robots/planar_2link.urdf") { damping = 0; gravity = [0, -9.81, 0]; }
+  })", Stage::kElaborate);
+  ASSERT_TRUE(c->graph) << testing::rendered(*c);
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(c->graph->robots[0].damper, -1);
+  EXPECT_EQ(c->graph->robots[0].gravity[1], -9.81);
+}
+
+TEST(Elaborate, FrameOffsetAddsAFrame) {
   auto c = compile(R"(model M {
     robot iiwa = urdf("models/robots/iiwa14.urdf");
+    Se contact[6] { e = 0; }
+    bond contact -> iiwa.frame("iiwa_link_7", [0, 0, 0.1]);
   })", Stage::kElaborate);
-  EXPECT_EQ(codes(*c), (V{"reserved-syntax"}));
+  ASSERT_TRUE(c->graph) << testing::rendered(*c);
+  EXPECT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_NE(c->graph->robots[0].model->find_frame("iiwa_link_7_offset1"), nullptr);
+}
+
+TEST(Elaborate, RobotErrorsNameTheFileAndElement) {
+  auto c = compile(R"(model M {
+    robot a = urdf("no/such.urdf");
+    robot iiwa = urdf("models/robots/iiwa14.urdf") { stiffness = 1; q0 = [1, 2]; }
+    Se w[6] { e = 0; }
+    bond w -> iiwa.frame("iiwa_link_8");
+    bond w -> iiwa.joints;
+  })", Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"bad-urdf", "unknown-field", "shape-mismatch", "unknown-frame", "unknown-port"}))
+      << testing::rendered(*c);
 }
 
 TEST(Elaborate, LawsReadStatesOfElementsDeclaredLater) {

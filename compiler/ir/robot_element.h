@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// The elements a robot declaration elaborates into (ir::Robot): the joint
+/// 1-junction, the (q, p) storage pair, the joint damper and the frame MTFs,
+/// with the units they fix on their ports.
+
+#include <memory>
+#include <string>
+
+#include "bondc/robot/robot_model.h"
+#include "ir/graph.h"
+
+namespace bondc::ir {
+
+/// Declared properties of a robot, from its fields.
+struct RobotSpec {
+  std::string name;  ///< qualified
+  std::shared_ptr<robot::RobotModel> model;
+  std::array<double, 3> gravity{0.0, 0.0, -9.81};
+  /// Factor on the URDF's viscous joint damping (0: no damper).
+  double damping_scale = 1.0;
+  std::vector<double> q0;  ///< initial joint positions (size dof); the robot starts at rest
+  int instance = -1;
+  SourceRange range, name_range;
+};
+
+/// Appends the robot's elements and internal bonds to `graph` and the
+/// robot to graph.robots; returns its index. The joint 1-junction is named
+/// after the robot, so a bond to the robot's name ends on it.
+int add_robot(Graph& graph, RobotSpec spec);
+
+/// Appends an MTF for frame `frame` of robot `robot` (a frame of its
+/// model), bonded on p1 to the joint junction; returns the element, whose
+/// p2 is the frame's twist/wrench port. `where` is the endpoint that asks.
+int add_robot_frame(Graph& graph, int robot, const std::string& frame, SourceRange where);
+
+/// Effort units of the joint port: N*m for revolute joints, N for prismatic.
+std::vector<Unit> joint_effort_units(const robot::RobotModel& model);
+
+}  // namespace bondc::ir
