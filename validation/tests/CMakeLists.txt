@@ -40,9 +40,17 @@ target_include_directories(robot_jacobian_fd_test PRIVATE ${CMAKE_CURRENT_BINARY
 bondc_robot_test(robot_simulation_test SOURCES simulation_test.cpp
                  LIBS bondc_simbody_plant bondc_robot bondc::generated_robots)
 find_package(SUNDIALS REQUIRED)
+# The iiwa's bond graph, compiled by bondc at build time, on bondc's CVODE
+# simulator against Simbody. SUNDIALS comes first on the link line: Simbody's
+# libSimTKmath exports N_Vector functions of an old SUNDIALS (its CPodes), and
+# the dynamic linker binds each symbol to the first library that defines it;
+# with Simbody first, SUNDIALS 6 gets Simbody's N_VClone and its linear solver
+# setup fails ("LS must be non-NULL").
 bondc_robot_test(robot_cvode_free_motion_test SOURCES cvode_free_motion_test.cpp
-                 LIBS bondc_simbody_plant bondc::generated_robots SUNDIALS::cvode_shared
-                      SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+                 LIBS SUNDIALS::cvodes_shared bondc::simulate bondc_simbody_plant bondc::generated_robots)
+bondc_generate(robot_cvode_free_motion_test
+  ${PROJECT_SOURCE_DIR}/models/bondgraphs/robots/iiwa_free.bg
+  ${PROJECT_SOURCE_DIR}/models/bondgraphs/robots/iiwa_free_undamped.bg)
 # No gtest_main here: the binary replaces the global operator new.
 add_executable(robot_no_allocation_test no_allocation_test.cpp)
 target_link_libraries(robot_no_allocation_test PRIVATE bondc::generated_robots bondc::allocation_counter GTest::gtest)
@@ -79,3 +87,8 @@ add_test(NAME simulate_robot_iiwa_pd_gravity
   WORKING_DIRECTORY ${robot_test_dir})
 set_tests_properties(simulate_robot_iiwa_pd_gravity PROPERTIES LABELS robot
   PASS_REGULAR_EXPRESSION "^wrote 11 samples to .*simulate_iiwa\\.csv\n$")
+
+# The experiments of issue 6: device, brakes, observer, trajectories,
+# metrics, shortened runs.
+bondc_robot_test(robot_experiments_test SOURCES experiments_test.cpp
+                 LIBS bondc_experiments)
