@@ -10,7 +10,9 @@ gtest_discover_tests(runtime_spatial_test PROPERTIES LABELS robot)
 # dissertation's formulas on random inputs, some on the generated iiwa.
 add_executable(runtime_control_test
   control/cartesian_impedance_test.cpp
-  control/damping_design_test.cpp)
+  control/damping_design_test.cpp
+  control/nullspace_projection_test.cpp
+  control/consistent_task_hierarchy_test.cpp)
 target_include_directories(runtime_control_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(runtime_control_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_control_test)

@@ -25,8 +25,8 @@ struct TaskInertia {
   Eigen::Matrix<double, D, D> lambda = Eigen::Matrix<double, D, D>::Zero();
   /// Number of directions kept (eigenvalues of C above the tolerance).
   int rank = 0;
-  /// kSingular: a direction the unconstrained task has was truncated
-  /// (a kinematic singularity or, for a consistent tensor, a task conflict).
+  /// kSingular: fewer directions kept than expected (a kinematic
+  /// singularity or, for a consistent tensor, a task conflict).
   /// kNonFiniteInput: lambda is zero and rank 0.
   Flags flags;
 };
@@ -40,7 +40,11 @@ struct TaskInertia {
 /// `reference` in its block of three is dropped (S_ii = 0); `reference` is
 /// the diagonal of the tensor without constraints (for a consistent tensor
 /// Lambda^{ic}(q)^-1, that of J^i M^-1 J^{iT}), so that the rounding noise a
-/// projection leaves is not read as mobility.
+/// projection leaves is not read as mobility. `expected_rank` is the rank the
+/// task has away from singularities and conflicts (min(N, rows it
+/// controls)); fewer kept directions set kSingular. (A row can vanish at a
+/// singularity exactly as a row the task does not control, so the rank
+/// expected cannot be read off the tensor.)
 ///
 /// The result satisfies Lambda lambda_inv Lambda = Lambda exactly in exact
 /// arithmetic (C^+ C C^+ = C^+), which is what makes the projectors built from
@@ -49,7 +53,7 @@ struct TaskInertia {
 /// is not damped instead.
 template <int D>
 [[nodiscard]] TaskInertia<D> task_inertia(const Eigen::Matrix<double, D, D>& lambda_inv,
-                                          const Eigen::Matrix<double, D, 1>& reference,
+                                          const Eigen::Matrix<double, D, 1>& reference, int expected_rank,
                                           double tolerance = kRankTolerance) noexcept {
   static_assert(D == 3 || D == 6, "mobility tensors have 3 or 6 rows");
   TaskInertia<D> out;
@@ -58,13 +62,9 @@ template <int D>
     return out;
   }
   Eigen::Matrix<double, D, 1> s = Eigen::Matrix<double, D, 1>::Zero();
-  int available = 0;  // rows the unconstrained task has
   for (int i = 0; i < D; ++i) {
     const int first = i - i % 3;
     const double block_max = reference.template segment<3>(first).maxCoeff();
-    if (block_max > 0.0 && reference[i] > tolerance * block_max) {
-      ++available;
-    }
     if (block_max > 0.0 && lambda_inv(i, i) > tolerance * block_max) {
       s[i] = 1.0 / std::sqrt(lambda_inv(i, i));
     }
@@ -81,17 +81,18 @@ template <int D>
   }
   out.lambda = s.asDiagonal() * (eig.eigenvectors() * inverted.asDiagonal() * eig.eigenvectors().transpose()) *
                s.asDiagonal();
-  if (out.rank < available) {
+  if (out.rank < expected_rank) {
     out.flags = Flag::kSingular;
   }
   return out;
 }
 
-/// task_inertia() of a tensor that is its own reference.
+/// task_inertia() of a tensor that is its own reference, expected to have
+/// full rank D.
 template <int D>
 [[nodiscard]] TaskInertia<D> task_inertia(const Eigen::Matrix<double, D, D>& lambda_inv,
                                           double tolerance = kRankTolerance) noexcept {
-  return task_inertia<D>(lambda_inv, lambda_inv.diagonal(), tolerance);
+  return task_inertia<D>(lambda_inv, lambda_inv.diagonal(), D, tolerance);
 }
 
 }  // namespace bondc::control

@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// Consistent Jacobians J^{ic} and consistent mobility tensors
+/// Lambda^{ic}(q)^-1 of a task hierarchy (secs. 3.3 and 3.4.4, eqs. 3.18-3.20
+/// and 3.43-3.45), the real-time counterpart of bondc/dexterity's
+/// analyse_task_hierarchy() (the same mathematics, fixed-size).
+
+#include <Eigen/Core>
+
+#include "bondc/control/flags.h"
+#include "bondc/control/task_inertia.h"
+#include "bondc/control/task_rows.h"
+
+namespace bondc::control {
+
+/// One task of the hierarchy as seen under the tasks above it.
+template <int N>
+struct ConsistentTask {
+  /// J^{ic} = J^i P^T with P^T the product of the motion-side projectors of
+  /// the tasks above (eq. 3.44 with consistent projectors, below), all six
+  /// rows of the frame. Its transpose maps the task wrench to the torque that
+  /// does not accelerate any task above: tau^{ic} = J^{icT} F^i (eq. 3.43).
+  Eigen::Matrix<double, 6, N> J_c = Eigen::Matrix<double, 6, N>::Zero();
+  /// Lambda^{ic}(q)^-1 = J^{ic} M^-1 J^{icT} (eq. 3.45). Its 3x3 blocks are
+  /// the inputs of constrained_task_mass() and constrained_task_inertia().
+  Eigen::Matrix<double, 6, 6> lambda_c_inv = Eigen::Matrix<double, 6, 6>::Zero();
+  /// Lambda^i(q)^-1 = J^i M^-1 J^{iT}, the same task without the tasks above:
+  /// the reference against which a consistent direction is unbounded.
+  Eigen::Matrix<double, 6, 6> lambda_inv = Eigen::Matrix<double, 6, 6>::Zero();
+  /// Rank of the task's controlled rows of Lambda^{ic}(q)^-1.
+  int rank = 0;
+  /// kSingular: a controlled direction of the task has no consistent motion
+  /// (a task conflict or a kinematic singularity). kNonFiniteInput: the
+  /// task was not added; J_c and the tensors are zero.
+  Flags flags;
+};
+
+/// Builds the consistent Jacobians of tasks added in priority order.
+///
+/// The motion-side projector of task j is taken from its consistent rows,
+/// I - Jbar^{jc} J^{jc} with Jbar^{jc} = M^-1 J^{jcT} Lambda^{jc} (Sentis and
+/// Khatib 2005), and the projectors are multiplied in order. For two tasks
+/// this is eqs. (3.18)-(3.20) exactly (J^{1c} = J^1). For three or more, the
+/// product of projectors of the plain J^j printed in eq. (3.44) leaves a
+/// third task that still accelerates the second; with consistent projectors
+/// J^{ic} M^-1 J^{kT} = 0 for every k < i (see docs/design.md).
+template <int N>
+class ConsistentTaskHierarchy {
+ public:
+  /// Joint-space matrix.
+  using Matrix = Eigen::Matrix<double, N, N>;
+  /// A 6-row frame Jacobian (body or hybrid, one convention per hierarchy).
+  using Jacobian = Eigen::Matrix<double, 6, N>;
+
+  /// A hierarchy with no task yet for the inverse mass matrix `M_inv`.
+  explicit ConsistentTaskHierarchy(const Matrix& M_inv, double tolerance = kRankTolerance) noexcept
+      : M_inv_(M_inv), tolerance_(tolerance) {
+    if (!M_inv.allFinite()) {
+      M_inv_.setZero();
+      flags_ = Flag::kNonFiniteInput;
+    }
+  }
+
+  /// Adds the next task (lower priority than every task added before) with
+  /// frame Jacobian `J`, of which it controls `rows`, and returns it as seen
+  /// under the tasks above.
+  [[nodiscard]] ConsistentTask<N> add(const Jacobian& J, TaskRows rows) noexcept {
+    ConsistentTask<N> out;
+    if (flags_.has(Flag::kNonFiniteInput) || !J.allFinite()) {
+      out.flags = Flag::kNonFiniteInput;
+      return out;
+    }
+    out.J_c = J * P_T_;                                                   // eq. (3.44)
+    out.lambda_c_inv = symmetric(out.J_c * M_inv_ * out.J_c.transpose());  // eq. (3.45)
+    out.lambda_inv = symmetric(J * M_inv_ * J.transpose());
+    // The task's own rows, and its projector for the tasks below.
+    const Jacobian Jc_rows = task_rows<N>(out.J_c, rows);
+    const Eigen::Matrix<double, 6, 6> rows_inv = symmetric(Jc_rows * M_inv_ * Jc_rows.transpose());
+    const Eigen::Matrix<double, 6, 6> reference = task_rows_tensor(out.lambda_inv, rows);
+    const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
+    const TaskInertia<6> inertia = task_inertia<6>(rows_inv, reference.diagonal(), expected, tolerance_);
+    out.rank = inertia.rank;
+    out.flags = inertia.flags;
+    const Eigen::Matrix<double, N, 6> J_bar = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)
+    P_T_ = ((Matrix::Identity() - J_bar * Jc_rows) * P_T_).eval();                            // eq. (3.15)^T
+    return out;
+  }
+
+  /// The product P of the torque-side projectors of the tasks added so far
+  /// (N^1 N^{2c} ...): tau^{ic} = P J^{iT} F^i for the next task.
+  [[nodiscard]] Matrix torque_projector() const noexcept { return P_T_.transpose(); }
+
+ private:
+  static Eigen::Matrix<double, 6, 6> symmetric(const Eigen::Matrix<double, 6, 6>& A) noexcept {
+    return 0.5 * (A + A.transpose());
+  }
+  static Eigen::Matrix<double, 6, 6> task_rows_tensor(const Eigen::Matrix<double, 6, 6>& A,
+                                                      TaskRows rows) noexcept {
+    Eigen::Matrix<double, 6, 1> mask = Eigen::Matrix<double, 6, 1>::Ones();
+    if (rows == TaskRows::kTranslation) {
+      mask.tail<3>().setZero();
+    } else if (rows == TaskRows::kRotation) {
+      mask.head<3>().setZero();
+    }
+    return mask.asDiagonal() * A * mask.asDiagonal();
+  }
+
+  Matrix M_inv_;
+  Matrix P_T_ = Matrix::Identity();  // motion side: P^T = ... (I - Jbar^{2c} J^{2c})(I - Jbar^1 J^1)
+  double tolerance_;
+  Flags flags_;
+};
+
+}  // namespace bondc::control
