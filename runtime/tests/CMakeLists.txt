@@ -12,7 +12,8 @@ add_executable(runtime_control_test
   control/cartesian_impedance_test.cpp
   control/damping_design_test.cpp
   control/nullspace_projection_test.cpp
-  control/consistent_task_hierarchy_test.cpp)
+  control/consistent_task_hierarchy_test.cpp
+  control/impedance_shaping_test.cpp)
 target_include_directories(runtime_control_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(runtime_control_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_control_test)
