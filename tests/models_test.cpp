@@ -18,7 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> bundled_models() { return testing::bg_files_in("models/bondgraphs"); }
 
 struct Expectation {
   int integral = -1, derivative = -1, loops = -1, conflicts = -1;
@@ -71,8 +70,8 @@ TEST_P(BundledModel, CausalityMatchesItsHeader) {
     EXPECT_TRUE(d.code == "derivative-causality" || d.code == "algebraic-loop") << testing::rendered(c);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, BundledModel, ::testing::ValuesIn(bundled_models()),
-                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+INSTANTIATE_TEST_SUITE_P(Models, BundledModel, ::testing::ValuesIn(testing::bundled_models()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return testing::test_name(p.param); });
 
 }  // namespace
 }  // namespace bondc

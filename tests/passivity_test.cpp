@@ -126,6 +126,29 @@ TEST(GoldenPassivityCoverage, EveryFindingCodeHasAModel) {
     EXPECT_TRUE(covered.count(code) || kUnreachable.count(code)) << "no model in tests/passivity for [" << code << "]";
 }
 
+// A robot's energy is bounded below with revolute joints only: a prismatic
+// joint (whose limits the model does not enforce) lets U_g fall without bound.
+TEST(RobotPassivity, PrismaticJointUnderGravityIsNotProved) {
+  auto c = testing::compile(R"(model M {
+    robot arm = urdf("validation/tests/data/mixed_joints.urdf");
+  })", Stage::kPassivity);
+  ASSERT_TRUE(c->passivity) << testing::rendered(*c);
+  EXPECT_EQ(passivity::verdict_name(c->passivity->verdict), std::string("not-proved"));
+  bool named = false;
+  for (const Diagnostic& d : c->passivity->findings)
+    named = named || (d.code == "passivity-unbounded-storage" &&
+                      d.message.find("gravitational energy of robot 'arm'") != std::string::npos);
+  EXPECT_TRUE(named) << testing::rendered(*c);
+}
+
+TEST(RobotPassivity, PrismaticJointWithoutGravityIsPassive) {
+  auto c = testing::compile(R"(model M {
+    robot arm = urdf("validation/tests/data/mixed_joints.urdf") { gravity = [0, 0, 0]; }
+  })", Stage::kPassivity);
+  ASSERT_TRUE(c->passivity) << testing::rendered(*c);
+  EXPECT_EQ(passivity::verdict_name(c->passivity->verdict), std::string("passive"));
+}
+
 class BundledModelPassivity : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BundledModelPassivity, GetsTheVerdictOfItsHeader) {
@@ -138,8 +161,8 @@ TEST_P(BundledModelPassivity, GetsTheVerdictOfItsHeader) {
     EXPECT_NE(d.severity, Severity::Warning) << d.code << ": " << d.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, BundledModelPassivity, ::testing::ValuesIn(testing::bg_files_in("models/bondgraphs")),
-                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+INSTANTIATE_TEST_SUITE_P(Models, BundledModelPassivity, ::testing::ValuesIn(testing::bundled_models()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return testing::test_name(p.param); });
 
 }  // namespace
 }  // namespace bondc

@@ -46,6 +46,20 @@ inline std::vector<std::string> bg_files_in(const std::string& dir) {
   return names;
 }
 
+/// The bundled models: the stems in models/bondgraphs and, prefixed with
+/// "robots/", those in models/bondgraphs/robots (paths without ".bg").
+inline std::vector<std::string> bundled_models() {
+  std::vector<std::string> names = bg_files_in("models/bondgraphs");
+  for (const std::string& robot : bg_files_in("models/bondgraphs/robots")) names.push_back("robots/" + robot);
+  return names;
+}
+
+/// A test name for a bundled model's path ("robots/iiwa_free" -> "robots_iiwa_free").
+inline std::string test_name(std::string path) {
+  std::replace(path.begin(), path.end(), '/', '_');
+  return path;
+}
+
 /// A DC motor: voltage source, coil, gyrator (torque constant), rotor.
 inline const char* const kDcMotor = R"(model Motor {
   param kt: N*m/A = 0.1; param L: H = 1; param J: kg*m^2 = 1;

@@ -2,9 +2,11 @@
 // modulation must be paid from an energy tank), and it must be bounded below.
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
+#include "bondc/robot/robot_model.h"
 #include "passivity/checks.h"
 #include "passivity/psd.h"
 
@@ -107,10 +109,58 @@ std::optional<std::string> bounded_below(const Context& cx, int element, const G
   return std::nullopt;
 }
 
+/// A robot's H = 1/2 p^T M(q)^-1 p + U_g(q) is not modulated (its
+/// co-energies are its gradient, from the generated dynamics) and is bounded
+/// below when M(q) is positive definite and U_g bounded below: checked on
+/// the RobotModel, once, on the p storage.
+void check_robot_storage(const Context& cx, int element, Report& out) {
+  const ir::Element& el = cx.graph.elements[std::size_t(element)];
+  const ir::Robot& robot = cx.graph.robots[std::size_t(el.robot)];
+  if (robot.p_storage != element) return;  // q and p share one energy
+  const robot::RobotModel& model = *robot.model;
+  for (const robot::Joint& j : model.joints()) {
+    const robot::Inertia& I = j.inertia;
+    if (!(I.mass > 0.0) || !(I.inertia_com.diagonal().minCoeff() > 0.0)) {
+      out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "M(q) not shown positive definite"});
+      Diagnostic& d = out.obstacle("passivity-unbounded-storage", robot.range,
+                                   "the kinetic energy of robot '" + robot.name + "' is not shown positive definite");
+      add_note(d, "the body moved by joint '" + j.name + "' has no positive mass and principal inertia in " +
+                      model.source());
+      return;
+    }
+  }
+  const double g = std::sqrt(robot.gravity[0] * robot.gravity[0] + robot.gravity[1] * robot.gravity[1] +
+                             robot.gravity[2] * robot.gravity[2]);
+  // |c_i| <= sum of the joint offsets up to body i plus its centre of mass:
+  // revolute joints keep every centre of mass in a ball, so
+  // U_g >= -sum_i m_i g r_i. A prismatic joint can carry a body arbitrarily
+  // far along gravity (bondc does not enforce joint limits).
+  std::vector<double> reach(model.joints().size(), 0.0);
+  double lower = 0.0;
+  for (std::size_t i = 0; i < model.joints().size(); ++i) {
+    const robot::Joint& j = model.joints()[i];
+    if (j.type == robot::JointType::kPrismatic && g > 0.0) {
+      out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "U_g not shown bounded below"});
+      Diagnostic& d = out.obstacle("passivity-unbounded-storage", robot.range,
+                                   "the gravitational energy of robot '" + robot.name + "' is not shown bounded below");
+      add_note(d, "prismatic joint '" + j.name + "' can move its body without bound: its limits are not part of the "
+                  "model");
+      return;
+    }
+    double base = j.parent < 0 ? 0.0 : reach[std::size_t(j.parent)];
+    reach[i] = base + j.placement.p.norm();
+    lower -= j.inertia.mass * g * (reach[i] + j.inertia.com.norm());
+  }
+  out.checks.push_back({Check::Subject::kStorage, element, Status::kProved,
+                        "robot: H = 1/2 p^T M(q)^-1 p + U_g(q), M(q) positive definite (every body has mass and "
+                        "inertia), revolute joints: U_g >= " + text(lower) + " J"});
+}
+
 }  // namespace
 
 void check_storage(const Context& cx, int element, Report& out) {
   const ir::Element& el = cx.graph.elements[std::size_t(element)];
+  if (el.robot >= 0) return check_robot_storage(cx, element, out);
   auto H = storage_energy(cx.graph, cx.symbols, element);
   if (!H) return;
   std::vector<Modulation> modulations = storage_modulations(cx.graph, cx.symbols, element);
