@@ -59,6 +59,33 @@ class JointTorqueForce : public SimTK::Force::Custom::Implementation {
   const Eigen::VectorXd* tau_;
 };
 
+// Brakes: a Coulomb friction torque per joint, regularised by tanh, while the
+// brakes are engaged (holding torques all zero otherwise).
+class BrakeForce : public SimTK::Force::Custom::Implementation {
+ public:
+  BrakeForce(const std::vector<SimTK::MobilizedBody>* joints, const Eigen::VectorXd* holding,
+             const double* slip_velocity)
+      : joints_(joints), holding_(holding), slip_velocity_(slip_velocity) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& /*bodyForces*/,
+                 SimTK::Vector_<SimTK::Vec3>& /*particleForces*/,
+                 SimTK::Vector& mobilityForces) const override {
+    for (std::size_t i = 0; i < joints_->size(); ++i) {
+      const double h = (*holding_)[static_cast<Eigen::Index>(i)];
+      if (h > 0.0) {
+        const double u = (*joints_)[i].getOneU(state, 0);
+        (*joints_)[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0),
+                                            -h * std::tanh(u / *slip_velocity_), mobilityForces);
+      }
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& /*state*/) const override { return 0.0; }
+
+ private:
+  const std::vector<SimTK::MobilizedBody>* joints_;
+  const Eigen::VectorXd* holding_;
+  const double* slip_velocity_;
+};
+
 struct LinkRef {
   SimTK::MobilizedBody body;  // mobilized body the link is fixed to
   SimTK::Transform X_BL;      // link frame in that body
@@ -126,10 +153,16 @@ struct SimbodyPlant::Impl {
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::Force::UniformGravity gravity;
   std::vector<SimTK::MobilizedBody> joints;  // one per coordinate
+  std::vector<SimTK::MobilizedBody> rotors;  // per coordinate; invalid when none
+  double gear_ratio = 1.0;
   std::vector<std::string> names;
   std::vector<double> lower, upper, damping;
   std::map<std::string, LinkRef> links;
   Eigen::VectorXd tau;
+  Eigen::VectorXd brake_holding;  // zero while the brakes are released
+  double brake_slip_velocity = 0.01;
+  bool brakes = false;
+  double brake_lock_energy = 0.0;
   SimTK::State state;         // the simulation state
   mutable SimTK::State work;  // scratch state for reference computations
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integrator;
@@ -240,7 +273,40 @@ std::unique_ptr<SimbodyPlant> SimbodyPlant::create(const std::string& path,
       }
     }
   }
+  impl->rotors.resize(impl->joints.size());
+  impl->gear_ratio = options.gear_ratio;
+  for (std::size_t i = 0; i < impl->joints.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    if (k >= options.reflected_inertia.size() || !(options.reflected_inertia[k] > 0.0)) {
+      continue;
+    }
+    const double axial = options.reflected_inertia[k] / (options.gear_ratio * options.gear_ratio);
+    // Simbody wants mass with inertia: 1 mg on the axis (its weight, 1e-5 N,
+    // is far below anything the tests resolve).
+    const SimTK::MassProperties rotor_mp(
+        1e-6, SimTK::Vec3(0), SimTK::Inertia(SimTK::Vec3(0.5 * axial, 0.5 * axial, axial)));
+    const SimTK::MobilizedBody& joint = impl->joints[i];
+    // Same inboard frame as the joint's Pin: its z axis is the joint axis.
+    SimTK::MobilizedBody& parent =
+        impl->matter.updMobilizedBody(joint.getParentMobilizedBody().getMobilizedBodyIndex());
+    impl->rotors[i] = SimTK::MobilizedBody::Pin(parent,
+                                                joint.getDefaultInboardFrame(),
+                                                SimTK::Body::Rigid(rotor_mp), SimTK::Transform());
+    // gear_ratio * u_joint - u_rotor = 0.
+    SimTK::Vector coefficients(3);
+    coefficients[0] = options.gear_ratio;
+    coefficients[1] = -1.0;
+    coefficients[2] = 0.0;
+    SimTK::Constraint::SpeedCoupler(
+        impl->matter, new SimTK::Function::Linear(coefficients),
+        std::vector<SimTK::MobilizedBodyIndex>{joint.getMobilizedBodyIndex(),
+                                               impl->rotors[i].getMobilizedBodyIndex()},
+        std::vector<SimTK::MobilizerUIndex>{SimTK::MobilizerUIndex(0), SimTK::MobilizerUIndex(0)});
+  }
   SimTK::Force::Custom(impl->forces, new JointTorqueForce(&impl->joints, &impl->tau));
+  impl->brake_holding = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(impl->joints.size()));
+  SimTK::Force::Custom(impl->forces, new BrakeForce(&impl->joints, &impl->brake_holding,
+                                                    &impl->brake_slip_velocity));
   for (const auto& element : options.external_forces) {
     SimTK::Force::Custom(impl->forces,
                          new ExternalForceAdapter(element, &impl->joints, &impl->links));
@@ -388,10 +454,25 @@ double SimbodyPlant::potential_energy(const Eigen::VectorXd& q) const {
 
 void SimbodyPlant::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
   impl_->tau.setZero();
+  impl_->brake_holding.setZero();
+  impl_->brakes = false;
+  impl_->brake_lock_energy = 0.0;
+  for (const SimTK::MobilizedBody& joint : impl_->joints) {
+    joint.unlock(impl_->state);
+  }
+  for (const SimTK::MobilizedBody& rotor : impl_->rotors) {
+    if (rotor.isInSubsystem()) {
+      rotor.unlock(impl_->state);
+    }
+  }
   impl_->state.setTime(t);
   for (std::size_t i = 0; i < impl_->joints.size(); ++i) {
     impl_->joints[i].setOneQ(impl_->state, 0, q[static_cast<Eigen::Index>(i)]);
     impl_->joints[i].setOneU(impl_->state, 0, qd[static_cast<Eigen::Index>(i)]);
+    if (impl_->rotors[i].isInSubsystem()) {
+      impl_->rotors[i].setOneQ(impl_->state, 0, 0.0);
+      impl_->rotors[i].setOneU(impl_->state, 0, impl_->gear_ratio * qd[static_cast<Eigen::Index>(i)]);
+    }
   }
   impl_->system.realize(impl_->state, SimTK::Stage::Acceleration);
   impl_->integrator->initialize(impl_->state);
@@ -404,14 +485,60 @@ void SimbodyPlant::set_joint_torques(const Eigen::VectorXd& tau) {
 }
 
 void SimbodyPlant::advance_to(double t) {
+  // While a brake slips, return after every internal step to lock the joints
+  // that came (nearly) to rest.
+  const bool slipping = impl_->brakes && locked_joints() < dof();
+  impl_->integrator->setReturnEveryInternalStep(slipping);
   while (impl_->integrator->getTime() < t) {
     const SimTK::Integrator::SuccessfulStepStatus status = impl_->integrator->stepTo(t);
     if (status == SimTK::Integrator::EndOfSimulation) {
       break;
     }
+    if (slipping) {
+      SimTK::State s = impl_->integrator->getState();
+      bool changed = false;
+      for (const SimTK::MobilizedBody& joint : impl_->joints) {
+        if (!joint.isLocked(s) &&
+            std::fabs(joint.getOneU(s, 0)) < 2.0 * impl_->brake_slip_velocity) {
+          joint.lock(s, SimTK::Motion::Position);
+          changed = true;
+        }
+      }
+      if (changed) {
+        // The lock sets the joint's u to 0; initialize() projects the rotor
+        // speeds onto their couplers. What that removes is the lock's loss.
+        const double before = impl_->matter.calcKineticEnergy(impl_->integrator->getState());
+        impl_->system.realize(s, SimTK::Stage::Acceleration);
+        impl_->integrator->initialize(s);
+        const SimTK::State& after = impl_->integrator->getState();
+        impl_->system.realize(after, SimTK::Stage::Velocity);
+        impl_->brake_lock_energy += before - impl_->matter.calcKineticEnergy(after);
+        impl_->integrator->setReturnEveryInternalStep(locked_joints() < dof());
+      }
+    }
   }
   impl_->state = impl_->integrator->getState();
 }
+
+void SimbodyPlant::engage_brakes(const Eigen::VectorXd& holding_torque, double slip_velocity) {
+  impl_->brake_holding = holding_torque;
+  impl_->brake_slip_velocity = slip_velocity;
+  impl_->brakes = true;
+  impl_->integrator->reinitialize(SimTK::Stage::Dynamics, false);
+}
+
+bool SimbodyPlant::brakes_engaged() const noexcept { return impl_->brakes; }
+
+int SimbodyPlant::locked_joints() const noexcept {
+  const SimTK::State& s = impl_->integrator->getState();
+  int n = 0;
+  for (const SimTK::MobilizedBody& joint : impl_->joints) {
+    n += joint.isLocked(s) ? 1 : 0;
+  }
+  return n;
+}
+
+double SimbodyPlant::brake_lock_energy() const noexcept { return impl_->brake_lock_energy; }
 
 double SimbodyPlant::time() const { return impl_->integrator->getTime(); }
 

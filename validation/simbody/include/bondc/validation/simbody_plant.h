@@ -60,6 +60,20 @@ struct PlantOptions {
   double integrator_accuracy = 1e-8;
   /// External force elements, evaluated in the order given.
   std::vector<std::shared_ptr<const ExternalForceElement>> external_forces;
+  /// Reflected rotor inertia per joint, kg m^2 (empty: none, the URDF's
+  /// rigid bodies only). Each joint with a positive entry gets a motor
+  /// rotor: a body on a pin in the joint's parent, coaxial with the joint,
+  /// spinning at `gear_ratio` times the joint speed (a Simbody speed
+  /// coupler), with axial inertia reflected_inertia / gear_ratio^2 and half
+  /// that across the axis (a disk), and a mass of 1 mg on the axis (Simbody
+  /// refuses inertia without mass). The URDF has no rotor data;
+  /// the joint-space mass matrix of the simulated robot is then M(q) +
+  /// diag(reflected_inertia), up to the rotor's tiny transverse inertia.
+  /// The reference computations (mass_matrix() ... potential_energy())
+  /// ignore the rotors; current_kinetic_energy() includes them.
+  Eigen::VectorXd reflected_inertia;
+  /// Gear ratio of the rotors.
+  double gear_ratio = 100.0;
 };
 
 /// A named frame on a link: `link` is a URDF link name, `link_H_frame` an
@@ -127,7 +141,8 @@ class SimbodyPlant {
 
   // Simulation.
 
-  /// Sets time to `t` and the joint state; clears the held torques.
+  /// Sets time to `t` and the joint state; clears the held torques and
+  /// releases the brakes.
   void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t = 0.0);
   /// Holds `tau` (N m or N) constant from now on (zero-order hold).
   void set_joint_torques(const Eigen::VectorXd& tau);
@@ -145,6 +160,25 @@ class SimbodyPlant {
   [[nodiscard]] double current_kinetic_energy() const;
   /// Gravitational potential energy of the current state, J.
   [[nodiscard]] double current_potential_energy() const;
+
+  // Brakes (the stop reaction of chapter 4.2.1).
+
+  /// Engages every joint's brake from now on. A slipping brake is a Coulomb
+  /// friction torque of magnitude `holding_torque[i]` opposing the joint
+  /// velocity, regularised as -holding_torque[i] tanh(qd_i / slip_velocity)
+  /// so that the error-controlled integrator sees a smooth force. After
+  /// every internal integrator step a joint slower than 2 slip_velocity is
+  /// locked at its position (a Simbody position-level lock: the brake sticks
+  /// and holds whatever load it carries); the kinetic energy the lock removes
+  /// (below 2 slip_velocity^2 times the joint inertia) is added to
+  /// brake_lock_energy(). Brakes stay engaged until reset().
+  void engage_brakes(const Eigen::VectorXd& holding_torque, double slip_velocity = 0.01);
+  /// Whether engage_brakes() was called since the last reset().
+  [[nodiscard]] bool brakes_engaged() const noexcept;
+  /// Number of joints whose brake sticks (locked).
+  [[nodiscard]] int locked_joints() const noexcept;
+  /// Kinetic energy removed by the locks so far, J.
+  [[nodiscard]] double brake_lock_energy() const noexcept;
 
  private:
   struct Impl;
