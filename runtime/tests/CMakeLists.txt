@@ -13,7 +13,9 @@ add_executable(runtime_control_test
   control/damping_design_test.cpp
   control/nullspace_projection_test.cpp
   control/consistent_task_hierarchy_test.cpp
-  control/impedance_shaping_test.cpp)
+  control/impedance_shaping_test.cpp
+  control/passivity_guards_test.cpp
+  control/energy_budget_test.cpp)
 target_include_directories(runtime_control_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(runtime_control_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_control_test)
