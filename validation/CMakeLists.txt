@@ -64,6 +64,28 @@ add_executable(bondc-simulate-robot tools/simulate_robot_main.cpp)
 target_link_libraries(bondc-simulate-robot PRIVATE bondc_simbody_plant bondc::generated_robots)
 bondc_target_warnings(bondc-simulate-robot)
 
+# The experiments of chapters 3 and 4 (collision device, classical stop,
+# trajectories, metrics, runner): C++20, no Simbody header (they reach the
+# plant through simbody_plant.h only).
+add_library(bondc_experiments STATIC
+  experiments/src/collision_device.cpp
+  experiments/src/experiments.cpp
+  experiments/src/metrics.cpp
+  experiments/src/table.cpp)
+add_library(bondc::experiments ALIAS bondc_experiments)
+target_include_directories(bondc_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
+target_link_libraries(bondc_experiments PUBLIC bondc_simbody_plant bondc::generated_robots)
+target_compile_definitions(bondc_experiments PRIVATE
+  BONDC_PLOT_EXPERIMENT_SCRIPT_PATH="${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py")
+bondc_target_warnings(bondc_experiments)
+
+# bondc-experiment: ch3-line, ch3-circle, ch4-collision (`bondc experiment`).
+add_executable(bondc-experiment tools/experiment_main.cpp)
+target_link_libraries(bondc-experiment PRIVATE bondc_experiments)
+# Next to bondc, which runs it for `bondc experiment`.
+set_target_properties(bondc-experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/compiler)
+bondc_target_warnings(bondc-experiment)
+
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

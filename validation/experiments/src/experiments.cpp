@@ -1,0 +1,439 @@
+#include "bondc/experiments/experiments.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include "bondc/control/trajectory_circle.h"
+#include "bondc/control/trajectory_line.h"
+#include "bondc/experiments/collision_device.h"
+#include "bondc/experiments/iiwa14_model.h"
+#include "bondc/experiments/loop.h"
+#include "bondc/experiments/metrics.h"
+#include "bondc/experiments/superposition_standin.h"
+
+extern char** environ;
+
+namespace bondc::experiments {
+
+namespace {
+
+using Robot = Iiwa14Model;
+using Vector = Robot::Vector;
+namespace iiwa = robots::iiwa14;
+
+Vector degrees(std::initializer_list<double> values) {
+  Vector q;
+  int i = 0;
+  for (const double v : values) {
+    q[i++] = v * std::numbers::pi / 180.0;
+  }
+  return q;
+}
+
+// Initial configurations of tables F.1 and F.2.
+Vector table_f1_configuration() { return degrees({-15.80, 30.00, 24.23, -90.49, 6.48, -60.00, 36.48}); }
+Vector table_f2_configuration() { return degrees({-15.64, 53.09, 24.23, -88.97, -10.21, -69.24, 43.93}); }
+
+constexpr const char* kStandinLabel = "superposition (hand-written stand-in)";
+// L_max of sec. 4.3.4 (the hand's transient threshold, table 4.2), J.
+constexpr double kLMax = 0.52;
+
+// Every caller passes a literal format; the helper only forwards it.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+std::string fmt(const char* format, double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+#pragma GCC diagnostic pop
+
+std::unique_ptr<validation::SimbodyPlant> make_plant(
+    const ExperimentOptions& options,
+    std::vector<std::shared_ptr<const validation::ExternalForceElement>> externals,
+    std::string& error) {
+  validation::PlantOptions plant_options;
+  plant_options.external_forces = std::move(externals);
+  if (options.rotors) {
+    plant_options.reflected_inertia =
+        Eigen::Map<const Eigen::VectorXd>(kAssumedReflectedInertia.data(), Robot::kDof);
+  }
+  return validation::SimbodyPlant::create(options.urdf, plant_options, error);
+}
+
+std::function<void(double)> progress_for(const ExperimentOptions& options,
+                                         const std::string& what, double duration) {
+  if (!options.progress) {
+    return {};
+  }
+  return [&options, what, duration](double t) {
+    options.progress(what + ": " + fmt("%.1f", t) + " / " + fmt("%.1f", duration) + " s");
+  };
+}
+
+template <class Controller>
+ControllerRun timed_run(validation::SimbodyPlant& plant, Controller& controller,
+                        const LoopOptions& loop, bool rotors, std::string name,
+                        std::string label) {
+  ControllerRun run;
+  run.name = std::move(name);
+  run.label = std::move(label);
+  const auto start = std::chrono::steady_clock::now();
+  // The observer (the robot's own model) knows the rotors when the plant
+  // has them.
+  run.table = rotors ? run_loop<Iiwa14RotorModel>(plant, controller, loop)
+                     : run_loop<Robot>(plant, controller, loop);
+  run.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+double column_min(const Table& t, const char* name) {
+  const std::vector<double> c = t.column(name);
+  return c.empty() ? 0.0 : *std::min_element(c.begin(), c.end());
+}
+
+double column_max(const Table& t, const char* name) {
+  const std::vector<double> c = t.column(name);
+  return c.empty() ? 0.0 : *std::max_element(c.begin(), c.end());
+}
+
+double column_max_abs(const Table& t, const char* name) {
+  double m = 0.0;
+  for (const double v : t.column(name)) {
+    m = std::max(m, std::fabs(v));
+  }
+  return m;
+}
+
+// The RMSE table of the chapter-3 experiments (eq. 3.53), one row per run.
+void rmse_tables(ExperimentResult& r, const std::vector<std::pair<const char*, const char*>>& tasks) {
+  std::ostringstream md;
+  std::ostringstream console;
+  md << "| controller |";
+  console << "RMSE (eq. 3.53)";
+  for (const auto& [column, title] : tasks) {
+    md << " RMSE " << title << " |";
+    console << " | " << title;
+  }
+  md << " min controller balance (J) | max abs plant balance (J) |\n| --- |";
+  console << "\n";
+  for (std::size_t i = 0; i < tasks.size() + 2; ++i) {
+    md << " ---: |";
+  }
+  md << "\n";
+  for (const ControllerRun& run : r.runs) {
+    md << "| " << run.label << " |";
+    console << "  " << run.label;
+    for (const auto& [column, title] : tasks) {
+      const std::vector<double> e = run.table.column(column);
+      const double value = rmse(e);
+      const bool angle = std::string(column).find("rotation") != std::string::npos;
+      const std::string text = angle ? fmt("%.4f rad", value) : fmt("%.2f mm", 1e3 * value);
+      md << " " << text << " |";
+      console << " | " << text;
+    }
+    md << " " << fmt("%.3e", column_min(run.table, "controller_balance")) << " | "
+       << fmt("%.3e", column_max_abs(run.table, "plant_balance")) << " |\n";
+    console << "\n";
+  }
+  r.summary += md.str();
+  r.console += console.str();
+}
+
+ExperimentResult ch3_line(const ExperimentOptions& options) {
+  ExperimentResult r;
+  r.name = "ch3-line";
+  const control::LineTrajectory probe = control::LineTrajectory::experiment1(
+      Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
+  r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
+  const Vector q0 = table_f1_configuration();
+  const spatial::SE3 X0 = Robot::flange_pose(q0);
+  const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
+  std::string error;
+  const auto plant = make_plant(options, {}, error);
+  if (!plant) {
+    r.error = error;
+    return r;
+  }
+  // Table F.1: k_p^1 = 1500, k_p^2 = 500 N/m, zeta = 0.8, beta_ns = 1.2.
+  SuperpositionGains gains;
+  gains.k_flange = 1500.0;
+  gains.zeta_flange = 0.8;
+  gains.k_elbow = 500.0;
+  gains.zeta_elbow = 0.8;
+  gains.beta = 1.2;
+  SuperpositionStandin<Robot, control::LineTrajectory> controller(gains, line, q0);
+  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
+  LoopOptions loop;
+  loop.duration = r.duration;
+  loop.progress = progress_for(options, "ch3-line: superposition", r.duration);
+  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, "superposition", kStandinLabel));
+
+  std::ostringstream md;
+  md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
+     << "Initial configuration and gains of table F.1; the flange moves "
+     << "0.15 m along world x and back, 3 s per stroke, three times (table G.2's "
+     << "cosine profile), then holds; the elbow point (origin of iiwa_link_4) is held. "
+     << "5 ms control period, zero-order hold. Simulated " << fmt("%.3f", r.duration)
+     << " s.\n\nFlange start " << fmt("(%.4f", X0.p.x()) << fmt(", %.4f", X0.p.y())
+     << fmt(", %.4f) m.", X0.p.z()) << "\n\n"
+     << "Controllers: " << kStandinLabel << " (eq. 3.57). The nullspace-projection (3.58) "
+     << "and impedance-shaping (3.60) controllers run here once issue 5 generates them.\n\n";
+  r.summary = md.str();
+  rmse_tables(r, {{"tm_e_flange", "main task (flange)"}, {"tm_e_elbow", "elbow"}});
+  return r;
+}
+
+ExperimentResult ch3_circle(const ExperimentOptions& options) {
+  ExperimentResult r;
+  r.name = "ch3-circle";
+  const control::CircleTrajectory probe = control::CircleTrajectory::experiment2(
+      Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
+  r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
+  const Vector q0 = table_f2_configuration();
+  const spatial::SE3 X0 = Robot::flange_pose(q0);
+  const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
+  std::string error;
+  const auto plant = make_plant(options, {}, error);
+  if (!plant) {
+    r.error = error;
+    return r;
+  }
+  // Table F.2 (superposition and impedance shaping): 1500, 800 N/m,
+  // 60 N m/rad, zeta = 0.6; no joint damping (nullspace dimension 0).
+  SuperpositionGains gains;
+  gains.k_flange = 1500.0;
+  gains.zeta_flange = 0.6;
+  gains.k_elbow = 800.0;
+  gains.zeta_elbow = 0.6;
+  gains.k_rotation = 60.0;
+  gains.zeta_rotation = 0.6;
+  gains.beta = 0.0;
+  SuperpositionStandin<Robot, control::CircleTrajectory> controller(gains, circle, q0);
+  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
+  LoopOptions loop;
+  loop.duration = r.duration;
+  loop.progress = progress_for(options, "ch3-circle: superposition", r.duration);
+  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, "superposition", kStandinLabel));
+
+  std::ostringstream md;
+  md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
+     << "Initial configuration and gains of table F.2; the flange runs a circle of "
+     << "0.07 m diameter in the horizontal plane (centre along -x of the start), 5 s per "
+     << "turn at constant speed, four turns, then holds; the elbow point and the flange "
+     << "orientation are held. 5 ms control period, zero-order hold. Simulated "
+     << fmt("%.3f", r.duration) << " s.\n\n"
+     << "Controllers: " << kStandinLabel << " (eq. 3.62). Nullspace projection (3.63, the "
+     << "reduced gains of table F.2) and impedance shaping (3.64, b = 1400, with and "
+     << "without the hierarchical passivity check) run here once issue 5 generates them.\n\n";
+  r.summary = md.str();
+  rmse_tables(r, {{"tm_e_flange", "main task (flange)"},
+                  {"tm_e_elbow", "elbow"},
+                  {"tm_e_rotation", "orientation"}});
+  return r;
+}
+
+ExperimentResult ch4_collision(const ExperimentOptions& options) {
+  ExperimentResult r;
+  r.name = "ch4-collision";
+  r.duration = options.duration > 0.0 ? options.duration : 3.5;
+  const bool hand = options.device == "hand";
+  if (!hand && options.device != "arm") {
+    r.error = "unknown device '" + options.device + "' (arm or hand)";
+    return r;
+  }
+  const Vector q0 = table_f1_configuration();
+  const spatial::SE3 X0 = Robot::flange_pose(q0);
+  // Transfer motion of table G.2: along -x, A_x = 0.7 m in t_x = 4 s
+  // (cosine profile). The device's pad surface is met half-way, where the
+  // desired speed peaks (pi A_x / (2 t_x) = 0.27 m/s).
+  const Eigen::Vector3d direction = -Eigen::Vector3d::UnitX();
+  const control::LineTrajectory transfer(X0.p, X0.R, direction, 0.7, 4.0, 1);
+  CollisionDeviceParams device_params;
+  device_params.spring_stiffness =
+      hand ? CollisionDeviceParams::kHandSpring : CollisionDeviceParams::kArmSpring;
+  device_params.normal = direction;
+  device_params.surface_point = X0.p + 0.35 * direction;
+  auto device = std::make_shared<CollisionDevice>(
+      device_params, Robot::kFlangeLinkName, Eigen::Vector3d::Zero(),
+      [](const Eigen::VectorXd& q) { return Robot::flange_pose(Vector(q)); });
+  std::string error;
+  const auto plant = make_plant(options, {device}, error);
+  if (!plant) {
+    r.error = error;
+    return r;
+  }
+  // Appendix G.2: K_p = 1500 N/m, K_eps = 150 N m/rad, zeta = 0.8,
+  // beta_ns = 0.5; K_q = 0.
+  SuperpositionGains gains;
+  gains.k_flange = 1500.0;
+  gains.zeta_flange = 0.8;
+  gains.k_rotation = 150.0;
+  gains.zeta_rotation = 0.8;
+  gains.beta = 0.5;
+  SuperpositionStandin<Robot, control::LineTrajectory> controller(gains, transfer, q0);
+  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
+  LoopOptions loop;
+  loop.duration = r.duration;
+  loop.device = device.get();
+  loop.classical_stop = true;
+  loop.stop.brake_torque = Eigen::Map<const Eigen::VectorXd>(iiwa::kEffortLimits.data(),
+                                                              Robot::kDof);
+  loop.progress = progress_for(options, "ch4-collision: classical stop", r.duration);
+  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, "classical_stop",
+                             std::string("classical stop with brakes, ") + kStandinLabel));
+
+  const Table& t = r.runs.front().table;
+  const std::vector<double> time = t.column("t");
+  const std::vector<double> force = t.column("device_force");
+  const std::vector<double> stopped = t.column("stopped");
+  const std::size_t contact =
+      static_cast<std::size_t>(std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) -
+                               force.begin());
+  const std::size_t stop = static_cast<std::size_t>(
+      std::find(stopped.begin(), stopped.end(), 1.0) - stopped.begin());
+  std::ostringstream md;
+  md << "# ch4-collision: the classical collision reaction (sec. 4.2.1)\n\n"
+     << "Initial configuration of table F.1, gains of appendix G.2; the flange moves along "
+     << "-x (0.7 m in 4 s, table G.2's profile) towards the collision measurement device "
+     << "(" << (hand ? "hand spring, 75 N/mm" : "arm spring, 25 N/mm")
+     << ", in series with a 10 mm pad) whose surface is 0.35 m ahead. Stop when any "
+     << "joint's external torque estimate (momentum observer, 100 1/s) exceeds 20 N m: "
+     << "drives off, brakes on (holding torques = the joint torque limits). Controller: "
+     << kStandinLabel << ". Simulated " << fmt("%.3f", r.duration) << " s.\n\n";
+  std::ostringstream console;
+  md << "| quantity | value |\n| --- | ---: |\n";
+  if (contact < force.size()) {
+    const Vector q = Eigen::Map<const Vector>(&t.rows[contact][1]);
+    const Vector qd = Eigen::Map<const Vector>(&t.rows[contact][1 + Robot::kDof]);
+    const double v_col = (Robot::flange_jacobian(q).topRows<3>() * qd).norm();
+    md << "| first contact | " << fmt("%.3f s", time[contact]) << " |\n"
+       << "| flange speed at contact v_col | " << fmt("%.3f m/s", v_col) << " |\n";
+    console << "first contact " << fmt("%.3f s", time[contact]) << " at "
+            << fmt("%.3f m/s", v_col) << "\n";
+    const double peak = *std::max_element(force.begin() + static_cast<long>(contact), force.end());
+    md << "| peak (transient) force | " << fmt("%.2f N", peak) << " |\n";
+    console << "peak force " << fmt("%.2f N", peak) << "\n";
+    const std::size_t qs = first_sample_at(time, time[contact] + 0.5);
+    if (qs < force.size()) {
+      md << "| quasi-static force (0.5 s after first contact) | " << fmt("%.2f N", force[qs])
+         << " |\n";
+      console << "quasi-static force (contact + 0.5 s) " << fmt("%.2f N", force[qs]) << "\n";
+    } else {
+      md << "| quasi-static force (0.5 s after first contact) | run too short |\n";
+    }
+  } else {
+    md << "| first contact | none within the run |\n";
+    console << "no contact within " << fmt("%.3f s", r.duration) << "\n";
+  }
+  if (stop < stopped.size()) {
+    md << "| stop triggered | " << fmt("%.3f s", time[stop]) << " |\n";
+    if (contact < force.size()) {
+      md << "| detection delay after first contact | "
+         << fmt("%.1f ms", 1e3 * (time[stop] - time[contact])) << " |\n";
+    }
+  } else {
+    md << "| stop triggered | no |\n";
+  }
+  md << "| max L_c = T + U (eq. 4.8), not limited here | "
+     << fmt("%.3f J", column_max(t, "tm_l_c")) << " (L_max = " << fmt("%.2f J", kLMax)
+     << " for the energy budget) |\n"
+     << "| joints locked at the end | " << fmt("%.0f", t.rows.back()[static_cast<std::size_t>(t.index("locked_joints"))]) << " |\n"
+     << "| energy removed by the brake locks | " << fmt("%.3e J", t.rows.back()[static_cast<std::size_t>(t.index("brake_lock_energy"))]) << " |\n"
+     << "| device energy at the end | " << fmt("%.4f J", t.rows.back()[static_cast<std::size_t>(t.index("device_energy"))]) << " |\n";
+  md << "\nThe energy-budget controller of sec. 4.3.4 (L_max = 0.52 J) runs here once issue 5 "
+     << "generates it.\n";
+  r.summary = md.str();
+  r.console = console.str();
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> experiment_names() { return {"ch3-line", "ch3-circle", "ch4-collision"}; }
+
+ExperimentResult run_experiment(const std::string& name, const ExperimentOptions& options) {
+  if (name == "ch3-line") {
+    return ch3_line(options);
+  }
+  if (name == "ch3-circle") {
+    return ch3_circle(options);
+  }
+  if (name == "ch4-collision") {
+    return ch4_collision(options);
+  }
+  ExperimentResult r;
+  r.name = name;
+  r.error = "unknown experiment '" + name + "' (ch3-line, ch3-circle or ch4-collision)";
+  return r;
+}
+
+std::string write_experiment(const ExperimentResult& result, const ExperimentOptions& options,
+                             std::string& warning) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) {
+    return options.out_dir + ": error: cannot create the folder (" + ec.message() + ")";
+  }
+  const fs::path dir(options.out_dir);
+  std::ofstream manifest(dir / "manifest.csv", std::ios::binary);
+  manifest << "experiment,name,label,file\n";
+  for (const ControllerRun& run : result.runs) {
+    const std::string file = run.name + ".csv";
+    if (std::string err = run.table.write_csv((dir / file).string()); !err.empty()) {
+      return err;
+    }
+    // Labels may hold commas: quoted (they hold no quotes).
+    manifest << result.name << ',' << run.name << ",\"" << run.label << "\"," << file << '\n';
+  }
+  manifest.close();
+  std::ofstream summary(dir / "summary.md", std::ios::binary);
+  summary << result.summary;
+  summary.close();
+  if (!manifest || !summary) {
+    return options.out_dir + ": error: writing manifest.csv or summary.md failed";
+  }
+  if (!options.plots) {
+    return {};
+  }
+  // BONDC_PLOT_EXPERIMENT_SCRIPT overrides the path compiled in.
+  const char* from_env = std::getenv("BONDC_PLOT_EXPERIMENT_SCRIPT");
+  std::string script = from_env != nullptr ? from_env : BONDC_PLOT_EXPERIMENT_SCRIPT_PATH;
+  std::string out = options.out_dir;
+  // Exit status 3: the interpreter has no matplotlib; try the next one.
+  bool ran = false;
+  for (const char* python : {"/usr/bin/python3", "python3"}) {
+    std::vector<char*> argv = {const_cast<char*>(python), script.data(), out.data(), nullptr};
+    pid_t pid = 0;
+    if (posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0) {
+      continue;
+    }
+    ran = true;
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      return {};
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 3) {
+      return "the plot script " + script + " failed";
+    }
+  }
+  warning = ran ? "python3 has no matplotlib; install python3-matplotlib to get the plots"
+                : "cannot run python3; install python3 and python3-matplotlib to get the plots";
+  return {};
+}
+
+}  // namespace bondc::experiments
