@@ -58,6 +58,9 @@ const char* const kMainHelp =
     "  rtcheck FILE... [--entry NAME...] [-- COMPILER-ARGS]\n"
     "                          check that real-time C++ does not allocate, throw,\n"
     "                          block or recurse (runs bondc-rtcheck; see its --help)\n"
+    "  experiment [ch3-line|ch3-circle|ch4-collision] [--out DIR] [--duration S]\n"
+    "                          closed-loop experiments on the Simbody iiwa: CSV,\n"
+    "                          summary and plots (runs bondc-experiment)\n"
     "\n"
     "common options:\n"
     "  --top NAME              analyse model NAME (default: the file's last model)\n"
@@ -405,14 +408,16 @@ int cmd_report(const Args& args) {
 }
 
 // `bondc rtcheck ARGS` runs bondc-rtcheck from bondc's directory with ARGS
-// (git style), so that bondc itself does not link libclang. It is not in the
-// command table: parse_args() would reject the tool's own options.
-int run_rtcheck(int argc, char** argv) {
+// (git style), so that bondc itself does not link libclang; `bondc
+// experiment ARGS` runs bondc-experiment (Simbody) the same way. They are not
+// in the command table: parse_args() would reject the tools' own options.
+int run_tool(const std::string& command, int argc, char** argv) {
   std::error_code ec;
-  const fs::path tool = fs::read_symlink("/proc/self/exe", ec).parent_path() / "bondc-rtcheck";
+  const std::string name = "bondc-" + command;
+  const fs::path tool = fs::read_symlink("/proc/self/exe", ec).parent_path() / name;
   if (ec || !fs::is_regular_file(tool, ec))
-    return usage_error("'rtcheck' needs bondc-rtcheck next to bondc (" + tool.string() +
-                           "); build it with the target bondc-rtcheck",
+    return usage_error("'" + command + "' needs " + name + " next to bondc (" + tool.string() +
+                           "); build it with the target " + name,
                        "");
   std::vector<char*> tool_args{const_cast<char*>(tool.c_str())};
   tool_args.insert(tool_args.end(), argv + 2, argv + argc);
@@ -424,7 +429,8 @@ int run_rtcheck(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "rtcheck") return run_rtcheck(argc, argv);
+  if (argc > 1 && (std::string(argv[1]) == "rtcheck" || std::string(argv[1]) == "experiment"))
+    return run_tool(argv[1], argc, argv);
   Args args;
   if (int rc = parse_args(argc, argv, args)) return rc;
   if (args.command == "version") {
