@@ -20,3 +20,12 @@ target_include_directories(runtime_control_test PRIVATE ${PROJECT_SOURCE_DIR}/ge
 target_link_libraries(runtime_control_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_control_test)
 gtest_discover_tests(runtime_control_test PROPERTIES LABELS robot)
+
+# No heap allocation in any controller kernel. No gtest_main: the binary
+# replaces the global operator new (tests/support, added before runtime/).
+add_executable(runtime_control_no_allocation_test control/no_allocation_test.cpp)
+target_include_directories(runtime_control_no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+target_link_libraries(runtime_control_no_allocation_test PRIVATE
+  bondc::runtime bondc::allocation_counter GTest::gtest)
+bondc_target_warnings(runtime_control_no_allocation_test)
+gtest_discover_tests(runtime_control_no_allocation_test PROPERTIES LABELS robot)
