@@ -9,6 +9,12 @@ if(TARGET bondc_robot AND TARGET bondc_simbody_plant)
   add_subdirectory(robot)
 endif()
 
+if(TARGET bondc_experiments)
+  add_executable(bench_experiments experiments/experiments_bench.cpp)
+  target_link_libraries(bench_experiments PRIVATE bondc_experiments benchmark::benchmark)
+  bondc_target_warnings(bench_experiments)
+endif()
+
 if(TARGET bondc-rtcheck)
   add_subdirectory(rtcheck)
 endif()
