@@ -92,3 +92,17 @@ set_tests_properties(simulate_robot_iiwa_pd_gravity PROPERTIES LABELS robot
 # metrics, shortened runs.
 bondc_robot_test(robot_experiments_test SOURCES experiments_test.cpp
                  LIBS bondc_experiments)
+
+# bondc-experiment: a shortened run writes its files; unknown names are
+# usage errors.
+add_test(NAME experiment_cli_short_run
+  COMMAND bondc-experiment ch3-line --duration 0.05 --no-plots --quiet
+          --out ${CMAKE_CURRENT_BINARY_DIR}/experiment_cli
+  WORKING_DIRECTORY ${robot_test_dir})
+set_tests_properties(experiment_cli_short_run PROPERTIES LABELS robot
+  PASS_REGULAR_EXPRESSION "RMSE \\(eq\\. 3\\.53\\).*wrote .*experiment_cli/ \\(summary\\.md, manifest\\.csv, CSV\\)\n$")
+add_test(NAME experiment_cli_unknown
+  COMMAND bondc-experiment ch5-nothing
+  WORKING_DIRECTORY ${robot_test_dir})
+set_tests_properties(experiment_cli_unknown PROPERTIES LABELS robot
+  PASS_REGULAR_EXPRESSION "^bondc-experiment: error: unknown experiment 'ch5-nothing'")

@@ -104,11 +104,6 @@ double column_min(const Table& t, const char* name) {
   return c.empty() ? 0.0 : *std::min_element(c.begin(), c.end());
 }
 
-double column_max(const Table& t, const char* name) {
-  const std::vector<double> c = t.column(name);
-  return c.empty() ? 0.0 : *std::max_element(c.begin(), c.end());
-}
-
 double column_max_abs(const Table& t, const char* name) {
   double m = 0.0;
   for (const double v : t.column(name)) {
@@ -347,8 +342,13 @@ ExperimentResult ch4_collision(const ExperimentOptions& options) {
   } else {
     md << "| stop triggered | no |\n";
   }
-  md << "| max L_c = T + U (eq. 4.8), not limited here | "
-     << fmt("%.3f J", column_max(t, "tm_l_c")) << " (L_max = " << fmt("%.2f J", kLMax)
+  // L_c of the controller's telemetry while it drives the robot (after the
+  // stop its torque is not applied).
+  const std::vector<double> l_c = t.column("tm_l_c");
+  const double l_c_max =
+      l_c.empty() ? 0.0 : *std::max_element(l_c.begin(), l_c.begin() + static_cast<long>(std::min(stop, l_c.size() - 1) + 1));
+  md << "| max L_c = T + U (eq. 4.8) until the stop, not limited here | "
+     << fmt("%.3f J", l_c_max) << " (L_max = " << fmt("%.2f J", kLMax)
      << " for the energy budget) |\n"
      << "| joints locked at the end | " << fmt("%.0f", t.rows.back()[static_cast<std::size_t>(t.index("locked_joints"))]) << " |\n"
      << "| energy removed by the brake locks | " << fmt("%.3e J", t.rows.back()[static_cast<std::size_t>(t.index("brake_lock_energy"))]) << " |\n"
