@@ -148,6 +148,20 @@ struct ZeroTorque {
   void step(double, const Vector&, const Vector&, Vector& tau) noexcept { tau.setZero(); }
 };
 
+// A plant with `device`, tight integrator accuracy (1e-10), at rest at q0.
+std::unique_ptr<validation::SimbodyPlant> plant_with_device(
+    const std::shared_ptr<ex::CollisionDevice>& device, const Vector& q0) {
+  validation::PlantOptions options;
+  options.integrator_accuracy = 1e-10;
+  options.external_forces = {device};
+  std::string error;
+  auto plant = validation::SimbodyPlant::create(kUrdf, options, error);
+  if (plant) {
+    plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(7));
+  }
+  return plant;
+}
+
 // The iiwa, without torque, falls under gravity onto the device placed 2 cm
 // below its flange: kinetic + gravitational + device energy is conserved
 // (the device is elastic), while the device stores a large share of it.
@@ -157,13 +171,8 @@ TEST(CollisionDevice, FreeFallOntoTheDeviceConservesEnergy) {
   auto device = std::make_shared<ex::CollisionDevice>(
       make_device(ex::CollisionDeviceParams::kArmSpring, p0 - Eigen::Vector3d(0, 0, 0.02),
                   -Eigen::Vector3d::UnitZ()));
-  validation::PlantOptions options;
-  options.integrator_accuracy = 1e-10;
-  options.external_forces = {device};
-  std::string error;
-  const auto plant = validation::SimbodyPlant::create(kUrdf, options, error);
-  ASSERT_NE(plant, nullptr) << error;
-  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(7));
+  const auto plant = plant_with_device(device, q0);
+  ASSERT_NE(plant, nullptr);
   ZeroTorque controller;
   ex::LoopOptions loop;
   loop.duration = 1.0;
@@ -197,13 +206,8 @@ TEST(CollisionDevice, DeviceEnergyIsAccountedInAPassiveClosedLoop) {
                                  Eigen::Vector3d(-0.05, 0.0, 0.0);
   auto device = std::make_shared<ex::CollisionDevice>(make_device(
       ex::CollisionDeviceParams::kHandSpring, X0.p - Eigen::Vector3d(0.01, 0, 0), -Eigen::Vector3d::UnitX()));
-  validation::PlantOptions options;
-  options.integrator_accuracy = 1e-10;
-  options.external_forces = {device};
-  std::string error;
-  const auto plant = validation::SimbodyPlant::create(kUrdf, options, error);
-  ASSERT_NE(plant, nullptr) << error;
-  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(7));
+  const auto plant = plant_with_device(device, q0);
+  ASSERT_NE(plant, nullptr);
   auto controller = pd_controller(target, q0, Vector::Zero());
   ex::LoopOptions loop;
   loop.duration = 3.0;

@@ -147,6 +147,27 @@ void rmse_tables(ExperimentResult& r, const std::vector<std::pair<const char*, c
   r.console += console.str();
 }
 
+// Runs the superposition stand-in from rest at q0 on a fresh plant with
+// `externals`; false (and r.error set) when the plant cannot be built.
+template <class Trajectory>
+bool run_standin(ExperimentResult& r, const ExperimentOptions& options, const Vector& q0,
+                 const Trajectory& trajectory, const SuperpositionGains& gains, LoopOptions loop,
+                 std::vector<std::shared_ptr<const validation::ExternalForceElement>> externals,
+                 const std::string& name, const std::string& label) {
+  std::string error;
+  const auto plant = make_plant(options, std::move(externals), error);
+  if (!plant) {
+    r.error = error;
+    return false;
+  }
+  SuperpositionStandin<Robot, Trajectory> controller(gains, trajectory, q0);
+  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
+  loop.duration = r.duration;
+  loop.progress = progress_for(options, r.name + ": " + name, r.duration);
+  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, name, label));
+  return true;
+}
+
 ExperimentResult ch3_line(const ExperimentOptions& options) {
   ExperimentResult r;
   r.name = "ch3-line";
@@ -156,25 +177,12 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
   const Vector q0 = table_f1_configuration();
   const spatial::SE3 X0 = Robot::flange_pose(q0);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
-  std::string error;
-  const auto plant = make_plant(options, {}, error);
-  if (!plant) {
-    r.error = error;
+  // Table F.1: k_p^1 = 1500, k_p^2 = 500 N/m, zeta = 0.8, beta_ns = 1.2.
+  const SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_elbow = 500.0,
+                                 .zeta_elbow = 0.8, .beta = 1.2};
+  if (!run_standin(r, options, q0, line, gains, {}, {}, "superposition", kStandinLabel)) {
     return r;
   }
-  // Table F.1: k_p^1 = 1500, k_p^2 = 500 N/m, zeta = 0.8, beta_ns = 1.2.
-  SuperpositionGains gains;
-  gains.k_flange = 1500.0;
-  gains.zeta_flange = 0.8;
-  gains.k_elbow = 500.0;
-  gains.zeta_elbow = 0.8;
-  gains.beta = 1.2;
-  SuperpositionStandin<Robot, control::LineTrajectory> controller(gains, line, q0);
-  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
-  LoopOptions loop;
-  loop.duration = r.duration;
-  loop.progress = progress_for(options, "ch3-line: superposition", r.duration);
-  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, "superposition", kStandinLabel));
 
   std::ostringstream md;
   md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
@@ -200,28 +208,14 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
   const Vector q0 = table_f2_configuration();
   const spatial::SE3 X0 = Robot::flange_pose(q0);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
-  std::string error;
-  const auto plant = make_plant(options, {}, error);
-  if (!plant) {
-    r.error = error;
-    return r;
-  }
   // Table F.2 (superposition and impedance shaping): 1500, 800 N/m,
   // 60 N m/rad, zeta = 0.6; no joint damping (nullspace dimension 0).
-  SuperpositionGains gains;
-  gains.k_flange = 1500.0;
-  gains.zeta_flange = 0.6;
-  gains.k_elbow = 800.0;
-  gains.zeta_elbow = 0.6;
-  gains.k_rotation = 60.0;
-  gains.zeta_rotation = 0.6;
-  gains.beta = 0.0;
-  SuperpositionStandin<Robot, control::CircleTrajectory> controller(gains, circle, q0);
-  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
-  LoopOptions loop;
-  loop.duration = r.duration;
-  loop.progress = progress_for(options, "ch3-circle: superposition", r.duration);
-  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, "superposition", kStandinLabel));
+  const SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
+                                 .zeta_elbow = 0.6, .k_rotation = 60.0, .zeta_rotation = 0.6,
+                                 .beta = 0.0};
+  if (!run_standin(r, options, q0, circle, gains, {}, {}, "superposition", kStandinLabel)) {
+    return r;
+  }
 
   std::ostringstream md;
   md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
@@ -264,31 +258,19 @@ ExperimentResult ch4_collision(const ExperimentOptions& options) {
   auto device = std::make_shared<CollisionDevice>(
       device_params, Robot::kFlangeLinkName, Eigen::Vector3d::Zero(),
       [](const Eigen::VectorXd& q) { return Robot::flange_pose(Vector(q)); });
-  std::string error;
-  const auto plant = make_plant(options, {device}, error);
-  if (!plant) {
-    r.error = error;
-    return r;
-  }
   // Appendix G.2: K_p = 1500 N/m, K_eps = 150 N m/rad, zeta = 0.8,
   // beta_ns = 0.5; K_q = 0.
-  SuperpositionGains gains;
-  gains.k_flange = 1500.0;
-  gains.zeta_flange = 0.8;
-  gains.k_rotation = 150.0;
-  gains.zeta_rotation = 0.8;
-  gains.beta = 0.5;
-  SuperpositionStandin<Robot, control::LineTrajectory> controller(gains, transfer, q0);
-  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
+  const SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_rotation = 150.0,
+                                 .zeta_rotation = 0.8, .beta = 0.5};
   LoopOptions loop;
-  loop.duration = r.duration;
   loop.device = device.get();
   loop.classical_stop = true;
   loop.stop.brake_torque = Eigen::Map<const Eigen::VectorXd>(iiwa::kEffortLimits.data(),
                                                               Robot::kDof);
-  loop.progress = progress_for(options, "ch4-collision: classical stop", r.duration);
-  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, "classical_stop",
-                             std::string("classical stop with brakes, ") + kStandinLabel));
+  if (!run_standin(r, options, q0, transfer, gains, loop, {device}, "classical_stop",
+                   std::string("classical stop with brakes, ") + kStandinLabel)) {
+    return r;
+  }
 
   const Table& t = r.runs.front().table;
   const std::vector<double> time = t.column("t");
