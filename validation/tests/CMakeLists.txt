@@ -106,3 +106,9 @@ add_test(NAME experiment_cli_unknown
   WORKING_DIRECTORY ${robot_test_dir})
 set_tests_properties(experiment_cli_unknown PROPERTIES LABELS robot
   PASS_REGULAR_EXPRESSION "^bondc-experiment: error: unknown experiment 'ch5-nothing'")
+# No gtest_main: the binary replaces the global operator new.
+add_executable(robot_experiments_no_allocation_test experiments_no_allocation_test.cpp)
+target_link_libraries(robot_experiments_no_allocation_test PRIVATE bondc_experiments
+                      bondc::allocation_counter GTest::gtest)
+bondc_target_warnings(robot_experiments_no_allocation_test)
+gtest_discover_tests(robot_experiments_no_allocation_test PROPERTIES LABELS robot)
