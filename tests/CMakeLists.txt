@@ -32,9 +32,13 @@ gtest_discover_tests(bondc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVE
 # bondc_generate(), as a user's project would.
 add_executable(bondc_simulation_tests
   simulation/simulation_test.cpp
-  simulation/generated_code_test.cpp)
+  simulation/generated_code_test.cpp
+  simulation/robot_model_test.cpp)
 bondc_generate(bondc_simulation_tests simulation/models/rigid_inertias_reduced.bg
-                                      simulation/models/modulated_spring.bg)
+                                      simulation/models/modulated_spring.bg
+                                      ../models/bondgraphs/robots/iiwa_free.bg
+                                      ../models/bondgraphs/robots/planar_3r_swing.bg
+                                      ../models/bondgraphs/robots/planar_3r_swing_slider.bg)
 target_link_libraries(bondc_simulation_tests PRIVATE
   bondc::generated_models bondc::simulate bondc::allocation_counter GTest::gtest_main)
 target_compile_definitions(bondc_simulation_tests PRIVATE BONDC_EXE="$<TARGET_FILE:bondc>")

@@ -228,16 +228,40 @@ class Generator {
         c << "  Eigen::Matrix<double, 6, " << n << "> J_" << symbolic::identifier(f) << ";  ///< body Jacobian of frame "
           << f << "\n";
       c << "};\n\n";
-      c << terms << " robot_terms_" << id << "(const " << cls_ << "::State& x) noexcept {\n";
+      const bool reparametrised = !r.theta.empty();
+      c << terms << " robot_terms_" << id << "(" << (reparametrised ? "" : "[[maybe_unused]] ") << "const " << cls_
+        << "::Params& p_, const " << cls_ << "::State& x) noexcept {\n";
       c << "  namespace robot = " << ns << ";\n";
-      c << "  const robot::Vector q = x.segment<" << n << ">(" << r.q_state << ");\n";
+      if (!reparametrised) c << "  const robot::Vector q = x.segment<" << n << ">(" << r.q_state << ");\n";
       c << "  const robot::Vector p = x.segment<" << n << ">(" << r.p_state << ");\n";
       c << "  " << terms << " r;\n";
-      c << "  r.qd = robot::mass_matrix(q).llt().solve(p);  // M(q) is symmetric positive definite\n";
-      c << "  r.dH_dq = robot::gravity_torques(q) - robot::kinetic_energy_gradient(q, r.qd);\n";
-      c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(q);\n";
-      for (const std::string& f : opts.frames)
-        c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f) << "(q);\n";
+      if (!reparametrised) {
+        c << "  r.qd = robot::mass_matrix(q).llt().solve(p);  // M(q) is symmetric positive definite\n";
+        c << "  r.dH_dq = robot::gravity_torques(q) - robot::kinetic_energy_gradient(q, r.qd);\n";
+        c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(q);\n";
+        for (const std::string& f : opts.frames)
+          c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f) << "(q);\n";
+      } else {
+        // The URDF coordinates theta(q) and Phi = diag(dtheta/dq) (RobotTerms).
+        c << "  robot::Vector theta, dtheta, ddtheta;\n";
+        CppExprWriter w = writer("c");
+        for (std::size_t k = 0; k < r.theta.size(); ++k) {
+          w.assign("theta[" + std::to_string(k) + "]", r.theta[k]);
+          w.assign("dtheta[" + std::to_string(k) + "]", r.dtheta[k]);
+          w.assign("ddtheta[" + std::to_string(k) + "]", r.ddtheta[k]);
+        }
+        c << w.body("  ");
+        for (const std::string& u : w.unbound()) unbound_.push_back(u);
+        c << "  const robot::Matrix M = robot::mass_matrix(theta);\n";
+        c << "  r.qd = (dtheta.asDiagonal() * M * dtheta.asDiagonal()).llt().solve(p);  // M_q = Phi M Phi\n";
+        c << "  const robot::Vector theta_dot = dtheta.cwiseProduct(r.qd);\n";
+        c << "  r.dH_dq = dtheta.cwiseProduct(robot::gravity_torques(theta) - robot::kinetic_energy_gradient(theta, "
+             "theta_dot)) -\n           ddtheta.cwiseProduct(r.qd).cwiseProduct(M * theta_dot);\n";
+        c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(theta);\n";
+        for (const std::string& f : opts.frames)
+          c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
+            << "(theta) * dtheta.asDiagonal();\n";
+      }
       c << "  return r;\n}\n\n}  // namespace\n}  // namespace " << o_.cpp_namespace << "\n";
       out += c.str();
     }
@@ -250,7 +274,7 @@ class Generator {
     for (const equations::RobotTerms& r : eq_.robots) {
       std::string id = robot_id(r);
       if (body.find("r_" + id + ".") != std::string::npos)
-        prelude += "  const RobotTerms_" + id + " r_" + id + " = robot_terms_" + id + "(x);\n";
+        prelude += "  const RobotTerms_" + id + " r_" + id + " = robot_terms_" + id + "(p_, x);\n";
     }
     return prelude + body;
   }

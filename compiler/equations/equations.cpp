@@ -106,6 +106,8 @@ class Deriver {
     all(eq_.residuals);
     eq_.dissipated_power = eq_.dissipated_power.expand();
     for (Tank& t : eq_.tanks) t.P_mod = t.P_mod.expand();
+    for (RobotTerms& r : eq_.robots)
+      for (auto* v : {&r.theta, &r.dtheta, &r.ddtheta}) all(*v);
     mat(eq_.psi);
     if (eq_.ph)
       for (GiNaC::matrix* m : {&eq_.ph->J, &eq_.ph->R, &eq_.ph->G, &eq_.ph->P, &eq_.ph->M, &eq_.ph->S}) mat(*m);
@@ -180,9 +182,24 @@ class Deriver {
   RobotTerms& robot_terms(int robot) {
     for (RobotTerms& r : eq_.robots)
       if (r.robot == robot) return r;
+    const ir::Robot& ir_robot = g_.robots[std::size_t(robot)];
     RobotTerms r;
     r.robot = robot;
-    r.H = realsymbol("H_" + symbolic::identifier(g_.robots[std::size_t(robot)].name));
+    r.H = realsymbol("H_" + symbolic::identifier(ir_robot.name));
+    bool reparametrised = false;
+    for (const auto& c : ir_robot.joint_coordinate) reparametrised = reparametrised || c.has_value();
+    for (std::size_t k = 0; reparametrised && k < ir_robot.joint_coordinate.size(); ++k) {
+      const realsymbol q = s_.state(ir_robot.q_storage, int(k));
+      ex theta = q;
+      if (const auto& c = ir_robot.joint_coordinate[k]) {
+        auto m = lower(*c);
+        theta = m && symbolic::is_scalar(*m) ? symbolic::scalar(*m) : ex(q);
+        if (m && !symbolic::is_scalar(*m)) diags_.error("invalid-law", c->range, "a joint coordinate must be a scalar");
+      }
+      r.theta.push_back(theta);
+      r.dtheta.push_back(theta.diff(q));
+      r.ddtheta.push_back(theta.diff(q, 2));
+    }
     eq_.robots.push_back(r);
     return eq_.robots.back();
   }

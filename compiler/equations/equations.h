@@ -131,6 +131,13 @@ struct RobotTerms {
     GiNaC::matrix J;    ///< 6 x n symbols, the body Jacobian's entries
   };
   std::vector<FrameJacobian> frames;
+  /// Reparametrised joints (ir::Robot::joint_coordinate): per joint, the
+  /// URDF coordinate theta(q_i) and its first two derivatives in q_i, as
+  /// expressions of the state; empty when every coordinate is the URDF's.
+  /// The terms then follow from theta' = Phi q', Phi = diag(dtheta):
+  ///   M_q = Phi M(theta) Phi,   dH/dq = Phi (g - dT/dtheta) - ddtheta q' (M theta'),
+  ///   J_b,q = J_b(theta) Phi.
+  std::vector<GiNaC::ex> theta, dtheta, ddtheta;
 };
 
 /// The port-Hamiltonian form (2) when every resistor law is linear.

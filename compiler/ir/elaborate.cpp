@@ -614,6 +614,8 @@ class Elaborator {
     int self = -1;                 // the element whose law this is
     ir::LawKind law = ir::LawKind::kNone;
     bool constant_only = false;    // TF and GY moduli
+    /// A robot's reparametrised coordinates: name -> component of self's state.
+    const std::map<std::string, int, std::less<>>* coordinates = nullptr;
   };
 
   std::optional<ir::Expr> resolve(const ast::Expr& e, const ExprContext& cx) {
@@ -689,6 +691,17 @@ class Elaborator {
       out.kind = is_e ? ir::Expr::Kind::kEffort : ir::Expr::Kind::kFlow;
       out.index = cx.self;
       return out;
+    }
+    if (cx.coordinates) {
+      if (auto c = cx.coordinates->find(e.name); c != cx.coordinates->end()) {
+        ir::Expr state;
+        state.kind = ir::Expr::Kind::kState;
+        state.index = cx.self;
+        state.range = e.range;
+        out.kind = ir::Expr::Kind::kIndex;
+        out.args = {std::move(state), ir::Expr::constant(c->second, e.range)};
+        return out;
+      }
     }
     auto it = cx.scope->names.find(e.name);
     if (it == cx.scope->names.end()) {
@@ -933,9 +946,32 @@ class Elaborator {
     const auto n = static_cast<std::size_t>(spec.model->dof());
     spec.q0.assign(n, 0.0);
     const ScaledUnit accel{1.0, Unit::base(Unit::kMetre) / Unit::second().pow({2, 1})};
-    static const std::vector<std::string> fields = {"gravity", "damping", "q0"};
+    static const std::vector<std::string> fields = {"gravity", "damping", "q0", "state", "JOINT"};
+    struct Coordinate {
+      const ast::Field* field;
+      Unit unit;
+      int joint = -1;
+    };
+    std::map<std::string, Coordinate, std::less<>> coordinates;
+    std::vector<std::pair<int, const ast::Field*>> reparametrised;  // joint, `JOINT = theta(s);`
     for (const ast::Field& f : r.fields) {
       const std::string key = f.is_state ? "state" : f.name.text;
+      if (f.is_state) {
+        // A new coordinate for a reparametrised joint: `state s: m;`.
+        auto unit = f.unit ? eval_unit(*f.unit) : std::nullopt;
+        if (f.value)
+          diags_.error("unknown-field", f.value->range, "a robot coordinate takes its initial value from q0")
+              .note("q0 lists the robot's coordinates, reparametrised ones included");
+        if (unit && unit->scale != 1.0)
+          diags_.error("unit-mismatch", f.unit->range, "a robot coordinate is declared in a coherent SI unit")
+              .note("write, e.g., 'm' rather than 'mm'");
+        coordinates[f.name.text] = Coordinate{&f, unit ? unit->unit : Unit{}, -1};
+        continue;
+      }
+      if (int joint = spec.model->find_joint(key); joint >= 0) {
+        reparametrised.emplace_back(joint, &f);
+        continue;
+      }
       if (key == "gravity") {
         constant_vector(*f.value, scope, 3, accel, "the gravity of robot '" + r.name.text + "'", spec.gravity.data());
       } else if (key == "damping") {
@@ -950,17 +986,71 @@ class Elaborator {
         // Joint coordinates in rad or m: a number is SI. The robot starts at rest.
         constant_vector(*f.value, scope, n, ScaledUnit{}, "'q0' of robot '" + r.name.text + "'", spec.q0.data());
       } else {
-        auto diag = diags_.error("unknown-field", f.is_state ? f.range : f.name.range,
-                                 "robot '" + r.name.text + "' has no field '" + key + "'");
-        if (f.is_state)
-          diag.note("a robot's state is (q, p); it starts at rest, at the joint positions given as q0");
-        else if (auto sp = closest_spelling(key, fields))
-          diag.note("did you mean '" + *sp + "'?");
-        diag.note("robot fields are " + join(fields));
+        std::vector<std::string> names = fields;
+        for (const robot::Joint& j : spec.model->joints()) names.push_back(j.name);
+        auto diag = diags_.error("unknown-field", f.name.range,
+                                 "robot '" + r.name.text + "' has no field or joint '" + key + "'");
+        if (auto sp = closest_spelling(key, names)) diag.note("did you mean '" + *sp + "'?");
+        diag.note("robot fields are 'gravity', 'damping', 'q0', 'state NAME: UNIT;' and 'JOINT = ...' "
+                  "(a joint coordinate as a function of a declared one)");
       }
     }
+    // Each reparametrised joint reads exactly one declared coordinate; a
+    // joint that does not is reported once (not its coordinates, nor its
+    // expression again).
+    constexpr int kReported = -2;
+    std::vector<std::pair<int, const ast::Field*>> accepted;
+    for (auto& [joint, field] : reparametrised) {
+      std::vector<std::string_view> used;
+      names_in(*field->value, used);
+      std::vector<std::string> mine;
+      for (std::string_view u : used)
+        if (coordinates.count(u) && std::find(mine.begin(), mine.end(), u) == mine.end()) mine.emplace_back(u);
+      if (mine.size() != 1) {
+        diags_.error("bad-coordinate", field->value->range,
+                     "the coordinate of joint '" + field->name.text + "' must be a function of one coordinate "
+                     "declared in robot '" + r.name.text + "', not " + std::to_string(mine.size()))
+            .note("declare it with 'state NAME: UNIT;' and write '" + field->name.text + " = f(NAME);'");
+        for (const std::string& m : mine) coordinates.find(m)->second.joint = kReported;
+        continue;
+      }
+      Coordinate& c = coordinates.find(mine.front())->second;
+      if (c.joint >= 0) {
+        diags_.error("bad-coordinate", field->value->range,
+                     "coordinate '" + mine.front() + "' already drives joint '" +
+                         spec.model->joints()[std::size_t(c.joint)].name + "'");
+        continue;
+      }
+      if (c.joint == kReported) continue;
+      c.joint = joint;
+      accepted.emplace_back(joint, field);
+    }
+    for (const auto& [name, c] : coordinates)
+      if (c.joint == -1)
+        diags_.error("bad-coordinate", c.field->name.range,
+                     "coordinate '" + name + "' of robot '" + r.name.text + "' drives no joint")
+            .note("write 'JOINT = f(" + name + ");' for the joint it replaces");
+    spec.coordinate_units.clear();
+    for (const robot::Joint& j : spec.model->joints())
+      spec.coordinate_units.push_back(j.type == robot::JointType::kRevolute ? Unit{} : Unit::base(Unit::kMetre));
+    std::map<std::string, int, std::less<>> component;
+    for (const auto& [name, c] : coordinates)
+      if (c.joint >= 0) {
+        spec.coordinate_units[std::size_t(c.joint)] = c.unit;
+        component[name] = c.joint;
+      }
     if (!declare(scope, r.name, {Symbol::Kind::kRobot, static_cast<int>(graph_.robots.size()), r.name.range})) return;
-    ir::add_robot(graph_, std::move(spec));
+    int index = ir::add_robot(graph_, std::move(spec));
+    ir::Robot& robot = graph_.robots[std::size_t(index)];
+    for (const auto& [joint, field] : accepted) {
+      ExprContext cx{&scope, robot.q_storage, ir::LawKind::kNone, false, &component};
+      if (auto e = resolve(*field->value, cx)) robot.joint_coordinate[std::size_t(joint)] = std::move(*e);
+    }
+  }
+
+  static void names_in(const ast::Expr& e, std::vector<std::string_view>& out) {
+    if (e.kind == ast::Expr::Kind::kName) out.push_back(e.name);
+    for (const ast::Expr* a : e.args) names_in(*a, out);
   }
 
   // A constant vector field `[a, b, ...]` of `n` entries in `unit`.

@@ -124,6 +124,12 @@ struct Robot {
   int q_storage = -1;  ///< C element with state q
   int p_storage = -1;  ///< I element with state p
   int damper = -1;     ///< R element, -1 without damping
+  /// Effort unit of each joint coordinate (N*m for an angle, N for a length).
+  std::vector<Unit> effort_units;
+  /// Per joint: the joint's URDF coordinate theta_i as a function of the
+  /// robot's coordinate q_i (state of q_storage) for a reparametrised joint,
+  /// e.g. theta = asin(s / l); empty for a joint whose coordinate is theta.
+  std::vector<std::optional<Expr>> joint_coordinate;
   int instance = -1;
   SourceRange range;
 };

@@ -42,22 +42,20 @@ Element part(const RobotSpec& s, int robot, ElementKind kind, const std::string&
 
 }  // namespace
 
-std::vector<Unit> joint_effort_units(const robot::RobotModel& model) {
-  std::vector<Unit> units;
-  for (const robot::Joint& j : model.joints())
-    units.push_back(j.type == robot::JointType::kRevolute ? newton() * Unit::base(Unit::kMetre) : newton());
-  return units;
-}
-
 int add_robot(Graph& g, RobotSpec s) {
   const int robot = static_cast<int>(g.robots.size());
   const int n = s.model->dof();
-  const std::vector<Unit> torque = joint_effort_units(*s.model);
-  const bool revolute = std::all_of(s.model->joints().begin(), s.model->joints().end(),
-                                    [](const robot::Joint& j) { return j.type == robot::JointType::kRevolute; });
-  const bool prismatic = std::all_of(s.model->joints().begin(), s.model->joints().end(),
-                                     [](const robot::Joint& j) { return j.type == robot::JointType::kPrismatic; });
+  // Effort per coordinate: J per unit of the coordinate (N*m per rad, N per m).
+  if (s.coordinate_units.empty())
+    for (const robot::Joint& j : s.model->joints())
+      s.coordinate_units.push_back(j.type == robot::JointType::kRevolute ? Unit{} : Unit::base(Unit::kMetre));
+  std::vector<Unit> torque;
+  for (const Unit& u : s.coordinate_units) torque.push_back(Unit::joule() / u);
+  const bool uniform = std::all_of(s.coordinate_units.begin(), s.coordinate_units.end(),
+                                   [&](const Unit& u) { return u == s.coordinate_units.front(); });
   Robot r;
+  r.effort_units = torque;
+  r.joint_coordinate.resize(std::size_t(n));
   r.name = s.name;
   r.gravity = s.gravity;
   r.instance = s.instance;
@@ -65,11 +63,10 @@ int add_robot(Graph& g, RobotSpec s) {
 
   r.junction = add_element(g, part(s, robot, ElementKind::kOne, "", 0));
 
-  // q in rad or m (a mixed chain has no common unit; its state components
-  // carry theirs through the joint types), p = M(q) q'.
+  // q per coordinate (a mixed chain has no common unit: the equations take
+  // each component's from port_effort_units), p = M(q) q'.
   Element q = part(s, robot, ElementKind::kC, "q", 1);
-  Unit q_unit = revolute ? Unit{} : prismatic ? Unit::base(Unit::kMetre) : Unit{};
-  q.state = State{"q", q_unit, s.q0, s.range};
+  q.state = State{"q", uniform ? s.coordinate_units.front() : Unit{}, s.q0, s.range};
   q.law_kind = LawKind::kEnergy;
   q.port_effort_units = {torque};
   r.q_storage = add_element(g, std::move(q));
@@ -131,7 +128,7 @@ int add_robot_frame(Graph& g, int robot, const std::string& frame, SourceRange w
   m.robot_frame = frame;
   const Unit n = newton();
   const Unit nm = n * Unit::base(Unit::kMetre);
-  m.port_effort_units = {joint_effort_units(*r.model), {n, n, n, nm, nm, nm}};
+  m.port_effort_units = {r.effort_units, {n, n, n, nm, nm, nm}};
   std::string bond = m.name;
   int index = add_element(g, std::move(m));
   bond_from_junction(g, r.junction, index, bond, where);

@@ -19,7 +19,10 @@ struct RobotSpec {
   std::array<double, 3> gravity{0.0, 0.0, -9.81};
   /// Factor on the URDF's viscous joint damping (0: no damper).
   double damping_scale = 1.0;
-  std::vector<double> q0;  ///< initial joint positions (size dof); the robot starts at rest
+  std::vector<double> q0;  ///< initial coordinates (size dof); the robot starts at rest
+  /// Unit of each coordinate: rad or m for a URDF coordinate, the declared
+  /// unit for a reparametrised joint (empty: from the joint types).
+  std::vector<Unit> coordinate_units;
   int instance = -1;
   SourceRange range, name_range;
 };
@@ -34,7 +37,5 @@ int add_robot(Graph& graph, RobotSpec spec);
 /// p2 is the frame's twist/wrench port. `where` is the endpoint that asks.
 int add_robot_frame(Graph& graph, int robot, const std::string& frame, SourceRange where);
 
-/// Effort units of the joint port: N*m for revolute joints, N for prismatic.
-std::vector<Unit> joint_effort_units(const robot::RobotModel& model);
 
 }  // namespace bondc::ir

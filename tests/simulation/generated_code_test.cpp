@@ -13,7 +13,9 @@
 #include "allocation_counter.h"
 #include "dc_motor.h"
 #include "hierarchical.h"
+#include "iiwa_free.h"
 #include "mass_spring_damper.h"
+#include "planar_3r_swing_slider.h"
 #include "planar_mass.h"
 #include "quarter_car.h"
 #include "rc_circuit.h"
@@ -92,6 +94,9 @@ long allocations_in_hot_path() {
 TEST(GeneratedCode, HotPathsDoNotAllocate) {
   using namespace bondc::models;
   EXPECT_EQ(allocations_in_hot_path<DcMotor>(), 0);
+  // Robots: the generated dynamics and a Cholesky solve of M(q).
+  EXPECT_EQ(allocations_in_hot_path<iiwa_free>(), 0);
+  EXPECT_EQ(allocations_in_hot_path<planar_3r_swing_slider>(), 0);
   EXPECT_EQ(allocations_in_hot_path<TwoMassChain>(), 0);
   EXPECT_EQ(allocations_in_hot_path<MassSpringDamper>(), 0);
   EXPECT_EQ(allocations_in_hot_path<PlanarMass>(), 0);

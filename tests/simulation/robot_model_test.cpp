@@ -1,0 +1,75 @@
+// Robots in bond graphs (models/bondgraphs/robots/), compiled by bondc at
+// build time: reparametrising a joint's coordinate changes the state, not
+// the motion.
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bondc/simulate/simulator.h"
+#include "planar_3r_swing.h"
+#include "planar_3r_swing_slider.h"
+
+namespace bondc {
+namespace {
+
+// The simulator's CSV rows: t, the states, ... H (column 1 + states).
+std::vector<std::vector<double>> simulate_rows(const bondc_model_abi& model, double t_end, double dt) {
+  simulate::SimulationOptions options;
+  options.t_end = t_end;
+  options.dt_out = dt;
+  options.rtol = 1e-12;
+  options.atol = 1e-13;
+  std::ostringstream csv;
+  const simulate::SimulationResult result = simulate::simulate(model, options, {}, csv);
+  EXPECT_TRUE(result.ok) << result.error;
+  std::istringstream in(csv.str());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    rows.push_back(v);
+  }
+  return rows;
+}
+
+// theta_2 = asin(s / l): the slider model's (theta_1, s, theta_3) must map to
+// the plain model's angles at every output time, and both energies agree.
+// Both run at rtol 1e-12; 1e-8 rad leaves the integration error of a 2 s
+// swing (the arm turns by several rad) four orders of room.
+TEST(RobotCoordinates, ReparametrisedJointGivesTheSameMotion) {
+  const auto plain = simulate_rows(*bondc_model_planar_3r_swing(), 2.0, 0.01);
+  const auto slider = simulate_rows(*bondc_model_planar_3r_swing_slider(), 2.0, 0.01);
+  ASSERT_EQ(plain.size(), slider.size());
+  const double l = bondc_model_planar_3r_swing_slider()->param_defaults[0];
+  constexpr std::size_t kH = 1 + 6;  // t, 3 q, 3 p, then H
+  double worst = 0.0, worst_H = 0.0, motion = 0.0;
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    const double theta2 = std::asin(slider[k][2] / l);
+    worst = std::max({worst, std::fabs(plain[k][1] - slider[k][1]), std::fabs(plain[k][2] - theta2),
+                      std::fabs(plain[k][3] - slider[k][3])});
+    worst_H = std::max(worst_H, std::fabs(plain[k][kH] - slider[k][kH]));
+    motion = std::max(motion, std::fabs(plain[k][1] - plain[0][1]));
+  }
+  std::printf("max angle difference %.3e rad, energy difference %.3e J, joint 1 travel %.3f rad\n", worst, worst_H,
+              motion);
+  EXPECT_GT(motion, 1.0);  // the arm does swing
+  EXPECT_LE(worst, 1e-8);
+  EXPECT_LE(worst_H, 1e-8);
+}
+
+// The momenta differ: p_s = Phi M Phi s' is not p_theta = M theta'.
+TEST(RobotCoordinates, TheStateIsInTheNewCoordinates) {
+  const bondc_model_abi& slider = *bondc_model_planar_3r_swing_slider();
+  EXPECT_STREQ(slider.state_units[1], "m");
+  EXPECT_DOUBLE_EQ(slider.initial_state[1], 0.4);
+}
+
+}  // namespace
+}  // namespace bondc
