@@ -89,6 +89,21 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
     out << ":\n  der(" << name_of(t.tau) << ") = s,  der(" << name_of(t.x) << ") = -s*P_mod/" << name_of(t.x)
         << ",  s = clamp((T - T_min)/T_min, 0, 1) while P_mod > 0, else 1\n  P_mod = " << str(t.P_mod) << "\n";
   }
+  for (const equations::RobotTerms& r : eq.robots) {
+    const ir::Robot& robot = g.robots[std::size_t(r.robot)];
+    const ir::Element& q = g.elements[std::size_t(robot.q_storage)];
+    out << "\nrobot " << robot.name << " (" << q.dim << " joints), terms from its generated dynamics:\n"
+        << "  " << name_of(r.H) << " = 1/2 p^T M(q)^-1 p + U_g(q)\n"
+        << "  dH_" << symbolic::identifier(q.name) << "_* = dH/dq = g(q) - dT/dq at constant q'\n"
+        << "  dH_" << symbolic::identifier(g.elements[std::size_t(robot.p_storage)].name)
+        << "_* = dH/dp = M(q)^-1 p = q'\n";
+    for (const auto& f : r.frames)
+      out << "  J_" << symbolic::identifier(g.elements[std::size_t(f.element)].name) << "_* = J_b(q) of frame '"
+          << f.frame << "' (6 x " << q.dim << ", twist (v, w) in the frame's axes)\n";
+    for (std::size_t k = 0; k < r.theta.size(); ++k)
+      if (robot.joint_coordinate[k])
+        out << "  joint " << k << ": theta = " << str(r.theta[k]) << "  (M_q = Phi M Phi, Phi = diag(dtheta/dq))\n";
+  }
   out << "\noutputs:\n";
   for (const ExternalPort& p : eq.ports)
     for (std::size_t k = 0; k < p.y.size(); ++k)
@@ -200,6 +215,22 @@ void write_equations_json(std::ostream& out, const ir::Graph& g, const Equations
     w.key("guards").begin_array();
     for (int e : t.guarded) w.value(g.elements[std::size_t(e)].name);
     w.end_array();
+    w.end_object();
+  }
+  w.end_array();
+  w.key("robots").begin_array();
+  for (const equations::RobotTerms& r : eq.robots) {
+    const ir::Robot& robot = g.robots[std::size_t(r.robot)];
+    w.begin_object();
+    w.key("name").value(robot.name);
+    w.key("H").value(name_of(r.H));
+    w.key("q_state").value(r.q_state);
+    w.key("p_state").value(r.p_state);
+    w.key("frames").begin_array();
+    for (const auto& f : r.frames) w.value(f.frame);
+    w.end_array();
+    w.key("joint_coordinates");
+    strings(r.theta);
     w.end_object();
   }
   w.end_array();
