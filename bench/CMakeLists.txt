@@ -21,6 +21,8 @@ endif()
 
 if(TARGET bondc_generated_models AND TARGET bondc_simulate)
   add_executable(bench_models models/model_bench.cpp)
-  target_link_libraries(bench_models PRIVATE bondc::generated_models bondc::simulate benchmark::benchmark)
+  target_link_libraries(bench_models PRIVATE bondc::generated_models bondc::generated_robots bondc::simulate
+                                             benchmark::benchmark)
+  bondc_generate(bench_models ${PROJECT_SOURCE_DIR}/models/bondgraphs/robots/iiwa_free.bg)
   bondc_target_warnings(bench_models)
 endif()

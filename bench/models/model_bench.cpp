@@ -1,15 +1,20 @@
 // Generated model code against a hand-written Eigen version of the same
-// quarter car, and simulation throughput of every bundled model (simulated
-// seconds per wall-clock second with CVODE/IDA at rtol 1e-8).
+// quarter car, the iiwa's bond graph (state (q, p)) against the classical
+// (q, q') form on the same generated kinematics, and simulation throughput
+// of every bundled model (simulated seconds per wall-clock second with
+// CVODE/IDA at rtol 1e-8).
 
 #include <sstream>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <benchmark/benchmark.h>
 
 #include "bondc/simulate/simulator.h"
 #include "dc_motor.h"
 #include "hierarchical.h"
+#include "iiwa_free.h"
+#include "robots/iiwa14.h"
 #include "mass_spring_damper.h"
 #include "planar_mass.h"
 #include "quarter_car.h"
@@ -62,6 +67,36 @@ void BM_QuarterCarHandWritten(benchmark::State& state) {
 }
 BENCHMARK(BM_QuarterCarHandWritten);
 
+// The robot element's right-hand side: M(q) by CRBA, a Cholesky solve for
+// q' = M^-1 p, g(q) and dT/dq.
+void BM_IiwaBondGraphDerivatives(benchmark::State& state) {
+  bondc::models::iiwa_free m;
+  bondc::models::iiwa_free::State x = bondc::models::iiwa_free::initial_state(), xdot;
+  x.tail<7>() << 0.5, -0.4, 0.6, 0.3, -0.8, 0.7, 1.0;
+  const bondc::models::iiwa_free::Input u;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    m.derivatives(0.0, x, u, xdot);
+    benchmark::DoNotOptimize(xdot);
+  }
+}
+BENCHMARK(BM_IiwaBondGraphDerivatives);
+
+// The textbook form x = (q, q'): q'' = M^-1 (-C(q, q') q' - g(q) - D q').
+void BM_IiwaClassicalDerivatives(benchmark::State& state) {
+  namespace iiwa = bondc::robots::iiwa14;
+  iiwa::Vector q, qd, d = iiwa::Vector::Constant(0.5), qdd;
+  q << 0.3, 0.6, -0.4, -1.2, 0.5, 0.8, -0.2;
+  qd << 0.5, -0.4, 0.6, 0.3, -0.8, 0.7, 1.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    qdd = iiwa::mass_matrix(q).llt().solve(-iiwa::coriolis_torques(q, qd) - iiwa::gravity_torques(q) -
+                                           d.cwiseProduct(qd));
+    benchmark::DoNotOptimize(qdd);
+  }
+}
+BENCHMARK(BM_IiwaClassicalDerivatives);
+
 // 10 simulated seconds; the counter is simulated s per wall s.
 void simulation(benchmark::State& state, const bondc_model_abi* (*abi)(), double t_end) {
   const bondc_model_abi& m = *abi();
@@ -85,6 +120,7 @@ void simulation(benchmark::State& state, const bondc_model_abi* (*abi)(), double
 }
 BENCHMARK_CAPTURE(simulation, dc_motor, bondc_model_DcMotor, 10.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(simulation, hierarchical, bondc_model_TwoMassChain, 10.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(simulation, robots_iiwa_free, bondc_model_iiwa_free, 2.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(simulation, mass_spring_damper, bondc_model_MassSpringDamper, 10.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(simulation, planar_mass, bondc_model_PlanarMass, 10.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(simulation, quarter_car, bondc_model_QuarterCar, 10.0)->Unit(benchmark::kMillisecond);
