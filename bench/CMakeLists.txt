@@ -15,6 +15,10 @@ if(TARGET bondc_experiments)
   bondc_target_warnings(bench_experiments)
 endif()
 
+if(TARGET bondc_runtime)
+  add_subdirectory(control)
+endif()
+
 if(TARGET bondc-rtcheck)
   add_subdirectory(rtcheck)
 endif()

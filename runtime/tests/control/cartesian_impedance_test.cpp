@@ -12,6 +12,7 @@
 
 #include "bondc/control/cartesian_impedance.h"
 #include "bondc/spatial/exp_log.h"
+#include "measured.h"
 #include "random_inputs.h"
 
 namespace bondc::control::test {

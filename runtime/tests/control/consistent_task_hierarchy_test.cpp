@@ -9,6 +9,7 @@
 
 #include "bondc/control/consistent_task_hierarchy.h"
 #include "bondc/control/nullspace_projection.h"
+#include "measured.h"
 #include "random_inputs.h"
 
 namespace bondc::control::test {

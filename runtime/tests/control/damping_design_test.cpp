@@ -13,6 +13,7 @@
 
 #include "bondc/control/cartesian_damping.h"
 #include "bondc/control/joint_damping.h"
+#include "measured.h"
 #include "random_inputs.h"
 
 namespace bondc::control::test {

@@ -13,6 +13,7 @@
 #include "bondc/control/consistent_task_hierarchy.h"
 #include "bondc/control/constrained_task_inertia.h"
 #include "bondc/control/constrained_task_mass.h"
+#include "measured.h"
 #include "random_inputs.h"
 
 namespace bondc::control::test {

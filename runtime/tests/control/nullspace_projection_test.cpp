@@ -11,6 +11,7 @@
 
 #include "bondc/control/nullspace_projection.h"
 #include "bondc/control/task_rows.h"
+#include "measured.h"
 #include "random_inputs.h"
 
 namespace bondc::control::test {

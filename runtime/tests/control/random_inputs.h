@@ -5,26 +5,14 @@
 
 #include <cmath>
 #include <random>
-#include <sstream>
-#include <string>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "bondc/spatial/se3.h"
 #include "robots/iiwa14.h"
 
 namespace bondc::control::test {
-
-// Records a measured error in the test's XML output (--gtest_output=xml),
-// in scientific notation, so that docs can quote it.
-inline void record(const std::string& name, double value) {
-  std::ostringstream os;
-  os.precision(3);
-  os << std::scientific << value;
-  ::testing::Test::RecordProperty(name, os.str());
-}
 
 class Random {
  public:

@@ -13,6 +13,26 @@
 
 namespace bondc::control {
 
+/// The displacement of a body frame b from an equilibrium frame e that the
+/// potentials of eq. (3.8) are functions of.
+struct SpringDisplacement {
+  /// dp = b_R_0 (0_p_b - 0_p_e): the body origin relative to the equilibrium,
+  /// in body axes (the sign of eq. D.2), m.
+  Eigen::Vector3d dp = Eigen::Vector3d::Zero();
+  /// The unit quaternion (eta, eps) of b_R_e = 0_R_b^T 0_R_e, eta >= 0.
+  spatial::UnitQuaternion b_Q_e;
+};
+
+/// dp and the quaternion of b_R_e for the body pose `world_H_body` (0_H_b)
+/// and the equilibrium `world_H_equilibrium` (0_H_e). Finite inputs give
+/// finite outputs (Shepperd's method normalises the quaternion).
+[[nodiscard]] inline SpringDisplacement spring_displacement(const spatial::SE3& world_H_body,
+                                                            const spatial::SE3& world_H_equilibrium) noexcept {
+  const Eigen::Matrix3d Rt = world_H_body.R.transpose();
+  return SpringDisplacement{Rt * (world_H_body.p - world_H_equilibrium.p),
+                            spatial::quaternion_from_rotation(Rt * world_H_equilibrium.R)};
+}
+
 /// What cartesian_impedance() computes for one spring.
 struct CartesianImpedance {
   /// F^imp = F_p + F_eps (eqs. D.1, D.7, D.14) in body coordinates (frame b,
@@ -69,9 +89,9 @@ struct CartesianImpedance {
   }
   const Eigen::Matrix3d Kp = 0.5 * (K_p + K_p.transpose());
   const Eigen::Matrix3d Ke = 0.5 * (K_eps + K_eps.transpose());
-  const Eigen::Matrix3d Rt = world_H_body.R.transpose();
-  out.dp = Rt * (world_H_body.p - world_H_equilibrium.p);
-  out.b_Q_e = spatial::quaternion_from_rotation(Rt * world_H_equilibrium.R);
+  const SpringDisplacement d = spring_displacement(world_H_body, world_H_equilibrium);
+  out.dp = d.dp;
+  out.b_Q_e = d.b_Q_e;
   const Eigen::Vector3d& eps = out.b_Q_e.xyz;
   const double eta = out.b_Q_e.w;
 
