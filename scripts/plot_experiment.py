@@ -105,7 +105,7 @@ def rmse_bars(directory, runs):
             values.append(scale * math.sqrt(sum(v * v for v in e) / len(e)) if e else 0.0)
         ax.bar(range(len(values)), values, color=[f"C{i}" for i in range(len(values))])
         ax.set_xticks(range(len(values)))
-        ax.set_xticklabels([l.split(" (")[0] for l in labels], rotation=20, fontsize=8)
+        ax.set_xticklabels([l.replace(" (", "\n(") for l in labels], fontsize=7)
         ax.set_ylabel(f"RMSE {title} ({shown})")
         ax.set_title("eq. (3.53)", fontsize=9)
     save(fig, directory, "rmse.png")
