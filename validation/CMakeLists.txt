@@ -13,7 +13,7 @@ set(BONDC_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Generated robot headers, checked in under generated/robots. Each entry:
 # name|urdf|generator arguments (separated by |).
 set(BONDC_ROBOTS
-  "iiwa14|models/robots/iiwa14.urdf|--frame|iiwa_link_ee"
+  "iiwa14|models/robots/iiwa14.urdf|--frame|iiwa_link_ee|--frame|iiwa_link_4"
   "planar_3r|models/robots/planar_3r.urdf|--frame|tip"
   "planar_2link|models/robots/planar_2link.urdf|--frame|tool")
 
