@@ -41,7 +41,8 @@ bondc_generate(bondc_simulation_tests simulation/models/rigid_inertias_reduced.b
                                       ../models/bondgraphs/robots/planar_3r_swing.bg
                                       ../models/bondgraphs/robots/planar_3r_swing_slider.bg)
 target_link_libraries(bondc_simulation_tests PRIVATE
-  bondc::generated_models bondc::generated_robots bondc::simulate bondc::allocation_counter GTest::gtest_main)
+  bondc::generated_models bondc::generated_robots bondc::simulate bondc::allocation_counter bondc::test_support
+  GTest::gtest_main)
 target_compile_definitions(bondc_simulation_tests PRIVATE BONDC_EXE="$<TARGET_FILE:bondc>")
 bondc_target_warnings(bondc_simulation_tests)
 gtest_discover_tests(bondc_simulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

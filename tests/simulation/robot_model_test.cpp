@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,36 +11,26 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "bondc/simulate/simulator.h"
 #include "bondc/spatial/exp_log.h"
 #include "iiwa_frame_probe.h"
 #include "planar_3r_swing.h"
 #include "planar_3r_swing_slider.h"
 #include "robots/iiwa14.h"
+#include "simulated_rows.h"
 
 namespace bondc {
 namespace {
 
-// The simulator's CSV rows: t, the states, ... H (column 1 + states).
+// The simulator's rows (t, the states, ..., H) at rtol 1e-12.
 std::vector<std::vector<double>> simulate_rows(const bondc_model_abi& model, double t_end, double dt) {
   simulate::SimulationOptions options;
   options.t_end = t_end;
   options.dt_out = dt;
   options.rtol = 1e-12;
   options.atol = 1e-13;
-  std::ostringstream csv;
-  const simulate::SimulationResult result = simulate::simulate(model, options, {}, csv);
-  EXPECT_TRUE(result.ok) << result.error;
-  std::istringstream in(csv.str());
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
-    rows.push_back(v);
-  }
+  std::string error;
+  auto rows = testing::simulated_rows(model, options, error);
+  EXPECT_EQ(error, "");
   return rows;
 }
 

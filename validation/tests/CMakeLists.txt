@@ -47,7 +47,8 @@ find_package(SUNDIALS REQUIRED)
 # with Simbody first, SUNDIALS 6 gets Simbody's N_VClone and its linear solver
 # setup fails ("LS must be non-NULL").
 bondc_robot_test(robot_cvode_free_motion_test SOURCES cvode_free_motion_test.cpp
-                 LIBS SUNDIALS::cvodes_shared bondc::simulate bondc_simbody_plant bondc::generated_robots)
+                 LIBS SUNDIALS::cvodes_shared bondc::simulate bondc_simbody_plant bondc::generated_robots
+                      bondc::test_support)
 bondc_generate(robot_cvode_free_motion_test
   ${PROJECT_SOURCE_DIR}/models/bondgraphs/robots/iiwa_free.bg
   ${PROJECT_SOURCE_DIR}/models/bondgraphs/robots/iiwa_free_undamped.bg)

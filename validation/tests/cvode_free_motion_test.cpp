@@ -5,17 +5,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "bondc/simulate/simulator.h"
 #include "bondc/validation/closed_loop.h"
 #include "iiwa_free.h"
 #include "iiwa_free_undamped.h"
 #include "robots.h"
+#include "simulated_rows.h"
 
 namespace bondc::test {
 namespace {
@@ -32,29 +31,22 @@ struct Row {
 };
 
 // Simulates the generated bond-graph model and reads q and H back from
-// the CSV (columns: t, 7 q, 7 p, H, ...).
+// its rows (t, 7 q, 7 p, H, ...).
 std::vector<Row> simulate_bond_graph(const bondc_model_abi& model) {
   simulate::SimulationOptions options;
   options.t_end = kDuration;
   options.dt_out = kDt;
   options.rtol = 1e-11;
   options.atol = 1e-12;
-  std::ostringstream csv;
-  const simulate::SimulationResult result = simulate::simulate(model, options, {}, csv);
-  EXPECT_TRUE(result.ok) << result.error;
-  std::istringstream in(csv.str());
-  std::string line;
-  std::getline(in, line);  // header
+  std::string error;
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+  for (const std::vector<double>& v : testing::simulated_rows(model, options, error)) {
     Row r;
     for (int i = 0; i < kN; ++i) r.q[i] = v[std::size_t(1 + i)];
     r.H = v[std::size_t(1 + 2 * kN)];
     rows.push_back(r);
   }
+  EXPECT_EQ(error, "");
   return rows;
 }
 
