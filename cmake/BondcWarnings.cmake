@@ -6,5 +6,9 @@ function(bondc_target_warnings target)
     -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor
     -Wold-style-cast -Wcast-align -Woverloaded-virtual
     -Wdouble-promotion -Wformat=2
-    -Wimplicit-fallthrough)
+    -Wimplicit-fallthrough
+    # GCC 12 at -O3 (Release) reports -Wrestrict on std::string
+    # concatenation inside libstdc++ (GCC bug 105329, a false positive):
+    # kept visible, not fatal.
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>>:-Wno-error=restrict>)
 endfunction()
