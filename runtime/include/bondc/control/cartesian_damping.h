@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
@@ -33,7 +34,8 @@ struct DampingBlock {
   /// B_p or B_eps (N s/m or N m s), symmetric positive semi-definite.
   Eigen::Matrix3d B = Eigen::Matrix3d::Zero();
   /// The task inertia used, Lambda_x = (Lambda_x^-1)^-1 with its singular
-  /// values capped (kg or kg m^2).
+  /// values capped (kg or kg m^2); zero when K is zero (B = 0, nothing to
+  /// design).
   Eigen::Matrix3d lambda = Eigen::Matrix3d::Zero();
   /// kClamped: an inertia singular value was capped, or K had a negative
   /// eigenvalue beyond rounding (set to zero). kIndefinite: eq. (3.34)
@@ -80,6 +82,9 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
     out.flags = Flag::kNonFiniteInput;
     return out;
   }
+  if (K.isZero(0.0)) {
+    return out;  // no spring, no damper (a translational-only task's B_eps)
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (lambda_inv_block + lambda_inv_block.transpose()));
   Eigen::Vector3d inertia, root;
   for (int i = 0; i < 3; ++i) {
@@ -98,7 +103,12 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
   const Eigen::Matrix3d sqrt_K = detail::psd_sqrt(K, out.flags);
   const Eigen::Matrix3d A = sqrt_lambda * zeta.asDiagonal() * sqrt_K;
   const Eigen::Matrix3d B = A + A.transpose();  // eq. (3.34): sqrt(L) D sqrt(K) + sqrt(K) D sqrt(L)
-  // Eq. (3.34) need not be semi-definite: keep its non-negative part.
+  // Eq. (3.34) need not be semi-definite: keep its non-negative part. A
+  // Cholesky factorisation decides the common positive definite case cheaply.
+  if (Eigen::LLT<Eigen::Matrix3d>(B).info() == Eigen::Success) {
+    out.B = B;
+    return out;
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eb(B);
   const double scale = eb.eigenvalues().cwiseAbs().maxCoeff();
   if (eb.eigenvalues()[0] < -64.0 * Eigen::NumTraits<double>::epsilon() * scale) {

@@ -78,7 +78,7 @@ class ConsistentTaskHierarchy {
     const Eigen::Matrix<double, 6, 6> rows_inv = symmetric(Jc_rows * M_inv_ * Jc_rows.transpose());
     const Eigen::Matrix<double, 6, 6> reference = task_rows_tensor(out.lambda_inv, rows);
     const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
-    const TaskInertia<6> inertia = task_inertia<6>(rows_inv, reference.diagonal(), expected, tolerance_);
+    const TaskInertia<6> inertia = task_inertia(rows_inv, reference.diagonal(), rows, expected, tolerance_);
     out.rank = inertia.rank;
     out.flags = inertia.flags;
     const Eigen::Matrix<double, N, 6> J_bar = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)

@@ -60,7 +60,7 @@ template <int N>
   const Eigen::Matrix<double, N, 6> WJt = W_inv * J.transpose();
   const Eigen::Matrix<double, 6, 6> lambda_inv = 0.5 * (J * WJt + (J * WJt).transpose());
   const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
-  const TaskInertia<6> inertia = task_inertia<6>(lambda_inv, lambda_inv.diagonal(), expected, tolerance);
+  const TaskInertia<6> inertia = task_inertia(lambda_inv, lambda_inv.diagonal(), rows, expected, tolerance);
   out.lambda = inertia.lambda;
   out.rank = inertia.rank;
   out.flags = inertia.flags;

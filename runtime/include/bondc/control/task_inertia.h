@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "bondc/control/flags.h"
+#include "bondc/control/task_rows.h"
 
 namespace bondc::control {
 
@@ -93,6 +94,27 @@ template <int D>
 [[nodiscard]] TaskInertia<D> task_inertia(const Eigen::Matrix<double, D, D>& lambda_inv,
                                           double tolerance = kRankTolerance) noexcept {
   return task_inertia<D>(lambda_inv, lambda_inv.diagonal(), D, tolerance);
+}
+
+/// task_inertia() of the `rows` of a 6x6 mobility tensor: the other rows and
+/// columns are ignored (a task that controls them not), and a three-row task
+/// is inverted as its 3x3 block, which is the same generalised inverse (the
+/// dropped rows have S_ii = 0) at a fraction of the cost of the 6x6
+/// eigen-decomposition.
+[[nodiscard]] inline TaskInertia<6> task_inertia(const Eigen::Matrix<double, 6, 6>& lambda_inv,
+                                                 const Eigen::Matrix<double, 6, 1>& reference, TaskRows rows,
+                                                 int expected_rank, double tolerance = kRankTolerance) noexcept {
+  if (rows == TaskRows::kBoth) {
+    return task_inertia<6>(lambda_inv, reference, expected_rank, tolerance);
+  }
+  const int first = rows == TaskRows::kTranslation ? 0 : 3;
+  const TaskInertia<3> block = task_inertia<3>(Eigen::Matrix3d(lambda_inv.block<3, 3>(first, first)),
+                                               Eigen::Vector3d(reference.segment<3>(first)), expected_rank, tolerance);
+  TaskInertia<6> out;
+  out.lambda.block<3, 3>(first, first) = block.lambda;
+  out.rank = block.rank;
+  out.flags = block.flags;
+  return out;
 }
 
 }  // namespace bondc::control
