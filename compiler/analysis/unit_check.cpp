@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bondc {
@@ -35,9 +36,26 @@ struct Monomial {
   bool operator==(const Monomial&) const = default;
 };
 
+// The unit and shape of an expression's value. A scalar, a matrix (one
+// unit for all entries) and a vector whose components share a unit, the
+// common case, have `unit` alone. A vector whose components differ (a
+// wrench [fx, fy, fz, mx, my, mz]) has one unit per component in `parts`;
+// `unit` is then that of component 0.
 struct Typed {
+  Typed(Monomial u = {}, Shape s = {}) : unit(std::move(u)), shape(s) {}
+  // A vector from the units of its components: uniform when they are equal.
+  static Typed vector(std::vector<Monomial> units) {
+    Typed t(units.at(0), Shape::vector(static_cast<int>(units.size())));
+    if (std::any_of(units.begin(), units.end(), [&](const Monomial& m) { return !(m == units[0]); }))
+      t.parts = std::move(units);
+    return t;
+  }
+  bool mixed() const { return !parts.empty(); }
+  const Monomial& at(int k) const { return parts.empty() ? unit : parts[static_cast<std::size_t>(k)]; }
+
   Monomial unit;
   Shape shape;
+  std::vector<Monomial> parts;  // per component of a mixed vector; empty otherwise
 };
 
 // Weighted union-find: E_x = off[x] * E_parent^sign[x].
@@ -129,7 +147,7 @@ class UnitSolver {
 class UnitChecker {
  public:
   UnitChecker(ir::Graph& g, DiagnosticEngine& diags)
-      : g_(g), diags_(diags), offset_(offsets(g)), solver_(static_cast<std::size_t>(offset_.back())) {}
+      : g_(g), diags_(&diags), offset_(offsets(g)), solver_(static_cast<std::size_t>(offset_.back())) {}
 
   // Structure first (junctions, two-ports), then the units elements fix
   // themselves (robot ports, kernels: given, not derived from a law), then
@@ -230,11 +248,18 @@ class UnitChecker {
         return Typed{{s.state ? s.state->unit : Unit{}, {}}, shape_of_symbol(e.index)};
       }
       case K::kEffort:
-      case K::kFlow:
-        // The port variable of a resistor law: its unit where the bond's
-        // units are known, otherwise the unknown X of the monomial c X^k.
-        if (port_unit_) return Typed{{*port_unit_, {}}, shape_of_symbol(self)};
-        return Typed{{Unit{}, {1, 1}}, shape_of_symbol(self)};
+      case K::kFlow: {
+        // The port variable of a resistor law: its units where the bond's
+        // are known (one for all components, or one per component),
+        // otherwise the unknown X of the monomial c X^k.
+        Shape s = shape_of_symbol(self);
+        if (port_units_.empty()) return Typed{{Unit{}, {1, 1}}, s};
+        if (port_units_.size() == 1 || static_cast<int>(port_units_.size()) != s.rows)
+          return Typed{{port_units_[0], {}}, s};
+        std::vector<Monomial> parts;
+        for (const Unit& u : port_units_) parts.push_back({u, {}});
+        return Typed::vector(std::move(parts));
+      }
       case K::kUnary: return type(e.args[0], self);
       case K::kBinary: return binary(e, self);
       case K::kIndex: return index(e, self);
@@ -251,15 +276,29 @@ class UnitChecker {
     switch (e.op) {
       case '+':
       case '-': {
-        if (!(a->unit == b->unit)) {
-          diags_.error("unit-mismatch", e.range,
-                       std::string("cannot ") + (e.op == '+' ? "add" : "subtract") + " '" + show(a->unit) +
-                           "' and '" + show(b->unit) + "'");
-          return std::nullopt;
+        const std::string verb = e.op == '+' ? "add" : "subtract";
+        if (!a->mixed() && !b->mixed()) {
+          if (!(a->unit == b->unit)) {
+            diags_->error("unit-mismatch", e.range,
+                          "cannot " + verb + " '" + show(a->unit) + "' and '" + show(b->unit) + "'");
+            return std::nullopt;
+          }
+          auto s = broadcast(a->shape, b->shape, e);
+          if (!s) return std::nullopt;
+          return Typed{a->unit, *s};
         }
+        // A vector whose components differ: component by component (a
+        // scalar operand must then match every component).
         auto s = broadcast(a->shape, b->shape, e);
         if (!s) return std::nullopt;
-        return Typed{a->unit, *s};
+        for (int k = 0; k < s->rows; ++k) {
+          if (a->at(k) == b->at(k)) continue;
+          diags_->error("unit-mismatch", e.range,
+                        "cannot " + verb + " '" + show(a->at(k)) + "' and '" + show(b->at(k)) + "' in component " +
+                            std::to_string(k));
+          return std::nullopt;
+        }
+        return a->mixed() ? *a : *b;
       }
       case '*':
       case '/': {
@@ -267,7 +306,7 @@ class UnitChecker {
                                  : Monomial{a->unit.c / b->unit.c, a->unit.k - b->unit.k};
         std::optional<Shape> s;
         if (e.op == '/' && !b->shape.scalar()) {
-          diags_.error("shape-mismatch", e.args[1].range, "cannot divide by " + b->shape.str());
+          diags_->error("shape-mismatch", e.args[1].range, "cannot divide by " + b->shape.str());
           return std::nullopt;
         }
         if (a->shape.scalar()) s = b->shape;
@@ -275,26 +314,44 @@ class UnitChecker {
         else if (a->shape.matrix && a->shape.cols == b->shape.rows)
           s = b->shape.matrix ? Shape{a->shape.rows, b->shape.cols, true} : Shape::vector(a->shape.rows);
         if (!s) {
-          diags_.error("shape-mismatch", e.range,
+          diags_->error("shape-mismatch", e.range,
                        "cannot multiply " + a->shape.str() + " by " + b->shape.str())
               .note("for the inner product of two vectors write dot(a, b)");
           return std::nullopt;
         }
-        return Typed{m, *s};
+        if (!a->mixed() && !b->mixed()) return Typed{m, *s};
+        if (a->shape.matrix) {
+          diags_->error("unit-mismatch", e.range,
+                        "cannot multiply a matrix by a vector whose components have different units (" +
+                            show(*b) + "): each entry of the product would add them")
+              .note("a matrix has one unit for all entries; scale the components one by one in a list, "
+                    "[c0 * v[0], c1 * v[1], ...]");
+          return std::nullopt;
+        }
+        // A scalar scales each component of a vector.
+        const Typed& v = a->mixed() ? *a : *b;
+        const Monomial& c = a->mixed() ? b->unit : a->unit;
+        std::vector<Monomial> parts;
+        for (const Monomial& x : v.parts)
+          parts.push_back(e.op == '/' ? Monomial{x.c / c.c, x.k - c.k}
+                          : a->mixed() ? Monomial{x.c * c.c, x.k + c.k}
+                                       : Monomial{c.c * x.c, c.k + x.k});
+        return Typed::vector(std::move(parts));
       }
       case '^': {
         if (!(b->unit == Monomial{}) || !b->shape.scalar()) {
-          diags_.error("unit-mismatch", e.args[1].range, "an exponent must be a dimensionless scalar");
+          diags_->error("unit-mismatch", e.args[1].range, "an exponent must be a dimensionless scalar");
           return std::nullopt;
         }
-        if (a->unit == Monomial{}) return a;
+        if (a->unit == Monomial{} && !a->mixed()) return a;
         auto p = constant(e.args[1]);
         if (!p) {
-          diags_.error("unit-mismatch", e.args[1].range,
-                       "the exponent of a quantity with unit '" + show(a->unit) + "' must be a constant number");
+          diags_->error("unit-mismatch", e.args[1].range,
+                        "the exponent of a quantity with unit '" + show(*a) + "' must be a constant number");
           return std::nullopt;
         }
         Rational r = Rational::of(std::lround(*p * 12.0), 12);
+        if (a->mixed()) return each(*a, [&](const Monomial& x) { return Monomial{x.c.pow(r), x.k * r}; });
         return Typed{{a->unit.c.pow(r), a->unit.k * r}, a->shape};
       }
       default: return std::nullopt;
@@ -305,7 +362,7 @@ class UnitChecker {
     if (a == b) return a;
     if (a.scalar()) return b;
     if (b.scalar()) return a;
-    diags_.error("shape-mismatch", e.range, "cannot combine " + a.str() + " with " + b.str());
+    diags_->error("shape-mismatch", e.range, "cannot combine " + a.str() + " with " + b.str());
     return std::nullopt;
   }
 
@@ -337,48 +394,59 @@ class UnitChecker {
     if (!a || !i) return std::nullopt;
     auto v = constant(e.args[1]);
     if (a->shape.scalar()) {
-      diags_.error("shape-mismatch", e.range, "cannot index a scalar");
+      diags_->error("shape-mismatch", e.range, "cannot index a scalar");
       return std::nullopt;
     }
     if (!v || *v != std::floor(*v) || *v < 0 || *v >= a->shape.rows) {
-      diags_.error("index-out-of-range", e.args[1].range,
+      diags_->error("index-out-of-range", e.args[1].range,
                    "index must be a constant integer from 0 to " + std::to_string(a->shape.rows - 1));
       return std::nullopt;
     }
+    if (a->mixed()) return Typed{a->at(static_cast<int>(*v)), Shape{}};
     Shape s = a->shape.matrix ? Shape::vector(a->shape.cols) : Shape{};
     if (s.rows == 1 && a->shape.matrix) s = Shape{};
     return Typed{a->unit, s};
   }
 
+  // A list of scalars is a vector, whose components may have different
+  // units (a wrench [fx, fy, fz, mx, my, mz]); a list of rows is a matrix,
+  // which has one unit for all entries.
   std::optional<Typed> list(const Expr& e, int self) {
     if (e.args.empty()) {
-      diags_.error("shape-mismatch", e.range, "empty list");
+      diags_->error("shape-mismatch", e.range, "empty list");
       return std::nullopt;
     }
     std::optional<Typed> first;
+    std::vector<Monomial> parts;
     for (const Expr& a : e.args) {
       auto t = type(a, self);
       if (!t) return std::nullopt;
       if (!first) {
         first = t;
         if (t->shape.matrix) {
-          diags_.error("shape-mismatch", a.range, "lists nest at most two levels (a matrix of rows)");
+          diags_->error("shape-mismatch", a.range, "lists nest at most two levels (a matrix of rows)");
           return std::nullopt;
         }
-        continue;
-      }
-      if (!(t->unit == first->unit)) {
-        diags_.error("unit-mismatch", a.range,
-                     "list entries must share a unit: '" + show(t->unit) + "' after '" + show(first->unit) + "'");
+      } else if (!(t->shape == first->shape)) {
+        diags_->error("shape-mismatch", a.range, "rows of a matrix must have equal length");
         return std::nullopt;
       }
-      if (!(t->shape == first->shape)) {
-        diags_.error("shape-mismatch", a.range, "rows of a matrix must have equal length");
+      if (t->shape.scalar()) {
+        parts.push_back(t->unit);
+        continue;
+      }
+      if (t->mixed() || !(t->unit == first->unit)) {
+        diags_->error("unit-mismatch", a.range,
+                      t->mixed() ? "the entries of a matrix must share a unit, but this row has " + show(*t)
+                                 : "the entries of a matrix must share a unit: '" + show(t->unit) + "' after '" +
+                                       show(first->unit) + "'")
+            .note("a matrix has one unit for all entries (write 0*c for a zero entry, or c * [[1, 0], [0, 1]]); "
+                  "a vector may have one unit per component: write it as a list of scalars, [fx, fy, mz]");
         return std::nullopt;
       }
     }
     auto n = static_cast<int>(e.args.size());
-    if (first->shape.scalar()) return Typed{first->unit, Shape::vector(n)};
+    if (first->shape.scalar()) return Typed::vector(std::move(parts));
     return Typed{first->unit, Shape{n, first->shape.rows, true}};
   }
 
@@ -391,15 +459,19 @@ class UnitChecker {
     }
     const std::string& f = e.function;
     auto need_same = [&]() -> bool {
-      if (args[0].unit == args[1].unit) return true;
-      diags_.error("unit-mismatch", e.range,
-                   "the arguments of '" + f + "' must share a unit: '" + show(args[0].unit) + "' and '" +
-                       show(args[1].unit) + "'");
+      if (same_units(args[0], args[1])) return true;
+      diags_->error("unit-mismatch", e.range,
+                    "the arguments of '" + f + "' must share a unit: '" + show(args[0]) + "' and '" +
+                        show(args[1]) + "'");
       return false;
     };
     if (f == "abs") return args[0];
     if (f == "sign") return Typed{{}, args[0].shape};
-    if (f == "sqrt") return Typed{{args[0].unit.c.pow({1, 2}), args[0].unit.k * Rational{1, 2}}, args[0].shape};
+    if (f == "sqrt") {
+      auto half = [](const Monomial& x) { return Monomial{x.c.pow({1, 2}), x.k * Rational{1, 2}}; };
+      if (args[0].mixed()) return each(args[0], half);
+      return Typed{half(args[0].unit), args[0].shape};
+    }
     if (f == "min" || f == "max") {
       if (!need_same()) return std::nullopt;
       return args[0];
@@ -410,16 +482,40 @@ class UnitChecker {
     }
     if (f == "dot") {
       if (!(args[0].shape == args[1].shape) || args[0].shape.matrix) {
-        diags_.error("shape-mismatch", e.range, "dot() takes two vectors of equal length");
+        diags_->error("shape-mismatch", e.range, "dot() takes two vectors of equal length");
         return std::nullopt;
       }
-      return Typed{{args[0].unit.c * args[1].unit.c, args[0].unit.k + args[1].unit.k}, {}};
+      // Each product a[k]*b[k] is a term of one sum: they must share a unit.
+      auto product = [&](int k) {
+        return Monomial{args[0].at(k).c * args[1].at(k).c, args[0].at(k).k + args[1].at(k).k};
+      };
+      for (int k = 1; k < args[0].shape.rows; ++k) {
+        if (product(k) == product(0)) continue;
+        diags_->error("unit-mismatch", e.range,
+                      "the terms of dot() must share a unit, but a[" + std::to_string(k) + "]*b[" +
+                          std::to_string(k) + "] is '" + show(product(k)) + "' and a[0]*b[0] is '" +
+                          show(product(0)) + "'")
+            .note("dot(a, b) adds the products a[k]*b[k] of all components");
+        return std::nullopt;
+      }
+      return Typed{product(0), {}};
     }
-    if (f == "norm" || f == "sum") return Typed{args[0].unit, {}};
+    if (f == "norm" || f == "sum") {
+      if (args[0].mixed()) {
+        diags_->error("unit-mismatch", e.range,
+                      "'" + f + "' of a vector whose components have different units (" + show(args[0]) +
+                          ") has no unit")
+            .note(f == "norm" ? "norm() adds the squares of all components; take it over components of one unit, "
+                                "e.g. norm([v[0], v[1], v[2]])"
+                              : "sum() adds all components; add components of one unit, e.g. v[0] + v[1] + v[2]");
+        return std::nullopt;
+      }
+      return Typed{args[0].unit, {}};
+    }
     // Transcendental functions take dimensionless arguments (radians are).
-    if (!(args[0].unit == Monomial{})) {
-      diags_.error("unit-mismatch", e.args[0].range,
-                   "the argument of '" + f + "' must be dimensionless, not '" + show(args[0].unit) + "'");
+    if (!(args[0].unit == Monomial{}) || args[0].mixed()) {
+      diags_->error("unit-mismatch", e.args[0].range,
+                    "the argument of '" + f + "' must be dimensionless, not '" + show(args[0]) + "'");
       return std::nullopt;
     }
     return Typed{{}, args[0].shape};
@@ -430,12 +526,44 @@ class UnitChecker {
     std::string x = "unit of the port variable";
     return m.c.str() + "*(" + x + ")" + (m.k == Rational{1, 1} ? "" : "^" + std::to_string(m.k.num));
   }
+  // A mixed vector shows its units per component: [N, N, J].
+  static std::string show(const Typed& t) {
+    if (!t.mixed()) return show(t.unit);
+    std::string out = "[";
+    for (const Monomial& m : t.parts) out += (out.size() > 1 ? ", " : "") + show(m);
+    return out + "]";
+  }
+  // Equal units, component by component where a vector mixes them (a
+  // scalar then matches only if every component has its unit).
+  static bool same_units(const Typed& a, const Typed& b) {
+    if (!a.mixed() && !b.mixed()) return a.unit == b.unit;
+    if (!a.shape.scalar() && !b.shape.scalar() && !(a.shape == b.shape)) return false;
+    for (int k = 0; k < std::max(a.shape.rows, b.shape.rows); ++k)
+      if (!(a.at(k) == b.at(k))) return false;
+    return true;
+  }
+  // A mixed vector with `f` applied to the unit of each component.
+  template <class F>
+  static Typed each(const Typed& t, F f) {
+    std::vector<Monomial> parts;
+    for (const Monomial& m : t.parts) parts.push_back(f(m));
+    return Typed::vector(std::move(parts));
+  }
+  // Types `e` with diagnostics going to a scratch engine (a trial typing,
+  // whose errors a later typing reports if they matter).
+  std::optional<Typed> type_quietly(const Expr& e, int self) {
+    DiagnosticEngine scratch(diags_->sources());
+    DiagnosticEngine* saved = std::exchange(diags_, &scratch);
+    auto t = type(e, self);
+    diags_ = saved;
+    return t;
+  }
 
   // --- element constraints -------------------------------------------------------
   bool check_shape(const ir::Element& e, const Typed& t, const char* what) {
     Shape want = dim_shape(e.dim);
     if (t.shape == want) return true;
-    diags_.error("shape-mismatch", e.law->range,
+    diags_->error("shape-mismatch", e.law->range,
                  std::string(what) + " of '" + e.name + "' is " + t.shape.str() + ", but its port has dimension " +
                      std::to_string(e.dim))
         .note(e.name_range, "'" + e.name + "' declared here");
@@ -465,7 +593,7 @@ class UnitChecker {
     // An element that fixes its units itself is wrong, if at all, as a whole:
     // its law (if any) was not typed.
     const bool at_law = e.law_range.valid() && !any_pinned(e);
-    auto d = diags_.error("unit-mismatch", at_law ? e.law_range : e.name_range,
+    auto d = diags_->error("unit-mismatch", at_law ? e.law_range : e.name_range,
                           "'" + e.name + "' needs effort unit '" + effort.str() + "' on " +
                               bond_ref(bond, k, component) + " (" + why + "), but it is '" + unit_str(bond, k) + "'");
     if (origin >= 0 && origin != element)
@@ -479,7 +607,7 @@ class UnitChecker {
     for (int k = 1; k < dim(bond); ++k) {
       if (solver_.relate(var(bond, k), var(bond, 0), Unit{}, 1, element)) continue;
       const ir::Element& e = el(element);
-      auto d = diags_.error("unit-mismatch", e.law_range.valid() ? e.law_range : e.name_range,
+      auto d = diags_->error("unit-mismatch", e.law_range.valid() ? e.law_range : e.name_range,
                             who + " needs one effort unit on all components of bond '" + bond_at(bond).name +
                                 "', but component " + std::to_string(k) + " is '" + unit_str(bond, k) +
                                 "' and component 0 is '" + unit_str(bond, 0) + "'");
@@ -509,7 +637,7 @@ class UnitChecker {
       int bond = e.bonds[p];
       std::string port = ir::is_two_port(e.kind) ? "port p" + std::to_string(p + 1) : "its port";
       if (static_cast<int>(units.size()) != dim(bond)) {
-        diags_.error("dimension-mismatch", bond_at(bond).range,
+        diags_->error("dimension-mismatch", bond_at(bond).range,
                      "'" + e.name + "' fixes " + std::to_string(units.size()) + " effort units on " + port +
                          ", but this bond has dimension " + std::to_string(dim(bond)))
             .note(e.name_range, "'" + e.name + "' declared here");
@@ -533,13 +661,13 @@ class UnitChecker {
         auto t = type(*e.law, index);
         if (!t) return;
         if (!t->shape.scalar()) {
-          diags_.error("shape-mismatch", e.law->range, "the energy H of '" + e.name + "' must be a scalar, not " +
+          diags_->error("shape-mismatch", e.law->range, "the energy H of '" + e.name + "' must be a scalar, not " +
                                                             t->shape.str())
               .note("for a vector state x write, e.g., 0.5*k*dot(x, x)");
           return;
         }
         if (!(t->unit.c == Unit::joule())) {
-          diags_.error("unit-mismatch", e.law->range,
+          diags_->error("unit-mismatch", e.law->range,
                        "the energy H of '" + e.name + "' has unit '" + t->unit.c.str() + "', not 'J'")
               .note(e.state->range, "its state '" + e.state->name + "' has unit '" + e.state->unit.str() + "'");
           return;
@@ -558,16 +686,26 @@ class UnitChecker {
         if (e.law->kind == Expr::Kind::kNumber && e.law->number == 0.0) return;
         auto t = type(*e.law, index);
         if (!t || !check_shape(e, *t, "the source")) return;
-        Unit effort = e.kind == ElementKind::kSe ? t->unit.c : Unit::watt() / t->unit.c;
+        // A list law (a wrench [fx, fy, fz, mx, my, mz]) fixes the bond per component.
+        std::vector<Unit> effort;
+        for (int k = 0; k < std::max(t->shape.rows, 1); ++k)
+          effort.push_back(e.kind == ElementKind::kSe ? t->at(k).c : Unit::watt() / t->at(k).c);
         fix(index, bond, effort, e.kind == ElementKind::kSe ? "its effort law" : "W divided by its flow law");
         return;
       }
       case ElementKind::kR:
-        // A vector law has one unit for all entries, so its components do.
-        if (e.law && bond >= 0 &&
-            tie(index, bond, "resistor '" + e.name + "'",
+        if (!e.law || bond < 0) return;
+        // A law whose components have different units (a Cartesian damper
+        // [bt*f[0], bt*f[1], bt*f[2], br*f[3], br*f[4], br*f[5]]) relates the
+        // bond component by component. Any other has one unit for all
+        // entries, so the components of its multibond share it.
+        if (mixed_law(index)) {
+          resistors_.push_back({index, true});
+          return;
+        }
+        if (tie(index, bond, "resistor '" + e.name + "'",
                 "the entries of a vector or matrix share one unit, so the components of a resistor's multibond do"))
-          resistors_.push_back(index);
+          resistors_.push_back({index, false});
         return;
       case ElementKind::kTF:
       case ElementKind::kGY:
@@ -577,7 +715,7 @@ class UnitChecker {
         auto t = type(*e.law, index);
         if (!t) return;
         if (t->shape.scalar() == false && !t->shape.matrix) {
-          diags_.error("shape-mismatch", e.law->range, "the modulus of '" + e.name + "' is " + t->shape.str() +
+          diags_->error("shape-mismatch", e.law->range, "the modulus of '" + e.name + "' is " + t->shape.str() +
                                                            "; it must be a scalar or a matrix");
           return;
         }
@@ -595,7 +733,7 @@ class UnitChecker {
             if (solver_.relate(var(a, c), var(b, c), Unit{}, 1, index) || reported) continue;
             reported = true;
             const bool component = mixed(a) || mixed(b);
-            auto d = diags_.error("unit-mismatch", bond_at(a).range,
+            auto d = diags_->error("unit-mismatch", bond_at(a).range,
                                   "bonds on junction '" + e.name + "' carry different units" +
                                       (component ? " in component " + std::to_string(c) : std::string()) + ": '" +
                                       solver_.value(var(a, c)).value_or(Unit{}).str() + "' and '" +
@@ -634,7 +772,7 @@ class UnitChecker {
     for (int k = 0; k < n; ++k) {
       if (solver_.relate(var(p1, k), var(p2, k), c, s, index)) continue;
       const bool component = mixed(p1) || mixed(p2);
-      diags_.error("unit-mismatch", e.law->range,
+      diags_->error("unit-mismatch", e.law->range,
                    "the modulus of '" + e.name + "' (unit '" + t.unit.c.str() + "') contradicts the units of " +
                        (component ? "component " + std::to_string(k) + " of " : std::string()) +
                        "the bonds on its two ports")
@@ -663,22 +801,27 @@ class UnitChecker {
   // pass suffices: a law that fixes a bond's units fixes them for every
   // resistor on the same junction class before that one is reached. The
   // components of a resistor's bond are tied (constrain()), so component 0
-  // stands for all of them.
+  // stands for all of them, unless the law is component-wise
+  // (solve_componentwise()).
   void solve_resistors() {
-    for (int index : resistors_) {
+    for (auto [index, componentwise] : resistors_) {
+      if (componentwise) {
+        solve_componentwise(index);
+        continue;
+      }
       const ir::Element& e = el(index);
       const int bond = e.bonds[0];
       const bool effort_law = e.law_kind == ir::LawKind::kEffort;
       std::optional<Unit> known = solver_.value(var(bond, 0));
-      if (known) port_unit_ = effort_law ? Unit::watt() / *known : *known;
+      if (known) port_units_ = {effort_law ? Unit::watt() / *known : *known};
       auto t = type(*e.law, index);
-      port_unit_.reset();
+      port_units_.clear();
       if (!t || !check_shape(e, *t, "the law")) continue;
       if (known) {
         Unit input = effort_law ? Unit::watt() / *known : *known;
         Unit output = effort_law ? *known : Unit::watt() / *known;
         if (t->unit.c == output) continue;
-        auto d = diags_.error("unit-mismatch", e.law->range,
+        auto d = diags_->error("unit-mismatch", e.law->range,
                               "the law of resistor '" + e.name + "' gives '" + t->unit.c.str() + "' for " +
                                   (effort_law ? "its effort" : "its flow") + ", but the bond carries '" +
                                   output.str() + "'");
@@ -690,18 +833,110 @@ class UnitChecker {
       }
       Rational k1 = t->unit.k + Rational{1, 1};
       if (k1.is_zero()) continue;  // e = c/f: the law fixes no unit
-      Unit rhs = effort_law ? t->unit.c * Unit::watt().pow(t->unit.k) : Unit::watt() / t->unit.c;
-      solver_.set(var(bond, 0), rhs.pow(Rational{1, 1} / k1), index);
+      solver_.set(var(bond, 0), law_solution(t->unit, effort_law), index);
+    }
+  }
+
+  // The effort unit a law of unit c X^k fixes (k != -1), X its input unit:
+  // E^(k+1) = c W^k for e = phi(f), E^(k+1) = W/c for f = psi(e).
+  static Unit law_solution(const Monomial& m, bool effort_law) {
+    Unit rhs = effort_law ? m.c * Unit::watt().pow(m.k) : Unit::watt() / m.c;
+    return rhs.pow(Rational{1, 1} / (m.k + Rational{1, 1}));
+  }
+
+  // The effort units of all components of `bond`, or none while one is unknown.
+  std::vector<Unit> known_units(int bond) {
+    std::vector<Unit> units;
+    for (int k = 0; k < dim(bond); ++k) {
+      auto u = solver_.value(var(bond, k));
+      if (!u) return {};
+      units.push_back(*u);
+    }
+    return units;
+  }
+  // The units of a resistor's port variable (its input) from its bond's.
+  static std::vector<Unit> inputs(std::vector<Unit> effort, bool effort_law) {
+    if (effort_law)
+      for (Unit& u : effort) u = Unit::watt() / u;
+    return effort;
+  }
+
+  // Whether a resistor law gives its components different units: typed
+  // with the unknown port unit X (so e = b * f is uniform even on a mixed
+  // bond), or, where that fails (f inside tanh), with the bond's units if
+  // they are known. A trial: errors are reported when the law is solved.
+  bool mixed_law(int index) {
+    const ir::Element& e = el(index);
+    auto t = type_quietly(*e.law, index);
+    if (!t) {
+      std::vector<Unit> known = known_units(e.bonds[0]);
+      if (known.empty()) return false;
+      port_units_ = inputs(std::move(known), e.law_kind == ir::LawKind::kEffort);
+      t = type_quietly(*e.law, index);
+      port_units_.clear();
+    }
+    return t && t->mixed();
+  }
+
+  // A component-wise resistor law. Components that nothing else fixed are
+  // fixed by the law typed with the unknown X, component k's unit being
+  // that of component k's port variable (as for a uniform law). Then, with
+  // every component known, the law is typed with the bond's units and must
+  // map each component's input unit to its output unit (this also catches
+  // a component k that reads another component of the port variable).
+  void solve_componentwise(int index) {
+    const ir::Element& e = el(index);
+    const int bond = e.bonds[0];
+    const bool effort_law = e.law_kind == ir::LawKind::kEffort;
+    if (known_units(bond).empty()) {
+      auto t = type_quietly(*e.law, index);
+      if (t && t->shape == dim_shape(e.dim))
+        for (int k = 0; k < dim(bond); ++k) {
+          const Monomial& m = t->at(k);
+          if (solver_.value(var(bond, k)) || (m.k + Rational{1, 1}).is_zero()) continue;
+          solver_.set(var(bond, k), law_solution(m, effort_law), index);
+        }
+    }
+    std::vector<Unit> known = known_units(bond);
+    if (known.empty()) {  // a component the law fixes no unit for (e = c/f): report errors only
+      if (auto t = type(*e.law, index)) check_shape(e, *t, "the law");
+      return;
+    }
+    port_units_ = inputs(known, effort_law);
+    auto t = type(*e.law, index);
+    port_units_.clear();
+    if (!t || !check_shape(e, *t, "the law")) return;
+    for (int k = 0; k < dim(bond); ++k) {
+      const Unit& output = effort_law ? known[static_cast<std::size_t>(k)] : Unit::watt() / known[static_cast<std::size_t>(k)];
+      if (t->at(k).c == output && t->at(k).k.is_zero()) continue;
+      const Unit input = Unit::watt() / output;
+      const std::string what = effort_law ? "effort" : "flow";
+      auto d = diags_->error("unit-mismatch", e.law->range,
+                             "the law of resistor '" + e.name + "' gives '" + show(t->at(k)) + "' for component " +
+                                 std::to_string(k) + " of its " + what + ", but " + bond_ref(bond, k, true) +
+                                 " carries '" + output.str() + "'");
+      int origin = solver_.origin(var(bond, k));
+      if (origin >= 0 && origin != index)
+        d.note(el(origin).name_range, "'" + el(origin).name + "' fixes the units of " + bond_ref(bond, k, true));
+      d.note("a resistor law must map the bond's " + std::string(effort_law ? "flow" : "effort") + " unit to its " +
+             what + " unit component by component: here '" + input.str() +
+             "' to '" + output.str() + "'");
+      return;
     }
   }
 
   ir::Graph& g_;
-  DiagnosticEngine& diags_;
+  DiagnosticEngine* diags_;             // swapped for a scratch engine while typing quietly
   std::vector<int> offset_;              // first variable of each bond, then the number of variables
   UnitSolver solver_;
-  std::vector<int> resistors_;           // R elements, in declaration order
+  struct Resistor {
+    int element;
+    bool componentwise;  // its law gives its components different units
+  };
+  std::vector<Resistor> resistors_;      // R elements, in declaration order
   std::vector<int> matrix_moduli_;       // two-ports with a matrix modulus, in declaration order
-  std::optional<Unit> port_unit_;        // set while typing a law on a known bond
+  std::vector<Unit> port_units_;         // the port variable's units while typing a law on a known bond:
+                                         // one for all components, or one per component
 };
 
 }  // namespace

@@ -6,18 +6,25 @@
 /// component: a multibond may mix units (a twist is m/s, m/s, m/s, rad/s,
 /// rad/s, rad/s; a wrench N, N, N, N*m, N*m, N*m). The elements constrain
 /// them: a C element with state q fixes E = J/[q]; an I element with state p
-/// fixes E = [p]/s; sources fix E or F by their law's unit; storage and
-/// sources fix all components of their multibond alike; junctions equate
+/// fixes E = [p]/s; sources fix E or F by their law's unit; storage fixes
+/// all components of its multibond alike, a source per component (a list
+/// law may mix units: a wrench [fx, fy, fz, mx, my, mz]); junctions equate
 /// the units of their bonds component by component; a TF with modulus r
 /// relates E1 = [r] E2 and a GY relates E1 E2 = [r] W, component by
 /// component for a scalar r; a matrix r has one unit for all entries and
 /// makes every component of p1 depend on every component of p2, so each
 /// port then carries one unit (the two ports may differ in dimension). A
-/// resistor law e = phi(f) must map the bond's flow unit to its effort unit,
-/// and gives all components of its multibond one unit; where nothing else
+/// resistor law e = phi(f) must map the bond's flow unit to its effort unit;
+/// a law whose components have different units (typed with the port unit
+/// unknown: [bt*f[0], ..., br*f[5]]) does so per component, f[k] having
+/// component k's unit, any other gives all components of its multibond one
+/// unit; where nothing else
 /// fixes the bond's units, the law itself does (e = r f with r in Ohm gives
 /// E^2 = Ohm W, so E = V). Energies must be in joules and scalar; laws must
-/// have the shape of their multibond.
+/// have the shape of their multibond. Expressions are typed per component
+/// for vectors only (uniform vectors keep one unit): + and - compare
+/// component-wise, a scalar scales each component, dot() needs one unit for
+/// all products, norm/sum of a mixed vector are errors; a matrix has one unit.
 ///
 /// An element that fixes its port units itself (`Element::port_effort_units`
 /// non-empty for a port: robot joints and frames, kernel-backed elements)

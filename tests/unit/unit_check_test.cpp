@@ -454,3 +454,269 @@ TEST(UnitCheckComponents, CausalityReportsListMixedUnits) {
 
 }  // namespace
 }  // namespace bondc
+
+// Component-wise expression typing: a list of scalars may mix units (a
+// wrench, a twist), so sources and resistors can be written on frame ports.
+namespace bondc {
+namespace {
+
+Unit un(const char* s) { return lookup_unit_symbol(s)->unit; }
+const Unit kNewton = un("N");
+const Unit kTorque = un("N") * un("m");
+const std::vector<Unit> kWrenchUnits{kNewton, kNewton, kNewton, kTorque, kTorque, kTorque};
+
+const ir::Bond& bond_to(const ir::Graph& g, const std::string& element) {
+  int e = testing::element(g, element);
+  EXPECT_GE(e, 0) << element;
+  return g.bonds[static_cast<std::size_t>(g.elements[static_cast<std::size_t>(e)].bonds.at(0))];
+}
+
+std::string first_message(const Compilation& c) {
+  return c.diags.diagnostics().empty() ? std::string() : c.diags.diagnostics()[0].message;
+}
+
+TEST(UnitCheckExpressions, MixedListSourceFixesItsBondPerComponent) {
+  auto c = testing::compile(R"(model M {
+    input fx: N; input fy: N; input fz: N; input mx: N*m; input my: N*m; input mz: N*m;
+    Se w[6] { e = [fx, fy, fz, mx, my, mz]; }
+    Sf wall[6] { f = 0; }
+    0 n[6];
+    bond w -> n; bond n -> wall;
+  })", Stage::kUnits);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  for (const ir::Bond& b : c->graph->bonds) {
+    EXPECT_EQ(b.effort_units, kWrenchUnits) << b.name;
+    EXPECT_FALSE(b.effort_unit) << b.name;
+  }
+}
+
+TEST(UnitCheckExpressions, MixedFlowListFixesEffortPerComponent) {
+  auto c = testing::compile(R"(model M {
+    input v: m/s; input w: 1/s;
+    Sf twist[2] { f = [v, w]; }
+    Se wall[2] { e = 0; }
+    1 j[2];
+    bond twist -> j; bond j -> wall;
+  })", Stage::kUnits);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(bond_to(*c->graph, "twist").effort_units, (std::vector<Unit>{kNewton, kTorque}));
+}
+
+TEST(UnitCheckExpressions, MixedSourceOnARobotFrameNamesTheComponent) {
+  auto c = testing::compile(R"(model M {
+    input fx: N; input my: N*m;
+    robot iiwa = urdf("models/robots/iiwa14.urdf");
+    Se push[6] { e = [fx, fx, fx, fx, my, my]; }
+    bond push -> iiwa.frame("iiwa_link_ee");
+  })", Stage::kUnits);
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << testing::rendered(*c);
+  EXPECT_EQ(first_message(*c), "'push' needs effort unit 'N' on component 3 of bond '" +
+                                   bond_to(*c->graph, "push").name + "' (its effort law), but it is '" +
+                                   kTorque.str() + "'");
+}
+
+TEST(UnitCheckExpressions, WrenchSourceOnARobotFrame) {
+  auto c = testing::compile(R"(model M {
+    input fx: N; input fy: N; input fz: N; input mx: N*m; input my: N*m; input mz: N*m;
+    robot iiwa = urdf("models/robots/iiwa14.urdf");
+    Se push[6] { e = [fx, fy, fz, mx, my, mz]; }
+    bond push -> iiwa.frame("iiwa_link_ee");
+  })", Stage::kUnits);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(bond_to(*c->graph, "push").effort_units, kWrenchUnits);
+}
+
+constexpr const char* kFrameDamper = R"(model M {
+  param bt: N*s/m = 20; param br: N*m*s = 2;
+  robot iiwa = urdf("models/robots/iiwa14.urdf") { damping = 0; }
+  R ee[6] { e = [bt * f[0], bt * f[1], bt * f[2], br * f[3], br * f[4], br * f[5]]; }
+  bond iiwa.frame("iiwa_link_ee") -> ee;
+})";
+
+TEST(UnitCheckExpressions, CartesianDamperOnARobotFrame) {
+  // f[k] has the unit of component k of the twist: bt*f[0] is N, br*f[3] N*m.
+  auto c = testing::compile(kFrameDamper, Stage::kUnits);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(bond_to(*c->graph, "ee").effort_units, kWrenchUnits);
+}
+
+TEST(UnitCheckExpressions, CartesianDamperConflictNamesTheComponent) {
+  std::string text = kFrameDamper;
+  text.replace(text.find("br * f[3]"), 9, "bt * f[3]");
+  auto c = testing::compile(text, Stage::kUnits);
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << testing::rendered(*c);
+  const Diagnostic& d = c->diags.diagnostics()[0];
+  const std::string b = bond_to(*c->graph, "ee").name;
+  EXPECT_EQ(d.message, "the law of resistor 'ee' gives '" + (un("N") / un("m")).str() +
+                           "' for component 3 of its effort, but component 3 of bond '" + b + "' carries '" +
+                           kTorque.str() + "'");
+  ASSERT_GE(d.notes.size(), 2u);
+  EXPECT_EQ(d.notes[0].message, "'iiwa.frame_iiwa_link_ee' fixes the units of component 3 of bond '" + b + "'");
+}
+
+TEST(UnitCheckExpressions, ComponentwiseResistorLawAloneFixesEachComponent) {
+  // Nothing else fixes the bond: E_k^2 = c_k W per component, as for a scalar law.
+  auto c = testing::compile(R"(model M {
+    param bt: N*s/m = 20; param br: N*m*s = 2;
+    R ee[6] { e = [bt * f[0], bt * f[1], bt * f[2], br * f[3], br * f[4], br * f[5]]; }
+    port p[6];
+    bond p -> ee;
+  })", Stage::kUnits);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(bond_to(*c->graph, "ee").effort_units, kWrenchUnits);
+}
+
+TEST(UnitCheckExpressions, ComponentwiseResistorReadingAnotherComponentIsChecked) {
+  // Component 0 reads f[1]: solved per component, then checked with the units found.
+  auto c = testing::compile(R"(model M {
+    param bt: N*s/m = 20; param br: N*m*s = 2;
+    R ee[2] { e = [bt * f[1], br * f[0]]; }
+    port p[2];
+    bond p -> ee;
+  })", Stage::kUnits);
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << testing::rendered(*c);
+  EXPECT_NE(first_message(*c).find("for component 0 of its effort"), std::string::npos) << first_message(*c);
+}
+
+TEST(UnitCheckExpressions, ComponentwiseFlowLaw) {
+  // f = psi(e) per component: a Cartesian admittance, N -> m/s and N*m -> 1/s.
+  auto c = check_patched(R"(model M {
+    param gt: m/(N*s) = 0.05; param gr: 1/(N*m*s) = 0.5;
+    Sf frame[2] { f = 0; }
+    R ad[2] { f = [gt * e[0], gr * e[1]]; }
+    1 v[2];
+    bond frame -> v; bond v -> ad;
+  })", [](ir::Graph& g) { pin(g, "frame", {{kNewton, kTorque}}); });
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(bond_to(*c->graph, "ad").effort_units, (std::vector<Unit>{kNewton, kTorque}));
+}
+
+TEST(UnitCheckExpressions, UniformResistorLawStillTiesItsComponents) {
+  // e = b f, and a list of b f[k]: one unit for all entries, as before.
+  for (const char* law : {"e = c * f;", "e = [c * f[0], c * f[1]];"}) {
+    auto c = check_patched(std::string(R"(model M {
+      param c: N*s/m = 1;
+      Sf frame[2] { f = 0; }
+      R d[2] { )") + law + R"( }
+      1 v[2];
+      bond frame -> v; bond b: v -> d;
+    })", [](ir::Graph& g) { pin(g, "frame", {{kNewton, kTorque}}); });
+    ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << law;
+    EXPECT_EQ(first_message(*c).rfind("resistor 'd' needs one effort unit on all components of bond 'b'", 0), 0u)
+        << first_message(*c);
+  }
+}
+
+// Sources whose law combines vectors: the result's units per component.
+std::unique_ptr<Compilation> source(const std::string& law, const std::string& extra = "") {
+  return testing::compile(R"(model M {
+    input fx: N; input mx: N*m; input v: m/s; input w: 1/s; param bt: N*s/m = 1; param l: m = 0.5;
+    )" + extra + R"(
+    Se s[2] { e = )" + law + R"(; }
+    Sf wall[2] { f = 0; }
+    0 n[2];
+    bond s -> n; bond n -> wall;
+  })", Stage::kUnits);
+}
+
+TEST(UnitCheckExpressions, VectorsAddComponentWise) {
+  auto ok = source("[fx, mx] + [fx, l * fx] - [fx, mx]");
+  ASSERT_TRUE(ok->ok()) << testing::rendered(*ok);
+  EXPECT_EQ(bond_to(*ok->graph, "s").effort_units, (std::vector<Unit>{kNewton, kTorque}));
+  auto bad = source("[fx, mx] + [fx, fx]");
+  ASSERT_EQ(codes(*bad), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*bad), "cannot add '" + kTorque.str() + "' and 'N' in component 1");
+  auto scalar = source("[fx, mx] - fx");
+  ASSERT_EQ(codes(*scalar), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*scalar), "cannot subtract '" + kTorque.str() + "' and 'N' in component 1");
+}
+
+TEST(UnitCheckExpressions, ScalarScalesEachComponent) {
+  auto c = source("bt * [v, w]");  // N, N/m
+  ASSERT_EQ(codes(*c), (V{}));
+  EXPECT_EQ(bond_to(*c->graph, "s").effort_units, (std::vector<Unit>{kNewton, un("N") / un("m")}));
+  auto d = source("[fx * l, mx] / l");
+  ASSERT_TRUE(d->ok()) << testing::rendered(*d);
+  EXPECT_EQ(bond_to(*d->graph, "s").effort_units, (std::vector<Unit>{kNewton, kNewton}));
+  EXPECT_EQ(*bond_to(*d->graph, "s").effort_unit, kNewton);  // uniform again
+}
+
+TEST(UnitCheckExpressions, IndexingAMixedVectorGivesTheComponentsUnit) {
+  auto c = source("[[fx, mx][1] / l, [fx, mx][0]]");
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  EXPECT_EQ(*bond_to(*c->graph, "s").effort_unit, kNewton);
+}
+
+TEST(UnitCheckExpressions, DotNeedsOneUnitForAllProducts) {
+  // A wrench times a twist is power in every component.
+  auto ok = source("[dot([fx, mx], [v, w]) / v, fx]");
+  ASSERT_TRUE(ok->ok()) << testing::rendered(*ok);
+  auto bad = source("[dot([fx, mx], [v, v]) / v, fx]");
+  ASSERT_EQ(codes(*bad), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*bad), "the terms of dot() must share a unit, but a[1]*b[1] is '" +
+                                     (kTorque * un("m") / un("s")).str() + "' and a[0]*b[0] is '" +
+                                     Unit::watt().str() + "'");
+}
+
+TEST(UnitCheckExpressions, NormAndSumOfAMixedVectorAreErrors) {
+  for (const char* f : {"norm", "sum"}) {
+    auto c = source(std::string("[") + f + "([fx, mx]), fx]");
+    ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << f;
+    EXPECT_EQ(first_message(*c), "'" + std::string(f) + "' of a vector whose components have different units ([N, " +
+                                     kTorque.str() + "]) has no unit");
+  }
+  auto uniform = source("[norm([fx, fx]), sum([fx, fx])]");
+  EXPECT_TRUE(uniform->ok()) << testing::rendered(*uniform);
+}
+
+TEST(UnitCheckExpressions, TranscendentalOfAMixedVectorIsAnError) {
+  auto c = source("fx * tanh([v / v, w])");
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*c), "the argument of 'tanh' must be dimensionless, not '[1, " + un("Hz").str() + "]'");
+}
+
+TEST(UnitCheckExpressions, MatricesHaveOneUnit) {
+  auto c = testing::compile(R"(model M {
+    param k: N/m = 1;
+    input F: N;
+    Se a[2] { e = [F, F]; }
+    Se b[2] { e = [F, F]; }
+    TF t { r = [[k, 0], [0, k]]; }
+    bond a -> t -> b;
+  })", Stage::kUnits);
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  const Diagnostic& d = c->diags.diagnostics()[0];
+  EXPECT_EQ(d.message, "the entries of a matrix must share a unit, but this row has [" + (kNewton / un("m")).str() +
+                           ", 1]");
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_NE(d.notes[0].message.find("write it as a list of scalars"), std::string::npos);
+  // Rows of different (uniform) units.
+  auto rows = testing::compile(R"(model M {
+    param k: N/m = 1; param c: N*s/m = 1;
+    input F: N;
+    Se a[2] { e = [F, F]; }
+    Se b[2] { e = [F, F]; }
+    TF t { r = [[k, k], [c, c]]; }
+    bond a -> t -> b;
+  })", Stage::kUnits);
+  ASSERT_EQ(codes(*rows), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*rows), "the entries of a matrix must share a unit: '" + (kNewton * un("s") / un("m")).str() +
+                                      "' after '" + (kNewton / un("m")).str() + "'");
+  // A matrix times a mixed vector would add unlike units in each entry.
+  auto product = source("[[bt, bt], [bt, bt]] * [v, w]");
+  ASSERT_EQ(codes(*product), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*product).rfind("cannot multiply a matrix by a vector whose components have different "
+                                          "units",
+                                          0),
+            0u);
+}
+
+TEST(UnitCheckExpressions, MinAndMaxCompareComponentWise) {
+  EXPECT_TRUE(source("max([fx, mx], [fx, l * fx])")->ok());
+  auto c = source("min([fx, mx], [fx, fx])");
+  ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  EXPECT_EQ(first_message(*c), "the arguments of 'min' must share a unit: '[N, " + kTorque.str() + "]' and 'N'");
+}
+
+}  // namespace
+}  // namespace bondc
