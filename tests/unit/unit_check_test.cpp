@@ -452,18 +452,8 @@ TEST(UnitCheckComponents, CausalityReportsListMixedUnits) {
   EXPECT_NE(s.find(R"("flow_units":["m/s","m/s","m/s","1/s","1/s","1/s"])"), std::string::npos) << json.str();
 }
 
-}  // namespace
-}  // namespace bondc
-
 // Component-wise expression typing: a list of scalars may mix units (a
 // wrench, a twist), so sources and resistors can be written on frame ports.
-namespace bondc {
-namespace {
-
-Unit un(const char* s) { return lookup_unit_symbol(s)->unit; }
-const Unit kNewton = un("N");
-const Unit kTorque = un("N") * un("m");
-const std::vector<Unit> kWrenchUnits{kNewton, kNewton, kNewton, kTorque, kTorque, kTorque};
 
 const ir::Bond& bond_to(const ir::Graph& g, const std::string& element) {
   int e = testing::element(g, element);
@@ -485,7 +475,7 @@ TEST(UnitCheckExpressions, MixedListSourceFixesItsBondPerComponent) {
   })", Stage::kUnits);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
   for (const ir::Bond& b : c->graph->bonds) {
-    EXPECT_EQ(b.effort_units, kWrenchUnits) << b.name;
+    EXPECT_EQ(b.effort_units, kWrench) << b.name;
     EXPECT_FALSE(b.effort_unit) << b.name;
   }
 }
@@ -499,7 +489,7 @@ TEST(UnitCheckExpressions, MixedFlowListFixesEffortPerComponent) {
     bond twist -> j; bond j -> wall;
   })", Stage::kUnits);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
-  EXPECT_EQ(bond_to(*c->graph, "twist").effort_units, (std::vector<Unit>{kNewton, kTorque}));
+  EXPECT_EQ(bond_to(*c->graph, "twist").effort_units, (std::vector<Unit>{kN, kNm}));
 }
 
 TEST(UnitCheckExpressions, MixedSourceOnARobotFrameNamesTheComponent) {
@@ -512,7 +502,7 @@ TEST(UnitCheckExpressions, MixedSourceOnARobotFrameNamesTheComponent) {
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << testing::rendered(*c);
   EXPECT_EQ(first_message(*c), "'push' needs effort unit 'N' on component 3 of bond '" +
                                    bond_to(*c->graph, "push").name + "' (its effort law), but it is '" +
-                                   kTorque.str() + "'");
+                                   kNm.str() + "'");
 }
 
 TEST(UnitCheckExpressions, WrenchSourceOnARobotFrame) {
@@ -523,7 +513,7 @@ TEST(UnitCheckExpressions, WrenchSourceOnARobotFrame) {
     bond push -> iiwa.frame("iiwa_link_ee");
   })", Stage::kUnits);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
-  EXPECT_EQ(bond_to(*c->graph, "push").effort_units, kWrenchUnits);
+  EXPECT_EQ(bond_to(*c->graph, "push").effort_units, kWrench);
 }
 
 constexpr const char* kFrameDamper = R"(model M {
@@ -537,7 +527,7 @@ TEST(UnitCheckExpressions, CartesianDamperOnARobotFrame) {
   // f[k] has the unit of component k of the twist: bt*f[0] is N, br*f[3] N*m.
   auto c = testing::compile(kFrameDamper, Stage::kUnits);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
-  EXPECT_EQ(bond_to(*c->graph, "ee").effort_units, kWrenchUnits);
+  EXPECT_EQ(bond_to(*c->graph, "ee").effort_units, kWrench);
 }
 
 TEST(UnitCheckExpressions, CartesianDamperConflictNamesTheComponent) {
@@ -547,9 +537,9 @@ TEST(UnitCheckExpressions, CartesianDamperConflictNamesTheComponent) {
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << testing::rendered(*c);
   const Diagnostic& d = c->diags.diagnostics()[0];
   const std::string b = bond_to(*c->graph, "ee").name;
-  EXPECT_EQ(d.message, "the law of resistor 'ee' gives '" + (un("N") / un("m")).str() +
+  EXPECT_EQ(d.message, "the law of resistor 'ee' gives '" + (unit("N") / unit("m")).str() +
                            "' for component 3 of its effort, but component 3 of bond '" + b + "' carries '" +
-                           kTorque.str() + "'");
+                           kNm.str() + "'");
   ASSERT_GE(d.notes.size(), 2u);
   EXPECT_EQ(d.notes[0].message, "'iiwa.frame_iiwa_link_ee' fixes the units of component 3 of bond '" + b + "'");
 }
@@ -563,7 +553,7 @@ TEST(UnitCheckExpressions, ComponentwiseResistorLawAloneFixesEachComponent) {
     bond p -> ee;
   })", Stage::kUnits);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
-  EXPECT_EQ(bond_to(*c->graph, "ee").effort_units, kWrenchUnits);
+  EXPECT_EQ(bond_to(*c->graph, "ee").effort_units, kWrench);
 }
 
 TEST(UnitCheckExpressions, ComponentwiseResistorReadingAnotherComponentIsChecked) {
@@ -586,9 +576,9 @@ TEST(UnitCheckExpressions, ComponentwiseFlowLaw) {
     R ad[2] { f = [gt * e[0], gr * e[1]]; }
     1 v[2];
     bond frame -> v; bond v -> ad;
-  })", [](ir::Graph& g) { pin(g, "frame", {{kNewton, kTorque}}); });
+  })", [](ir::Graph& g) { pin(g, "frame", {{kN, kNm}}); });
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
-  EXPECT_EQ(bond_to(*c->graph, "ad").effort_units, (std::vector<Unit>{kNewton, kTorque}));
+  EXPECT_EQ(bond_to(*c->graph, "ad").effort_units, (std::vector<Unit>{kN, kNm}));
 }
 
 TEST(UnitCheckExpressions, UniformResistorLawStillTiesItsComponents) {
@@ -600,7 +590,7 @@ TEST(UnitCheckExpressions, UniformResistorLawStillTiesItsComponents) {
       R d[2] { )") + law + R"( }
       1 v[2];
       bond frame -> v; bond b: v -> d;
-    })", [](ir::Graph& g) { pin(g, "frame", {{kNewton, kTorque}}); });
+    })", [](ir::Graph& g) { pin(g, "frame", {{kN, kNm}}); });
     ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << law;
     EXPECT_EQ(first_message(*c).rfind("resistor 'd' needs one effort unit on all components of bond 'b'", 0), 0u)
         << first_message(*c);
@@ -622,29 +612,29 @@ std::unique_ptr<Compilation> source(const std::string& law, const std::string& e
 TEST(UnitCheckExpressions, VectorsAddComponentWise) {
   auto ok = source("[fx, mx] + [fx, l * fx] - [fx, mx]");
   ASSERT_TRUE(ok->ok()) << testing::rendered(*ok);
-  EXPECT_EQ(bond_to(*ok->graph, "s").effort_units, (std::vector<Unit>{kNewton, kTorque}));
+  EXPECT_EQ(bond_to(*ok->graph, "s").effort_units, (std::vector<Unit>{kN, kNm}));
   auto bad = source("[fx, mx] + [fx, fx]");
   ASSERT_EQ(codes(*bad), (V{"unit-mismatch"}));
-  EXPECT_EQ(first_message(*bad), "cannot add '" + kTorque.str() + "' and 'N' in component 1");
+  EXPECT_EQ(first_message(*bad), "cannot add '" + kNm.str() + "' and 'N' in component 1");
   auto scalar = source("[fx, mx] - fx");
   ASSERT_EQ(codes(*scalar), (V{"unit-mismatch"}));
-  EXPECT_EQ(first_message(*scalar), "cannot subtract '" + kTorque.str() + "' and 'N' in component 1");
+  EXPECT_EQ(first_message(*scalar), "cannot subtract '" + kNm.str() + "' and 'N' in component 1");
 }
 
 TEST(UnitCheckExpressions, ScalarScalesEachComponent) {
   auto c = source("bt * [v, w]");  // N, N/m
   ASSERT_EQ(codes(*c), (V{}));
-  EXPECT_EQ(bond_to(*c->graph, "s").effort_units, (std::vector<Unit>{kNewton, un("N") / un("m")}));
+  EXPECT_EQ(bond_to(*c->graph, "s").effort_units, (std::vector<Unit>{kN, unit("N") / unit("m")}));
   auto d = source("[fx * l, mx] / l");
   ASSERT_TRUE(d->ok()) << testing::rendered(*d);
-  EXPECT_EQ(bond_to(*d->graph, "s").effort_units, (std::vector<Unit>{kNewton, kNewton}));
-  EXPECT_EQ(*bond_to(*d->graph, "s").effort_unit, kNewton);  // uniform again
+  EXPECT_EQ(bond_to(*d->graph, "s").effort_units, (std::vector<Unit>{kN, kN}));
+  EXPECT_EQ(*bond_to(*d->graph, "s").effort_unit, kN);  // uniform again
 }
 
 TEST(UnitCheckExpressions, IndexingAMixedVectorGivesTheComponentsUnit) {
   auto c = source("[[fx, mx][1] / l, [fx, mx][0]]");
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
-  EXPECT_EQ(*bond_to(*c->graph, "s").effort_unit, kNewton);
+  EXPECT_EQ(*bond_to(*c->graph, "s").effort_unit, kN);
 }
 
 TEST(UnitCheckExpressions, DotNeedsOneUnitForAllProducts) {
@@ -654,7 +644,7 @@ TEST(UnitCheckExpressions, DotNeedsOneUnitForAllProducts) {
   auto bad = source("[dot([fx, mx], [v, v]) / v, fx]");
   ASSERT_EQ(codes(*bad), (V{"unit-mismatch"}));
   EXPECT_EQ(first_message(*bad), "the terms of dot() must share a unit, but a[1]*b[1] is '" +
-                                     (kTorque * un("m") / un("s")).str() + "' and a[0]*b[0] is '" +
+                                     (kNm * unit("m") / unit("s")).str() + "' and a[0]*b[0] is '" +
                                      Unit::watt().str() + "'");
 }
 
@@ -663,7 +653,7 @@ TEST(UnitCheckExpressions, NormAndSumOfAMixedVectorAreErrors) {
     auto c = source(std::string("[") + f + "([fx, mx]), fx]");
     ASSERT_EQ(codes(*c), (V{"unit-mismatch"})) << f;
     EXPECT_EQ(first_message(*c), "'" + std::string(f) + "' of a vector whose components have different units ([N, " +
-                                     kTorque.str() + "]) has no unit");
+                                     kNm.str() + "]) has no unit");
   }
   auto uniform = source("[norm([fx, fx]), sum([fx, fx])]");
   EXPECT_TRUE(uniform->ok()) << testing::rendered(*uniform);
@@ -672,7 +662,7 @@ TEST(UnitCheckExpressions, NormAndSumOfAMixedVectorAreErrors) {
 TEST(UnitCheckExpressions, TranscendentalOfAMixedVectorIsAnError) {
   auto c = source("fx * tanh([v / v, w])");
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
-  EXPECT_EQ(first_message(*c), "the argument of 'tanh' must be dimensionless, not '[1, " + un("Hz").str() + "]'");
+  EXPECT_EQ(first_message(*c), "the argument of 'tanh' must be dimensionless, not '[1, " + unit("Hz").str() + "]'");
 }
 
 TEST(UnitCheckExpressions, MatricesHaveOneUnit) {
@@ -686,7 +676,7 @@ TEST(UnitCheckExpressions, MatricesHaveOneUnit) {
   })", Stage::kUnits);
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
   const Diagnostic& d = c->diags.diagnostics()[0];
-  EXPECT_EQ(d.message, "the entries of a matrix must share a unit, but this row has [" + (kNewton / un("m")).str() +
+  EXPECT_EQ(d.message, "the entries of a matrix must share a unit, but this row has [" + (kN / unit("m")).str() +
                            ", 1]");
   ASSERT_EQ(d.notes.size(), 1u);
   EXPECT_NE(d.notes[0].message.find("write it as a list of scalars"), std::string::npos);
@@ -700,8 +690,8 @@ TEST(UnitCheckExpressions, MatricesHaveOneUnit) {
     bond a -> t -> b;
   })", Stage::kUnits);
   ASSERT_EQ(codes(*rows), (V{"unit-mismatch"}));
-  EXPECT_EQ(first_message(*rows), "the entries of a matrix must share a unit: '" + (kNewton * un("s") / un("m")).str() +
-                                      "' after '" + (kNewton / un("m")).str() + "'");
+  EXPECT_EQ(first_message(*rows), "the entries of a matrix must share a unit: '" + (kN * unit("s") / unit("m")).str() +
+                                      "' after '" + (kN / unit("m")).str() + "'");
   // A matrix times a mixed vector would add unlike units in each entry.
   auto product = source("[[bt, bt], [bt, bt]] * [v, w]");
   ASSERT_EQ(codes(*product), (V{"unit-mismatch"}));
@@ -715,7 +705,7 @@ TEST(UnitCheckExpressions, MinAndMaxCompareComponentWise) {
   EXPECT_TRUE(source("max([fx, mx], [fx, l * fx])")->ok());
   auto c = source("min([fx, mx], [fx, fx])");
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
-  EXPECT_EQ(first_message(*c), "the arguments of 'min' must share a unit: '[N, " + kTorque.str() + "]' and 'N'");
+  EXPECT_EQ(first_message(*c), "the arguments of 'min' must share a unit: '[N, " + kNm.str() + "]' and 'N'");
 }
 
 }  // namespace
