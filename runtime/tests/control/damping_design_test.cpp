@@ -32,6 +32,16 @@ Eigen::MatrixXd direct_damping(const Eigen::Matrix3d& lambda_inv_block, const Ei
   return sL * D * sK + sK * D * sL;
 }
 
+// Eq. (3.34) with zeta = 0.8 for a singular K (MatrixFunctions' sqrt needs
+// a nonsingular argument): sqrt(K) from K's eigen-decomposition.
+Eigen::MatrixXd direct_damping_psd_K(const Eigen::Matrix3d& lambda_inv_block, const Eigen::Matrix3d& K) {
+  const Eigen::MatrixXd sL = Eigen::MatrixXd(lambda_inv_block).inverse().sqrt();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e{Eigen::MatrixXd(K)};
+  const Eigen::MatrixXd sK =
+      e.eigenvectors() * e.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * e.eigenvectors().transpose();
+  return 0.8 * (sL * sK + sK * sL);
+}
+
 double min_eigenvalue(const Eigen::MatrixXd& A) {
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (A + A.transpose())).eigenvalues()[0];
 }
@@ -113,6 +123,21 @@ TEST(DampingDesign, IndefiniteCaseIsClampedToSemiDefinite) {
   const DampingBlock got = damping_block(Li, K, Eigen::Vector3d::Constant(1.0), 1e6);
   EXPECT_TRUE(got.flags.has(Flag::kIndefinite));
   EXPECT_GE(min_eigenvalue(got.B), -1e-12 * got.B.norm());
+}
+
+// A stiffness with a direction removed (gamma = 0 in eq. 3.24) that is not
+// an eigenvector of Lambda makes eq. (3.34) indefinite: along u, u^T B u = 0
+// while B u = sqrt(K) D sqrt(Lambda) u is not zero.
+TEST(DampingDesign, RemovedStiffnessDirectionMakesEquation334Indefinite) {
+  Random rnd(26u);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Matrix3d Li = rnd.spd<3>(0.05, 2.0);
+    const Eigen::Vector3d u = rnd.vector(1.0).normalized();
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
+    const Eigen::Matrix3d K = P * rnd.spd<3>(100.0, 1000.0) * P;
+    ASSERT_LT(min_eigenvalue(direct_damping_psd_K(Li, K)), 0.0);
+    EXPECT_TRUE(damping_block(Li, K, Eigen::Vector3d::Constant(0.8), 100.0).flags.has(Flag::kIndefinite));
+  }
 }
 
 // Critical damping of one degree of freedom: a prismatic joint of mass m
