@@ -44,6 +44,12 @@ Eigen::VectorXd direct_wrench(const spatial::SE3& H, const spatial::SE3& He, con
   return F;
 }
 
+// The five-point central difference of f at 0 with step h.
+template <class F>
+double five_point(F&& f, double h) {
+  return (-f(2 * h) + 8 * f(h) - 8 * f(-h) + f(-2 * h)) / (12 * h);
+}
+
 struct Case {
   spatial::SE3 H, He;
   Eigen::Matrix3d Kp, Ke;
@@ -109,7 +115,7 @@ TEST(CartesianImpedance, WrenchIsMinusTheGradientAlongBodyTwists) {
         xi[k] = s;
         return energy_at(c, c.H * spatial::exp_se3(spatial::Twist::from_vector(xi)));
       };
-      const double dU = (-U(2 * h) + 8 * U(h) - 8 * U(-h) + U(-2 * h)) / (12 * h);
+      const double dU = five_point(U, h);
       worst = std::max(worst, std::abs(F[k] + dU) / (1.0 + F.norm()));
     }
   }
@@ -134,7 +140,7 @@ TEST(CartesianImpedance, GradientHoldsNearHalfTurn) {
         xi[k] = s;
         return energy_at(c, c.H * spatial::exp_se3(spatial::Twist::from_vector(xi)));
       };
-      const double dU = (-U(2 * h) + 8 * U(h) - 8 * U(-h) + U(-2 * h)) / (12 * h);
+      const double dU = five_point(U, h);
       EXPECT_NEAR(F[k], -dU, 1e-6 * (1.0 + F.norm()));
     }
   }
@@ -160,7 +166,7 @@ TEST(CartesianImpedance, PowerIsMinusEnergyRate) {
     auto U = [&](double s) {
       return energy_at(c, c.H * spatial::exp_se3(spatial::Twist::from_vector(s * xi.vector())));
     };
-    const double rate = (-U(2 * h) + 8 * U(h) - 8 * U(-h) + U(-2 * h)) / (12 * h);
+    const double rate = five_point(U, h);
     const spatial::Wrench F = cartesian_impedance(c.H, c.He, c.Kp, c.Ke).wrench;
     EXPECT_NEAR(F.power(xi), -rate, 1e-6 * (1.0 + F.vector().norm()));
   }

@@ -11,18 +11,13 @@
 #include "bondc/control/nullspace_projection.h"
 #include "measured.h"
 #include "random_inputs.h"
+#include "textbook.h"
 
 namespace bondc::control::test {
 namespace {
 
 namespace iiwa = robots::iiwa14;
 using Jac = Eigen::Matrix<double, 6, iiwa::kDof>;
-
-// N^1 of eq. (3.15) with the textbook inverse, for a full-rank J^1.
-Eigen::MatrixXd textbook_N(const Eigen::MatrixXd& J, const Eigen::MatrixXd& M_inv) {
-  const Eigen::MatrixXd J_bar = M_inv * J.transpose() * (J * M_inv * J.transpose()).inverse();
-  return Eigen::MatrixXd::Identity(J.cols(), J.cols()) - J.transpose() * J_bar.transpose();
-}
 
 TEST(ConsistentTaskHierarchy, TwoTasksAreEquations318To320) {
   Random rnd(41u);
@@ -36,7 +31,7 @@ TEST(ConsistentTaskHierarchy, TwoTasksAreEquations318To320) {
     const ConsistentTask<7> t1 = h.add(J1, TaskRows::kTranslation);
     const ConsistentTask<7> t2 = h.add(J2, TaskRows::kTranslation);
     EXPECT_LT((t1.J_c - J1).norm(), 1e-15 * J1.norm());
-    const Eigen::MatrixXd N1 = textbook_N(J1.topRows<3>(), M_inv);
+    const Eigen::MatrixXd N1 = textbook_projector(J1.topRows<3>(), M_inv);
     const Eigen::MatrixXd J2c = Eigen::MatrixXd(J2) * N1.transpose();  // eq. (3.19)
     const Eigen::MatrixXd L2c = J2c * M_inv * J2c.transpose();        // eq. (3.20)
     worst_J = std::max(worst_J, (t2.J_c - J2c).norm() / J2.norm());

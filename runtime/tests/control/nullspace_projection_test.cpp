@@ -13,19 +13,13 @@
 #include "bondc/control/task_rows.h"
 #include "measured.h"
 #include "random_inputs.h"
+#include "textbook.h"
 
 namespace bondc::control::test {
 namespace {
 
 namespace iiwa = robots::iiwa14;
 using Jac = Eigen::Matrix<double, 6, iiwa::kDof>;
-
-// Eqs. (3.13) and (3.15) as printed, for a full-rank task (rows selected by
-// keeping them, not by zeroing).
-Eigen::MatrixXd direct_projector(const Eigen::MatrixXd& J, const Eigen::MatrixXd& M_inv) {
-  const Eigen::MatrixXd J_bar = M_inv * J.transpose() * (J * M_inv * J.transpose()).inverse();
-  return Eigen::MatrixXd::Identity(J.cols(), J.cols()) - J.transpose() * J_bar.transpose();
-}
 
 TEST(TaskInertia, InverseOfFullRankTensorAndUnitIndependence) {
   Random rnd(31u);
@@ -92,7 +86,7 @@ TEST(NullspaceProjection, DynamicallyConsistentProjectorAgainstEquations) {
     worst_accel = std::max(worst_accel, (J * M_inv * P.N_tau).norm() / ((J * M_inv).norm() * n));
     if (compare) {
       const Eigen::MatrixXd Jr = rows == TaskRows::kTranslation ? Eigen::MatrixXd(J.topRows<3>()) : Eigen::MatrixXd(J);
-      const Eigen::MatrixXd direct = direct_projector(Jr, M_inv);
+      const Eigen::MatrixXd direct = textbook_projector(Jr, M_inv);
       worst_direct = std::max(worst_direct, (P.N_tau - direct).norm() / direct.norm());
     }
   };

@@ -33,10 +33,7 @@ inline constexpr double kDefaultEccentricity = 1400.0;
     const Eigen::Matrix3d& lambda_eps_c_inv, const Eigen::Matrix3d& reference_eps_inv, const Eigen::Matrix3d& K_eps,
     double b = kDefaultEccentricity, double tolerance = kRankTolerance) noexcept {
   if (!(b > 1.0) || !std::isfinite(b)) {
-    PrincipalStiffnessScaling out;
-    out.flags = Flag::kNonFiniteInput;
-    out.factors.setZero();
-    return out;
+    return detail::invalid_scaling();
   }
   return detail::principal_scaling(lambda_eps_c_inv, reference_eps_inv, K_eps, tolerance,
                                    [b](const PrincipalStiffnessScaling& s, int r) {

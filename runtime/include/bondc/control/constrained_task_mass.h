@@ -33,10 +33,7 @@ inline constexpr double kDefaultMassRatio = 0.3;
     double robot_mass, double a = kDefaultMassRatio, double tolerance = kRankTolerance) noexcept {
   const double threshold = a * robot_mass;  // a m^rob, kg
   if (!(threshold > 0.0) || !std::isfinite(threshold)) {
-    PrincipalStiffnessScaling out;
-    out.flags = Flag::kNonFiniteInput;
-    out.factors.setZero();
-    return out;
+    return detail::invalid_scaling();
   }
   return detail::principal_scaling(lambda_p_c_inv, reference_p_inv, K_p, tolerance,
                                    [threshold](const PrincipalStiffnessScaling& s, int j) {

@@ -40,6 +40,14 @@ struct PrincipalStiffnessScaling {
 
 namespace detail {
 
+/// The result for an invalid parameter (a, m_rob or b): no stiffness, flagged.
+inline PrincipalStiffnessScaling invalid_scaling() noexcept {
+  PrincipalStiffnessScaling out;
+  out.flags = Flag::kNonFiniteInput;
+  out.factors.setZero();
+  return out;
+}
+
 /// Eigen-decomposition of the mobility block and the congruence
 /// K' = G K G with G = sum_j sqrt(f_j) u_j u_j^T. Along every principal
 /// direction u_j^T K' u_j = f_j u_j^T K u_j, which is eqs. (3.24)-(3.25)
@@ -54,12 +62,10 @@ template <class Factor>
 PrincipalStiffnessScaling principal_scaling(const Eigen::Matrix3d& mobility_block,
                                             const Eigen::Matrix3d& reference_block, const Eigen::Matrix3d& K,
                                             double tolerance, Factor factor) noexcept {
-  PrincipalStiffnessScaling out;
   if (!mobility_block.allFinite() || !reference_block.allFinite() || !K.allFinite()) {
-    out.flags = Flag::kNonFiniteInput;
-    out.factors.setZero();
-    return out;
+    return invalid_scaling();
   }
+  PrincipalStiffnessScaling out;
   const Eigen::Matrix3d Ks = 0.5 * (K + K.transpose());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (mobility_block + mobility_block.transpose()));
   const double reference_max =
