@@ -62,8 +62,26 @@ void check_ph_form(const Context& cx, bool rest_proved, Report& out) {
   for (unsigned r = 0; r < nz + nu; ++r)
     for (unsigned c = 0; c < nz + nu; ++c)
       W(r, c) = r < nz ? (c < nz ? ph.R(r, c) : ph.P(r, c - nz)) : (c < nz ? ph.P(c, r - nz) : ph.S(r - nz, c - nz));
-  PsdProof proof = prove_psd(W, cx.domain);
   const std::string what = nu ? "[R P; P^T S]" : "R";
+  // Through a robot frame, W holds J_b(q)^T D J_b(q) with J_b's 6n entries as
+  // opaque symbols: its principal minors neither expand in reasonable time
+  // nor can be evaluated. What the resistors and power continuity imply is
+  // then the whole argument.
+  bool robot_terms = false;
+  for (const equations::RobotTerms& r : cx.equations.robots)
+    for (const auto& f : r.frames)
+      for (unsigned i = 0; i < f.J.rows() && !robot_terms; ++i)
+        for (unsigned j = 0; j < f.J.cols() && !robot_terms; ++j) robot_terms = W.has(f.J(i, j));
+  if (robot_terms) {
+    out.checks.push_back(rest_proved ? Check{Check::Subject::kPhForm, -1, Status::kImplied,
+                                             "J = -J^T; " + what + " positive semi-definite, as power continuity "
+                                             "and the dissipative resistors imply (it holds robot Jacobians)"}
+                                     : Check{Check::Subject::kPhForm, -1, Status::kNotProved,
+                                             "J = -J^T; " + what + " holds robot Jacobians, not shown positive "
+                                             "semi-definite"});
+    return;
+  }
+  PsdProof proof = prove_psd(W, cx.domain);
   if (proof.proved) {
     out.checks.push_back({Check::Subject::kPhForm, -1, Status::kProved,
                           "J = -J^T, " + what + " positive semi-definite"});
