@@ -55,6 +55,7 @@ struct Kinematics {
 inline Kinematics kinematics(const State& s) {
   Kinematics k;
   k.M = robots::iiwa14::mass_matrix(s.q);
+  // rtcheck: allow(heap, exception) reason: a 7x7 LLT keeps its temporaries on the stack (runtime_control_no_allocation_test); the generated controllers will take M^-1 from the model
   k.M_inv = k.M.llt().solve(exp2::Matrix::Identity());
   k.J_ee = robots::iiwa14::body_jacobian_iiwa_link_ee(s.q);
   k.J_el = iiwa_body_jacobian(s.q, 4);

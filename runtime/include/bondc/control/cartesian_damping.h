@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <Eigen/Eigenvalues>
 
 #include "bondc/control/flags.h"
@@ -103,9 +103,12 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
   const Eigen::Matrix3d sqrt_K = detail::psd_sqrt(K, out.flags);
   const Eigen::Matrix3d A = sqrt_lambda * zeta.asDiagonal() * sqrt_K;
   const Eigen::Matrix3d B = A + A.transpose();  // eq. (3.34): sqrt(L) D sqrt(K) + sqrt(K) D sqrt(L)
-  // Eq. (3.34) need not be semi-definite: keep its non-negative part. A
-  // Cholesky factorisation decides the common positive definite case cheaply.
-  if (Eigen::LLT<Eigen::Matrix3d>(B).info() == Eigen::Success) {
+  // Eq. (3.34) need not be semi-definite: keep its non-negative part. The
+  // leading principal minors (Sylvester) decide the common positive definite
+  // case cheaply (Eigen's LLT would do too, but its blocked solver has a heap
+  // path that bondc rtcheck rightly reports).
+  const double m2 = B(0, 0) * B(1, 1) - B(0, 1) * B(1, 0);
+  if (B(0, 0) > 0.0 && m2 > 0.0 && B.determinant() > 0.0) {
     out.B = B;
     return out;
   }

@@ -60,6 +60,7 @@ template <int N>
     out.flags = Flag::kNonFiniteInput;
     return out;
   }
+  // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; a fixed N of a few dozen joints never does (runtime_control_no_allocation_test)
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(0.5 * (B_q_su + B_q_su.transpose()));
   Eigen::Matrix<double, N, 1> beta = eig.eigenvalues();   // eq. (3.38)
   const double largest = beta[N - 1];

@@ -72,6 +72,7 @@ template <int D>
   }
   Eigen::Matrix<double, D, D> C = s.asDiagonal() * lambda_inv * s.asDiagonal();
   C = (0.5 * (C + C.transpose())).eval();
+  // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation for D = 6 allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; fixed D <= 6 never does (runtime_control_no_allocation_test)
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> eig(C);
   Eigen::Matrix<double, D, 1> inverted = Eigen::Matrix<double, D, 1>::Zero();
   for (int k = 0; k < D; ++k) {
