@@ -1098,13 +1098,8 @@ class Elaborator {
       constant_vector(o, scope, m, ScaledUnit{}, "the offset of frame '" + ep.frame + "'", v);
       if (diags_.error_count() != before) return std::nullopt;
       frame = ep.frame + "_offset" + std::to_string(++frame_offsets_);
-      // URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
-      spatial::SE3 offset;
-      offset.R = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
-      offset.p = {v[0], v[1], v[2]};
-      std::string error = model.add_frame(frame, ep.frame, offset);
+      std::string error = model.add_frame(frame, ep.frame,
+                                          spatial::SE3::from_xyz_rpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]}));
       if (!error.empty()) {
         diags_.error("unknown-frame", ep.range, error);
         return std::nullopt;

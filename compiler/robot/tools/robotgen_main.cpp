@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
+#include <Eigen/Core>
 
 #include "bondc/robot/codegen.h"
 #include "bondc/robot/urdf_loader.h"
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       continue;
     }
     // NAME=LINK[@x,y,z[,roll,pitch,yaw]]: a frame at a fixed offset (URDF rpy
-    // convention, R = Rz(yaw) Ry(pitch) Rx(roll)).
+    // convention, SE3::from_xyz_rpy).
     const std::string name = spec.substr(0, eq);
     const std::string rest = spec.substr(eq + 1);
     const std::size_t at = rest.find('@');
@@ -110,13 +110,8 @@ int main(int argc, char** argv) {
         return fail("bondc-robotgen: error: frame offset in '" + spec +
                     "' must be x,y,z or x,y,z,roll,pitch,yaw");
       }
-      offset.p = Eigen::Vector3d(v[0], v[1], v[2]);
-      if (v.size() == 6) {
-        offset.R = (Eigen::AngleAxisd(v[5], Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(v[4], Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(v[3], Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
-      }
+      v.resize(6, 0.0);  // x,y,z alone: no rotation
+      offset = bondc::spatial::SE3::from_xyz_rpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
     }
     if (std::string err = model.add_frame(name, link, offset); !err.empty()) {
       return fail(err);

@@ -23,6 +23,17 @@ struct SE3 {
   /// The identity transform (b coincides with a).
   [[nodiscard]] static SE3 identity() noexcept { return {}; }
 
+  /// The transform of a URDF `<origin xyz rpy>`: p = xyz (m) and, about the
+  /// fixed axes of a, R = Rz(yaw) Ry(pitch) Rx(roll) with rpy = (roll, pitch,
+  /// yaw) in rad.
+  [[nodiscard]] static SE3 from_xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) noexcept {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    return SE3{R, xyz};
+  }
+
   /// Composition: (a_H_b * b_H_c) = a_H_c.
   [[nodiscard]] SE3 operator*(const SE3& b_H_c) const noexcept {
     return SE3{R * b_H_c.R, R * b_H_c.p + p};
