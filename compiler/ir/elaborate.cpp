@@ -1030,9 +1030,7 @@ class Elaborator {
         diags_.error("bad-coordinate", c.field->name.range,
                      "coordinate '" + name + "' of robot '" + r.name.text + "' drives no joint")
             .note("write 'JOINT = f(" + name + ");' for the joint it replaces");
-    spec.coordinate_units.clear();
-    for (const robot::Joint& j : spec.model->joints())
-      spec.coordinate_units.push_back(j.type == robot::JointType::kRevolute ? Unit{} : Unit::base(Unit::kMetre));
+    spec.coordinate_units = ir::urdf_coordinate_units(*spec.model);
     std::map<std::string, int, std::less<>> component;
     for (const auto& [name, c] : coordinates)
       if (c.joint >= 0) {

@@ -121,11 +121,9 @@ struct Robot {
   std::shared_ptr<const robot::RobotModel> model;
   std::array<double, 3> gravity{0.0, 0.0, -9.81};  ///< world frame, m/s^2
   int junction = -1;   ///< the 1-junction on q'
-  int q_storage = -1;  ///< C element with state q
+  int q_storage = -1;  ///< C element with state q (its port_effort_units: the joint units)
   int p_storage = -1;  ///< I element with state p
   int damper = -1;     ///< R element, -1 without damping
-  /// Effort unit of each joint coordinate (N*m for an angle, N for a length).
-  std::vector<Unit> effort_units;
   /// Per joint: the joint's URDF coordinate theta_i as a function of the
   /// robot's coordinate q_i (state of q_storage) for a reparametrised joint,
   /// e.g. theta = asin(s / l); empty for a joint whose coordinate is theta.

@@ -42,19 +42,22 @@ Element part(const RobotSpec& s, int robot, ElementKind kind, const std::string&
 
 }  // namespace
 
+std::vector<Unit> urdf_coordinate_units(const robot::RobotModel& model) {
+  std::vector<Unit> units;
+  for (const robot::Joint& j : model.joints())
+    units.push_back(j.type == robot::JointType::kRevolute ? Unit{} : Unit::base(Unit::kMetre));
+  return units;
+}
+
 int add_robot(Graph& g, RobotSpec s) {
   const int robot = static_cast<int>(g.robots.size());
   const int n = s.model->dof();
   // Effort per coordinate: J per unit of the coordinate (N*m per rad, N per m).
-  if (s.coordinate_units.empty())
-    for (const robot::Joint& j : s.model->joints())
-      s.coordinate_units.push_back(j.type == robot::JointType::kRevolute ? Unit{} : Unit::base(Unit::kMetre));
   std::vector<Unit> torque;
   for (const Unit& u : s.coordinate_units) torque.push_back(Unit::joule() / u);
   const bool uniform = std::all_of(s.coordinate_units.begin(), s.coordinate_units.end(),
                                    [&](const Unit& u) { return u == s.coordinate_units.front(); });
   Robot r;
-  r.effort_units = torque;
   r.joint_coordinate.resize(std::size_t(n));
   r.name = s.name;
   r.gravity = s.gravity;
@@ -115,6 +118,7 @@ int add_robot(Graph& g, RobotSpec s) {
 int add_robot_frame(Graph& g, int robot, const std::string& frame, SourceRange where) {
   const Robot& r = g.robots[static_cast<std::size_t>(robot)];
   const Element& junction = g.elements[static_cast<std::size_t>(r.junction)];
+  std::vector<Unit> joint_units = g.elements[static_cast<std::size_t>(r.q_storage)].port_effort_units[0];
   Element m;
   m.kind = ElementKind::kMTF;
   m.name = r.name + ".frame_" + frame;
@@ -128,7 +132,7 @@ int add_robot_frame(Graph& g, int robot, const std::string& frame, SourceRange w
   m.robot_frame = frame;
   const Unit n = newton();
   const Unit nm = n * Unit::base(Unit::kMetre);
-  m.port_effort_units = {r.effort_units, {n, n, n, nm, nm, nm}};
+  m.port_effort_units = {std::move(joint_units), {n, n, n, nm, nm, nm}};
   std::string bond = m.name;
   int index = add_element(g, std::move(m));
   bond_from_junction(g, r.junction, index, bond, where);

@@ -20,12 +20,16 @@ struct RobotSpec {
   /// Factor on the URDF's viscous joint damping (0: no damper).
   double damping_scale = 1.0;
   std::vector<double> q0;  ///< initial coordinates (size dof); the robot starts at rest
-  /// Unit of each coordinate: rad or m for a URDF coordinate, the declared
-  /// unit for a reparametrised joint (empty: from the joint types).
+  /// Unit of each coordinate (size dof): urdf_coordinate_units() with the
+  /// declared unit of each reparametrised joint.
   std::vector<Unit> coordinate_units;
   int instance = -1;
   SourceRange range, name_range;
 };
+
+/// The units of the URDF's joint coordinates: rad (dimensionless) for a
+/// revolute joint, m for a prismatic one.
+std::vector<Unit> urdf_coordinate_units(const robot::RobotModel& model);
 
 /// Appends the robot's elements and internal bonds to `graph` and the
 /// robot to graph.robots; returns its index. The joint 1-junction is named
