@@ -946,7 +946,7 @@ class Elaborator {
     const auto n = static_cast<std::size_t>(spec.model->dof());
     spec.q0.assign(n, 0.0);
     const ScaledUnit accel{1.0, Unit::base(Unit::kMetre) / Unit::second().pow({2, 1})};
-    static const std::vector<std::string> fields = {"gravity", "damping", "q0", "state", "JOINT"};
+    static const std::vector<std::string> fields = {"gravity", "damping", "q0"};
     struct Coordinate {
       const ast::Field* field;
       Unit unit;
