@@ -26,6 +26,7 @@ add_library(bondc_frontend STATIC
   passivity/report.cpp
   passivity/context.cpp
   passivity/structure.cpp
+  passivity/controller.cpp
   passivity/source.cpp
   passivity/storage.cpp
   passivity/resistor.cpp

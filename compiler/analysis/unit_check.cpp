@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -162,6 +163,7 @@ class UnitChecker {
     };
     pass([](ElementKind k) { return ir::is_junction(k) || ir::is_two_port(k); });
     for (std::size_t e = 0; e < g_.elements.size(); ++e) pin(static_cast<int>(e));
+    for (std::size_t e = 0; e < g_.elements.size(); ++e) check_controller_fields(static_cast<int>(e));
     tie_matrix_ports();
     pass([](ElementKind k) { return ir::is_storage(k); });
     pass([](ElementKind k) { return k == ElementKind::kSe || k == ElementKind::kSf || k == ElementKind::kR; });
@@ -645,6 +647,43 @@ class UnitChecker {
       }
       fix(index, bond, units, "the unit it fixes on " + port);
     }
+  }
+
+  // The fields of a controller element have fixed units: a stiffness, an
+  // equilibrium, a damping ratio, a bound on the task inertia.
+  void check_controller_fields(int index) {
+    const ir::Element& e = el(index);
+    const Unit m = Unit::base(Unit::kMetre), kg = Unit::base(Unit::kKilogram);
+    static const std::map<std::string, std::string> names = {
+        {"K_p", "N/m"}, {"K_eps", "N*m"}, {"position", "m"}, {"orientation", "rad"},
+        {"zeta_p", "1"}, {"zeta_eps", "1"}, {"max_mass", "kg"}, {"max_inertia", "kg*m^2"}};
+    const std::map<std::string, Unit> want = {
+        {"K_p", Unit::joule() / (m * m)}, {"K_eps", Unit::joule()}, {"position", m}, {"orientation", Unit{}},
+        {"zeta_p", Unit{}}, {"zeta_eps", Unit{}}, {"max_mass", kg}, {"max_inertia", kg * m * m}};
+    for (const auto& [name, expr] : e.controller_fields) {
+      auto w = want.find(name);
+      if (w == want.end()) continue;
+      auto t = type(expr, index);
+      if (!t) continue;
+      for (int k = 0; k < std::max(t->shape.rows, 1); ++k) {
+        // A plain number is read in the field's unit (SI), as q0's are.
+        const Expr& part = expr.kind == Expr::Kind::kList ? expr.args[static_cast<std::size_t>(k)] : expr;
+        if (numbers_only(part) || (t->at(k).c == w->second && t->at(k).k.is_zero())) continue;
+        diags_->error("unit-mismatch", expr.range,
+                      "'" + name + "' of '" + e.name + "' has unit '" + show(t->at(k)) + "', not '" +
+                          names.at(name) + "'")
+            .note(e.name_range, "'" + e.name + "' declared here");
+        break;
+      }
+    }
+  }
+
+  static bool numbers_only(const Expr& e) {
+    if (e.kind == Expr::Kind::kNumber) return true;
+    if (e.kind == Expr::Kind::kParam || e.kind == Expr::Kind::kInput || e.kind == Expr::Kind::kTime ||
+        e.kind == Expr::Kind::kState || e.args.empty())
+      return false;
+    return std::all_of(e.args.begin(), e.args.end(), [](const Expr& a) { return numbers_only(a); });
   }
 
   void constrain(int index) {

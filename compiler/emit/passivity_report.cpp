@@ -38,7 +38,9 @@ void write_passivity_text(std::ostream& out, const SourceManager& sources, const
   if (report.ports.empty()) out << "no external ports (none declared)";
   for (std::size_t k = 0; k < report.ports.size(); ++k) {
     const equations::ExternalPort& p = eq.ports[std::size_t(report.ports[k])];
-    out << (k ? ", " : "its external ports: ") << p.name << " (" << (p.effort_in ? "effort" : "flow") << " in)";
+    out << (k ? ", " : "its external ports: ") << p.name;
+    // A controller element listed as a port is a spring's moving equilibrium.
+    out << (p.controller ? ".reference (the moving equilibrium)" : p.effort_in ? " (effort in)" : " (flow in)");
   }
   out << "\n";
   std::size_t width = 0;
@@ -74,7 +76,11 @@ void write_passivity_json(std::ostream& out, const SourceManager& sources, const
   w.key("ports").begin_array();
   for (int p : report.ports) {
     const equations::ExternalPort& port = eq.ports[std::size_t(p)];
-    w.begin_object().key("element").value(port.name).key("imposes").value(port.effort_in ? "effort" : "flow");
+    w.begin_object().key("element").value(port.name);
+    if (port.controller)
+      w.key("supplies").value("moving equilibrium");
+    else
+      w.key("imposes").value(port.effort_in ? "effort" : "flow");
     w.end_object();
   }
   w.end_array();

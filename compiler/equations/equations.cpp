@@ -1,7 +1,9 @@
 #include "equations/equations.h"
 
 #include <deque>
+#include <functional>
 #include <map>
+#include <set>
 
 #include "symbolic/lower.h"
 
@@ -75,6 +77,7 @@ class Deriver {
     if (failed_) return std::nullopt;
     ph_form();
     expand_all();
+    build_program();
     return std::move(eq_);
   }
 
@@ -107,7 +110,9 @@ class Deriver {
     eq_.dissipated_power = eq_.dissipated_power.expand();
     for (Tank& t : eq_.tanks) t.P_mod = t.P_mod.expand();
     for (RobotTerms& r : eq_.robots)
-      for (auto* v : {&r.theta, &r.dtheta, &r.ddtheta}) all(*v);
+      for (auto* v : {&r.theta, &r.dtheta, &r.ddtheta, &r.applied_torque}) all(*v);
+    for (ControllerTerms& c : eq_.controllers)
+      for (auto& [name, values] : c.fields) all(values);
     mat(eq_.psi);
     if (eq_.ph)
       for (GiNaC::matrix* m : {&eq_.ph->J, &eq_.ph->R, &eq_.ph->G, &eq_.ph->P, &eq_.ph->M, &eq_.ph->S}) mat(*m);
@@ -330,6 +335,11 @@ class Deriver {
     p.u = symbols("u_" + symbolic::identifier(el.name), n);
     if (el.kind == ElementKind::kPort) {
       for (const realsymbol& u : p.u) p.value.push_back(u);
+    } else if (el.controller != ir::ControllerKind::kNone) {
+      const ControllerTerms* c = controller_terms(i, n);
+      if (!c) return false;
+      p.value.assign(c->effort.begin(), c->effort.end());
+      p.controller = true;
     } else {
       auto law = lower(*el.law);
       if (!law) return false;
@@ -358,6 +368,75 @@ class Deriver {
     eq_.ports.push_back(p);
     external_ports_.push_back(port);
     return true;
+  }
+
+  /// The terms of controller element `i` (dimension n), made on first use:
+  /// its effort symbols and energy, its fields lowered.
+  const ControllerTerms* controller_terms(int i, int n) {
+    for (const ControllerTerms& c : eq_.controllers)
+      if (c.element == i) return &c;
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    if (el.robot < 0) return nullptr;  // unbound, reported by elaboration
+    ControllerTerms c;
+    c.element = i;
+    c.kind = el.controller;
+    c.robot = el.robot;
+    c.frame = el.controller_frame;
+    std::string id = symbolic::identifier(el.name);
+    for (const auto& [name, expr] : el.controller_fields) {
+      auto v = lower(expr);
+      if (!v) return nullptr;
+      std::vector<ex> values;
+      for (unsigned k = 0; k < 3; ++k) values.push_back(symbolic::is_scalar(*v) ? (*v)(0, 0) : (*v)(k, 0));
+      if (name == "position")
+        for (const ex& x : values) c.moving = c.moving || x.has(s_.time());
+      c.fields.emplace_back(name, std::move(values));
+    }
+    // The effort in the bond's orientation: the kernel's value points into a
+    // spring (the wrench on it) and out of gravity compensation (the torque
+    // it applies).
+    const ir::Bond& b = g_.bonds[std::size_t(el.bonds[0])];
+    bool spring = el.controller == ir::ControllerKind::kCartesianSpring;
+    c.sign = (spring ? b.head == i : b.tail == i) ? 1 : -1;
+    if (el.controller == ir::ControllerKind::kCartesianDamper) {
+      c.B = matrix(6, 6);
+      for (unsigned r = 0; r < 6; ++r)
+        for (unsigned col = r; col < 6; ++col)
+          c.B(r, col) = c.B(col, r) = realsymbol("B_" + id + "_" + std::to_string(r) + "_" + std::to_string(col));
+      for (const ControllerTerms& other : eq_.controllers)
+        if (other.element == el.damped_spring) c.spring = int(&other - eq_.controllers.data());
+      if (c.spring < 0) {
+        // Springs are terms of their own bonds; make the damped one now.
+        const ir::Element& s = g_.elements[std::size_t(el.damped_spring)];
+        if (!controller_terms(el.damped_spring, std::max(s.dim, 1))) return nullptr;
+        c.spring = int(eq_.controllers.size()) - 1;
+      }
+    } else {
+      c.effort = symbols((spring ? "w_" : "g_") + id, n);
+      c.energy = realsymbol("U_" + id);
+    }
+    eq_.controllers.push_back(std::move(c));
+    return &eq_.controllers.back();
+  }
+
+  /// A CartesianDamper's law e = B f (B symmetric, from the kernel).
+  std::optional<std::vector<ex>> damper_output(const ResistorPort& r, const std::vector<ex>& input) {
+    const ControllerTerms* c = controller_terms(r.element, int(r.v.size()));
+    if (!c) return std::nullopt;
+    if (!r.sets_effort) {
+      diags_.error("damper-causality", g_.elements[std::size_t(r.element)].range,
+                   "the CartesianDamper '" + g_.elements[std::size_t(r.element)].name +
+                       "' would have to impose the twist of its frame")
+          .note("its law is e = B(q) f with B possibly singular: bond it where the frame imposes the twist");
+      failed_ = true;
+      return std::nullopt;
+    }
+    matrix f(6, 1);
+    for (unsigned k = 0; k < 6; ++k) f(k, 0) = input[k];
+    matrix e = c->B.mul(f);
+    std::vector<ex> out;
+    for (unsigned k = 0; k < 6; ++k) out.push_back(e(k, 0).expand());
+    return out;
   }
 
   /// Whether `e` reads anything of `kind` (a state, an input).
@@ -562,6 +641,7 @@ class Deriver {
   std::optional<std::vector<ex>> resistor_output(const ResistorPort& r, const std::vector<ex>& input) {
     const ir::Element& el = g_.elements[std::size_t(r.element)];
     int n = int(r.v.size());
+    if (el.controller == ir::ControllerKind::kCartesianDamper) return damper_output(r, input);
     bool law_gives_effort = el.law_kind == ir::LawKind::kEffort;
     // The law in its own port symbols, then the input substituted.
     std::vector<realsymbol> pe = symbols("pe", n), pf = symbols("pf", n);
@@ -704,6 +784,54 @@ class Deriver {
       }
     }
     eq_.dissipated_power = eq_.dissipated_power.expand();
+    for (RobotTerms& r : eq_.robots) applied_torque(r);
+  }
+
+  /// RobotTerms::applied_torque: at the 1-junction on q', a bond pointing
+  /// into the junction brings power e^T q' to the robot.
+  void applied_torque(RobotTerms& r) {
+    const ir::Robot& robot = g_.robots[std::size_t(r.robot)];
+    const ir::Element& junction = g_.elements[std::size_t(robot.junction)];
+    const auto n = std::size_t(std::max(junction.dim, 1));
+    r.applied_torque.assign(n, ex(0));
+    for (int b : junction.bonds) {
+      if (b < 0) continue;
+      int other = g_.other_end(b, robot.junction);
+      if (other == robot.q_storage || other == robot.p_storage || other == robot.damper) continue;
+      int sign = g_.bonds[std::size_t(b)].head == robot.junction ? 1 : -1;
+      for (std::size_t k = 0; k < n; ++k) r.applied_torque[k] += sign * effort_[std::size_t(b)][k];
+    }
+  }
+
+  /// Equations::program: every assigned bond variable, resistor output and
+  /// source value, ordered so that each follows what it reads.
+  void build_program() {
+    std::map<ex, ex, GiNaC::ex_is_less> rule;
+    for (const auto& [var, id] : unknown_)
+      rule.emplace(var, rhs_[std::size_t(id)]);
+    for (std::size_t r = 0; r < eq_.resistors.size(); ++r) {
+      if (eq_.resistors[r].torn) continue;
+      auto out = resistor_output(eq_.resistors[r], resistor_ports_[r].out);
+      if (!out) continue;
+      for (std::size_t k = 0; k < out->size(); ++k) rule.emplace(eq_.resistors[r].v[k], (*out)[k]);
+    }
+    for (const ExternalPort& p : eq_.ports)
+      for (std::size_t k = 0; k < p.u.size(); ++k) rule.emplace(p.u[k], p.value[k]);
+    // Depth-first, in a fixed order (bonds, then resistors and sources).
+    std::set<ex, GiNaC::ex_is_less> done;
+    std::function<void(const ex&)> emit = [&](const ex& target) {
+      auto it = rule.find(target);
+      if (it == rule.end() || !done.insert(target).second) return;
+      GiNaC::exset deps;
+      collect_symbols(it->second, deps);
+      for (const ex& d : deps) emit(d);
+      eq_.program.push_back({GiNaC::ex_to<realsymbol>(target), it->second});
+    };
+    for (std::size_t b = 0; b < effort_.size(); ++b)
+      for (std::size_t k = 0; k < effort_[b].size(); ++k) {
+        emit(effort_[b][k]);
+        emit(flow_[b][k]);
+      }
   }
 
   /// x' with the co-energies z kept as symbols (explicit models): the

@@ -71,6 +71,10 @@ struct ExternalPort {
   /// For sources: whether the law depends on states (an internal feedback,
   /// which the passivity check flags); ports never do.
   bool state_modulated = false;
+  /// A controller element's port (a CartesianSpring, a GravityCompensation):
+  /// storage whose energy is a function of the robot's configuration, not
+  /// the environment (Equations::controllers has its terms).
+  bool controller = false;
 };
 
 struct ResistorPort {
@@ -138,6 +142,55 @@ struct RobotTerms {
   ///   M_q = Phi M(theta) Phi,   dH/dq = Phi (g - dT/dtheta) - ddtheta q' (M theta'),
   ///   J_b,q = J_b(theta) Phi.
   std::vector<GiNaC::ex> theta, dtheta, ddtheta;
+  /// The torque the model's other elements apply at the joint port, per
+  /// joint: the sum of the efforts of the joint junction's bonds other than
+  /// the robot's own storage and damper, each signed as power into the
+  /// robot, in the bond effort symbols that Equations::program computes.
+  /// In a controller model this is the controller's command tau.
+  std::vector<GiNaC::ex> applied_torque;
+};
+
+/// A controller element (ir::ControllerKind): its law is a runtime kernel of
+/// bondc/control evaluated at the robot's configuration, so its port
+/// variable enters (1)-(3) as symbols that generated code computes first:
+///
+///   CartesianSpring:      e = -F^imp(0_H_b(q), 0_H_e(t))   (eq. D.7, D.14), energy U;
+///   CartesianDamper:      e = B(q) f, B from eq. (3.34)-(3.35);
+///   GravityCompensation:  e = g(q), energy -U_g(q).
+///
+/// (efforts in the bond's orientation; a spring's effort is the wrench the
+/// robot exerts on it, so its port power is dU/dt at a fixed equilibrium).
+struct ControllerTerms {
+  int element = -1;
+  ir::ControllerKind kind = ir::ControllerKind::kNone;
+  int robot = -1;  ///< index into Graph::robots
+  int frame = -1;  ///< the frame MTF (Cartesian elements), -1 otherwise
+  int spring = -1; ///< a damper's spring (index into Equations::controllers)
+  /// The effort symbols (springs, gravity compensation) in the bond's
+  /// orientation, and the sign that orientation adds to the kernel's value.
+  std::vector<GiNaC::realsymbol> effort;
+  int sign = 1;
+  /// Stored energy (springs: U; gravity compensation: -U_g), J.
+  GiNaC::realsymbol energy;
+  /// A damper's 6x6 matrix B, symmetric: B(i,j) and B(j,i) are one symbol.
+  GiNaC::matrix B;
+  /// The element's fields, lowered: three values each (a scalar fills them).
+  std::vector<std::pair<std::string, std::vector<GiNaC::ex>>> fields;
+  /// A spring whose equilibrium position reads t.
+  bool moving = false;
+
+  const std::vector<GiNaC::ex>* field(const std::string& name) const {
+    for (const auto& [n, v] : fields)
+      if (n == name) return &v;
+    return nullptr;
+  }
+};
+
+/// One step of the causal evaluation of the bond graph: a bond variable,
+/// a resistor's output or a source's value, from variables computed before.
+struct Assignment {
+  GiNaC::realsymbol target;
+  GiNaC::ex value;
 };
 
 /// The port-Hamiltonian form (2) when every resistor law is linear.
@@ -157,6 +210,15 @@ struct Equations {
   /// Robot elements, whose terms generated code takes from the robot's
   /// kinematics and dynamics.
   std::vector<RobotTerms> robots;
+  /// Controller elements, whose terms generated code takes from the
+  /// controller kernels.
+  std::vector<ControllerTerms> controllers;
+  /// The controller element of `element`, nullptr for others.
+  const ControllerTerms* controller_of(int element) const {
+    for (const ControllerTerms& c : controllers)
+      if (c.element == element) return &c;
+    return nullptr;
+  }
 
   /// Explicit right-hand sides, one per state; for a dependent state its
   /// derivative unknown `xdot`.
@@ -178,6 +240,15 @@ struct Equations {
   bool is_dae() const { return !residuals.empty(); }
 
   GiNaC::ex dissipated_power;  ///< sum of e^T f over resistors, explicit
+
+  /// The junction structure evaluated the way the causal strokes read, one
+  /// bond variable at a time, in dependency order: bond efforts and flows,
+  /// the outputs of the (untorn) resistors, the values of the sources. The
+  /// inputs are the states, their co-energies, parameters, inputs, t and the
+  /// robot and controller terms. Generated controllers evaluate the part of
+  /// it their torque needs: a few small products per bond instead of the
+  /// expanded closed form.
+  std::vector<Assignment> program;
 
   /// The Dirac structure (1), sign-adjusted so that power continuity means
   /// Psi + Psi^T = 0: rows and columns are [z ; v_R ; u] in that order.

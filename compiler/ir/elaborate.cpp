@@ -93,6 +93,33 @@ std::string join(const std::vector<std::string>& items) {
   return s;
 }
 
+// The element kind of a declaration's type: a primitive kind, or the Se or R
+// a controller element is.
+std::optional<ElementKind> node_kind(const std::string& text) {
+  if (auto k = ir::parse_kind(text)) return k;
+  if (auto c = ir::parse_controller_kind(text))
+    return *c == ir::ControllerKind::kCartesianDamper ? ElementKind::kR : ElementKind::kSe;
+  return std::nullopt;
+}
+
+// The fields of a controller element, each with what it holds.
+struct ControllerField {
+  const char* name;
+  int size;  // components of a list; 1 for a scalar (a scalar also fills a list)
+};
+const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
+  static const std::vector<ControllerField> spring = {
+      {"K_p", 3}, {"K_eps", 3}, {"position", 3}, {"orientation", 3}};
+  static const std::vector<ControllerField> damper = {
+      {"spring", 1}, {"zeta_p", 3}, {"zeta_eps", 3}, {"max_mass", 1}, {"max_inertia", 1}};
+  static const std::vector<ControllerField> none = {};
+  switch (k) {
+    case ir::ControllerKind::kCartesianSpring: return spring;
+    case ir::ControllerKind::kCartesianDamper: return damper;
+    default: return none;
+  }
+}
+
 class Elaborator {
  public:
   Elaborator(const LoadedProgram& program, DiagnosticEngine& diags, const ElaborateOptions& options)
@@ -112,6 +139,7 @@ class Elaborator {
     join_ports();
     compact_bonds();
     infer_dimensions();
+    bind_controller_elements();
     return std::move(graph_);
   }
 
@@ -567,14 +595,24 @@ class Elaborator {
   }
 
   void declare_node(Scope& scope, const ast::Declaration& d, int depth) {
-    if (auto kind = ir::parse_kind(d.type.text)) {
+    if (auto kind = node_kind(d.type.text)) {
       ir::Element e;
       e.kind = *kind;
+      e.controller = ir::parse_controller_kind(d.type.text).value_or(ir::ControllerKind::kNone);
       e.name = scope.prefix + d.name.text;
       e.range = d.range;
       e.name_range = d.name.range;
       e.instance = scope.instance;
       e.dim = d.dim.value_or(ir::is_junction(*kind) || ir::is_two_port(*kind) ? 0 : 1);
+      // A Cartesian element carries a twist and a wrench; gravity compensation
+      // takes the dimension of the joint port it is bonded to.
+      if (e.controller == ir::ControllerKind::kGravityCompensation) e.dim = 0;
+      else if (e.controller != ir::ControllerKind::kNone) e.dim = 6;
+      if (d.dim && e.controller != ir::ControllerKind::kNone)
+        diags_.error("bad-dimension", d.dim_range,
+                     std::string("a ") + ir::controller_kind_name(e.controller) + " takes no dimension")
+            .note(e.dim ? "it carries a twist and a wrench (dimension 6)"
+                        : "it has the dimension of the robot's joint port it is bonded to");
       e.bonds.assign(ir::is_junction(*kind) ? 0 : ir::is_two_port(*kind) ? 2 : 1, -1);
       int index = static_cast<int>(graph_.elements.size());
       if (declare(scope, d.name, {Symbol::Kind::kElement, index, d.name.range}))
@@ -583,7 +621,8 @@ class Elaborator {
     }
     auto it = models_.find(d.type.text);
     if (it == models_.end()) {
-      std::vector<std::string> names = {"Se", "Sf", "C", "I", "R", "TF", "GY", "MTF", "MGY"};
+      std::vector<std::string> names = {"Se", "Sf", "C", "I", "R", "TF", "GY", "MTF", "MGY",
+                                        "CartesianSpring", "CartesianDamper", "GravityCompensation"};
       for (auto& [n, _] : models_) names.push_back(n);
       auto diag = diags_.error("unknown-kind", d.type.range,
                                "unknown element kind or model '" + d.type.text + "'");
@@ -787,7 +826,7 @@ class Elaborator {
   // The element declared by `d` (not a duplicate of its name), or -1.
   static int element_of(const Scope& scope, const ast::Declaration& d) {
     auto it = scope.names.find(d.name.text);
-    if (!ir::parse_kind(d.type.text) || it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
+    if (!node_kind(d.type.text) || it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
         it->second.range.begin.offset != d.name.range.begin.offset)
       return -1;
     return it->second.index;
@@ -797,7 +836,7 @@ class Elaborator {
   // may read the state of an element declared further down ('mass.p').
   void declare_state(const Scope& scope, const ast::Declaration& d) {
     int index = element_of(scope, d);
-    if (index < 0 || !ir::is_storage(*ir::parse_kind(d.type.text))) return;
+    if (index < 0 || !ir::is_storage(*node_kind(d.type.text))) return;
     auto field = std::find_if(d.fields.begin(), d.fields.end(), [](const ast::Field& f) { return f.is_state; });
     if (field == d.fields.end()) return;
     const ast::Field* state = &*field;
@@ -830,6 +869,8 @@ class Elaborator {
   void resolve_fields(Scope& scope, const ast::Declaration& d) {
     int index = element_of(scope, d);
     if (index < 0) return;
+    if (graph_.elements[std::size_t(index)].controller != ir::ControllerKind::kNone)
+      return resolve_controller_fields(scope, d, index);
     auto kind = ir::parse_kind(d.type.text);
     const std::vector<std::string>& allowed = allowed_fields(*kind);
     const ast::Field* law = nullptr;
@@ -888,6 +929,83 @@ class Elaborator {
     target.law_kind = lk;
     target.law_range = law->range;
     if (expr) target.law = std::move(*expr);
+  }
+
+  // The fields of a controller element: lists (or scalars, which fill a
+  // list) of parameters and numbers; a CartesianSpring's position may also
+  // read t (a moving equilibrium); a CartesianDamper names its spring.
+  void resolve_controller_fields(Scope& scope, const ast::Declaration& d, int index) {
+    const ir::ControllerKind kind = graph_.elements[std::size_t(index)].controller;
+    const std::vector<ControllerField>& allowed = controller_fields(kind);
+    std::string what = std::string(ir::controller_kind_name(kind)) + " '" + d.name.text + "'";
+    std::set<std::string> seen;
+    for (const ast::Field& f : d.fields) {
+      std::string key = f.is_state ? "state" : f.name.text;
+      auto spec = std::find_if(allowed.begin(), allowed.end(), [&](const ControllerField& c) { return key == c.name; });
+      if (spec == allowed.end()) {
+        std::vector<std::string> names;
+        for (const ControllerField& c : allowed) names.emplace_back(c.name);
+        auto diag = diags_.error("unknown-field", f.is_state ? f.range : f.name.range, what + " has no field '" + key + "'");
+        if (names.empty())
+          diag.note("it takes no fields");
+        else if (auto s2 = closest_spelling(key, names))
+          diag.note("did you mean '" + *s2 + "'? its fields are " + join(names));
+        else
+          diag.note("its fields are " + join(names));
+        continue;
+      }
+      if (!seen.insert(key).second) {
+        diags_.error("duplicate-field", f.range, what + " already has a field '" + key + "'");
+        continue;
+      }
+      if (key == "spring") {
+        resolve_damped_spring(scope, index, f);
+        continue;
+      }
+      const ast::Expr& value = *f.value;
+      if (value.kind == ast::Expr::Kind::kList && int(value.args.size()) != spec->size) {
+        diags_.error("dimension-mismatch", value.range,
+                     "'" + key + "' of " + what + " takes " + std::to_string(spec->size) + " values, not " +
+                         std::to_string(value.args.size()));
+        continue;
+      }
+      ExprContext cx{&scope, index, ir::LawKind::kNone, false};
+      auto expr = resolve(value, cx);
+      if (!expr) continue;
+      if (key != "position" && reads_time(*expr)) {
+        diags_.error("bad-controller-field", expr->range, "'" + key + "' of " + what + " cannot depend on time")
+            .note(kind == ir::ControllerKind::kCartesianSpring
+                      ? "only the equilibrium position may move (a trajectory); stiffness modulation is impedance "
+                        "shaping, which needs a passivity guard"
+                      : "the design parameters are constants");
+        continue;
+      }
+      graph_.elements[std::size_t(index)].controller_fields.emplace_back(key, std::move(*expr));
+    }
+    if (kind == ir::ControllerKind::kCartesianDamper && !seen.count("spring"))
+      diags_.error("missing-field", d.name.range, what + " needs 'spring = NAME;'")
+          .note("the damping of eq. (3.34) is designed for a CartesianSpring's stiffness on the same frame");
+    if (kind == ir::ControllerKind::kCartesianSpring && !seen.count("K_p") && !seen.count("K_eps"))
+      diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K_p = [...]' or 'K_eps = [...]'");
+  }
+
+  static bool reads_time(const ir::Expr& e) {
+    if (e.kind == ir::Expr::Kind::kTime) return true;
+    return std::any_of(e.args.begin(), e.args.end(), [](const ir::Expr& a) { return reads_time(a); });
+  }
+
+  void resolve_damped_spring(const Scope& scope, int damper, const ast::Field& f) {
+    const ast::Expr& value = *f.value;
+    auto it = value.kind == ast::Expr::Kind::kName ? scope.names.find(value.name) : scope.names.end();
+    const ir::Element* spring = it != scope.names.end() && it->second.kind == Symbol::Kind::kElement
+                                    ? &graph_.elements[std::size_t(it->second.index)]
+                                    : nullptr;
+    if (!spring || spring->controller != ir::ControllerKind::kCartesianSpring) {
+      auto d = diags_.error("bad-controller-field", value.range, "'spring = ...' takes the name of a CartesianSpring");
+      if (spring) d.note(spring->name_range, "'" + spring->name + "' is " + ir::display_kind(*spring) + " element");
+      return;
+    }
+    graph_.elements[std::size_t(damper)].damped_spring = it->second.index;
   }
 
   // `guard = NAME;` in a storage element: NAME is a guard of the same model.
@@ -1469,7 +1587,7 @@ class Elaborator {
         }
       } else if (el.kind == ElementKind::kPort) {
         if (el.dim) fix(el.bonds[0], el.dim, ei);
-      } else {
+      } else if (el.dim) {
         fix(el.bonds[0], el.dim, ei);
       }
     }
@@ -1480,6 +1598,106 @@ class Elaborator {
     for (ir::Element& el : graph_.elements) {
       if (el.dim == 0) el.dim = el.bonds.empty() || el.bonds[0] < 0 ? 1 : graph_.bonds[std::size_t(el.bonds[0])].dim;
       if (el.state) el.state->initial.resize(static_cast<std::size_t>(el.dim), el.state->initial.front());
+    }
+  }
+
+  // --- controller elements ----------------------------------------------------
+  // Each Cartesian element finds the frame whose twist its bond carries
+  // (directly or through 1-junctions, which share the flow); gravity
+  // compensation finds the robot whose joint port it is bonded to. Both then
+  // fix their port units, and a spring without an equilibrium holds the
+  // frame's pose at the robot's q0.
+  void bind_controller_elements() {
+    for (std::size_t i = 0; i < graph_.elements.size(); ++i) {
+      ir::Element& el = graph_.elements[i];
+      if (el.controller == ir::ControllerKind::kNone || el.bonds.empty() || el.bonds[0] < 0) continue;
+      const std::string what = std::string(ir::display_kind(el)) + " '" + el.name + "'";
+      if (el.controller == ir::ControllerKind::kGravityCompensation) {
+        int other = graph_.other_end(el.bonds[0], int(i));
+        auto robot = std::find_if(graph_.robots.begin(), graph_.robots.end(),
+                                  [&](const ir::Robot& r) { return r.junction == other; });
+        if (robot == graph_.robots.end()) {
+          diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
+                       what + " must be bonded to a robot's joint port")
+              .note(el.name_range, "write 'bond " + el.name + " -> ROBOT;' with the robot's name");
+          continue;
+        }
+        el.robot = int(robot - graph_.robots.begin());
+        el.port_effort_units = graph_.elements[std::size_t(robot->q_storage)].port_effort_units;
+        continue;
+      }
+      int frame = frame_of(int(i));
+      if (frame < 0) {
+        diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
+                     what + " must take the twist of exactly one robot frame")
+            .note(el.name_range, "bond it to 'ROBOT.frame(\"LINK\")', directly or through a 1-junction");
+        continue;
+      }
+      el.controller_frame = frame;
+      el.robot = graph_.elements[std::size_t(frame)].robot;
+      el.port_effort_units = {graph_.elements[std::size_t(frame)].port_effort_units[1]};
+      if (el.controller == ir::ControllerKind::kCartesianDamper && el.damped_spring >= 0) {
+        const ir::Element& spring = graph_.elements[std::size_t(el.damped_spring)];
+        if (frame_of(el.damped_spring) != frame)
+          diags_.error("controller-binding", el.name_range,
+                       what + " damps '" + spring.name + "', which is on another frame")
+              .note(spring.name_range, "'" + spring.name + "' declared here");
+      }
+      if (el.controller == ir::ControllerKind::kCartesianSpring) hold_initial_pose(el);
+    }
+  }
+
+  // The robot frame MTF whose twist reaches element `e`'s bond through
+  // 1-junctions only; -1 when none or more than one does.
+  int frame_of(int e) const {
+    std::vector<int> stack = {e};
+    std::set<int> seen = {e};
+    int found = -1, count = 0;
+    while (!stack.empty()) {
+      int node = stack.back();
+      stack.pop_back();
+      for (int b : graph_.elements[std::size_t(node)].bonds) {
+        if (b < 0) continue;
+        int other = graph_.other_end(b, node);
+        if (!seen.insert(other).second) continue;
+        const ir::Element& o = graph_.elements[std::size_t(other)];
+        if (!o.robot_frame.empty() && o.bonds.size() == 2 && o.bonds[1] == b) {
+          found = other;
+          ++count;
+        } else if (o.kind == ElementKind::kOne) {
+          stack.push_back(other);
+        }
+      }
+    }
+    return count == 1 ? found : -1;
+  }
+
+  // A spring without `position` or `orientation` holds its frame's pose at
+  // the robot's q0 (the robot's initial configuration).
+  void hold_initial_pose(ir::Element& spring) {
+    const bool has_p = spring.controller_field("position"), has_o = spring.controller_field("orientation");
+    if (has_p && has_o) return;
+    const ir::Robot& robot = graph_.robots[std::size_t(spring.robot)];
+    const ir::Element& frame = graph_.elements[std::size_t(spring.controller_frame)];
+    const robot::Frame* f = robot.model->find_frame(frame.robot_frame);
+    if (!f) return;
+    const ir::Element& q = graph_.elements[std::size_t(robot.q_storage)];
+    const spatial::SE3 pose = robot.model->frame_pose(*f, q.state ? q.state->initial : std::vector<double>{});
+    auto list = [&](const Eigen::Vector3d& v) {
+      ir::Expr e;
+      e.kind = ir::Expr::Kind::kList;
+      e.range = spring.name_range;
+      for (int k = 0; k < 3; ++k) e.args.push_back(ir::Expr::constant(v[k], spring.name_range));
+      return e;
+    };
+    if (!has_p) spring.controller_fields.emplace_back("position", list(pose.p));
+    if (!has_o) {
+      // roll-pitch-yaw of R = Rz(y) Ry(p) Rx(r) (SE3::from_xyz_rpy's convention).
+      const Eigen::Matrix3d& R = pose.R;
+      const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+      const double roll = std::atan2(R(2, 1), R(2, 2));
+      const double yaw = std::atan2(R(1, 0), R(0, 0));
+      spring.controller_fields.emplace_back("orientation", list(Eigen::Vector3d(roll, pitch, yaw)));
     }
   }
 

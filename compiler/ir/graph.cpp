@@ -25,4 +25,29 @@ std::optional<ElementKind> parse_kind(const std::string& text) {
   return std::nullopt;
 }
 
+namespace {
+constexpr std::array<std::pair<ControllerKind, const char*>, 3> kControllerKinds = {{
+    {ControllerKind::kCartesianSpring, "CartesianSpring"},
+    {ControllerKind::kCartesianDamper, "CartesianDamper"},
+    {ControllerKind::kGravityCompensation, "GravityCompensation"},
+}};
+}  // namespace
+
+const char* controller_kind_name(ControllerKind kind) {
+  for (auto [k, name] : kControllerKinds)
+    if (k == kind) return name;
+  return nullptr;
+}
+
+std::optional<ControllerKind> parse_controller_kind(const std::string& text) {
+  for (auto [k, name] : kControllerKinds)
+    if (text == name) return k;
+  return std::nullopt;
+}
+
+const char* display_kind(const Element& e) {
+  const char* c = controller_kind_name(e.controller);
+  return c ? c : kind_name(e.kind);
+}
+
 }  // namespace bondc::ir

@@ -37,6 +37,29 @@ inline bool is_two_port(ElementKind k) {
 }
 inline bool is_gyrator(ElementKind k) { return k == ElementKind::kGY || k == ElementKind::kMGY; }
 
+/// A controller element of the library (docs/design.md, "Controller
+/// elements"): an Se or R whose constitutive law a runtime kernel of
+/// bondc/control computes from the robot's configuration, instead of an
+/// expression of the element's own port variables.
+enum class ControllerKind {
+  kNone,
+  /// Se[6] on a frame's twist: the wrench of the potential 1/2 dp^T K_p dp +
+  /// 2 eps^T K_eps eps between the frame and an equilibrium (eq. 3.8, D.7,
+  /// D.14); a storage whose energy is a function of q (and of t when the
+  /// equilibrium moves).
+  kCartesianSpring,
+  /// R[6] on a frame's twist: e = B(q) f with B from eq. (3.34)-(3.35) for a
+  /// named CartesianSpring's stiffness and the frame's task inertia.
+  kCartesianDamper,
+  /// Se[n] on a robot's joint port: the effort g(q), the gradient of minus
+  /// the robot's gravitational energy.
+  kGravityCompensation,
+};
+/// The spelling in the language ("CartesianSpring"); nullptr for kNone.
+const char* controller_kind_name(ControllerKind kind);
+/// Parses a controller element kind; nullopt when `text` names none.
+std::optional<ControllerKind> parse_controller_kind(const std::string& text);
+
 /// Which variable an element's law defines.
 enum class LawKind {
   kNone,
@@ -106,7 +129,28 @@ struct Element {
   /// Jacobian J_b(q) is the modulus (f2 = J_b f1: joint velocities to the
   /// body twist (v, w); e1 = J_b^T e2: the wrench (f, m) to joint torques).
   std::string robot_frame;
+  /// A controller element: its kind, and its fields by name (stiffnesses,
+  /// equilibrium, damping ratios), each a list or scalar expression.
+  ControllerKind controller = ControllerKind::kNone;
+  std::vector<std::pair<std::string, Expr>> controller_fields;
+  /// For a CartesianSpring and CartesianDamper: the frame MTF whose twist its
+  /// bond carries; for a GravityCompensation: -1 (see `robot`).
+  int controller_frame = -1;
+  /// For a CartesianDamper: the CartesianSpring whose stiffness it is
+  /// designed for.
+  int damped_spring = -1;
+
+  /// The field `name` of a controller element, nullptr when absent.
+  const Expr* controller_field(const std::string& field) const {
+    for (const auto& [n, e] : controller_fields)
+      if (n == field) return &e;
+    return nullptr;
+  }
 };
+
+/// The kind as the language spells it: "Se", "C", or a controller
+/// element's kind ("CartesianSpring").
+const char* display_kind(const Element& e);
 
 /// A robot `robot NAME = urdf("FILE") { ... }`: one port-Hamiltonian element
 /// with state (q, p) and energy H = 1/2 p^T M(q)^-1 p + U_g(q), elaborated

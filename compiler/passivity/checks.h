@@ -5,6 +5,7 @@
 /// every resistor (resistor.cpp). Each appends its Check line and its
 /// findings to the report; verify.cpp runs them and decides the verdict.
 
+#include <optional>
 #include <string>
 
 #include <ginac/ginac.h>
@@ -43,7 +44,15 @@ void check_storage(const Context& cx, int element, Report& out);
 /// e*f >= 0.
 void check_resistor(const Context& cx, int element, Report& out);
 
+/// A controller element (equations::ControllerTerms): a spring's or gravity
+/// compensation's energy bounded below, a designed damper dissipative.
+void check_controller_element(const Context& cx, const equations::ControllerTerms& c, Report& out);
+
 // Helpers shared by the checks.
+
+/// B with |U_g(q)| <= B for every q of a robot with revolute joints (or no
+/// gravity); nullopt when a prismatic joint moves along gravity.
+std::optional<double> gravity_energy_bound(const ir::Robot& robot);
 
 /// The text of an expression, independent of GiNaC's run-dependent term
 /// order (symbolic/canonical.h).

@@ -109,6 +109,30 @@ std::optional<std::string> bounded_below(const Context& cx, int element, const G
   return std::nullopt;
 }
 
+}  // namespace
+
+std::optional<double> gravity_energy_bound(const ir::Robot& robot) {
+  const robot::RobotModel& model = *robot.model;
+  const double g = std::sqrt(robot.gravity[0] * robot.gravity[0] + robot.gravity[1] * robot.gravity[1] +
+                             robot.gravity[2] * robot.gravity[2]);
+  // |c_i| <= sum of the joint offsets up to body i plus its centre of mass:
+  // revolute joints keep every centre of mass in a ball, so
+  // |U_g| <= sum_i m_i g r_i. A prismatic joint can carry a body arbitrarily
+  // far along gravity (bondc does not enforce joint limits).
+  std::vector<double> reach(model.joints().size(), 0.0);
+  double bound = 0.0;
+  for (std::size_t i = 0; i < model.joints().size(); ++i) {
+    const robot::Joint& j = model.joints()[i];
+    if (j.type == robot::JointType::kPrismatic && g > 0.0) return std::nullopt;
+    double base = j.parent < 0 ? 0.0 : reach[std::size_t(j.parent)];
+    reach[i] = base + j.placement.p.norm();
+    bound += j.inertia.mass * g * (reach[i] + j.inertia.com.norm());
+  }
+  return bound;
+}
+
+namespace {
+
 /// A robot's H = 1/2 p^T M(q)^-1 p + U_g(q) is not modulated (its
 /// co-energies are its gradient, from the generated dynamics) and is bounded
 /// below when M(q) is positive definite and U_g bounded below: checked on
@@ -129,28 +153,16 @@ void check_robot_storage(const Context& cx, int element, Report& out) {
       return;
     }
   }
-  const double g = std::sqrt(robot.gravity[0] * robot.gravity[0] + robot.gravity[1] * robot.gravity[1] +
-                             robot.gravity[2] * robot.gravity[2]);
-  // |c_i| <= sum of the joint offsets up to body i plus its centre of mass:
-  // revolute joints keep every centre of mass in a ball, so
-  // U_g >= -sum_i m_i g r_i. A prismatic joint can carry a body arbitrarily
-  // far along gravity (bondc does not enforce joint limits).
-  std::vector<double> reach(model.joints().size(), 0.0);
-  double lower = 0.0;
-  for (std::size_t i = 0; i < model.joints().size(); ++i) {
-    const robot::Joint& j = model.joints()[i];
-    if (j.type == robot::JointType::kPrismatic && g > 0.0) {
-      out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "U_g not shown bounded below"});
-      Diagnostic& d = out.obstacle("passivity-unbounded-storage", robot.range,
-                                   "the gravitational energy of robot '" + robot.name + "' is not shown bounded below");
-      add_note(d, "prismatic joint '" + j.name + "' can move its body without bound: its limits are not part of the "
-                  "model");
-      return;
-    }
-    double base = j.parent < 0 ? 0.0 : reach[std::size_t(j.parent)];
-    reach[i] = base + j.placement.p.norm();
-    lower -= j.inertia.mass * g * (reach[i] + j.inertia.com.norm());
+  auto bound = gravity_energy_bound(robot);
+  if (!bound) {
+    out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "U_g not shown bounded below"});
+    Diagnostic& d = out.obstacle("passivity-unbounded-storage", robot.range,
+                                 "the gravitational energy of robot '" + robot.name + "' is not shown bounded below");
+    add_note(d, "a prismatic joint can move its body without bound along gravity: its limits are not part of the "
+                "model");
+    return;
   }
+  const double lower = -*bound;
   out.checks.push_back({Check::Subject::kStorage, element, Status::kProved,
                         "robot: H = 1/2 p^T M(q)^-1 p + U_g(q), M(q) positive definite (every body has mass and "
                         "inertia), revolute joints: U_g >= " + text(lower) + " J"});

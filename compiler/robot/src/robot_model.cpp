@@ -48,6 +48,24 @@ int RobotModel::find_joint(const std::string& name) const noexcept {
   return -1;
 }
 
+spatial::SE3 RobotModel::frame_pose(const Frame& frame, const std::vector<double>& q) const {
+  // Bodies are in topological order (parent < i): one pass gives world_H_i.
+  std::vector<spatial::SE3> world_H_body(joints_.size());
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const Joint& j = joints_[i];
+    const double qi = i < q.size() ? q[i] : 0.0;
+    spatial::SE3 motion;  // J(q_i)
+    if (j.type == JointType::kRevolute)
+      motion.R = Eigen::AngleAxisd(qi, j.axis).toRotationMatrix();
+    else
+      motion.p = qi * j.axis;
+    const spatial::SE3 parent = j.parent < 0 ? spatial::SE3{} : world_H_body[static_cast<std::size_t>(j.parent)];
+    world_H_body[i] = parent * j.placement * motion;
+  }
+  const spatial::SE3 body = frame.body < 0 ? spatial::SE3{} : world_H_body[static_cast<std::size_t>(frame.body)];
+  return body * frame.placement;
+}
+
 std::string RobotModel::add_frame(const std::string& name, const std::string& attached_to,
                                   const spatial::SE3& attached_H_frame) {
   const std::string where = source_.empty() ? std::string("robot '" + name_ + "'") : source_;

@@ -108,6 +108,11 @@ class RobotModel {
   /// Index of the joint named `name`, or -1.
   [[nodiscard]] int find_joint(const std::string& name) const noexcept;
 
+  /// world_H_frame of `frame` at the joint coordinates `q` (dof() entries):
+  /// the product of the joint placements and motions along the chain
+  /// (the generated kinematics evaluate the same at run time).
+  [[nodiscard]] spatial::SE3 frame_pose(const Frame& frame, const std::vector<double>& q) const;
+
   /// Declares a frame `name` fixed to the frame (or link) `attached_to` with
   /// the constant offset attached_H_frame. Returns an empty string on success,
   /// otherwise the error message (unknown frame, duplicate name).

@@ -1,0 +1,71 @@
+// Controller elements (equations::ControllerTerms): their laws come from the
+// runtime kernels, so what the passivity argument needs of them is stated
+// from the kernels' construction, with the parameters' ranges checked here.
+//  - CartesianSpring: a storage with energy U = 1/2 dp^T K_p dp +
+//    2 eps^T K_eps eps (eq. 3.8), a function of the frame's pose; its wrench
+//    is minus U's gradient along the body twist (eqs. D.7, D.14; kernel
+//    tests), so its port power is dU/dt at a fixed equilibrium. U >= 0 when
+//    K_p, K_eps >= 0. A moving equilibrium supplies dU/dt|_q: the trajectory
+//    is then a port of the model.
+//  - GravityCompensation: a storage with energy -U_g(q), bounded below by
+//    -max |U_g|.
+//  - CartesianDamper: e = B f with B = B^T >= 0 by construction (eq. 3.34's
+//    negative eigenvalues clamped, kernel flag kIndefinite).
+
+#include "passivity/checks.h"
+
+namespace bondc::passivity {
+
+void check_controller_element(const Context& cx, const equations::ControllerTerms& c, Report& out) {
+  const ir::Element& el = cx.graph.elements[std::size_t(c.element)];
+  const ir::Robot& robot = cx.graph.robots[std::size_t(c.robot)];
+  switch (c.kind) {
+    case ir::ControllerKind::kCartesianSpring: {
+      std::string unproved;
+      for (const char* field : {"K_p", "K_eps"}) {
+        const std::vector<GiNaC::ex>* K = c.field(field);
+        if (!K) continue;
+        for (const GiNaC::ex& k : *K)
+          if (!proves_nonnegative(k, cx.domain)) unproved += (unproved.empty() ? "" : ", ") + text(k);
+      }
+      if (!unproved.empty()) {
+        out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved,
+                              "stiffness not shown non-negative"});
+        Diagnostic& d = out.obstacle("passivity-indefinite-storage", el.range,
+                                     "the stiffness of spring '" + el.name + "' is not shown non-negative");
+        add_note(d, "its energy 1/2 dp^T K_p dp + 2 eps^T K_eps eps is bounded below only for K_p, K_eps >= 0; "
+                    "not shown for " + unproved);
+        add_note(d, "declare the stiffness parameters with a range, e.g. 'in [0, inf]'");
+        return;
+      }
+      std::string detail =
+          "frame energy U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps >= 0 (K_p, K_eps diagonal >= 0); its wrench is "
+          "-dU along the body twist (eqs. D.7, D.14)";
+      if (c.moving) detail += "; the equilibrium moves with t: the trajectory supplies dU/dt at fixed q (a port)";
+      out.checks.push_back({Check::Subject::kStorage, c.element, Status::kProved, detail});
+      return;
+    }
+    case ir::ControllerKind::kGravityCompensation: {
+      auto bound = gravity_energy_bound(robot);
+      if (!bound) {
+        out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved, "-U_g not shown bounded below"});
+        Diagnostic& d = out.obstacle("passivity-unbounded-storage", el.range,
+                                     "the energy -U_g of gravity compensation '" + el.name +
+                                         "' is not shown bounded below");
+        add_note(d, "robot '" + robot.name + "' has a prismatic joint along gravity, whose limits are not modelled");
+        return;
+      }
+      out.checks.push_back({Check::Subject::kStorage, c.element, Status::kProved,
+                            "g(q) = dU_g/dq: energy -U_g(q) >= " + text(-*bound) + " J (revolute joints)"});
+      return;
+    }
+    case ir::ControllerKind::kCartesianDamper:
+      out.checks.push_back({Check::Subject::kResistor, c.element, Status::kProved,
+                            "e = B(q) f, B symmetric positive semi-definite by construction (eq. 3.34, negative "
+                            "eigenvalues clamped to zero)"});
+      return;
+    case ir::ControllerKind::kNone: return;
+  }
+}
+
+}  // namespace bondc::passivity
