@@ -32,7 +32,9 @@ add_library(bondc_frontend STATIC
   passivity/resistor.cpp
   passivity/verify.cpp
   codegen/cpp_expr_writer.cpp
+  codegen/controller_codegen.cpp
   codegen/model_codegen.cpp
+  codegen/robot_embedding.cpp
   emit/json.cpp
   emit/causality_report.cpp
   emit/dot_writer.cpp

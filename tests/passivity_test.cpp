@@ -106,6 +106,30 @@ INSTANTIATE_TEST_SUITE_P(Passivity, GoldenPassivity, ::testing::ValuesIn(testing
 // equations instead.
 const std::set<std::string> kUnreachable = {"passivity-power-continuity", "passivity-ph-form"};
 
+// The bundled controllers' verdicts, whole: tests/passivity/controllers/
+// NAME.json is what `bondc passivity --json` prints for
+// models/bondgraphs/controllers/NAME.bg.
+class ControllerPassivity : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ControllerPassivity, MatchesGoldenJson) {
+  fs::current_path(BONDC_SOURCE_DIR);
+  auto c = verify(fs::path("models/bondgraphs/controllers") / (GetParam() + ".bg"));
+  ASSERT_TRUE(c->ok() && c->passivity) << testing::rendered(*c);
+  std::ostringstream json;
+  write_passivity_json(json, c->sources, *c->graph, *c->equations, *c->passivity);
+  fs::path golden = fs::path("tests/passivity/controllers") / (GetParam() + ".json");
+  if (std::getenv("BONDC_UPDATE_GOLDEN")) {
+    fs::create_directories(golden.parent_path());
+    std::ofstream(golden, std::ios::binary) << json.str();
+    GTEST_SKIP() << "updated " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << "missing golden file " << golden << "; run with BONDC_UPDATE_GOLDEN=1";
+  EXPECT_EQ(json.str(), read(golden)) << golden;
+}
+
+INSTANTIATE_TEST_SUITE_P(Controllers, ControllerPassivity,
+                         ::testing::ValuesIn(testing::bg_files_in("models/bondgraphs/controllers")));
+
 TEST(GoldenPassivityCoverage, EveryFindingCodeHasAModel) {
   std::set<std::string> covered;
   for (const std::string& name : testing::bg_files_in("tests/passivity"))

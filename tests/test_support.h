@@ -47,10 +47,12 @@ inline std::vector<std::string> bg_files_in(const std::string& dir) {
 }
 
 /// The bundled models: the stems in models/bondgraphs and, prefixed with
-/// "robots/", those in models/bondgraphs/robots (paths without ".bg").
+/// "robots/" and "controllers/", those in models/bondgraphs/robots and
+/// models/bondgraphs/controllers (paths without ".bg").
 inline std::vector<std::string> bundled_models() {
   std::vector<std::string> names = bg_files_in("models/bondgraphs");
-  for (const std::string& robot : bg_files_in("models/bondgraphs/robots")) names.push_back("robots/" + robot);
+  for (const char* dir : {"robots", "controllers"})
+    for (const std::string& m : bg_files_in(std::string("models/bondgraphs/") + dir)) names.push_back(dir + ("/" + m));
   return names;
 }
 

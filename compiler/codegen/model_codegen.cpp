@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "bondc/robot/codegen.h"
 #include "codegen/cpp_expr_writer.h"
+#include "codegen/robot_embedding.h"
 #include "symbolic/symbols.h"
 
 namespace bondc::codegen {
@@ -201,21 +201,15 @@ class Generator {
     for (const equations::RobotTerms& r : eq_.robots) {
       const ir::Robot& robot = g_.robots[std::size_t(r.robot)];
       std::string id = robot_id(r), ns = o_.cpp_namespace + "::" + cls_ + "_" + id;
-      robot::CodegenOptions opts;
+      std::vector<std::string> frames;
       for (const auto& f : r.frames)
-        if (std::find(opts.frames.begin(), opts.frames.end(), f.frame) == opts.frames.end()) opts.frames.push_back(f.frame);
-      opts.gravity = {robot.gravity[0], robot.gravity[1], robot.gravity[2]};
-      opts.cpp_namespace = ns;
-      opts.source_label = robot.model->source();
-      opts.command_line = "part of the model above";
-      robot::CodegenResult gen = robot::generate_robot_header(*robot.model, opts);
-      if (!gen.error.empty()) {
-        unbound_.push_back(gen.error);
+        if (std::find(frames.begin(), frames.end(), f.frame) == frames.end()) frames.push_back(f.frame);
+      EmbeddedRobot embedded = embed_robot(robot, frames, ns);
+      if (!embedded.error.empty()) {
+        unbound_.push_back(embedded.error);
         continue;
       }
-      std::string text = gen.header;
-      if (auto k = text.find("#pragma once\n"); k != std::string::npos) text.erase(k, 13);
-      out += "\n// Kinematics and dynamics of robot " + robot.name + ".\n" + text + "\n";
+      out += embedded.code;
       std::string n = std::to_string(dof(r)), terms = "RobotTerms_" + id;
       std::ostringstream c;
       c << "namespace " << o_.cpp_namespace << " {\nnamespace {\n\n";
@@ -224,7 +218,7 @@ class Generator {
       c << "  Eigen::Matrix<double, " << n << ", 1> qd;     ///< dH/dp = M(q)^-1 p, the joint velocities\n";
       c << "  Eigen::Matrix<double, " << n << ", 1> dH_dq;  ///< dH/dq = g(q) - dT/dq at constant q'\n";
       c << "  double H = 0.0;                         ///< 1/2 p^T q' + U_g(q), J\n";
-      for (const std::string& f : opts.frames)
+      for (const std::string& f : frames)
         c << "  Eigen::Matrix<double, 6, " << n << "> J_" << symbolic::identifier(f) << ";  ///< body Jacobian of frame "
           << f << "\n";
       c << "};\n\n";
@@ -239,7 +233,7 @@ class Generator {
         c << "  r.qd = robot::mass_matrix(q).llt().solve(p);  // M(q) is symmetric positive definite\n";
         c << "  r.dH_dq = robot::gravity_torques(q) - robot::kinetic_energy_gradient(q, r.qd);\n";
         c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(q);\n";
-        for (const std::string& f : opts.frames)
+        for (const std::string& f : frames)
           c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f) << "(q);\n";
       } else {
         // The URDF coordinates theta(q) and Phi = diag(dtheta/dq) (RobotTerms).
@@ -258,7 +252,7 @@ class Generator {
         c << "  r.dH_dq = dtheta.cwiseProduct(robot::gravity_torques(theta) - robot::kinetic_energy_gradient(theta, "
              "theta_dot)) -\n           ddtheta.cwiseProduct(r.qd).cwiseProduct(M * theta_dot);\n";
         c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(theta);\n";
-        for (const std::string& f : opts.frames)
+        for (const std::string& f : frames)
           c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
             << "(theta) * dtheta.asDiagonal();\n";
       }

@@ -20,6 +20,7 @@
 #include "driver/pipeline.h"
 #include "emit/causality_report.h"
 #include "emit/dot_writer.h"
+#include "codegen/controller_codegen.h"
 #include "codegen/model_codegen.h"
 #include "emit/equations_report.h"
 #include "emit/passivity_report.h"
@@ -308,22 +309,39 @@ int cmd_generate(const Args& args) {
   // staleness test) is byte-identical.
   o.command_line = "bondc generate " + input.generic_string() +
                    (args.pipeline.top.empty() ? "" : " --top " + args.pipeline.top) + " -o DIR";
-  bondc::codegen::GeneratedModel m = bondc::codegen::generate_model(*c.graph, *c.equations, o);
-  if (!m.error.empty()) {
-    std::cerr << "bondc: error: " << m.error << "\n";
-    return kUserError;
+  // A model with controller elements is a controller: one header, its class
+  // computing the torque of everything but the robot's own storage.
+  std::vector<std::pair<std::string, std::string>> files;
+  if (bondc::codegen::is_controller_model(*c.graph)) {
+    bondc::codegen::ControllerCodegenOptions co;
+    co.source_label = o.source_label;
+    co.command_line = o.command_line;
+    bondc::codegen::GeneratedController g = bondc::codegen::generate_controller(*c.graph, *c.equations, co);
+    if (!g.error.empty()) {
+      std::cerr << "bondc: error: cannot generate controller '" << c.graph->model << "': " << g.error << "\n";
+      return kUserError;
+    }
+    files.emplace_back(".h", std::move(g.header));
+  } else {
+    bondc::codegen::GeneratedModel m = bondc::codegen::generate_model(*c.graph, *c.equations, o);
+    if (!m.error.empty()) {
+      std::cerr << "bondc: error: " << m.error << "\n";
+      return kUserError;
+    }
+    files.emplace_back(".h", std::move(m.header));
+    files.emplace_back(".cpp", std::move(m.source));
   }
   std::error_code ec;
   fs::create_directories(args.output, ec);
-  for (const auto& [ext, text] : {std::pair{".h", &m.header}, {".cpp", &m.source}}) {
+  for (const auto& [ext, text] : files) {
     fs::path out = fs::path(args.output) / (o.stem + ext);
     // Rewrite only on change, so that build systems do not recompile.
     std::ifstream old(out);
     std::stringstream have;
     have << old.rdbuf();
-    if (old && have.str() == *text) continue;
+    if (old && have.str() == text) continue;
     std::ofstream f(out);
-    f << *text;
+    f << text;
     if (!f) {
       std::cerr << "bondc: error: cannot write '" << out.string() << "'\n";
       return kUserError;

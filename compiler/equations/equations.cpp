@@ -423,14 +423,9 @@ class Deriver {
   std::optional<std::vector<ex>> damper_output(const ResistorPort& r, const std::vector<ex>& input) {
     const ControllerTerms* c = controller_terms(r.element, int(r.v.size()));
     if (!c) return std::nullopt;
-    if (!r.sets_effort) {
-      diags_.error("damper-causality", g_.elements[std::size_t(r.element)].range,
-                   "the CartesianDamper '" + g_.elements[std::size_t(r.element)].name +
-                       "' would have to impose the twist of its frame")
-          .note("its law is e = B(q) f with B possibly singular: bond it where the frame imposes the twist");
-      failed_ = true;
-      return std::nullopt;
-    }
+    // Elaboration binds a damper to a frame through 1-junctions only, whose
+    // flow the frame imposes: it always receives the twist.
+    if (!r.sets_effort) return std::nullopt;
     matrix f(6, 1);
     for (unsigned k = 0; k < 6; ++k) f(k, 0) = input[k];
     matrix e = c->B.mul(f);
@@ -806,31 +801,37 @@ class Deriver {
   /// Equations::program: every assigned bond variable, resistor output and
   /// source value, ordered so that each follows what it reads.
   void build_program() {
-    std::map<ex, ex, GiNaC::ex_is_less> rule;
-    for (const auto& [var, id] : unknown_)
-      rule.emplace(var, rhs_[std::size_t(id)]);
+    // Keyed by name: GiNaC orders symbols by a hash that changes between
+    // runs, and the program's order must not.
+    std::map<std::string, std::pair<realsymbol, ex>> rule;
+    auto add = [&](const realsymbol& target, const ex& value) {
+      rule.emplace(target.get_name(), std::pair{target, value});
+    };
+    for (const auto& [var, id] : unknown_) add(GiNaC::ex_to<realsymbol>(var), rhs_[std::size_t(id)]);
     for (std::size_t r = 0; r < eq_.resistors.size(); ++r) {
       if (eq_.resistors[r].torn) continue;
       auto out = resistor_output(eq_.resistors[r], resistor_ports_[r].out);
       if (!out) continue;
-      for (std::size_t k = 0; k < out->size(); ++k) rule.emplace(eq_.resistors[r].v[k], (*out)[k]);
+      for (std::size_t k = 0; k < out->size(); ++k) add(eq_.resistors[r].v[k], (*out)[k]);
     }
     for (const ExternalPort& p : eq_.ports)
-      for (std::size_t k = 0; k < p.u.size(); ++k) rule.emplace(p.u[k], p.value[k]);
-    // Depth-first, in a fixed order (bonds, then resistors and sources).
-    std::set<ex, GiNaC::ex_is_less> done;
-    std::function<void(const ex&)> emit = [&](const ex& target) {
+      for (std::size_t k = 0; k < p.u.size(); ++k) add(p.u[k], p.value[k]);
+    // Depth-first from the bonds in declaration order, dependencies by name.
+    std::set<std::string> done;
+    std::function<void(const std::string&)> emit = [&](const std::string& target) {
       auto it = rule.find(target);
       if (it == rule.end() || !done.insert(target).second) return;
       GiNaC::exset deps;
-      collect_symbols(it->second, deps);
-      for (const ex& d : deps) emit(d);
-      eq_.program.push_back({GiNaC::ex_to<realsymbol>(target), it->second});
+      collect_symbols(it->second.second, deps);
+      std::set<std::string> names;
+      for (const ex& d : deps) names.insert(GiNaC::ex_to<GiNaC::symbol>(d).get_name());
+      for (const std::string& d : names) emit(d);
+      eq_.program.push_back({it->second.first, it->second.second});
     };
     for (std::size_t b = 0; b < effort_.size(); ++b)
       for (std::size_t k = 0; k < effort_[b].size(); ++k) {
-        emit(effort_[b][k]);
-        emit(flow_[b][k]);
+        emit(effort_[b][k].get_name());
+        emit(flow_[b][k].get_name());
       }
   }
 

@@ -172,7 +172,8 @@ struct ControllerTerms {
   int sign = 1;
   /// Stored energy (springs: U; gravity compensation: -U_g), J.
   GiNaC::realsymbol energy;
-  /// A damper's 6x6 matrix B, symmetric: B(i,j) and B(j,i) are one symbol.
+  /// A damper's 6x6 matrix B, symmetric: B(i,j) and B(j,i) are one symbol
+  /// (GiNaC's default 1x1 zero for the other kinds).
   GiNaC::matrix B;
   /// The element's fields, lowered: three values each (a scalar fills them).
   std::vector<std::pair<std::string, std::vector<GiNaC::ex>>> fields;

@@ -59,6 +59,28 @@ TEST(GeneratedCode, IsUpToDate) {
   EXPECT_GE(models, 10);
 }
 
+// The same for the bundled controllers (one header each) in
+// generated/controllers.
+TEST(GeneratedCode, ControllersAreUpToDate) {
+  const fs::path scratch = fs::temp_directory_path() / ("bondc_controllers_" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  int controllers = 0;
+  for (const auto& entry : fs::directory_iterator("models/bondgraphs/controllers")) {
+    if (entry.path().extension() != ".bg") continue;
+    ++controllers;
+    const std::string rel = "models/bondgraphs/controllers/" + entry.path().filename().string();
+    const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const std::string file = entry.path().stem().string() + ".h";
+    EXPECT_TRUE(slurp(scratch / file) == slurp(fs::path("generated/controllers") / file))
+        << "generated/controllers/" << file << " is stale: run "
+        << "`cmake --build build --target bondc_regenerate_controllers`";
+    EXPECT_FALSE(fs::exists(scratch / (entry.path().stem().string() + ".cpp"))) << "a controller is one header";
+  }
+  fs::remove_all(scratch);
+  EXPECT_GE(controllers, 2);
+}
+
 volatile double g_sink = 0.0;
 
 template <class Model>

@@ -1,0 +1,405 @@
+#include "codegen/controller_codegen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "codegen/cpp_expr_writer.h"
+#include "codegen/robot_embedding.h"
+#include "symbolic/symbols.h"
+
+namespace bondc::codegen {
+namespace {
+
+using GiNaC::ex;
+using equations::ControllerTerms;
+using equations::Equations;
+
+std::string sym_name(const ex& e) { return GiNaC::ex_to<GiNaC::symbol>(e).get_name(); }
+
+std::string range_text(const ir::Param& p) {
+  if (std::isinf(p.lower) && std::isinf(p.upper)) return "";
+  auto bound = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : double_literal(v); };
+  return ", in [" + bound(p.lower) + ", " + bound(p.upper) + "]";
+}
+
+class Generator {
+ public:
+  Generator(const ir::Graph& g, const Equations& eq, const ControllerCodegenOptions& o) : g_(g), eq_(eq), o_(o) {
+    cls_ = symbolic::identifier(g.model);
+  }
+
+  GeneratedController run() {
+    GeneratedController out;
+    out.error = unsupported();
+    if (!out.error.empty()) return out;
+    const equations::RobotTerms& r = eq_.robots.front();
+    robot_ = &g_.robots[std::size_t(r.robot)];
+    n_ = std::size_t(g_.elements[std::size_t(robot_->q_storage)].dim);
+    bind_symbols(r);
+    std::string step = step_body(r);
+    std::string robot_code = robot_embedding(r);
+    if (!unbound_.empty()) {
+      out.error = "internal: no C++ name for '" + unbound_.front() + "'";
+      return out;
+    }
+    out.class_name = cls_;
+    out.header = header(robot_code, step);
+    return out;
+  }
+
+ private:
+  // What this version does not generate, as the message for the user.
+  std::string unsupported() const {
+    if (eq_.robots.size() != 1) return "a controller model controls exactly one robot; this one has " +
+                                       std::to_string(eq_.robots.size());
+    if (eq_.is_dae()) return "a controller must be an explicit model: " + eq_.residual_reasons.front();
+    for (const equations::StateVar& s : eq_.states) {
+      const ir::Element& el = g_.elements[std::size_t(s.element)];
+      if (el.robot < 0)
+        return "the controller has a state of its own ('" + el.name +
+               "'); this version generates controllers whose storage is a function of the robot's configuration "
+               "(CartesianSpring, GravityCompensation)";
+    }
+    if (!eq_.tanks.empty()) return "energy tanks in a controller are not supported by this version";
+    if (!g_.inputs.empty()) return "a controller reads only t, q and q'; input '" + g_.inputs.front().name + "' has no value";
+    for (const ir::Element& el : g_.elements)
+      if (el.kind == ir::ElementKind::kPort) return "a controller has no ports besides its robot ('" + el.name + "')";
+    for (const equations::ResistorPort& rp : eq_.resistors)
+      if (rp.torn) return "resistor '" + g_.elements[std::size_t(rp.element)].name + "' closes an algebraic loop";
+    return {};
+  }
+
+  std::string id(int element) const { return symbolic::identifier(g_.elements[std::size_t(element)].name); }
+  std::string frame_id(int frame_element) const {
+    return symbolic::identifier(g_.elements[std::size_t(frame_element)].robot_frame);
+  }
+
+  // The C++ spelling of every symbol step() reads.
+  void bind_symbols(const equations::RobotTerms& r) {
+    for (const ir::Param& p : g_.params) symbol_[symbolic::identifier(p.name)] = "p_." + symbolic::identifier(p.name);
+    symbol_["t"] = "t";
+    for (std::size_t k = 0; k < n_; ++k) {
+      symbol_[sym_name(eq_.states[std::size_t(r.q_state) + k].x)] = "q[" + std::to_string(k) + "]";
+      symbol_[sym_name(eq_.states[std::size_t(r.p_state) + k].z)] = "qd[" + std::to_string(k) + "]";
+    }
+    for (const auto& f : r.frames) {
+      frames_.push_back(f.frame);
+      for (unsigned row = 0; row < f.J.rows(); ++row)
+        for (unsigned col = 0; col < f.J.cols(); ++col)
+          symbol_[sym_name(f.J(row, col))] =
+              "J_" + symbolic::identifier(f.frame) + "(" + std::to_string(row) + ", " + std::to_string(col) + ")";
+    }
+    for (const ControllerTerms& c : eq_.controllers) {
+      for (std::size_t k = 0; k < c.effort.size(); ++k)
+        symbol_[sym_name(c.effort[k])] = id(c.element) + "_e[" + std::to_string(k) + "]";
+      if (c.kind != ir::ControllerKind::kCartesianDamper) continue;
+      for (unsigned row = 0; row < c.B.rows(); ++row)
+        for (unsigned col = 0; col < c.B.cols(); ++col)
+          symbol_[sym_name(c.B(row, col))] = id(c.element) + ".B(" + std::to_string(row) + ", " + std::to_string(col) + ")";
+    }
+    for (const equations::Assignment& a : eq_.program) symbol_[sym_name(a.target)] = sym_name(a.target);
+  }
+
+  std::string spell(const GiNaC::symbol& s) {
+    auto it = symbol_.find(s.get_name());
+    if (it != symbol_.end()) return it->second;
+    unbound_.push_back(s.get_name());
+    return {};
+  }
+
+  // `const double name = value;` lines for values that read t and parameters.
+  std::string scalars(const std::vector<std::pair<std::string, ex>>& values, const std::string& indent) {
+    std::string out;
+    for (const auto& [name, value] : values) {
+      CppExprWriter w([this](const GiNaC::symbol& s) { return spell(s); }, name + "_t");
+      w.assign("const double " + name, value);
+      out += w.body(indent);
+    }
+    return out;
+  }
+
+  // `const Eigen::Vector3d name(a, b, c);`, with the components computed
+  // first when they need temporaries.
+  std::string vector3(const std::vector<ex>& v, const std::string& name, const std::string& indent) {
+    std::vector<std::string> parts;
+    for (std::size_t k = 0; k < 3; ++k) {
+      CppExprWriter w([this](const GiNaC::symbol& s) { return spell(s); }, name + "_" + std::to_string(k) + "_t");
+      w.ret(v[k]);
+      std::string body = w.body("");
+      if (std::count(body.begin(), body.end(), '\n') != 1) {
+        std::vector<std::pair<std::string, ex>> values;
+        for (std::size_t j = 0; j < 3; ++j) values.emplace_back(name + "_" + std::to_string(j), v[j]);
+        return scalars(values, indent) + indent + "const Eigen::Vector3d " + name + "(" + name + "_0, " + name +
+               "_1, " + name + "_2);\n";
+      }
+      parts.push_back(body.substr(7, body.size() - 9));  // "return X;\n" -> X
+    }
+    return indent + "const Eigen::Vector3d " + name + "(" + parts[0] + ", " + parts[1] + ", " + parts[2] + ");\n";
+  }
+
+  const ControllerTerms& spring_of(const ControllerTerms& damper) const {
+    return eq_.controllers[std::size_t(damper.spring)];
+  }
+
+  // The controller elements' kernels, in model order (a damper after its spring).
+  std::string kernels() {
+    std::ostringstream c;
+    std::vector<const ControllerTerms*> order;
+    for (const ControllerTerms& t : eq_.controllers) order.push_back(&t);
+    std::stable_sort(order.begin(), order.end(), [](const ControllerTerms* a, const ControllerTerms* b) {
+      return (a->kind == ir::ControllerKind::kCartesianDamper) < (b->kind == ir::ControllerKind::kCartesianDamper);
+    });
+    const std::vector<ex> zeros(3, ex(0));
+    auto field = [&](const ControllerTerms& t, const char* name) -> const std::vector<ex>& {
+      const std::vector<ex>* v = t.field(name);
+      return v ? *v : zeros;
+    };
+    for (const ControllerTerms* t : order) {
+      const std::string e = id(t->element), sign = t->sign > 0 ? "" : "-";
+      const ir::Element& el = g_.elements[std::size_t(t->element)];
+      switch (t->kind) {
+        case ir::ControllerKind::kCartesianSpring: {
+          const std::string f = frame_id(t->frame);
+          c << "  // CartesianSpring " << el.name << " on " << g_.elements[std::size_t(t->frame)].robot_frame
+            << ": U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).\n";
+          c << vector3(field(*t, "position"), e + "_position", "  ");
+          c << vector3(field(*t, "orientation"), e + "_orientation", "  ");
+          c << vector3(field(*t, "K_p"), e + "_K_p", "  ");
+          c << vector3(field(*t, "K_eps"), e + "_K_eps", "  ");
+          c << "  const spatial::SE3 " << e << "_equilibrium = spatial::SE3::from_xyz_rpy(" << e << "_position, " << e
+            << "_orientation);\n";
+          c << "  const control::CartesianImpedance " << e << " = control::cartesian_impedance(X_" << f << ", " << e
+            << "_equilibrium, Eigen::Matrix3d(" << e << "_K_p.asDiagonal()), Eigen::Matrix3d(" << e
+            << "_K_eps.asDiagonal()));\n";
+          c << "  // Its effort: the wrench the robot exerts on it, -F^imp.\n";
+          c << "  const Eigen::Matrix<double, 6, 1> " << e << "_e = " << (t->sign > 0 ? "-" : "") << e
+            << ".wrench.vector();\n";
+          c << "  flags |= " << e << ".flags;\n";
+          if (t->moving) {
+            // dU/dt at fixed q: F^imp.f . (b_R_0 p_e'), the reference's supply.
+            std::vector<ex> rate;
+            for (const ex& x : field(*t, "position")) rate.push_back(x.diff(GiNaC::ex_to<GiNaC::symbol>(time())));
+            c << vector3(rate, e + "_velocity", "  ");
+            c << "  const double " << e << "_reference_power = " << e << ".wrench.f.dot(X_" << f << ".R.transpose() * "
+              << e << "_velocity);\n";
+          }
+          springs_.push_back(t);
+          break;
+        }
+        case ir::ControllerKind::kCartesianDamper: {
+          const ControllerTerms& s = spring_of(*t);
+          const std::string f = frame_id(t->frame), se = id(s.element);
+          c << "  // CartesianDamper " << el.name << " for " << g_.elements[std::size_t(s.element)].name
+            << ": B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.\n";
+          c << "  control::CartesianDampingParams " << e << "_design;\n";
+          for (const char* z : {"zeta_p", "zeta_eps"})
+            if (t->field(z)) c << vector3(*t->field(z), e + "_" + z, "  ") << "  " << e << "_design." << z << " = " << e << "_" << z << ";\n";
+          for (const char* m : {"max_mass", "max_inertia"})
+            if (t->field(m)) {
+              c << scalars({{e + "_" + m, t->field(m)->front()}}, "  ");
+              c << "  " << e << "_design." << m << " = " << e << "_" << m << ";\n";
+            }
+          c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(J_" << f
+            << " * M_llt.solve(J_" << f << ".transpose()), Eigen::Matrix3d(" << se << "_K_p.asDiagonal()), Eigen::Matrix3d("
+            << se << "_K_eps.asDiagonal()), " << e << "_design);\n";
+          c << "  flags |= " << e << ".flags;\n";
+          needs_mass_ = true;
+          break;
+        }
+        case ir::ControllerKind::kGravityCompensation:
+          c << "  // GravityCompensation " << el.name << ": g(q) = dU_g/dq, energy -U_g(q).\n";
+          c << "  const robot::Vector " << e << "_e = " << sign << "robot::gravity_torques(q);\n";
+          gravity_.push_back(t);
+          break;
+        case ir::ControllerKind::kNone: break;
+      }
+    }
+    return c.str();
+  }
+
+  ex time() const {
+    // The time symbol of the equations (parameters and states have others).
+    for (const ControllerTerms& t : eq_.controllers)
+      if (const std::vector<ex>* p = t.field("position"))
+        for (const ex& x : *p) {
+          for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
+            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == "t") return *it;
+        }
+    return GiNaC::realsymbol("t");
+  }
+
+  // The bond program, sliced to what the torque reads.
+  std::string bond_program(const equations::RobotTerms& r) {
+    std::map<std::string, std::size_t> index;
+    for (std::size_t k = 0; k < eq_.program.size(); ++k) index[sym_name(eq_.program[k].target)] = k;
+    std::set<std::size_t> needed;
+    std::function<void(const ex&)> need = [&](const ex& e) {
+      for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+        auto k = index.find(sym_name(*it));
+        if (k == index.end() || !needed.insert(k->second).second) continue;
+        need(eq_.program[k->second].value);
+      }
+    };
+    for (const ex& t : r.applied_torque) need(t);
+    std::ostringstream c;
+    for (std::size_t k : needed) {
+      const equations::Assignment& a = eq_.program[k];
+      CppExprWriter w([this](const GiNaC::symbol& s) { return spell(s); }, sym_name(a.target) + "_t");
+      w.assign("const double " + sym_name(a.target), a.value);
+      c << w.body("  ");
+    }
+    CppExprWriter w([this](const GiNaC::symbol& s) { return spell(s); }, "tau_t");
+    for (std::size_t k = 0; k < r.applied_torque.size(); ++k) w.assign("tau[" + std::to_string(k) + "]", r.applied_torque[k]);
+    c << w.body("  ");
+    return c.str();
+  }
+
+  std::string step_body(const equations::RobotTerms& r) {
+    std::string kernel_code = kernels();
+    std::string program = bond_program(r);
+    std::ostringstream c;
+    c << "  if (!std::isfinite(t) || !q.allFinite() || !qd.allFinite()) {\n"
+         "    // No command can be computed: hold the last finite one.\n"
+         "    tau = tau_hold_;\n"
+         "    if (telemetry != nullptr) {\n"
+         "      *telemetry = Telemetry{};\n"
+         "      telemetry->flags = static_cast<double>(control::Flags(control::Flag::kNonFiniteInput).bits());\n"
+         "    }\n"
+         "    return;\n  }\n";
+    c << "  namespace robot = " << robot_ns() << ";\n";
+    c << "  control::Flags flags;\n";
+    for (const std::string& f : frames_) {
+      c << "  const spatial::SE3 X_" << symbolic::identifier(f) << " = robot::pose_" << symbolic::identifier(f) << "(q);\n";
+      c << "  const robot::Jacobian J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
+        << "(q);\n";
+    }
+    std::string mass = needs_mass_ ? "  // M(q) is symmetric positive definite.\n"
+                                     "  const Eigen::LLT<robot::Matrix> M_llt(robot::mass_matrix(q));\n"
+                                   : "";
+    c << mass << kernel_code;
+    c << "  // The bond graph in causal order: the controller's torque at the joint port.\n" << program;
+    c << "  if (!tau.allFinite()) {\n"
+         "    tau = tau_hold_;\n"
+         "    flags |= control::Flag::kNonFiniteInput;\n"
+         "  }\n"
+         "  tau_hold_ = tau;\n";
+    c << "  if (telemetry == nullptr) return;\n";
+    c << "  Telemetry& tm = *telemetry;\n";
+    std::string storage = "0.0", rate = "0.0", gravity_torque;
+    for (const ControllerTerms* s : springs_) {
+      const std::string e = id(s->element), f = frame_id(s->frame);
+      c << "  tm.U_" << e << " = " << e << ".energy();\n";
+      storage += " + tm.U_" + e;
+      // dU/dt = -F^imp . V_b (+ the reference's supply).
+      rate += " - " + e + ".wrench.vector().dot(J_" + f + " * qd)";
+      if (s->moving) rate += " + " + e + "_reference_power";
+    }
+    for (const ControllerTerms* gc : gravity_) {
+      const std::string e = id(gc->element);
+      c << "  tm.U_" << e << " = -robot::potential_energy(q);\n";
+      gravity_torque += " - " + e + "_e";
+    }
+    c << "  tm.storage = " << storage << ";\n";
+    c << "  tm.storage_rate = " << rate << ";\n";
+    c << "  tm.supplied_power = -(tau" << gravity_torque << ").dot(qd);\n";
+    c << "  tm.flags = static_cast<double>(flags.bits());\n";
+    return c.str();
+  }
+
+  std::string robot_ns() const { return o_.cpp_namespace + "::" + cls_ + "_" + symbolic::identifier(robot_->name); }
+
+  std::string robot_embedding(const equations::RobotTerms& r) {
+    (void)r;
+    EmbeddedRobot embedded = embed_robot(*robot_, frames_, robot_ns());
+    if (!embedded.error.empty()) unbound_.push_back(embedded.error);
+    return embedded.code;
+  }
+
+  std::string telemetry() const {
+    std::ostringstream h;
+    std::vector<std::pair<std::string, std::string>> fields;
+    for (const ControllerTerms* s : springs_)
+      fields.emplace_back("U_" + id(s->element), "energy of CartesianSpring " + g_.elements[std::size_t(s->element)].name + ", J");
+    for (const ControllerTerms* gc : gravity_)
+      fields.emplace_back("U_" + id(gc->element), "energy -U_g(q) of GravityCompensation " +
+                                                      g_.elements[std::size_t(gc->element)].name + ", J");
+    fields.emplace_back("storage", "S: the springs' energies (gravity compensation excluded), J");
+    fields.emplace_back("storage_rate", "S' at the sample, W");
+    fields.emplace_back("supplied_power", "-(tau - tau_g)^T q', the power the robot supplies to the controller "
+                                          "(gravity compensation excluded), W");
+    fields.emplace_back("flags", "bits of bondc::control::Flag raised by the kernels");
+    h << "  /// One step's telemetry (SI).\n  struct Telemetry {\n";
+    for (const auto& [name, doc] : fields) h << "    double " << name << " = 0.0;  ///< " << doc << "\n";
+    h << "\n    /// Calls f(name, value) for every field, in a fixed order.\n";
+    h << "    template <class F>\n    void for_each(F&& f) const {\n";
+    for (const auto& [name, doc] : fields) h << "      f(std::string_view(\"" << name << "\"), " << name << ");\n";
+    h << "    }\n  };\n\n";
+    return h.str();
+  }
+
+  std::string header(const std::string& robot_code, const std::string& step) const {
+    std::ostringstream h;
+    h << "// Generated by bondc from " << o_.source_label << " (model " << g_.model << "). Do not edit.\n"
+      << "// Regenerate: " << o_.command_line << "\n#pragma once\n\n";
+    h << "#include <algorithm>\n#include <cmath>\n#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
+    h << "#include \"bondc/control/cartesian_damping.h\"\n#include \"bondc/control/cartesian_impedance.h\"\n"
+         "#include \"bondc/control/flags.h\"\n#include \"bondc/spatial/se3.h\"\n";
+    h << robot_code;
+    h << "namespace " << o_.cpp_namespace << " {\n\n";
+    h << "/// Controller " << g_.model << " for robot " << robot_->name << " (" << n_ << " joints): the torque its\n"
+         "/// elements apply at the joint port, from the measured q and q'.\n";
+    h << "class " << cls_ << " {\n public:\n";
+    h << "  static constexpr int kDof = " << n_ << ";\n";
+    h << "  using Vector = Eigen::Matrix<double, kDof, 1>;\n\n";
+    h << "  /// Parameters with the model's defaults (SI).\n  struct Params {\n";
+    for (const ir::Param& p : g_.params)
+      h << "    double " << symbolic::identifier(p.name) << " = " << double_literal(p.value) << ";  ///< "
+        << p.unit.str() << range_text(p) << "\n";
+    h << "  };\n\n" << telemetry();
+    h << "  " << cls_ << "() = default;\n";
+    h << "  explicit " << cls_ << "(const Params& params) noexcept : p_(params) {}\n";
+    h << "  const Params& params() const noexcept { return p_; }\n";
+    h << "  Params& params() noexcept { return p_; }\n\n";
+    h << "  /// The joint torque command at time t (s) for the measured joint positions q\n"
+         "  /// and velocities qd; telemetry, when given, is filled. A non-finite input\n"
+         "  /// holds the last finite command (zero before the first) and sets the\n"
+         "  /// flag kNonFiniteInput. noexcept, no heap allocation.\n";
+    h << "  void step(double t, const Vector& q, const Vector& qd, Vector& tau, Telemetry* telemetry = nullptr) noexcept {\n";
+    std::istringstream lines(step);
+    for (std::string line; std::getline(lines, line);) h << (line.empty() ? "" : "  ") << line << "\n";
+    h << "  }\n\n";
+    h << " private:\n  Params p_;\n  Vector tau_hold_ = Vector::Zero();\n};\n\n}  // namespace " << o_.cpp_namespace << "\n";
+    return h.str();
+  }
+
+  const ir::Graph& g_;
+  const Equations& eq_;
+  const ControllerCodegenOptions& o_;
+  std::string cls_;
+  const ir::Robot* robot_ = nullptr;
+  std::size_t n_ = 0;
+  std::map<std::string, std::string> symbol_;
+  std::vector<std::string> unbound_;
+  std::vector<std::string> frames_;
+  std::vector<const ControllerTerms*> springs_, gravity_;
+  bool needs_mass_ = false;
+};
+
+}  // namespace
+
+bool is_controller_model(const ir::Graph& graph) {
+  return std::any_of(graph.elements.begin(), graph.elements.end(),
+                     [](const ir::Element& e) { return e.controller != ir::ControllerKind::kNone; });
+}
+
+GeneratedController generate_controller(const ir::Graph& graph, const Equations& eq,
+                                        const ControllerCodegenOptions& options) {
+  return Generator(graph, eq, options).run();
+}
+
+}  // namespace bondc::codegen

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// C++ generation for a controller model: a model with one robot whose
+/// other elements (controller elements, springs, dampers, sources) form the
+/// controller. The robot's storage and damper are the plant: the measured
+/// (q, q') replace its states, and the controller's command is the torque
+/// the other elements apply at the robot's joint port
+/// (equations::RobotTerms::applied_torque).
+///
+/// The output is one header with a plain class that depends only on Eigen
+/// and bondc's runtime headers: Params (every parameter, with the model's
+/// defaults and units), `step(t, q, qd, tau, telemetry*)` (noexcept, fixed-
+/// size Eigen, no heap allocation, no I/O), and Telemetry (the energy of
+/// every storage element, the storage S and its rate, the supplied power
+/// and the kernels' flags). step() evaluates the robot's kinematics and
+/// dynamics, then each controller element's kernel, then the bond graph in
+/// causal order (Equations::program), one bond variable per line.
+
+#include <string>
+
+#include "equations/equations.h"
+#include "ir/graph.h"
+
+namespace bondc::codegen {
+
+struct ControllerCodegenOptions {
+  std::string source_label;  ///< how the banner names the model file
+  std::string command_line;  ///< the command that regenerates the file
+  std::string cpp_namespace = "bondc::controllers";
+};
+
+struct GeneratedController {
+  std::string class_name;
+  std::string header;
+  std::string error;  ///< non-empty when the model is no controller this version generates
+};
+
+/// True when the model has controller elements (ir::ControllerKind).
+bool is_controller_model(const ir::Graph& graph);
+
+GeneratedController generate_controller(const ir::Graph& graph, const equations::Equations& eq,
+                                        const ControllerCodegenOptions& options);
+
+}  // namespace bondc::codegen

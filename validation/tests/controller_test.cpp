@@ -1,0 +1,205 @@
+// The generated controllers of models/bondgraphs/controllers against the
+// hand-written superposition of eqs. (3.57) and (3.62)
+// (bondc/experiments/superposition_standin.h, written from the dissertation
+// on world-aligned Jacobians): the same torque at random states, the
+// telemetry's storage rate against a finite difference of the storage, and
+// the defined output for non-finite inputs.
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "bondc/control/trajectory_circle.h"
+#include "bondc/control/trajectory_line.h"
+#include "bondc/experiments/iiwa14_model.h"
+#include "bondc/experiments/superposition_standin.h"
+#include "ch3_circle_superposition.h"
+#include "ch3_line_superposition.h"
+
+namespace bondc {
+namespace {
+
+using experiments::Iiwa14Model;
+using Vector = Iiwa14Model::Vector;
+namespace iiwa = robots::iiwa14;
+
+// The models' q0 (table F.1 and F.2 in rad, as the .bg files write them).
+Vector line_q0() { return (Vector() << -0.27576, 0.52360, 0.42289, -1.57935, 0.11310, -1.04720, 0.63670).finished(); }
+Vector circle_q0() {
+  return (Vector() << -0.27297, 0.92659, 0.42289, -1.55282, -0.17820, -1.20847, 0.76672).finished();
+}
+
+struct Sampler {
+  std::mt19937_64 rng{2026u};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  // A configuration near q0 (the experiments' workspace) and a velocity.
+  Vector near(const Vector& q0, double spread) {
+    Vector q;
+    for (int i = 0; i < 7; ++i) q[i] = q0[i] + uniform(-spread, spread);
+    return q;
+  }
+  Vector velocity() {
+    Vector qd;
+    for (int i = 0; i < 7; ++i) qd[i] = uniform(-0.8, 0.8);
+    return qd;
+  }
+};
+
+std::string scientific(double v) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::scientific << v;
+  return os.str();
+}
+
+bool flagged(double flags, control::Flag f) {
+  return (static_cast<std::uint32_t>(flags) & static_cast<std::uint32_t>(f)) != 0u;
+}
+
+// Experiment 1: flange on the line, elbow held, joint damping; table F.1.
+TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
+  const Vector q0 = line_q0();
+  const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
+  controllers::Ch3LineSuperposition::Params params;
+  params.x0 = X0.p.x();
+  params.y0 = X0.p.y();
+  params.z0 = X0.p.z();
+  controllers::Ch3LineSuperposition generated(params);
+  const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_elbow = 500.0,
+                                              .zeta_elbow = 0.8, .beta = 1.2};
+  experiments::SuperpositionStandin<Iiwa14Model, control::LineTrajectory> standin(
+      gains, control::LineTrajectory::experiment1(X0.p, X0.R), q0);
+  Sampler s;
+  double worst = 0.0;
+  int compared = 0, clamped = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector q = s.near(q0, 0.4), qd = s.velocity();
+    const double t = s.uniform(0.0, 20.0);
+    Vector tau_g, tau_h;
+    controllers::Ch3LineSuperposition::Telemetry tm;
+    generated.step(t, q, qd, tau_g, &tm);
+    standin.step(t, q, qd, tau_h);
+    ASSERT_TRUE(tau_g.allFinite());
+    // Both cap the task mass where the mobility vanishes (100 kg in the
+    // kernel, 1e4 kg in the stand-in): the elbow point, on joint 3's axis,
+    // cannot move along one direction at all, so the cap acts at every
+    // sample, on a direction the Jacobian does not reach.
+    clamped += flagged(tm.flags, control::Flag::kClamped) ? 1 : 0;
+    ++compared;
+    worst = std::max(worst, (tau_g - tau_h).norm() / tau_h.norm());
+  }
+  // The stand-in's elbow Jacobian is a central difference (rounding about
+  // 1e-10 m/rad), the generated controller's is exact.
+  EXPECT_LT(worst, 1e-9);  // measured: 2e-11 (line), 5e-11 (circle)
+  EXPECT_EQ(compared, 300);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+  RecordProperty("samples_with_a_capped_task_mass", std::to_string(clamped));
+}
+
+// Experiment 2: flange on the circle with its orientation held, elbow
+// held, no joint damping; table F.2.
+TEST(GeneratedController, CircleSuperpositionMatchesHandWrittenEq362) {
+  const Vector q0 = circle_q0();
+  const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
+  controllers::Ch3CircleSuperposition::Params params;
+  params.x0 = X0.p.x();
+  params.y0 = X0.p.y();
+  params.z0 = X0.p.z();
+  controllers::Ch3CircleSuperposition generated(params);
+  const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
+                                              .zeta_elbow = 0.6, .k_rotation = 60.0, .zeta_rotation = 0.6,
+                                              .beta = 0.0};
+  experiments::SuperpositionStandin<Iiwa14Model, control::CircleTrajectory> standin(
+      gains, control::CircleTrajectory::experiment2(X0.p, X0.R), q0);
+  Sampler s;
+  double worst = 0.0;
+  int compared = 0, clamped = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector q = s.near(q0, 0.4), qd = s.velocity();
+    const double t = s.uniform(0.0, 25.0);
+    Vector tau_g, tau_h;
+    controllers::Ch3CircleSuperposition::Telemetry tm;
+    generated.step(t, q, qd, tau_g, &tm);
+    standin.step(t, q, qd, tau_h);
+    ASSERT_TRUE(tau_g.allFinite());
+    clamped += flagged(tm.flags, control::Flag::kClamped) ? 1 : 0;
+    ++compared;
+    worst = std::max(worst, (tau_g - tau_h).norm() / tau_h.norm());
+  }
+  EXPECT_LT(worst, 1e-9);  // measured: 2e-11 (line), 5e-11 (circle)
+  EXPECT_EQ(compared, 300);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+  RecordProperty("samples_with_a_capped_task_mass", std::to_string(clamped));
+}
+
+// S' in the telemetry is dS/dt along the motion q(t) = q + qd t: a central
+// difference of S (h = 1e-6 s) checks the springs' port power and the
+// moving equilibrium's supply together.
+TEST(GeneratedController, StorageRateIsTheDerivativeOfTheStorage) {
+  controllers::Ch3CircleSuperposition c;
+  Sampler s;
+  double worst = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vector q = s.near(circle_q0(), 0.3), qd = s.velocity();
+    const double t = s.uniform(0.1, 19.9), h = 1e-6;
+    Vector tau;
+    controllers::Ch3CircleSuperposition::Telemetry at, ahead, behind;
+    c.step(t, q, qd, tau, &at);
+    c.step(t + h, q + h * qd, qd, tau, &ahead);
+    c.step(t - h, q - h * qd, qd, tau, &behind);
+    const double fd = (ahead.storage - behind.storage) / (2.0 * h);
+    worst = std::max(worst, std::abs(fd - at.storage_rate) / (1.0 + std::abs(at.storage_rate)));
+  }
+  // Truncation O(h^2) and rounding eps S / h (S ~ 10 J): about 1e-8.
+  EXPECT_LT(worst, 1e-6);
+  RecordProperty("worst_storage_rate_error", scientific(worst));
+}
+
+// A NaN or Inf input holds the last finite torque and raises the flag.
+TEST(GeneratedController, NonFiniteInputHoldsTheLastTorque) {
+  controllers::Ch3LineSuperposition c;
+  const Vector q0 = line_q0();
+  Vector tau0, tau;
+  controllers::Ch3LineSuperposition::Telemetry tm;
+  c.step(0.0, q0, Vector::Zero(), tau0, &tm);
+  ASSERT_TRUE(tau0.allFinite());
+  EXPECT_FALSE(flagged(tm.flags, control::Flag::kNonFiniteInput));
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    Vector q = q0, qd = Vector::Zero();
+    q[3] = bad;
+    c.step(0.005, q, qd, tau, &tm);
+    EXPECT_EQ(tau, tau0);
+    EXPECT_TRUE(flagged(tm.flags, control::Flag::kNonFiniteInput));
+    qd[1] = bad;
+    c.step(0.005, q0, qd, tau, &tm);
+    EXPECT_EQ(tau, tau0);
+    c.step(bad, q0, Vector::Zero(), tau, &tm);
+    EXPECT_EQ(tau, tau0);
+  }
+  // Before any finite step, the held torque is zero.
+  controllers::Ch3LineSuperposition fresh;
+  Vector q = q0;
+  q[0] = std::numeric_limits<double>::quiet_NaN();
+  fresh.step(0.0, q, Vector::Zero(), tau, nullptr);
+  EXPECT_TRUE(tau.isZero(0.0));
+}
+
+// At q0, at rest, at t = 0: both springs at their equilibria, so the
+// command is the gravity compensation alone.
+TEST(GeneratedController, AtTheEquilibriumOnlyGravityIsCompensated) {
+  controllers::Ch3LineSuperposition c;
+  const Vector q0 = line_q0();
+  Vector tau;
+  controllers::Ch3LineSuperposition::Telemetry tm;
+  c.step(0.0, q0, Vector::Zero(), tau, &tm);
+  EXPECT_LT((tau - iiwa::gravity_torques(q0)).norm(), 1e-3);  // x0..z0 are given to 1e-6 m
+  EXPECT_LT(tm.U_elbow, 1e-20);
+  EXPECT_NEAR(tm.U_gravity, -iiwa::potential_energy(q0), 1e-12);
+}
+
+}  // namespace
+}  // namespace bondc
