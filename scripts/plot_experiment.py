@@ -41,7 +41,8 @@ STOP_THRESHOLD = 20.0  # N m, sec. 4.2.1
 TASKS = [
     ("tm_e_flange", "main task (flange) error", "m"),
     ("tm_e_elbow", "elbow error", "m"),
-    ("tm_e_rotation", "orientation error", "rad"),
+    ("tm_e_rotation", "orientation error", "rad"),  # the hand-written stand-in
+    ("tm_e_flange_rotation", "orientation error", "rad"),  # generated controllers
 ]
 
 

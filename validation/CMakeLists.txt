@@ -74,7 +74,8 @@ add_library(bondc_experiments STATIC
   experiments/src/table.cpp)
 add_library(bondc::experiments ALIAS bondc_experiments)
 target_include_directories(bondc_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
-target_link_libraries(bondc_experiments PUBLIC bondc_simbody_plant bondc::generated_robots)
+target_link_libraries(bondc_experiments PUBLIC bondc_simbody_plant bondc::generated_robots
+                      bondc::generated_controllers)
 target_compile_definitions(bondc_experiments PRIVATE
   BONDC_PLOT_EXPERIMENT_SCRIPT_PATH="${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py")
 bondc_target_warnings(bondc_experiments)

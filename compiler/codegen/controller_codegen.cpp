@@ -294,6 +294,8 @@ class Generator {
     for (const ControllerTerms* s : springs_) {
       const std::string e = id(s->element), f = frame_id(s->frame);
       c << "  tm.U_" << e << " = " << e << ".energy();\n";
+      c << "  tm.e_" << e << " = " << e << ".dp.norm();\n";
+      c << "  tm.e_" << e << "_rotation = 2.0 * std::atan2(" << e << ".b_Q_e.xyz.norm(), " << e << ".b_Q_e.w);\n";
       storage += " + tm.U_" + e;
       // dU/dt = -F^imp . V_b (+ the reference's supply).
       rate += " - " + e + ".wrench.vector().dot(J_" + f + " * qd)";
@@ -323,8 +325,13 @@ class Generator {
   std::string telemetry() const {
     std::ostringstream h;
     std::vector<std::pair<std::string, std::string>> fields;
-    for (const ControllerTerms* s : springs_)
-      fields.emplace_back("U_" + id(s->element), "energy of CartesianSpring " + g_.elements[std::size_t(s->element)].name + ", J");
+    for (const ControllerTerms* s : springs_) {
+      const std::string& name = g_.elements[std::size_t(s->element)].name;
+      fields.emplace_back("U_" + id(s->element), "energy of CartesianSpring " + name + ", J");
+      fields.emplace_back("e_" + id(s->element), "distance of " + name + "'s frame from its equilibrium, m");
+      fields.emplace_back("e_" + id(s->element) + "_rotation",
+                          "rotation angle of " + name + "'s frame from its equilibrium, rad");
+    }
     for (const ControllerTerms* gc : gravity_)
       fields.emplace_back("U_" + id(gc->element), "energy -U_g(q) of GravityCompensation " +
                                                       g_.elements[std::size_t(gc->element)].name + ", J");

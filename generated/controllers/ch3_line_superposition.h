@@ -2022,7 +2022,11 @@ class Ch3LineSuperposition {
   /// One step's telemetry (SI).
   struct Telemetry {
     double U_flange = 0.0;  ///< energy of CartesianSpring flange, J
+    double e_flange = 0.0;  ///< distance of flange's frame from its equilibrium, m
+    double e_flange_rotation = 0.0;  ///< rotation angle of flange's frame from its equilibrium, rad
     double U_elbow = 0.0;  ///< energy of CartesianSpring elbow, J
+    double e_elbow = 0.0;  ///< distance of elbow's frame from its equilibrium, m
+    double e_elbow_rotation = 0.0;  ///< rotation angle of elbow's frame from its equilibrium, rad
     double U_gravity = 0.0;  ///< energy -U_g(q) of GravityCompensation gravity, J
     double storage = 0.0;  ///< S: the springs' energies (gravity compensation excluded), J
     double storage_rate = 0.0;  ///< S' at the sample, W
@@ -2033,7 +2037,11 @@ class Ch3LineSuperposition {
     template <class F>
     void for_each(F&& f) const {
       f(std::string_view("U_flange"), U_flange);
+      f(std::string_view("e_flange"), e_flange);
+      f(std::string_view("e_flange_rotation"), e_flange_rotation);
       f(std::string_view("U_elbow"), U_elbow);
+      f(std::string_view("e_elbow"), e_elbow);
+      f(std::string_view("e_elbow_rotation"), e_elbow_rotation);
       f(std::string_view("U_gravity"), U_gravity);
       f(std::string_view("storage"), storage);
       f(std::string_view("storage_rate"), storage_rate);
@@ -2284,7 +2292,11 @@ class Ch3LineSuperposition {
     if (telemetry == nullptr) return;
     Telemetry& tm = *telemetry;
     tm.U_flange = flange.energy();
+    tm.e_flange = flange.dp.norm();
+    tm.e_flange_rotation = 2.0 * std::atan2(flange.b_Q_e.xyz.norm(), flange.b_Q_e.w);
     tm.U_elbow = elbow.energy();
+    tm.e_elbow = elbow.dp.norm();
+    tm.e_elbow_rotation = 2.0 * std::atan2(elbow.b_Q_e.xyz.norm(), elbow.b_Q_e.w);
     tm.U_gravity = -robot::potential_energy(q);
     tm.storage = 0.0 + tm.U_flange + tm.U_elbow;
     tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + flange_reference_power - elbow.wrench.vector().dot(J_iiwa_link_4 * qd);

@@ -21,6 +21,8 @@
 #include "bondc/experiments/loop.h"
 #include "bondc/experiments/metrics.h"
 #include "bondc/experiments/superposition_standin.h"
+#include "ch3_circle_superposition.h"
+#include "ch3_line_superposition.h"
 
 extern char** environ;
 
@@ -46,6 +48,10 @@ Vector table_f1_configuration() { return degrees({-15.80, 30.00, 24.23, -90.49, 
 Vector table_f2_configuration() { return degrees({-15.64, 53.09, 24.23, -88.97, -10.21, -69.24, 43.93}); }
 
 constexpr const char* kStandinLabel = "superposition (hand-written stand-in)";
+constexpr const char* kSuperpositionLine =
+    "superposition (generated from models/bondgraphs/controllers/ch3_line_superposition.bg)";
+constexpr const char* kSuperpositionCircle =
+    "superposition (generated from models/bondgraphs/controllers/ch3_circle_superposition.bg)";
 // L_max of sec. 4.3.4 (the hand's transient threshold, table 4.2), J.
 constexpr double kLMax = 0.52;
 
@@ -147,25 +153,35 @@ void rmse_tables(ExperimentResult& r, const std::vector<std::pair<const char*, c
   r.console += console.str();
 }
 
-// Runs the superposition stand-in from rest at q0 on a fresh plant with
-// `externals`; false (and r.error set) when the plant cannot be built.
-template <class Trajectory>
-bool run_standin(ExperimentResult& r, const ExperimentOptions& options, const Vector& q0,
-                 const Trajectory& trajectory, const SuperpositionGains& gains, LoopOptions loop,
-                 std::vector<std::shared_ptr<const validation::ExternalForceElement>> externals,
-                 const std::string& name, const std::string& label) {
+// Runs `controller` from rest at q0 on a fresh plant with `externals`;
+// false (and r.error set) when the plant cannot be built.
+template <class Controller>
+bool run_controller(ExperimentResult& r, const ExperimentOptions& options, const Vector& q0, Controller& controller,
+                    LoopOptions loop, std::vector<std::shared_ptr<const validation::ExternalForceElement>> externals,
+                    const std::string& name, const std::string& label) {
   std::string error;
   const auto plant = make_plant(options, std::move(externals), error);
   if (!plant) {
     r.error = error;
     return false;
   }
-  SuperpositionStandin<Robot, Trajectory> controller(gains, trajectory, q0);
   plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
   loop.duration = r.duration;
   loop.progress = progress_for(options, r.name + ": " + name, r.duration);
   r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, name, label));
   return true;
+}
+
+// A generated controller with its line or circle starting at the flange's
+// position at the plant's q0 (the models give it to 1e-6 m).
+template <class Controller>
+Controller generated_controller(const Vector& q0) {
+  typename Controller::Params p;
+  const spatial::SE3 X0 = Robot::flange_pose(q0);
+  p.x0 = X0.p.x();
+  p.y0 = X0.p.y();
+  p.z0 = X0.p.z();
+  return Controller(p);
 }
 
 ExperimentResult ch3_line(const ExperimentOptions& options) {
@@ -176,13 +192,8 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
   r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
   const Vector q0 = table_f1_configuration();
   const spatial::SE3 X0 = Robot::flange_pose(q0);
-  const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
-  // Table F.1: k_p^1 = 1500, k_p^2 = 500 N/m, zeta = 0.8, beta_ns = 1.2.
-  const SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_elbow = 500.0,
-                                 .zeta_elbow = 0.8, .beta = 1.2};
-  if (!run_standin(r, options, q0, line, gains, {}, {}, "superposition", kStandinLabel)) {
-    return r;
-  }
+  auto superposition = generated_controller<controllers::Ch3LineSuperposition>(q0);
+  if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionLine)) return r;
 
   std::ostringstream md;
   md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
@@ -192,7 +203,7 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
      << "5 ms control period, zero-order hold. Simulated " << fmt("%.3f", r.duration)
      << " s.\n\nFlange start " << fmt("(%.4f", X0.p.x()) << fmt(", %.4f", X0.p.y())
      << fmt(", %.4f) m.", X0.p.z()) << "\n\n"
-     << "Controllers: " << kStandinLabel << " (eq. 3.57). The nullspace-projection (3.58) "
+     << "Controllers: " << kSuperpositionLine << " (eq. 3.57). The nullspace-projection (3.58) "
      << "and impedance-shaping (3.60) controllers run here once issue 5 generates them.\n\n";
   r.summary = md.str();
   rmse_tables(r, {{"tm_e_flange", "main task (flange)"}, {"tm_e_elbow", "elbow"}});
@@ -206,16 +217,8 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
       Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
   r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
   const Vector q0 = table_f2_configuration();
-  const spatial::SE3 X0 = Robot::flange_pose(q0);
-  const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
-  // Table F.2 (superposition and impedance shaping): 1500, 800 N/m,
-  // 60 N m/rad, zeta = 0.6; no joint damping (nullspace dimension 0).
-  const SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
-                                 .zeta_elbow = 0.6, .k_rotation = 60.0, .zeta_rotation = 0.6,
-                                 .beta = 0.0};
-  if (!run_standin(r, options, q0, circle, gains, {}, {}, "superposition", kStandinLabel)) {
-    return r;
-  }
+  auto superposition = generated_controller<controllers::Ch3CircleSuperposition>(q0);
+  if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionCircle)) return r;
 
   std::ostringstream md;
   md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
@@ -224,13 +227,13 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
      << "turn at constant speed, four turns, then holds; the elbow point and the flange "
      << "orientation are held. 5 ms control period, zero-order hold. Simulated "
      << fmt("%.3f", r.duration) << " s.\n\n"
-     << "Controllers: " << kStandinLabel << " (eq. 3.62). Nullspace projection (3.63, the "
+     << "Controllers: " << kSuperpositionCircle << " (eq. 3.62). Nullspace projection (3.63, the "
      << "reduced gains of table F.2) and impedance shaping (3.64, b = 1400, with and "
      << "without the hierarchical passivity check) run here once issue 5 generates them.\n\n";
   r.summary = md.str();
   rmse_tables(r, {{"tm_e_flange", "main task (flange)"},
                   {"tm_e_elbow", "elbow"},
-                  {"tm_e_rotation", "orientation"}});
+                  {"tm_e_flange_rotation", "orientation"}});
   return r;
 }
 
@@ -267,8 +270,9 @@ ExperimentResult ch4_collision(const ExperimentOptions& options) {
   loop.classical_stop = true;
   loop.stop.brake_torque = Eigen::Map<const Eigen::VectorXd>(iiwa::kEffortLimits.data(),
                                                               Robot::kDof);
-  if (!run_standin(r, options, q0, transfer, gains, loop, {device}, "classical_stop",
-                   std::string("classical stop with brakes, ") + kStandinLabel)) {
+  SuperpositionStandin<Robot, control::LineTrajectory> standin(gains, transfer, q0);
+  if (!run_controller(r, options, q0, standin, loop, {device}, "classical_stop",
+                      std::string("classical stop with brakes, ") + kStandinLabel)) {
     return r;
   }
 
