@@ -19,6 +19,10 @@ if(TARGET bondc_runtime)
   add_subdirectory(control)
 endif()
 
+if(TARGET bondc_generated_controllers)
+  add_subdirectory(controllers)
+endif()
+
 if(TARGET bondc-rtcheck)
   add_subdirectory(rtcheck)
 endif()

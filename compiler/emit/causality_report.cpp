@@ -83,7 +83,7 @@ void write_causality_json(std::ostream& out, const ir::Graph& g, const Causality
     if (!ir::is_storage(el.kind)) continue;
     w.begin_object();
     w.key("element").value(el.name);
-    w.key("kind").value(ir::kind_name(el.kind));
+    w.key("kind").value(ir::display_kind(el));
     w.key("causality").value(is_derivative(c, static_cast<int>(e)) ? "derivative" : "integral");
     w.end_object();
   }

@@ -34,7 +34,7 @@ std::string label(const ir::Element& el) {
   std::string leaf = el.name.substr(el.name.rfind('.') + 1);
   if (ir::is_junction(el.kind)) return ir::kind_name(el.kind);
   if (el.kind == ir::ElementKind::kPort) return leaf;
-  return std::string(ir::kind_name(el.kind)) + ":" + leaf;
+  return std::string(ir::display_kind(el)) + ":" + leaf;
 }
 
 }  // namespace
