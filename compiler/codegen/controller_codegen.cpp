@@ -204,7 +204,7 @@ class Generator {
               c << "  " << e << "_design." << m << " = " << e << "_" << m << ";\n";
             }
           c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(J_" << f
-            << " * M_llt.solve(J_" << f << ".transpose()), Eigen::Matrix3d(" << se << "_K_p.asDiagonal()), Eigen::Matrix3d("
+            << " * M_inv * J_" << f << ".transpose(), Eigen::Matrix3d(" << se << "_K_p.asDiagonal()), Eigen::Matrix3d("
             << se << "_K_eps.asDiagonal()), " << e << "_design);\n";
           c << "  flags |= " << e << ".flags;\n";
           needs_mass_ = true;
@@ -278,9 +278,13 @@ class Generator {
       c << "  const robot::Jacobian J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
         << "(q);\n";
     }
-    std::string mass = needs_mass_ ? "  // M(q) is symmetric positive definite.\n"
-                                     "  const Eigen::LLT<robot::Matrix> M_llt(robot::mass_matrix(q));\n"
-                                   : "";
+    std::string mass =
+        needs_mass_ ? "  // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).\n"
+                      "  // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size "
+                      "matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes "
+                      "rule out (robot_controller_no_allocation_test)\n"
+                      "  const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());\n"
+                    : "";
     c << mass << kernel_code;
     c << "  // The bond graph in causal order: the controller's torque at the joint port.\n" << program;
     c << "  if (!tau.allFinite()) {\n"

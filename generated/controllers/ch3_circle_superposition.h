@@ -2074,8 +2074,9 @@ class Ch3CircleSuperposition {
     const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
     const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q);
     const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q);
-    // M(q) is symmetric positive definite.
-    const Eigen::LLT<robot::Matrix> M_llt(robot::mass_matrix(q));
+    // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
+    // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (robot_controller_no_allocation_test)
+    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());
     // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
     const Eigen::Vector3d flange_position(-0.5 * p_.D + 0.5 * p_.D * std::cos(6.283185307179586 * std::fmin(t, p_.period * p_.turns) / p_.period) + p_.x0, 0.5 * p_.D * std::sin(6.283185307179586 * std::fmin(t, p_.period * p_.turns) / p_.period) + p_.y0, p_.z0);
     const Eigen::Vector3d flange_orientation(1.1351445050928703, 0.5283096975860903, 1.3838225349494366);
@@ -2113,7 +2114,7 @@ class Ch3CircleSuperposition {
     flange_damper_design.zeta_p = flange_damper_zeta_p;
     const Eigen::Vector3d flange_damper_zeta_eps(p_.zeta, p_.zeta, p_.zeta);
     flange_damper_design.zeta_eps = flange_damper_zeta_eps;
-    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_llt.solve(J_iiwa_link_ee.transpose()), Eigen::Matrix3d(flange_K_p.asDiagonal()), Eigen::Matrix3d(flange_K_eps.asDiagonal()), flange_damper_design);
+    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), Eigen::Matrix3d(flange_K_p.asDiagonal()), Eigen::Matrix3d(flange_K_eps.asDiagonal()), flange_damper_design);
     flags |= flange_damper.flags;
     // CartesianDamper elbow_damper for elbow: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams elbow_damper_design;
@@ -2121,7 +2122,7 @@ class Ch3CircleSuperposition {
     elbow_damper_design.zeta_p = elbow_damper_zeta_p;
     const Eigen::Vector3d elbow_damper_zeta_eps(0.0, 0.0, 0.0);
     elbow_damper_design.zeta_eps = elbow_damper_zeta_eps;
-    const control::CartesianDamping elbow_damper = control::cartesian_damping(J_iiwa_link_4 * M_llt.solve(J_iiwa_link_4.transpose()), Eigen::Matrix3d(elbow_K_p.asDiagonal()), Eigen::Matrix3d(elbow_K_eps.asDiagonal()), elbow_damper_design);
+    const control::CartesianDamping elbow_damper = control::cartesian_damping(J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose(), Eigen::Matrix3d(elbow_K_p.asDiagonal()), Eigen::Matrix3d(elbow_K_eps.asDiagonal()), elbow_damper_design);
     flags |= elbow_damper.flags;
     // The bond graph in causal order: the controller's torque at the joint port.
     const double f_iiwa_p_0 = qd[0];
