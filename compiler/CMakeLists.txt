@@ -34,6 +34,7 @@ add_library(bondc_frontend STATIC
   codegen/cpp_expr_writer.cpp
   codegen/controller_codegen.cpp
   codegen/model_codegen.cpp
+  codegen/params_struct.cpp
   codegen/robot_embedding.cpp
   emit/json.cpp
   emit/causality_report.cpp

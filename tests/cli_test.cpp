@@ -135,6 +135,22 @@ namespace {
 
 // bondc simulate compiles the generated code with the system compiler,
 // loads it and writes the CSV; bad inputs are user errors, bad flags usage.
+// A controller model generates one header; simulating it is refused with
+// what to do instead (no internal error), exit code 1.
+TEST(Cli, ControllerModelsGenerateAHeaderAndAreNotSimulated) {
+  const fs::path dir = fs::temp_directory_path() / ("bondc_cli_ctl_" + std::to_string(::getpid()));
+  CliRun g = bondc("generate models/bondgraphs/controllers/ch3_line_superposition.bg -o " + dir.string());
+  ASSERT_EQ(g.status, 0) << g.out;
+  EXPECT_TRUE(fs::exists(dir / "ch3_line_superposition.h"));
+  EXPECT_FALSE(fs::exists(dir / "ch3_line_superposition.cpp"));
+  fs::remove_all(dir);
+  CliRun s = bondc("simulate models/bondgraphs/controllers/ch3_line_superposition.bg --t-end 0.1 --dt-out 0.01 "
+                   "--out " + (dir / "x.csv").string());
+  EXPECT_EQ(s.status, 1) << s.out;
+  EXPECT_NE(s.out.find("bondc experiment"), std::string::npos) << s.out;
+  EXPECT_EQ(s.out.find("internal"), std::string::npos) << s.out;
+}
+
 TEST(Cli, SimulateWritesTheCsvAndTheEnergyBalance) {
   fs::path csv = fs::temp_directory_path() / ("bondc_cli_sim_" + std::to_string(::getpid()) + ".csv");
   CliRun r = bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 0.5 --dt-out 0.01 "

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "codegen/cpp_expr_writer.h"
+#include "codegen/params_struct.h"
 #include "codegen/robot_embedding.h"
 #include "symbolic/symbols.h"
 
@@ -19,12 +20,6 @@ using equations::ControllerTerms;
 using equations::Equations;
 
 std::string sym_name(const ex& e) { return GiNaC::ex_to<GiNaC::symbol>(e).get_name(); }
-
-std::string range_text(const ir::Param& p) {
-  if (std::isinf(p.lower) && std::isinf(p.upper)) return "";
-  auto bound = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : double_literal(v); };
-  return ", in [" + bound(p.lower) + ", " + bound(p.upper) + "]";
-}
 
 class Generator {
  public:
@@ -367,11 +362,7 @@ class Generator {
     h << "class " << cls_ << " {\n public:\n";
     h << "  static constexpr int kDof = " << n_ << ";\n";
     h << "  using Vector = Eigen::Matrix<double, kDof, 1>;\n\n";
-    h << "  /// Parameters with the model's defaults (SI).\n  struct Params {\n";
-    for (const ir::Param& p : g_.params)
-      h << "    double " << symbolic::identifier(p.name) << " = " << double_literal(p.value) << ";  ///< "
-        << p.unit.str() << range_text(p) << "\n";
-    h << "  };\n\n" << telemetry();
+    h << params_struct(g_) << telemetry();
     h << "  " << cls_ << "() = default;\n";
     h << "  explicit " << cls_ << "(const Params& params) noexcept : p_(params) {}\n";
     h << "  const Params& params() const noexcept { return p_; }\n";

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "codegen/cpp_expr_writer.h"
+#include "codegen/params_struct.h"
 #include "codegen/robot_embedding.h"
 #include "symbolic/symbols.h"
 
@@ -22,12 +23,6 @@ std::string quoted_list(const std::vector<std::string>& items) {
   std::string s = "{";
   for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", \"" : "\"") + items[i] + "\"";
   return s + "}";
-}
-
-std::string range_text(const ir::Param& p) {
-  if (std::isinf(p.lower) && std::isinf(p.upper)) return "";
-  auto bound = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : double_literal(v); };
-  return ", in [" + bound(p.lower) + ", " + bound(p.upper) + "]";
 }
 
 class Generator {
@@ -88,6 +83,12 @@ class Generator {
 
   GeneratedModel run() {
     GeneratedModel out;
+    if (!eq_.controllers.empty()) {
+      out.error = "'" + g_.model + "' has controller elements: `bondc generate` makes it a controller class "
+                  "(step(t, q, qd, tau)), which `bondc experiment` runs in closed loop on the Simbody robot; "
+                  "this version does not simulate controller elements inside a bond-graph model";
+      return out;
+    }
     if (dae() && !eq_.robots.empty()) {
       out.error = "a robot in a DAE model is not supported by this version: " + eq_.residual_reasons.front();
       return out;
@@ -145,11 +146,7 @@ class Generator {
     h << "  static constexpr int kPorts = " << eq_.ports.size() << ";\n";
     h << "  static constexpr int kOutputs = " << outputs_.size() << ";\n";
     h << "  static constexpr bool kIsDae = " << (dae() ? "true" : "false") << ";\n\n";
-    h << "  /// Parameters with the model's defaults (SI).\n  struct Params {\n";
-    for (const ir::Param& p : g_.params)
-      h << "    double " << symbolic::identifier(p.name) << " = " << double_literal(p.value) << ";  ///< "
-        << p.unit.str() << range_text(p) << "\n";
-    h << "  };\n\n";
+    h << params_struct(g_);
     h << "  using State = Eigen::Matrix<double, kStates, 1>;\n";
     h << "  using Algebraic = Eigen::Matrix<double, kAlgebraic, 1>;\n";
     h << "  using Input = Eigen::Matrix<double, kInputs, 1>;\n";

@@ -8,14 +8,4 @@ target_include_directories(bondc_generated_models PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(bondc_generated_models PUBLIC bondc::runtime)
 bondc_target_warnings(bondc_generated_models)
 
-file(GLOB bundled_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/bondgraphs/*.bg)
-set(regenerate "")
-foreach(model IN LISTS bundled_models)
-  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${model})
-  list(APPEND regenerate COMMAND $<TARGET_FILE:bondc> generate ${rel} -o generated/models)
-endforeach()
-add_custom_target(bondc_regenerate_models ${regenerate}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  DEPENDS bondc
-  COMMENT "Regenerating generated/models from models/bondgraphs"
-  VERBATIM)
+bondc_regenerate_target(bondc_regenerate_models models/bondgraphs generated/models)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -36,49 +37,41 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Regenerates every bundled model into a scratch directory and compares:
-// generated/models must be what this compiler writes.
-TEST(GeneratedCode, IsUpToDate) {
+// Regenerates every model in `models` into a scratch directory and compares
+// each file with the extensions `written` against `committed`; files with
+// the extensions `absent` must not be written. Returns the model count.
+int expect_up_to_date(const fs::path& models, const fs::path& committed, const std::vector<std::string>& written,
+                      const std::vector<std::string>& absent, const std::string& target) {
   const fs::path scratch = fs::temp_directory_path() / ("bondc_generated_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  int models = 0;
-  for (const auto& entry : fs::directory_iterator("models/bondgraphs")) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(models)) {
     if (entry.path().extension() != ".bg") continue;
-    ++models;
-    const std::string rel = "models/bondgraphs/" + entry.path().filename().string();
+    ++count;
+    const std::string rel = (models / entry.path().filename()).string();
     const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    for (const char* ext : {".h", ".cpp"}) {
-      const std::string file = entry.path().stem().string() + ext;
-      EXPECT_TRUE(slurp(scratch / file) == slurp(fs::path("generated/models") / file))
-          << "generated/models/" << file << " is stale: run "
-          << "`cmake --build build --target bondc_regenerate_models`";
-    }
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const std::string stem = entry.path().stem().string();
+    for (const std::string& ext : written)
+      EXPECT_TRUE(slurp(scratch / (stem + ext)) == slurp(committed / (stem + ext)))
+          << (committed / (stem + ext)).string() << " is stale: run `cmake --build build --target " << target << "`";
+    for (const std::string& ext : absent) EXPECT_FALSE(fs::exists(scratch / (stem + ext))) << stem + ext;
   }
   fs::remove_all(scratch);
-  EXPECT_GE(models, 10);
+  return count;
 }
 
-// The same for the bundled controllers (one header each) in
-// generated/controllers.
+// generated/models must be what this compiler writes for models/bondgraphs.
+TEST(GeneratedCode, IsUpToDate) {
+  EXPECT_GE(expect_up_to_date("models/bondgraphs", "generated/models", {".h", ".cpp"}, {}, "bondc_regenerate_models"),
+            10);
+}
+
+// The same for the bundled controllers, one header each.
 TEST(GeneratedCode, ControllersAreUpToDate) {
-  const fs::path scratch = fs::temp_directory_path() / ("bondc_controllers_" + std::to_string(::getpid()));
-  fs::create_directories(scratch);
-  int controllers = 0;
-  for (const auto& entry : fs::directory_iterator("models/bondgraphs/controllers")) {
-    if (entry.path().extension() != ".bg") continue;
-    ++controllers;
-    const std::string rel = "models/bondgraphs/controllers/" + entry.path().filename().string();
-    const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    const std::string file = entry.path().stem().string() + ".h";
-    EXPECT_TRUE(slurp(scratch / file) == slurp(fs::path("generated/controllers") / file))
-        << "generated/controllers/" << file << " is stale: run "
-        << "`cmake --build build --target bondc_regenerate_controllers`";
-    EXPECT_FALSE(fs::exists(scratch / (entry.path().stem().string() + ".cpp"))) << "a controller is one header";
-  }
-  fs::remove_all(scratch);
-  EXPECT_GE(controllers, 2);
+  EXPECT_GE(expect_up_to_date("models/bondgraphs/controllers", "generated/controllers", {".h"}, {".cpp"},
+                              "bondc_regenerate_controllers"),
+            2);
 }
 
 volatile double g_sink = 0.0;

@@ -60,27 +60,29 @@ bool flagged(double flags, control::Flag f) {
   return (static_cast<std::uint32_t>(flags) & static_cast<std::uint32_t>(f)) != 0u;
 }
 
-// Experiment 1: flange on the line, elbow held, joint damping; table F.1.
-TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
-  const Vector q0 = line_q0();
+// The generated controller with its trajectory starting at the flange's
+// position at q0 (the models give it to 1e-6 m).
+template <class Controller>
+Controller started_at(const Vector& q0) {
+  typename Controller::Params p;
   const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
-  controllers::Ch3LineSuperposition::Params params;
-  params.x0 = X0.p.x();
-  params.y0 = X0.p.y();
-  params.z0 = X0.p.z();
-  controllers::Ch3LineSuperposition generated(params);
-  const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_elbow = 500.0,
-                                              .zeta_elbow = 0.8, .beta = 1.2};
-  experiments::SuperpositionStandin<Iiwa14Model, control::LineTrajectory> standin(
-      gains, control::LineTrajectory::experiment1(X0.p, X0.R), q0);
+  p.x0 = X0.p.x();
+  p.y0 = X0.p.y();
+  p.z0 = X0.p.z();
+  return Controller(p);
+}
+
+// Both controllers at 300 random states near q0, t in [0, t_max].
+template <class Generated, class Standin>
+void expect_same_torque(Generated& generated, Standin& standin, const Vector& q0, double t_max) {
   Sampler s;
   double worst = 0.0;
-  int compared = 0, clamped = 0;
+  int clamped = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const Vector q = s.near(q0, 0.4), qd = s.velocity();
-    const double t = s.uniform(0.0, 20.0);
+    const double t = s.uniform(0.0, t_max);
     Vector tau_g, tau_h;
-    controllers::Ch3LineSuperposition::Telemetry tm;
+    typename Generated::Telemetry tm;
     generated.step(t, q, qd, tau_g, &tm);
     standin.step(t, q, qd, tau_h);
     ASSERT_TRUE(tau_g.allFinite());
@@ -89,15 +91,25 @@ TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
     // cannot move along one direction at all, so the cap acts at every
     // sample, on a direction the Jacobian does not reach.
     clamped += flagged(tm.flags, control::Flag::kClamped) ? 1 : 0;
-    ++compared;
     worst = std::max(worst, (tau_g - tau_h).norm() / tau_h.norm());
   }
   // The stand-in's elbow Jacobian is a central difference (rounding about
   // 1e-10 m/rad), the generated controller's is exact.
   EXPECT_LT(worst, 1e-9);  // measured: 2e-11 (line), 5e-11 (circle)
-  EXPECT_EQ(compared, 300);
-  RecordProperty("worst_relative_torque_difference", scientific(worst));
-  RecordProperty("samples_with_a_capped_task_mass", std::to_string(clamped));
+  ::testing::Test::RecordProperty("worst_relative_torque_difference", scientific(worst));
+  ::testing::Test::RecordProperty("samples_with_a_capped_task_mass", std::to_string(clamped));
+}
+
+// Experiment 1: flange on the line, elbow held, joint damping; table F.1.
+TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
+  const Vector q0 = line_q0();
+  const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
+  auto generated = started_at<controllers::Ch3LineSuperposition>(q0);
+  const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_elbow = 500.0,
+                                              .zeta_elbow = 0.8, .beta = 1.2};
+  experiments::SuperpositionStandin<Iiwa14Model, control::LineTrajectory> standin(
+      gains, control::LineTrajectory::experiment1(X0.p, X0.R), q0);
+  expect_same_torque(generated, standin, q0, 20.0);
 }
 
 // Experiment 2: flange on the circle with its orientation held, elbow
@@ -105,35 +117,13 @@ TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
 TEST(GeneratedController, CircleSuperpositionMatchesHandWrittenEq362) {
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
-  controllers::Ch3CircleSuperposition::Params params;
-  params.x0 = X0.p.x();
-  params.y0 = X0.p.y();
-  params.z0 = X0.p.z();
-  controllers::Ch3CircleSuperposition generated(params);
+  auto generated = started_at<controllers::Ch3CircleSuperposition>(q0);
   const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
                                               .zeta_elbow = 0.6, .k_rotation = 60.0, .zeta_rotation = 0.6,
                                               .beta = 0.0};
   experiments::SuperpositionStandin<Iiwa14Model, control::CircleTrajectory> standin(
       gains, control::CircleTrajectory::experiment2(X0.p, X0.R), q0);
-  Sampler s;
-  double worst = 0.0;
-  int compared = 0, clamped = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const Vector q = s.near(q0, 0.4), qd = s.velocity();
-    const double t = s.uniform(0.0, 25.0);
-    Vector tau_g, tau_h;
-    controllers::Ch3CircleSuperposition::Telemetry tm;
-    generated.step(t, q, qd, tau_g, &tm);
-    standin.step(t, q, qd, tau_h);
-    ASSERT_TRUE(tau_g.allFinite());
-    clamped += flagged(tm.flags, control::Flag::kClamped) ? 1 : 0;
-    ++compared;
-    worst = std::max(worst, (tau_g - tau_h).norm() / tau_h.norm());
-  }
-  EXPECT_LT(worst, 1e-9);  // measured: 2e-11 (line), 5e-11 (circle)
-  EXPECT_EQ(compared, 300);
-  RecordProperty("worst_relative_torque_difference", scientific(worst));
-  RecordProperty("samples_with_a_capped_task_mass", std::to_string(clamped));
+  expect_same_torque(generated, standin, q0, 25.0);
 }
 
 // S' in the telemetry is dS/dt along the motion q(t) = q + qd t: a central
