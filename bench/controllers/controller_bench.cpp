@@ -14,6 +14,7 @@
 
 #include "ch3_circle_superposition.h"
 #include "ch3_line_superposition.h"
+#include "joint_impedance.h"
 
 namespace {
 
@@ -54,6 +55,7 @@ void BM_Step(benchmark::State& st) {
 
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineSuperposition>)->Name("Ch3LineSuperposition/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleSuperposition>)->Name("Ch3CircleSuperposition/step");
+BENCHMARK(BM_Step<bondc::controllers::JointImpedance>)->Name("JointImpedance/step");
 
 }  // namespace
 

@@ -660,6 +660,7 @@ class UnitChecker {
     const std::map<std::string, Unit> want = {
         {"K_p", Unit::joule() / (m * m)}, {"K_eps", Unit::joule()}, {"position", m}, {"orientation", Unit{}},
         {"zeta_p", Unit{}}, {"zeta_eps", Unit{}}, {"max_mass", kg}, {"max_inertia", kg * m * m}};
+    if (e.controller == ir::ControllerKind::kJointSpring) return check_joint_spring_fields(index);
     for (const auto& [name, expr] : e.controller_fields) {
       auto w = want.find(name);
       if (w == want.end()) continue;
@@ -672,6 +673,31 @@ class UnitChecker {
         diags_->error("unit-mismatch", expr.range,
                       "'" + name + "' of '" + e.name + "' has unit '" + show(t->at(k)) + "', not '" +
                           names.at(name) + "'")
+            .note(e.name_range, "'" + e.name + "' declared here");
+        break;
+      }
+    }
+  }
+
+  // A JointSpring's K and q_rest per joint: with the joint's torque unit E
+  // (N*m or N), K is in E^2/J (N*m/rad, N/m) and q_rest in J/E (rad, m).
+  void check_joint_spring_fields(int index) {
+    const ir::Element& e = el(index);
+    if (e.port_effort_units.empty()) return;  // unbound, reported by elaboration
+    const std::vector<Unit>& torque = e.port_effort_units[0];
+    for (const auto& [name, expr] : e.controller_fields) {
+      auto t = type(expr, index);
+      if (!t) continue;
+      for (std::size_t k = 0; k < torque.size(); ++k) {
+        const bool list = expr.kind == Expr::Kind::kList;
+        if (list && k >= expr.args.size()) break;
+        const Expr& part = list ? expr.args[k] : expr;
+        const Unit want = name == "K" ? torque[k] * torque[k] / Unit::joule() : Unit::joule() / torque[k];
+        const Monomial& got = t->at(list ? static_cast<int>(k) : 0);
+        if (numbers_only(part) || (got.c == want && got.k.is_zero())) continue;
+        diags_->error("unit-mismatch", part.range,
+                      "'" + name + "' of '" + e.name + "' has unit '" + show(got) + "' for joint " + std::to_string(k) +
+                          ", not '" + want.str() + "'")
             .note(e.name_range, "'" + e.name + "' declared here");
         break;
       }

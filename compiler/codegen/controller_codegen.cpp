@@ -136,6 +136,13 @@ class Generator {
     return indent + "const Eigen::Vector3d " + name + "(" + parts[0] + ", " + parts[1] + ", " + parts[2] + ");\n";
   }
 
+  // `const robot::Vector name;` filled component by component.
+  std::string vector_n(const std::vector<ex>& v, const std::string& name, const std::string& indent) {
+    CppExprWriter w([this](const GiNaC::symbol& s) { return spell(s); }, name + "_t");
+    for (std::size_t k = 0; k < v.size(); ++k) w.assign(name + "[" + std::to_string(k) + "]", v[k]);
+    return indent + "robot::Vector " + name + ";\n" + w.body(indent);
+  }
+
   const ControllerTerms& spring_of(const ControllerTerms& damper) const {
     return eq_.controllers[std::size_t(damper.spring)];
   }
@@ -203,6 +210,16 @@ class Generator {
             << se << "_K_eps.asDiagonal()), " << e << "_design);\n";
           c << "  flags |= " << e << ".flags;\n";
           needs_mass_ = true;
+          break;
+        }
+        case ir::ControllerKind::kJointSpring: {
+          c << "  // JointSpring " << el.name << ": U = 1/2 (q - q_rest)^T K (q - q_rest), torque -K (q - q_rest).\n";
+          c << vector_n(*t->field("K"), e + "_K", "  ") << vector_n(*t->field("q_rest"), e + "_q_rest", "  ");
+          c << "  const robot::Vector " << e << "_dq = q - " << e << "_q_rest;\n";
+          c << "  // Its effort in the bond's orientation (the torque on the robot is -K dq).\n";
+          c << "  const robot::Vector " << e << "_e = " << (t->sign > 0 ? "-" : "") << e << "_K.cwiseProduct(" << e
+            << "_dq);\n";
+          joint_springs_.push_back(t);
           break;
         }
         case ir::ControllerKind::kGravityCompensation:
@@ -300,6 +317,13 @@ class Generator {
       rate += " - " + e + ".wrench.vector().dot(J_" + f + " * qd)";
       if (s->moving) rate += " + " + e + "_reference_power";
     }
+    for (const ControllerTerms* js : joint_springs_) {
+      const std::string e = id(js->element);
+      c << "  tm.U_" << e << " = 0.5 * " << e << "_dq.dot(" << e << "_K.cwiseProduct(" << e << "_dq));\n";
+      storage += " + tm.U_" + e;
+      // dU/dt = -tau_spring . q', the torque being sign * e.
+      rate += std::string(js->sign > 0 ? " - " : " + ") + e + "_e.dot(qd)";
+    }
     for (const ControllerTerms* gc : gravity_) {
       const std::string e = id(gc->element);
       c << "  tm.U_" << e << " = -robot::potential_energy(q);\n";
@@ -331,6 +355,8 @@ class Generator {
       fields.emplace_back("e_" + id(s->element) + "_rotation",
                           "rotation angle of " + name + "'s frame from its equilibrium, rad");
     }
+    for (const ControllerTerms* js : joint_springs_)
+      fields.emplace_back("U_" + id(js->element), "energy of JointSpring " + g_.elements[std::size_t(js->element)].name + ", J");
     for (const ControllerTerms* gc : gravity_)
       fields.emplace_back("U_" + id(gc->element), "energy -U_g(q) of GravityCompensation " +
                                                       g_.elements[std::size_t(gc->element)].name + ", J");
@@ -388,7 +414,7 @@ class Generator {
   std::map<std::string, std::string> symbol_;
   std::vector<std::string> unbound_;
   std::vector<std::string> frames_;
-  std::vector<const ControllerTerms*> springs_, gravity_;
+  std::vector<const ControllerTerms*> springs_, joint_springs_, gravity_;
   bool needs_mass_ = false;
 };
 

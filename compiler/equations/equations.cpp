@@ -383,11 +383,14 @@ class Deriver {
     c.robot = el.robot;
     c.frame = el.controller_frame;
     std::string id = symbolic::identifier(el.name);
+    const bool joint = el.controller == ir::ControllerKind::kJointSpring;
+    const unsigned count = joint ? unsigned(n) : 3u;
     for (const auto& [name, expr] : el.controller_fields) {
       auto v = lower(expr);
       if (!v) return nullptr;
+      if (!symbolic::is_scalar(*v) && v->rows() != count) return nullptr;  // reported by elaboration
       std::vector<ex> values;
-      for (unsigned k = 0; k < 3; ++k) values.push_back(symbolic::is_scalar(*v) ? (*v)(0, 0) : (*v)(k, 0));
+      for (unsigned k = 0; k < count; ++k) values.push_back(symbolic::is_scalar(*v) ? (*v)(0, 0) : (*v)(k, 0));
       if (name == "position")
         for (const ex& x : values) c.moving = c.moving || x.has(s_.time());
       c.fields.emplace_back(name, std::move(values));
@@ -412,9 +415,10 @@ class Deriver {
         c.spring = int(eq_.controllers.size()) - 1;
       }
     } else {
-      c.effort = symbols((spring ? "w_" : "g_") + id, n);
+      c.effort = symbols((spring ? "w_" : joint ? "tau_" : "g_") + id, n);
       c.energy = realsymbol("U_" + id);
     }
+    if (joint && (!c.field("K") || !c.field("q_rest"))) return nullptr;  // reported by elaboration
     eq_.controllers.push_back(std::move(c));
     return &eq_.controllers.back();
   }

@@ -156,7 +156,8 @@ struct RobotTerms {
 ///
 ///   CartesianSpring:      e = -F^imp(0_H_b(q), 0_H_e(t))   (eq. D.7, D.14), energy U;
 ///   CartesianDamper:      e = B(q) f, B from eq. (3.34)-(3.35);
-///   GravityCompensation:  e = g(q), energy -U_g(q).
+///   GravityCompensation:  e = g(q), energy -U_g(q);
+///   JointSpring:          e = -K (q - q_rest), energy 1/2 (q - q_rest)^T K (q - q_rest).
 ///
 /// (efforts in the bond's orientation; a spring's effort is the wrench the
 /// robot exerts on it, so its port power is dU/dt at a fixed equilibrium).
@@ -175,7 +176,8 @@ struct ControllerTerms {
   /// A damper's 6x6 matrix B, symmetric: B(i,j) and B(j,i) are one symbol
   /// (GiNaC's default 1x1 zero for the other kinds).
   GiNaC::matrix B;
-  /// The element's fields, lowered: three values each (a scalar fills them).
+  /// The element's fields, lowered: three values each, one per joint for a
+  /// JointSpring (a scalar fills them).
   std::vector<std::pair<std::string, std::vector<GiNaC::ex>>> fields;
   /// A spring whose equilibrium position reads t.
   bool moving = false;

@@ -105,17 +105,19 @@ std::optional<ElementKind> node_kind(const std::string& text) {
 // The fields of a controller element, each with what it holds.
 struct ControllerField {
   const char* name;
-  int size;  // components of a list; 1 for a scalar (a scalar also fills a list)
+  int size;  // components of a list (0: one per joint); 1 for a scalar (a scalar also fills a list)
 };
 const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
   static const std::vector<ControllerField> spring = {
       {"K_p", 3}, {"K_eps", 3}, {"position", 3}, {"orientation", 3}};
   static const std::vector<ControllerField> damper = {
       {"spring", 1}, {"zeta_p", 3}, {"zeta_eps", 3}, {"max_mass", 1}, {"max_inertia", 1}};
+  static const std::vector<ControllerField> joint_spring = {{"K", 0}, {"q_rest", 0}};
   static const std::vector<ControllerField> none = {};
   switch (k) {
     case ir::ControllerKind::kCartesianSpring: return spring;
     case ir::ControllerKind::kCartesianDamper: return damper;
+    case ir::ControllerKind::kJointSpring: return joint_spring;
     default: return none;
   }
 }
@@ -604,9 +606,10 @@ class Elaborator {
       e.name_range = d.name.range;
       e.instance = scope.instance;
       e.dim = d.dim.value_or(ir::is_junction(*kind) || ir::is_two_port(*kind) ? 0 : 1);
-      // A Cartesian element carries a twist and a wrench; gravity compensation
-      // takes the dimension of the joint port it is bonded to.
-      if (e.controller == ir::ControllerKind::kGravityCompensation) e.dim = 0;
+      // A Cartesian element carries a twist and a wrench; joint-space ones
+      // take the dimension of the joint port they are bonded to.
+      if (e.controller == ir::ControllerKind::kGravityCompensation || e.controller == ir::ControllerKind::kJointSpring)
+        e.dim = 0;
       else if (e.controller != ir::ControllerKind::kNone) e.dim = 6;
       if (d.dim && e.controller != ir::ControllerKind::kNone)
         diags_.error("bad-dimension", d.dim_range,
@@ -622,7 +625,8 @@ class Elaborator {
     auto it = models_.find(d.type.text);
     if (it == models_.end()) {
       std::vector<std::string> names = {"Se", "Sf", "C", "I", "R", "TF", "GY", "MTF", "MGY",
-                                        "CartesianSpring", "CartesianDamper", "GravityCompensation"};
+                                        "CartesianSpring", "CartesianDamper", "GravityCompensation",
+                                        "JointSpring"};
       for (auto& [n, _] : models_) names.push_back(n);
       auto diag = diags_.error("unknown-kind", d.type.range,
                                "unknown element kind or model '" + d.type.text + "'");
@@ -963,7 +967,7 @@ class Elaborator {
         continue;
       }
       const ast::Expr& value = *f.value;
-      if (value.kind == ast::Expr::Kind::kList && int(value.args.size()) != spec->size) {
+      if (value.kind == ast::Expr::Kind::kList && spec->size > 0 && int(value.args.size()) != spec->size) {
         diags_.error("dimension-mismatch", value.range,
                      "'" + key + "' of " + what + " takes " + std::to_string(spec->size) + " values, not " +
                          std::to_string(value.args.size()));
@@ -987,6 +991,8 @@ class Elaborator {
           .note("the damping of eq. (3.34) is designed for a CartesianSpring's stiffness on the same frame");
     if (kind == ir::ControllerKind::kCartesianSpring && !seen.count("K_p") && !seen.count("K_eps"))
       diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K_p = [...]' or 'K_eps = [...]'");
+    if (kind == ir::ControllerKind::kJointSpring && !seen.count("K"))
+      diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K = [...]' (one per joint, or one for all)");
   }
 
   static bool reads_time(const ir::Expr& e) {
@@ -1612,7 +1618,7 @@ class Elaborator {
       ir::Element& el = graph_.elements[i];
       if (el.controller == ir::ControllerKind::kNone || el.bonds.empty() || el.bonds[0] < 0) continue;
       const std::string what = std::string(ir::display_kind(el)) + " '" + el.name + "'";
-      if (el.controller == ir::ControllerKind::kGravityCompensation) {
+      if (el.controller == ir::ControllerKind::kGravityCompensation || el.controller == ir::ControllerKind::kJointSpring) {
         int other = graph_.other_end(el.bonds[0], int(i));
         auto robot = std::find_if(graph_.robots.begin(), graph_.robots.end(),
                                   [&](const ir::Robot& r) { return r.junction == other; });
@@ -1623,7 +1629,9 @@ class Elaborator {
           continue;
         }
         el.robot = int(robot - graph_.robots.begin());
-        el.port_effort_units = graph_.elements[std::size_t(robot->q_storage)].port_effort_units;
+        const ir::Element& q = graph_.elements[std::size_t(robot->q_storage)];
+        el.port_effort_units = q.port_effort_units;
+        if (el.controller == ir::ControllerKind::kJointSpring) rest_at_initial(el, q);
         continue;
       }
       int frame = frame_of(int(i));
@@ -1670,6 +1678,23 @@ class Elaborator {
       }
     }
     return count == 1 ? found : -1;
+  }
+
+  // A joint spring without `q_rest` holds the robot's q0; its lists have one
+  // value per joint.
+  void rest_at_initial(ir::Element& spring, const ir::Element& q) {
+    const auto n = static_cast<std::size_t>(q.dim);
+    for (const auto& [name, expr] : spring.controller_fields)
+      if (expr.kind == ir::Expr::Kind::kList && expr.args.size() != n)
+        diags_.error("dimension-mismatch", expr.range,
+                     "'" + name + "' of JointSpring '" + spring.name + "' takes " + std::to_string(n) +
+                         " values (one per joint) or one for all, not " + std::to_string(expr.args.size()));
+    if (spring.controller_field("q_rest") || !q.state) return;
+    ir::Expr e;
+    e.kind = ir::Expr::Kind::kList;
+    e.range = spring.name_range;
+    for (double v : q.state->initial) e.args.push_back(ir::Expr::constant(v, spring.name_range));
+    spring.controller_fields.emplace_back("q_rest", std::move(e));
   }
 
   // A spring without `position` or `orientation` holds its frame's pose at

@@ -26,10 +26,11 @@ std::optional<ElementKind> parse_kind(const std::string& text) {
 }
 
 namespace {
-constexpr std::array<std::pair<ControllerKind, const char*>, 3> kControllerKinds = {{
+constexpr std::array<std::pair<ControllerKind, const char*>, 4> kControllerKinds = {{
     {ControllerKind::kCartesianSpring, "CartesianSpring"},
     {ControllerKind::kCartesianDamper, "CartesianDamper"},
     {ControllerKind::kGravityCompensation, "GravityCompensation"},
+    {ControllerKind::kJointSpring, "JointSpring"},
 }};
 }  // namespace
 

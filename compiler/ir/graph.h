@@ -54,6 +54,9 @@ enum class ControllerKind {
   /// Se[n] on a robot's joint port: the effort g(q), the gradient of minus
   /// the robot's gravitational energy.
   kGravityCompensation,
+  /// Se[n] on a robot's joint port: the torque -K (q - q_rest) of the
+  /// potential 1/2 (q - q_rest)^T K (q - q_rest), K diagonal.
+  kJointSpring,
 };
 /// The spelling in the language ("CartesianSpring"); nullptr for kNone.
 const char* controller_kind_name(ControllerKind kind);

@@ -9,6 +9,8 @@
 //    is then a port of the model.
 //  - GravityCompensation: a storage with energy -U_g(q), bounded below by
 //    -max |U_g|.
+//  - JointSpring: a storage with energy 1/2 (q - q_rest)^T K (q - q_rest),
+//    its torque the law -K (q - q_rest) itself; U >= 0 when K >= 0.
 //  - CartesianDamper: e = B f with B = B^T >= 0 by construction (eq. 3.34's
 //    negative eigenvalues clamped, kernel flag kIndefinite).
 
@@ -57,6 +59,24 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
       }
       out.checks.push_back({Check::Subject::kStorage, c.element, Status::kProved,
                             "g(q) = dU_g/dq: energy -U_g(q) >= " + text(-*bound) + " J (revolute joints)"});
+      return;
+    }
+    case ir::ControllerKind::kJointSpring: {
+      std::string unproved;
+      for (const GiNaC::ex& k : *c.field("K"))
+        if (!proves_nonnegative(k, cx.domain)) unproved += (unproved.empty() ? "" : ", ") + text(k);
+      if (!unproved.empty()) {
+        out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved,
+                              "stiffness not shown non-negative"});
+        Diagnostic& d = out.obstacle("passivity-indefinite-storage", el.range,
+                                     "the stiffness of joint spring '" + el.name + "' is not shown non-negative");
+        add_note(d, "its energy 1/2 (q - q_rest)^T K (q - q_rest) is bounded below only for K >= 0; not shown for " +
+                        unproved);
+        return;
+      }
+      out.checks.push_back({Check::Subject::kStorage, c.element, Status::kProved,
+                            "joint energy 1/2 (q - q_rest)^T K (q - q_rest) >= 0 (K diagonal >= 0); its torque is "
+                            "-dU/dq"});
       return;
     }
     case ir::ControllerKind::kCartesianDamper:

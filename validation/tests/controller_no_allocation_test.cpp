@@ -8,6 +8,7 @@
 #include "allocation_counter.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_superposition.h"
+#include "joint_impedance.h"
 
 namespace bondc {
 namespace {
@@ -39,6 +40,10 @@ TEST(ControllersDoNotAllocate, LineSuperposition) {
 
 TEST(ControllersDoNotAllocate, CircleSuperposition) {
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleSuperposition>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, JointImpedance) {
+  EXPECT_EQ(allocations_in_step<controllers::JointImpedance>(), 0);
 }
 
 }  // namespace

@@ -13,12 +13,14 @@
 
 #include <gtest/gtest.h>
 
+#include "bondc/control/joint_pd_gravity.h"
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/iiwa14_model.h"
 #include "bondc/experiments/superposition_standin.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_superposition.h"
+#include "joint_impedance.h"
 
 namespace bondc {
 namespace {
@@ -126,27 +128,58 @@ TEST(GeneratedController, CircleSuperpositionMatchesHandWrittenEq362) {
   expect_same_torque(generated, standin, q0, 25.0);
 }
 
+// Joint impedance with gravity compensation against the runtime's
+// hand-written PD-plus-gravity law (bondc/control/joint_pd_gravity.h).
+TEST(GeneratedController, JointImpedanceMatchesPdPlusGravity) {
+  controllers::JointImpedance generated;
+  const Vector q_rest = (Vector() << 0.0, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0).finished();
+  control::JointPdGravity<7> reference(&iiwa::gravity_torques, Vector::Constant(200.0), Vector::Constant(20.0), q_rest);
+  Sampler s;
+  double worst = 0.0, storage_error = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector q = s.near(q_rest, 1.0), qd = s.velocity();
+    Vector tau_g, tau_h;
+    controllers::JointImpedance::Telemetry tm;
+    generated.step(0.0, q, qd, tau_g, &tm);
+    reference.step(0.0, q, qd, tau_h);
+    worst = std::max(worst, (tau_g - tau_h).norm() / tau_h.norm());
+    storage_error = std::max(storage_error, std::abs(tm.U_hold - 100.0 * (q - q_rest).squaredNorm()));
+  }
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_LT(storage_error, 1e-10);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+}
+
 // S' in the telemetry is dS/dt along the motion q(t) = q + qd t: a central
-// difference of S (h = 1e-6 s) checks the springs' port power and the
-// moving equilibrium's supply together.
-TEST(GeneratedController, StorageRateIsTheDerivativeOfTheStorage) {
-  controllers::Ch3CircleSuperposition c;
+// difference of S (h = 1e-6 s) checks the springs' port power and a moving
+// equilibrium's supply together.
+template <class Controller>
+double worst_storage_rate_error(const Vector& q0) {
+  Controller c;
   Sampler s;
   double worst = 0.0;
   for (int trial = 0; trial < 100; ++trial) {
-    const Vector q = s.near(circle_q0(), 0.3), qd = s.velocity();
+    const Vector q = s.near(q0, 0.3), qd = s.velocity();
     const double t = s.uniform(0.1, 19.9), h = 1e-6;
     Vector tau;
-    controllers::Ch3CircleSuperposition::Telemetry at, ahead, behind;
+    typename Controller::Telemetry at, ahead, behind;
     c.step(t, q, qd, tau, &at);
     c.step(t + h, q + h * qd, qd, tau, &ahead);
     c.step(t - h, q - h * qd, qd, tau, &behind);
     const double fd = (ahead.storage - behind.storage) / (2.0 * h);
     worst = std::max(worst, std::abs(fd - at.storage_rate) / (1.0 + std::abs(at.storage_rate)));
   }
+  return worst;
+}
+
+TEST(GeneratedController, StorageRateIsTheDerivativeOfTheStorage) {
   // Truncation O(h^2) and rounding eps S / h (S ~ 10 J): about 1e-8.
-  EXPECT_LT(worst, 1e-6);
-  RecordProperty("worst_storage_rate_error", scientific(worst));
+  const double circle = worst_storage_rate_error<controllers::Ch3CircleSuperposition>(circle_q0());
+  const double joint = worst_storage_rate_error<controllers::JointImpedance>(circle_q0());
+  EXPECT_LT(circle, 1e-6);
+  EXPECT_LT(joint, 1e-6);
+  RecordProperty("worst_storage_rate_error_circle", scientific(circle));
+  RecordProperty("worst_storage_rate_error_joint_impedance", scientific(joint));
 }
 
 // A NaN or Inf input holds the last finite torque and raises the flag.
