@@ -14,32 +14,45 @@
 //  - CartesianDamper: e = B f with B = B^T >= 0 by construction (eq. 3.34's
 //    negative eigenvalues clamped, kernel flag kIndefinite).
 
+#include <algorithm>
+#include <initializer_list>
+
 #include "passivity/checks.h"
 
 namespace bondc::passivity {
+namespace {
+
+// A spring's energy `energy` (text) is >= 0 when the diagonal stiffnesses in
+// `fields` are: true when shown, else the obstacle with the entries not shown.
+bool stiffness_nonnegative(const Context& cx, const equations::ControllerTerms& c,
+                           std::initializer_list<const char*> fields, const std::string& energy, Report& out) {
+  std::vector<std::string> unshown;
+  for (const char* field : fields)
+    if (const std::vector<GiNaC::ex>* K = c.field(field))
+      for (const GiNaC::ex& k : *K)
+        if (!proves_nonnegative(k, cx.domain) && std::find(unshown.begin(), unshown.end(), text(k)) == unshown.end())
+          unshown.push_back(text(k));
+  if (unshown.empty()) return true;
+  std::string unproved;
+  for (const std::string& k : unshown) unproved += (unproved.empty() ? "" : ", ") + k;
+  const ir::Element& el = cx.graph.elements[std::size_t(c.element)];
+  out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved, "stiffness not shown non-negative"});
+  Diagnostic& d = out.obstacle("passivity-indefinite-storage", el.range,
+                               "the stiffness of " + std::string(ir::display_kind(el)) + " '" + el.name +
+                                   "' is not shown non-negative");
+  add_note(d, "its energy " + energy + " is bounded below only for non-negative stiffness; not shown for " + unproved);
+  add_note(d, "declare the stiffness parameters with a range, e.g. 'in [0, inf]'");
+  return false;
+}
+
+}  // namespace
 
 void check_controller_element(const Context& cx, const equations::ControllerTerms& c, Report& out) {
   const ir::Element& el = cx.graph.elements[std::size_t(c.element)];
   const ir::Robot& robot = cx.graph.robots[std::size_t(c.robot)];
   switch (c.kind) {
     case ir::ControllerKind::kCartesianSpring: {
-      std::string unproved;
-      for (const char* field : {"K_p", "K_eps"}) {
-        const std::vector<GiNaC::ex>* K = c.field(field);
-        if (!K) continue;
-        for (const GiNaC::ex& k : *K)
-          if (!proves_nonnegative(k, cx.domain)) unproved += (unproved.empty() ? "" : ", ") + text(k);
-      }
-      if (!unproved.empty()) {
-        out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved,
-                              "stiffness not shown non-negative"});
-        Diagnostic& d = out.obstacle("passivity-indefinite-storage", el.range,
-                                     "the stiffness of spring '" + el.name + "' is not shown non-negative");
-        add_note(d, "its energy 1/2 dp^T K_p dp + 2 eps^T K_eps eps is bounded below only for K_p, K_eps >= 0; "
-                    "not shown for " + unproved);
-        add_note(d, "declare the stiffness parameters with a range, e.g. 'in [0, inf]'");
-        return;
-      }
+      if (!stiffness_nonnegative(cx, c, {"K_p", "K_eps"}, "1/2 dp^T K_p dp + 2 eps^T K_eps eps", out)) return;
       std::string detail =
           "frame energy U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps >= 0 (K_p, K_eps diagonal >= 0); its wrench is "
           "-dU along the body twist (eqs. D.7, D.14)";
@@ -62,18 +75,7 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
       return;
     }
     case ir::ControllerKind::kJointSpring: {
-      std::string unproved;
-      for (const GiNaC::ex& k : *c.field("K"))
-        if (!proves_nonnegative(k, cx.domain)) unproved += (unproved.empty() ? "" : ", ") + text(k);
-      if (!unproved.empty()) {
-        out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved,
-                              "stiffness not shown non-negative"});
-        Diagnostic& d = out.obstacle("passivity-indefinite-storage", el.range,
-                                     "the stiffness of joint spring '" + el.name + "' is not shown non-negative");
-        add_note(d, "its energy 1/2 (q - q_rest)^T K (q - q_rest) is bounded below only for K >= 0; not shown for " +
-                        unproved);
-        return;
-      }
+      if (!stiffness_nonnegative(cx, c, {"K"}, "1/2 (q - q_rest)^T K (q - q_rest)", out)) return;
       out.checks.push_back({Check::Subject::kStorage, c.element, Status::kProved,
                             "joint energy 1/2 (q - q_rest)^T K (q - q_rest) >= 0 (K diagonal >= 0); its torque is "
                             "-dU/dq"});
