@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Builds bondc and runs every test:
-#   1. the GoogleTest suites through CTest (g++, RelWithDebInfo, build/);
+#   1. the GoogleTest suites through CTest (g++, -O2 without debug info,
+#      build/);
 #   2. the same suites under AddressSanitizer + UBSan with clang++-14
-#      (build-asan/), which also builds the libFuzzer target;
+#      (build-asan/, -O2 with line tables only: enough for the sanitizers'
+#      stack traces), which also builds the libFuzzer target;
 #   3. the parser fuzzer for FUZZ_SECONDS (default 60) on a seed corpus of
 #      the bundled models and the diagnostics tests; any crash fails.
+# Debug information is most of the build time of the Eigen-heavy files
+# (docs/benchmarks.md, "Build time"), and a test run does not need it.
 # BONDC_QUICK=1 runs step 1 only (for a fast edit-test loop).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,8 +18,9 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 step() { printf '\n== %s\n' "$*"; }
 
-step "build (g++, RelWithDebInfo)"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+step "build (g++, -O2)"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" >/dev/null
 cmake --build build -j "$jobs"
 step "tests"
 ctest --test-dir build --output-on-failure -j "$jobs"
@@ -32,6 +37,8 @@ export LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0
 
 step "build (clang++-14, ASan + UBSan, fuzzer)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DBONDC_FUZZ=ON -DBONDC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j "$jobs"

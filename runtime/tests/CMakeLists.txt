@@ -6,6 +6,21 @@ target_link_libraries(runtime_spatial_test PRIVATE bondc::runtime GTest::gtest G
 bondc_target_warnings(runtime_spatial_test)
 gtest_discover_tests(runtime_spatial_test PROPERTIES LABELS robot)
 
+# Test support compiled once instead of in every test file (g++ spends most of
+# a test file's time on the Eigen instantiations it holds, more than linearly
+# in their number; docs/benchmarks.md, "Build time"): the dynamic-size
+# references (textbook.h), Random::spd, and the kernels with an
+# eigen-decomposition for the sizes the tests use (kernel_instances.h, opt-in:
+# the kernels stay header-only).
+add_library(bondc_control_test_support STATIC
+  control/textbook.cpp
+  control/random_inputs.cpp
+  control/kernel_instances.cpp)
+target_include_directories(bondc_control_test_support PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/control ${PROJECT_SOURCE_DIR}/generated)
+target_link_libraries(bondc_control_test_support PUBLIC bondc::runtime)
+bondc_target_warnings(bondc_control_test_support)
+
 # Controller kernels (bondc/control): each against a direct evaluation of the
 # dissertation's formulas on random inputs, some on the generated iiwa.
 add_executable(runtime_control_test
@@ -16,16 +31,14 @@ add_executable(runtime_control_test
   control/impedance_shaping_test.cpp
   control/passivity_guards_test.cpp
   control/energy_budget_test.cpp)
-target_include_directories(runtime_control_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
-target_link_libraries(runtime_control_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
+target_link_libraries(runtime_control_test PRIVATE bondc_control_test_support GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_control_test)
 gtest_discover_tests(runtime_control_test PROPERTIES LABELS robot)
 
 # No heap allocation in any controller kernel. No gtest_main: the binary
 # replaces the global operator new (tests/support, added before runtime/).
 add_executable(runtime_control_no_allocation_test control/no_allocation_test.cpp)
-target_include_directories(runtime_control_no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(runtime_control_no_allocation_test PRIVATE
-  bondc::runtime bondc::allocation_counter GTest::gtest)
+  bondc_control_test_support bondc::allocation_counter GTest::gtest)
 bondc_target_warnings(runtime_control_no_allocation_test)
 gtest_discover_tests(runtime_control_no_allocation_test PROPERTIES LABELS robot)

@@ -9,6 +9,7 @@
 
 #include "bondc/control/consistent_task_hierarchy.h"
 #include "bondc/control/nullspace_projection.h"
+#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
 #include "textbook.h"
@@ -24,7 +25,7 @@ TEST(ConsistentTaskHierarchy, TwoTasksAreEquations318To320) {
   double worst_J = 0.0, worst_L = 0.0;
   for (int trial = 0; trial < 200; ++trial) {
     const iiwa::Vector q = rnd.iiwa_configuration();
-    const iiwa::Matrix M_inv = iiwa::mass_matrix(q).inverse();
+    const iiwa::Matrix M_inv = iiwa_mass_matrix_inverse(q);
     const Jac J1 = iiwa::body_jacobian_iiwa_link_ee(q);
     const Jac J2 = iiwa_body_jacobian(q, 4);
     ConsistentTaskHierarchy<7> h(M_inv);
@@ -60,7 +61,7 @@ TEST(ConsistentTaskHierarchy, ThreeTasksAreConsistentWithEveryTaskAbove) {
   int printed_inconsistent = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const iiwa::Vector q = rnd.iiwa_configuration();
-    const iiwa::Matrix M_inv = iiwa::mass_matrix(q).inverse();
+    const iiwa::Matrix M_inv = iiwa_mass_matrix_inverse(q);
     const Jac Jee = iiwa::body_jacobian_iiwa_link_ee(q);
     const Jac J1 = task_rows<7>(Jee, TaskRows::kTranslation);
     const Jac J2 = task_rows<7>(iiwa_body_jacobian(q, 4), TaskRows::kTranslation);
@@ -103,7 +104,7 @@ TEST(ConsistentTaskHierarchy, ConflictIsFlaggedAsSingular) {
   // of task above leave the 7-joint iiwa one consistent elbow direction.
   Random rnd(43u);
   const iiwa::Vector q = rnd.iiwa_configuration();
-  ConsistentTaskHierarchy<7> h(iiwa::mass_matrix(q).inverse());
+  ConsistentTaskHierarchy<7> h(iiwa_mass_matrix_inverse(q));
   const ConsistentTask<7> t1 = h.add(iiwa::body_jacobian_iiwa_link_ee(q), TaskRows::kBoth);
   EXPECT_EQ(t1.rank, 6);
   EXPECT_TRUE(t1.flags.none());
@@ -115,7 +116,7 @@ TEST(ConsistentTaskHierarchy, ConflictIsFlaggedAsSingular) {
 TEST(ConsistentTaskHierarchy, NonFiniteInputIsNotAdded) {
   Random rnd(44u);
   const iiwa::Vector q = rnd.iiwa_configuration();
-  ConsistentTaskHierarchy<7> h(iiwa::mass_matrix(q).inverse());
+  ConsistentTaskHierarchy<7> h(iiwa_mass_matrix_inverse(q));
   Jac bad = iiwa::body_jacobian_iiwa_link_ee(q);
   bad(1, 1) = std::nan("");
   const ConsistentTask<7> t = h.add(bad, TaskRows::kBoth);

@@ -1,6 +1,6 @@
 // Damping design (sec. 3.4.3): eq. (3.34) against a direct evaluation with
-// Eigen's matrix square root (unsupported/MatrixFunctions, Schur based, not
-// the eigen-decomposition the kernel uses), semi-definiteness, critical
+// matrix square roots by the Denman-Beavers iteration (textbook.h, not the
+// eigen-decomposition the kernel uses), semi-definiteness, critical
 // damping in one degree of freedom, and the nullspace completion of eqs.
 // (3.36)-(3.40) against a projector onto the common nullspace of the tasks.
 
@@ -9,12 +9,13 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "bondc/control/cartesian_damping.h"
 #include "bondc/control/joint_damping.h"
+#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
+#include "textbook.h"
 
 namespace bondc::control::test {
 namespace {
@@ -22,28 +23,23 @@ namespace {
 namespace iiwa = robots::iiwa14;
 
 // Eq. (3.34) with dynamic-size matrices: Lambda = (block)^-1, principal
-// square roots by MatrixFunctions.
+// square roots by the Denman-Beavers iteration.
 Eigen::MatrixXd direct_damping(const Eigen::Matrix3d& lambda_inv_block, const Eigen::Matrix3d& K,
                                const Eigen::Vector3d& zeta) {
-  const Eigen::MatrixXd L = Eigen::MatrixXd(lambda_inv_block).inverse();
-  const Eigen::MatrixXd sL = L.sqrt();
-  const Eigen::MatrixXd sK = Eigen::MatrixXd(K).sqrt();
+  const Eigen::MatrixXd L = lu_inverse(lambda_inv_block);
+  const Eigen::MatrixXd sL = principal_sqrt(L);
+  const Eigen::MatrixXd sK = principal_sqrt(K);
   const Eigen::MatrixXd D = Eigen::MatrixXd(zeta.asDiagonal());
   return sL * D * sK + sK * D * sL;
 }
 
-// Eq. (3.34) with zeta = 0.8 for a singular K (MatrixFunctions' sqrt needs
-// a nonsingular argument): sqrt(K) from K's eigen-decomposition.
+// Eq. (3.34) with zeta = 0.8 for a singular K (the iteration needs a
+// nonsingular argument): sqrt(K) from K's eigen-decomposition.
 Eigen::MatrixXd direct_damping_psd_K(const Eigen::Matrix3d& lambda_inv_block, const Eigen::Matrix3d& K) {
-  const Eigen::MatrixXd sL = Eigen::MatrixXd(lambda_inv_block).inverse().sqrt();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e{Eigen::MatrixXd(K)};
-  const Eigen::MatrixXd sK =
-      e.eigenvectors() * e.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * e.eigenvectors().transpose();
+  const Eigen::MatrixXd sL = principal_sqrt(lu_inverse(lambda_inv_block));
+  const SymmetricEigen e = symmetric_eigen(K);
+  const Eigen::MatrixXd sK = e.vectors * e.values.cwiseMax(0.0).cwiseSqrt().asDiagonal() * e.vectors.transpose();
   return 0.8 * (sL * sK + sK * sL);
-}
-
-double min_eigenvalue(const Eigen::MatrixXd& A) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (A + A.transpose())).eigenvalues()[0];
 }
 
 // Mobilities between 1/20 and 2 per kg (task masses 0.5 to 20 kg, below the
@@ -103,7 +99,7 @@ TEST(DampingDesign, SemiDefiniteAlwaysAndPositiveDefiniteForIsotropicStiffness) 
     const DampingBlock iso = damping_block(Li, k * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(z), 1e6);
     EXPECT_FALSE(iso.flags.has(Flag::kIndefinite));
     EXPECT_GT(min_eigenvalue(iso.B), 0.0);
-    const Eigen::MatrixXd closed = 2.0 * z * std::sqrt(k) * Eigen::MatrixXd(Li).inverse().sqrt();
+    const Eigen::MatrixXd closed = 2.0 * z * std::sqrt(k) * principal_sqrt(lu_inverse(Li));
     EXPECT_LT((iso.B - closed).norm(), 1e-9 * closed.norm());
   }
   // Eq. (3.34) is indefinite for some of these inputs: the kernel's clamp is
@@ -199,7 +195,7 @@ IiwaTasks iiwa_tasks(const iiwa::Vector& q) {
   IiwaTasks t;
   t.J_ee = iiwa::body_jacobian_iiwa_link_ee(q);
   t.J_elbow = iiwa_body_jacobian(q, 4);
-  t.M_inv = iiwa::mass_matrix(q).inverse();
+  t.M_inv = iiwa_mass_matrix_inverse(q);
   return t;
 }
 
@@ -240,9 +236,8 @@ TEST(JointDamping, CompletionMatchesProjectorOntoCommonNullspace) {
     } else {
       stack << t.J_ee.topRows<3>(), t.J_elbow.topRows<3>();
     }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(stack, Eigen::ComputeFullV);
-    const int rank = static_cast<int>(svd.rank());
-    const Eigen::MatrixXd V = svd.matrixV().leftCols(rank);
+    const Eigen::MatrixXd V = row_space_basis(stack);
+    const int rank = static_cast<int>(V.cols());
     const Eigen::MatrixXd P = V * V.transpose();
     const Eigen::MatrixXd direct = Bsu + beta_ns * (Eigen::MatrixXd::Identity(iiwa::kDof, iiwa::kDof) - P);
     EXPECT_EQ(jd.nullspace_dimension, iiwa::kDof - rank);

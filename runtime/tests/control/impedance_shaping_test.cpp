@@ -13,8 +13,10 @@
 #include "bondc/control/consistent_task_hierarchy.h"
 #include "bondc/control/constrained_task_inertia.h"
 #include "bondc/control/constrained_task_mass.h"
+#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
+#include "textbook.h"
 
 namespace bondc::control::test {
 namespace {
@@ -28,17 +30,17 @@ constexpr double kIiwaMass = 26.334;  // m^rob, appendix F
 // (3.28)-(3.32) with mu = b I_min / I_r.
 Eigen::MatrixXd direct_scaled(const Eigen::Matrix3d& L, const Eigen::Matrix3d& K, double a_m, double eccentricity,
                               Eigen::VectorXd& factors) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig{Eigen::MatrixXd(L)};
+  const SymmetricEigen eig = symmetric_eigen(L);
   Eigen::VectorXd values(3);
   for (int j = 0; j < 3; ++j) {
-    const Eigen::VectorXd u = eig.eigenvectors().col(j);
+    const Eigen::VectorXd u = eig.vectors.col(j);
     values[j] = 1.0 / u.dot(Eigen::MatrixXd(L) * u);  // eqs. (3.21), (3.28)
   }
   const double I_min = values.minCoeff();
   Eigen::MatrixXd Kp = Eigen::MatrixXd::Zero(3, 3);
   factors.resize(3);
   for (int j = 0; j < 3; ++j) {
-    const Eigen::VectorXd u = eig.eigenvectors().col(j);
+    const Eigen::VectorXd u = eig.vectors.col(j);
     double f = 1.0;
     if (eccentricity > 0.0) {
       if (values[j] / I_min > eccentricity) {
@@ -178,7 +180,7 @@ TEST(ConstrainedTaskMass, ExperimentOneOnTheIiwa) {
   double worst = 0.0;
   for (int trial = 0; trial < 101; ++trial) {
     const iiwa::Vector q = trial == 0 ? q0 : rnd.iiwa_configuration();
-    ConsistentTaskHierarchy<7> h(iiwa::mass_matrix(q).inverse());
+    ConsistentTaskHierarchy<7> h(iiwa_mass_matrix_inverse(q));
     (void)h.add(iiwa::body_jacobian_iiwa_link_ee(q), TaskRows::kTranslation);
     const ConsistentTask<7> t2 = h.add(iiwa_body_jacobian(q, 4), TaskRows::kTranslation);
     const Eigen::Matrix3d L = t2.lambda_c_inv.topLeftCorner<3, 3>();

@@ -11,6 +11,7 @@
 
 #include "allocation_counter.h"
 #include "experiment_cycle.h"
+#include "kernel_instances.h"
 
 namespace bondc::control::test {
 namespace {

@@ -11,6 +11,7 @@
 
 #include "bondc/control/nullspace_projection.h"
 #include "bondc/control/task_rows.h"
+#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
 #include "textbook.h"
@@ -26,9 +27,9 @@ TEST(TaskInertia, InverseOfFullRankTensorAndUnitIndependence) {
   for (int trial = 0; trial < 200; ++trial) {
     const iiwa::Vector q = rnd.iiwa_configuration();
     const Jac J = iiwa::body_jacobian_iiwa_link_ee(q);
-    const Eigen::Matrix<double, 6, 6> Li = J * iiwa::mass_matrix(q).inverse() * J.transpose();
+    const Eigen::Matrix<double, 6, 6> Li = J * iiwa_mass_matrix_inverse(q) * J.transpose();
     const TaskInertia<6> t = task_inertia<6>(Li);
-    const Eigen::MatrixXd direct = Eigen::MatrixXd(Li).inverse();
+    const Eigen::MatrixXd direct = lu_inverse(Li);
     if (t.rank == 6) {
       EXPECT_LT((t.lambda - direct).norm(), 1e-9 * direct.norm());
     }
@@ -48,7 +49,7 @@ TEST(TaskInertia, SingularTensorIsTruncatedAndFlagged) {
   // flange cannot translate along it.
   const iiwa::Vector q = iiwa::Vector::Zero();
   const Jac J = iiwa::body_jacobian_iiwa_link_ee(q);
-  const Eigen::Matrix<double, 6, 6> Li = J * iiwa::mass_matrix(q).inverse() * J.transpose();
+  const Eigen::Matrix<double, 6, 6> Li = J * iiwa_mass_matrix_inverse(q) * J.transpose();
   const TaskInertia<6> t = task_inertia<6>(Li);
   EXPECT_LT(t.rank, 6);
   EXPECT_TRUE(t.flags.has(Flag::kSingular));
@@ -77,7 +78,7 @@ TEST(NullspaceProjection, DynamicallyConsistentProjectorAgainstEquations) {
   Random rnd(32u);
   double worst_direct = 0.0, worst_idem = 0.0, worst_accel = 0.0;
   auto check = [&](const iiwa::Vector& q, TaskRows rows, bool compare) {
-    const iiwa::Matrix M_inv = iiwa::mass_matrix(q).inverse();
+    const iiwa::Matrix M_inv = iiwa_mass_matrix_inverse(q);
     const Jac J = task_rows<iiwa::kDof>(iiwa::body_jacobian_iiwa_link_ee(q), rows);
     const NullspaceProjector<iiwa::kDof> P = nullspace_projector<iiwa::kDof>(iiwa::body_jacobian_iiwa_link_ee(q), M_inv, rows);
     const double n = P.N_tau.norm();
@@ -125,7 +126,7 @@ TEST(NullspaceProjection, KinematicProjectorIsSymmetricAndPassesNoTaskRowTorque)
     // J N = 0: no component along J's rows (the Moore-Penrose projector).
     EXPECT_LT((J * P.N_tau).norm(), 1e-9 * J.norm());
     // Against I - J^+ J with Eigen's complete orthogonal decomposition.
-    const Eigen::MatrixXd pinv = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).pseudoInverse();
+    const Eigen::MatrixXd pinv = cod_pseudo_inverse(J);
     const Eigen::MatrixXd direct = Eigen::MatrixXd::Identity(7, 7) - pinv * Eigen::MatrixXd(J);
     EXPECT_LT((P.N_tau - direct).norm(), 1e-8);
   }
@@ -140,7 +141,7 @@ TEST(NullspaceProjection, SuccessiveCompositionAndSoftPriority) {
   int reaches_task2 = 0;
   for (int trial = 0; trial < 100; ++trial) {
     const iiwa::Vector q = rnd.iiwa_configuration();
-    const iiwa::Matrix M_inv = iiwa::mass_matrix(q).inverse();
+    const iiwa::Matrix M_inv = iiwa_mass_matrix_inverse(q);
     const Jac J_ee = iiwa::body_jacobian_iiwa_link_ee(q);
     const std::array<Jac, 3> J = {task_rows<7>(J_ee, TaskRows::kTranslation),
                                   task_rows<7>(iiwa_body_jacobian(q, 4), TaskRows::kTranslation),
@@ -172,7 +173,7 @@ TEST(NullspaceProjection, DecoupledTaskTorque) {
   Random rnd(35u);
   for (int trial = 0; trial < 100; ++trial) {
     const iiwa::Vector q = rnd.iiwa_configuration();
-    const iiwa::Matrix M_inv = iiwa::mass_matrix(q).inverse();
+    const iiwa::Matrix M_inv = iiwa_mass_matrix_inverse(q);
     const Jac J = iiwa::body_jacobian_iiwa_link_ee(q);
     const NullspaceProjector<7> P = nullspace_projector<7>(J, M_inv);
     if (P.rank < 6) {
@@ -180,7 +181,7 @@ TEST(NullspaceProjection, DecoupledTaskTorque) {
     }
     const Eigen::Matrix<double, 6, 1> F = rnd.matrix<6, 1>(10.0);
     const Eigen::VectorXd direct =
-        Eigen::MatrixXd(J).transpose() * (Eigen::MatrixXd(J * M_inv * J.transpose()).inverse() * F);
+        Eigen::MatrixXd(J).transpose() * (lu_inverse(J * M_inv * J.transpose()) * F);
     EXPECT_LT((decoupled_task_torque<7>(J, P, F) - direct).norm(), 1e-8 * direct.norm());
   }
 }

@@ -44,19 +44,10 @@ class Random {
   spatial::SE3 pose(double reach) { return spatial::SE3{rotation(), vector(reach)}; }
 
   // Q diag(values) Q^T with a random orthogonal Q and eigenvalues spread
-  // log-uniformly over [lo, hi].
+  // log-uniformly over [lo, hi]. Defined for D = 3 and 7 in
+  // random_inputs.cpp (a QR decomposition per size, compiled once).
   template <int D>
-  Eigen::Matrix<double, D, D> spd(double lo, double hi) {
-    const Eigen::Matrix<double, D, D> A = matrix<D, D>(1.0);
-    const Eigen::HouseholderQR<Eigen::Matrix<double, D, D>> qr(A);
-    const Eigen::Matrix<double, D, D> Q = qr.householderQ();
-    Eigen::Matrix<double, D, 1> values;
-    for (int i = 0; i < D; ++i) {
-      values[i] = std::exp(uniform(std::log(lo), std::log(hi)));
-    }
-    const Eigen::Matrix<double, D, D> S = Q * values.asDiagonal() * Q.transpose();
-    return 0.5 * (S + S.transpose());
-  }
+  Eigen::Matrix<double, D, D> spd(double lo, double hi);
 
   // A configuration of the iiwa within its joint limits (shrunk by 5 %).
   robots::iiwa14::Vector iiwa_configuration() {
@@ -71,6 +62,9 @@ class Random {
  private:
   std::mt19937_64 rng_;
 };
+
+// M(q)^-1 of the generated iiwa by LU (random_inputs.cpp, compiled once).
+robots::iiwa14::Matrix iiwa_mass_matrix_inverse(const robots::iiwa14::Vector& q);
 
 // The link ids the tests use as task frames: the flange (iiwa_link_ee) and
 // the elbow (iiwa_link_4), as in experiment 1 (sec. 3.5.1).
