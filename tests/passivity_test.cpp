@@ -100,11 +100,11 @@ INSTANTIATE_TEST_SUITE_P(Passivity, GoldenPassivity, ::testing::ValuesIn(testing
                            return n;
                          });
 
-// Findings no model can produce: the language only has power-continuous
-// junctions and two-ports, and the pH form is derived from the same
-// Dirac structure. tests/unit/passivity_test.cpp feeds them broken
-// equations instead.
-const std::set<std::string> kUnreachable = {"passivity-power-continuity", "passivity-ph-form"};
+// Findings no model can produce: the pH form is derived from the same
+// Dirac structure as the power-continuity check, which a model fails only
+// through a NullspaceProjection (reported at the element, then not here).
+// tests/unit/passivity_test.cpp feeds it broken equations instead.
+const std::set<std::string> kUnreachable = {"passivity-ph-form"};
 
 // The bundled controllers' verdicts, whole: tests/passivity/controllers/
 // NAME.json is what `bondc passivity --json` prints for
@@ -177,12 +177,17 @@ class BundledModelPassivity : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BundledModelPassivity, GetsTheVerdictOfItsHeader) {
   fs::path file = fs::path(BONDC_SOURCE_DIR) / "models" / "bondgraphs" / (GetParam() + ".bg");
-  std::string want = expected(file).value_or(Expected{"passive", {}}).verdict;
+  const Expected want = expected(file).value_or(Expected{"passive", {}});
   auto c = verify(file);
   ASSERT_TRUE(c->ok() && c->passivity) << testing::rendered(*c);
-  EXPECT_EQ(passivity::verdict_name(c->passivity->verdict), want);
-  for (const Diagnostic& d : c->passivity->findings)
-    EXPECT_NE(d.severity, Severity::Warning) << d.code << ": " << d.message;
+  EXPECT_EQ(passivity::verdict_name(c->passivity->verdict), want.verdict);
+  // Warnings only where the header names them (a model that shows what is
+  // not passive, e.g. nullspace projection).
+  for (const Diagnostic& d : c->passivity->findings) {
+    if (d.severity == Severity::Warning) {
+      EXPECT_TRUE(want.codes.count(d.code)) << d.code << ": " << d.message;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledModelPassivity, ::testing::ValuesIn(testing::bundled_models()),

@@ -82,7 +82,8 @@ class Generator {
       symbol_[sym_name(eq_.states[std::size_t(r.p_state) + k].z)] = "qd[" + std::to_string(k) + "]";
     }
     for (const auto& f : r.frames) {
-      frames_.push_back(f.frame);
+      // Two ports of one frame (one on projected torques) share its kinematics.
+      if (std::find(frames_.begin(), frames_.end(), f.frame) == frames_.end()) frames_.push_back(f.frame);
       for (unsigned row = 0; row < f.J.rows(); ++row)
         for (unsigned col = 0; col < f.J.cols(); ++col)
           symbol_[sym_name(f.J(row, col))] =
@@ -91,6 +92,11 @@ class Generator {
     for (const ControllerTerms& c : eq_.controllers) {
       for (std::size_t k = 0; k < c.effort.size(); ++k)
         symbol_[sym_name(c.effort[k])] = id(c.element) + "_e[" + std::to_string(k) + "]";
+      if (c.kind == ir::ControllerKind::kNullspaceProjection)
+        for (unsigned row = 0; row < c.N.rows(); ++row)
+          for (unsigned col = 0; col < c.N.cols(); ++col)
+            symbol_[sym_name(c.N(row, col))] =
+                id(c.element) + ".N_tau(" + std::to_string(row) + ", " + std::to_string(col) + ")";
       if (c.kind != ir::ControllerKind::kCartesianDamper) continue;
       for (unsigned row = 0; row < c.B.rows(); ++row)
         for (unsigned col = 0; col < c.B.cols(); ++col)
@@ -147,13 +153,25 @@ class Generator {
     return eq_.controllers[std::size_t(damper.spring)];
   }
 
-  // The controller elements' kernels, in model order (a damper after its spring).
+  // The rows of a spring's task: those its stiffness acts on (a stiffness
+  // field of literal zeros leaves its three rows out).
+  static const char* task_rows(const ControllerTerms& spring) {
+    auto acts = [&](const char* name) {
+      const std::vector<ex>* K = spring.field(name);
+      return K && std::any_of(K->begin(), K->end(), [](const ex& k) { return !k.is_zero(); });
+    };
+    const bool p = acts("K_p"), r = acts("K_eps");
+    return p && r ? "kBoth" : r ? "kRotation" : "kTranslation";
+  }
+
+  // The controller elements' kernels, in model order (dampers and
+  // projections after the springs they name).
   std::string kernels() {
     std::ostringstream c;
     std::vector<const ControllerTerms*> order;
     for (const ControllerTerms& t : eq_.controllers) order.push_back(&t);
     std::stable_sort(order.begin(), order.end(), [](const ControllerTerms* a, const ControllerTerms* b) {
-      return (a->kind == ir::ControllerKind::kCartesianDamper) < (b->kind == ir::ControllerKind::kCartesianDamper);
+      return (a->spring >= 0) < (b->spring >= 0);
     });
     const std::vector<ex> zeros(3, ex(0));
     auto field = [&](const ControllerTerms& t, const char* name) -> const std::vector<ex>& {
@@ -220,6 +238,17 @@ class Generator {
           c << "  const robot::Vector " << e << "_e = " << (t->sign > 0 ? "-" : "") << e << "_K.cwiseProduct(" << e
             << "_dq);\n";
           joint_springs_.push_back(t);
+          break;
+        }
+        case ir::ControllerKind::kNullspaceProjection: {
+          const ControllerTerms& s = spring_of(*t);
+          const std::string rows = task_rows(s);
+          c << "  // NullspaceProjection " << el.name << " of " << g_.elements[std::size_t(s.element)].name
+            << "'s task (" << rows.substr(1) << " rows): N = I - J^T Jbar^T, eqs. (3.13), (3.15).\n";
+          c << "  const control::NullspaceProjector<" << n_ << "> " << e << " = control::nullspace_projector<" << n_
+            << ">(J_" << frame_id(t->frame) << ", M_inv, control::TaskRows::" << rows << ");\n";
+          c << "  flags |= " << e << ".flags;\n";
+          needs_mass_ = needs_projection_ = true;
           break;
         }
         case ir::ControllerKind::kGravityCompensation:
@@ -380,7 +409,9 @@ class Generator {
       << "// Regenerate: " << o_.command_line << "\n#pragma once\n\n";
     h << "#include <algorithm>\n#include <cmath>\n#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
     h << "#include \"bondc/control/cartesian_damping.h\"\n#include \"bondc/control/cartesian_impedance.h\"\n"
-         "#include \"bondc/control/flags.h\"\n#include \"bondc/spatial/se3.h\"\n";
+         "#include \"bondc/control/flags.h\"\n";
+    if (needs_projection_) h << "#include \"bondc/control/nullspace_projection.h\"\n";
+    h << "#include \"bondc/spatial/se3.h\"\n";
     h << robot_code;
     h << "namespace " << o_.cpp_namespace << " {\n\n";
     h << "/// Controller " << g_.model << " for robot " << robot_->name << " (" << n_ << " joints): the torque its\n"
@@ -416,6 +447,7 @@ class Generator {
   std::vector<std::string> frames_;
   std::vector<const ControllerTerms*> springs_, joint_springs_, gravity_;
   bool needs_mass_ = false;
+  bool needs_projection_ = false;
 };
 
 }  // namespace

@@ -401,19 +401,30 @@ class Deriver {
     const ir::Bond& b = g_.bonds[std::size_t(el.bonds[0])];
     bool spring = el.controller == ir::ControllerKind::kCartesianSpring;
     c.sign = (spring ? b.head == i : b.tail == i) ? 1 : -1;
-    if (el.controller == ir::ControllerKind::kCartesianDamper) {
-      c.B = matrix(6, 6);
-      for (unsigned r = 0; r < 6; ++r)
-        for (unsigned col = r; col < 6; ++col)
-          c.B(r, col) = c.B(col, r) = realsymbol("B_" + id + "_" + std::to_string(r) + "_" + std::to_string(col));
+    const bool damper = el.controller == ir::ControllerKind::kCartesianDamper;
+    const bool projection = el.controller == ir::ControllerKind::kNullspaceProjection;
+    if (damper || projection) {
+      if (damper) {
+        c.B = matrix(6, 6);
+        for (unsigned r = 0; r < 6; ++r)
+          for (unsigned col = r; col < 6; ++col)
+            c.B(r, col) = c.B(col, r) = realsymbol("B_" + id + "_" + std::to_string(r) + "_" + std::to_string(col));
+      } else {
+        c.N = matrix(unsigned(n), unsigned(n));
+        for (unsigned r = 0; r < unsigned(n); ++r)
+          for (unsigned col = 0; col < unsigned(n); ++col)
+            c.N(r, col) = realsymbol("N_" + id + "_" + std::to_string(r) + "_" + std::to_string(col));
+      }
+      if (el.damped_spring < 0) return nullptr;  // reported by elaboration
       for (const ControllerTerms& other : eq_.controllers)
         if (other.element == el.damped_spring) c.spring = int(&other - eq_.controllers.data());
       if (c.spring < 0) {
-        // Springs are terms of their own bonds; make the damped one now.
+        // Springs are terms of their own bonds; make the named one now.
         const ir::Element& s = g_.elements[std::size_t(el.damped_spring)];
         if (!controller_terms(el.damped_spring, std::max(s.dim, 1))) return nullptr;
         c.spring = int(eq_.controllers.size()) - 1;
       }
+      if (projection) c.frame = eq_.controllers[std::size_t(c.spring)].frame;  // the task's Jacobian
     } else {
       c.effort = symbols((spring ? "w_" : joint ? "tau_" : "g_") + id, n);
       c.energy = realsymbol("U_" + id);
@@ -470,10 +481,30 @@ class Deriver {
     return true;
   }
 
+  /// A NullspaceProjection: f2 = f1 (the joint velocities pass), e1 =
+  /// N(q) e2 (the lower-priority torques are projected, eq. 3.16), N's
+  /// entries as symbols.
+  bool projection(int i, int n) {
+    const ir::Element& el = g_.elements[std::size_t(i)];
+    if (!sets_effort(i, 0)) {
+      diags_.error("frame-causality", el.range,
+                   "the projection '" + el.name + "' would impose joint velocities on the robot")
+          .note("a NullspaceProjection passes the robot's joint velocities from its first port to its second: bond "
+                "only elements that take a flow (frames, springs, dampers) below it");
+      return false;
+    }
+    const ControllerTerms* c = controller_terms(i, n);
+    if (!c) return false;
+    assign(e_of(i, 0), c->N.mul(column(e_of(i, 1))));
+    assign(f_of(i, 1), own_flow(i, 0).mul_scalar(orientation(g_, i, 1)));
+    return true;
+  }
+
   bool two_port(int i, int n) {
     const ir::Element& el = g_.elements[std::size_t(i)];
     if (el.bonds.size() < 2 || el.bonds[1] < 0) return true;
     if (!el.robot_frame.empty()) return robot_frame(i);
+    if (el.controller == ir::ControllerKind::kNullspaceProjection) return projection(i, n);
     auto r = lower(*el.law);
     if (!r) return false;
     matrix rm = *r;

@@ -166,7 +166,7 @@ struct ControllerTerms {
   ir::ControllerKind kind = ir::ControllerKind::kNone;
   int robot = -1;  ///< index into Graph::robots
   int frame = -1;  ///< the frame MTF (Cartesian elements), -1 otherwise
-  int spring = -1; ///< a damper's spring (index into Equations::controllers)
+  int spring = -1; ///< a damper's spring, a projection's task spring (index into Equations::controllers)
   /// The effort symbols (springs, gravity compensation) in the bond's
   /// orientation, and the sign that orientation adds to the kernel's value.
   std::vector<GiNaC::realsymbol> effort;
@@ -176,6 +176,9 @@ struct ControllerTerms {
   /// A damper's 6x6 matrix B, symmetric: B(i,j) and B(j,i) are one symbol
   /// (GiNaC's default 1x1 zero for the other kinds).
   GiNaC::matrix B;
+  /// A NullspaceProjection's n x n projector N(q) of eq. (3.15), one symbol
+  /// per entry (1x1 zero for the other kinds).
+  GiNaC::matrix N;
   /// The element's fields, lowered: three values each, one per joint for a
   /// JointSpring (a scalar fills them).
   std::vector<std::pair<std::string, std::vector<GiNaC::ex>>> fields;

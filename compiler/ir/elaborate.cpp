@@ -97,8 +97,11 @@ std::string join(const std::vector<std::string>& items) {
 // a controller element is.
 std::optional<ElementKind> node_kind(const std::string& text) {
   if (auto k = ir::parse_kind(text)) return k;
-  if (auto c = ir::parse_controller_kind(text))
-    return *c == ir::ControllerKind::kCartesianDamper ? ElementKind::kR : ElementKind::kSe;
+  if (auto c = ir::parse_controller_kind(text)) {
+    if (*c == ir::ControllerKind::kCartesianDamper) return ElementKind::kR;
+    if (*c == ir::ControllerKind::kNullspaceProjection) return ElementKind::kMTF;
+    return ElementKind::kSe;
+  }
   return std::nullopt;
 }
 
@@ -113,11 +116,13 @@ const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
   static const std::vector<ControllerField> damper = {
       {"spring", 1}, {"zeta_p", 3}, {"zeta_eps", 3}, {"max_mass", 1}, {"max_inertia", 1}};
   static const std::vector<ControllerField> joint_spring = {{"K", 0}, {"q_rest", 0}};
+  static const std::vector<ControllerField> projection = {{"task", 1}};
   static const std::vector<ControllerField> none = {};
   switch (k) {
     case ir::ControllerKind::kCartesianSpring: return spring;
     case ir::ControllerKind::kCartesianDamper: return damper;
     case ir::ControllerKind::kJointSpring: return joint_spring;
+    case ir::ControllerKind::kNullspaceProjection: return projection;
     default: return none;
   }
 }
@@ -608,7 +613,8 @@ class Elaborator {
       e.dim = d.dim.value_or(ir::is_junction(*kind) || ir::is_two_port(*kind) ? 0 : 1);
       // A Cartesian element carries a twist and a wrench; joint-space ones
       // take the dimension of the joint port they are bonded to.
-      if (e.controller == ir::ControllerKind::kGravityCompensation || e.controller == ir::ControllerKind::kJointSpring)
+      if (e.controller == ir::ControllerKind::kGravityCompensation || e.controller == ir::ControllerKind::kJointSpring ||
+          e.controller == ir::ControllerKind::kNullspaceProjection)
         e.dim = 0;
       else if (e.controller != ir::ControllerKind::kNone) e.dim = 6;
       if (d.dim && e.controller != ir::ControllerKind::kNone)
@@ -962,8 +968,8 @@ class Elaborator {
         diags_.error("duplicate-field", f.range, what + " already has a field '" + key + "'");
         continue;
       }
-      if (key == "spring") {
-        resolve_damped_spring(scope, index, f);
+      if (key == "spring" || key == "task") {
+        resolve_named_spring(scope, index, f);
         continue;
       }
       const ast::Expr& value = *f.value;
@@ -991,6 +997,10 @@ class Elaborator {
           .note("the damping of eq. (3.34) is designed for a CartesianSpring's stiffness on the same frame");
     if (kind == ir::ControllerKind::kCartesianSpring && !seen.count("K_p") && !seen.count("K_eps"))
       diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K_p = [...]' or 'K_eps = [...]'");
+    if (kind == ir::ControllerKind::kNullspaceProjection && !seen.count("task"))
+      diags_.error("missing-field", d.name.range, what + " needs 'task = NAME;'")
+          .note("the projector of eq. (3.15) is built from the Jacobian of a CartesianSpring's frame, on the rows "
+                "its stiffness acts on");
     if (kind == ir::ControllerKind::kJointSpring && !seen.count("K"))
       diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K = [...]' (one per joint, or one for all)");
   }
@@ -1000,18 +1010,21 @@ class Elaborator {
     return std::any_of(e.args.begin(), e.args.end(), [](const ir::Expr& a) { return reads_time(a); });
   }
 
-  void resolve_damped_spring(const Scope& scope, int damper, const ast::Field& f) {
+  // `spring = NAME` of a damper, `task = NAME` of a projection: a
+  // CartesianSpring of the same model.
+  void resolve_named_spring(const Scope& scope, int element, const ast::Field& f) {
     const ast::Expr& value = *f.value;
     auto it = value.kind == ast::Expr::Kind::kName ? scope.names.find(value.name) : scope.names.end();
     const ir::Element* spring = it != scope.names.end() && it->second.kind == Symbol::Kind::kElement
                                     ? &graph_.elements[std::size_t(it->second.index)]
                                     : nullptr;
     if (!spring || spring->controller != ir::ControllerKind::kCartesianSpring) {
-      auto d = diags_.error("bad-controller-field", value.range, "'spring = ...' takes the name of a CartesianSpring");
+      auto d = diags_.error("bad-controller-field", value.range,
+                            "'" + f.name.text + " = ...' takes the name of a CartesianSpring");
       if (spring) d.note(spring->name_range, "'" + spring->name + "' is " + ir::display_kind(*spring) + " element");
       return;
     }
-    graph_.elements[std::size_t(damper)].damped_spring = it->second.index;
+    graph_.elements[std::size_t(element)].damped_spring = it->second.index;
   }
 
   // `guard = NAME;` in a storage element: NAME is a guard of the same model.
@@ -1227,7 +1240,20 @@ class Elaborator {
         return std::nullopt;
       }
     }
-    return End{ir::add_robot_frame(graph_, robot_index, frame, ep.range), 1};
+    int junction = -1;
+    if (!ep.frame_via.text.empty()) {
+      auto it = scope.names.find(ep.frame_via.text);
+      if (it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
+          graph_.elements[std::size_t(it->second.index)].kind != ElementKind::kOne) {
+        diags_.error("controller-binding", ep.frame_via.range,
+                     "'via = " + ep.frame_via.text + "' must name a 1-junction of this model")
+            .note("a frame hangs on the joint velocities: the robot's joint port, or a 1-junction on port 2 of a "
+                  "NullspaceProjection");
+        return std::nullopt;
+      }
+      junction = it->second.index;
+    }
+    return End{ir::add_robot_frame(graph_, robot_index, frame, ep.range, junction), 1};
   }
 
   // --- bonds ---------------------------------------------------------------------
@@ -1614,22 +1640,25 @@ class Elaborator {
   // fix their port units, and a spring without an equilibrium holds the
   // frame's pose at the robot's q0.
   void bind_controller_elements() {
+    bind_projected_frames();
     for (std::size_t i = 0; i < graph_.elements.size(); ++i) {
       ir::Element& el = graph_.elements[i];
       if (el.controller == ir::ControllerKind::kNone || el.bonds.empty() || el.bonds[0] < 0) continue;
       const std::string what = std::string(ir::display_kind(el)) + " '" + el.name + "'";
+      if (el.controller == ir::ControllerKind::kNullspaceProjection) {
+        bind_projection(el, what);
+        continue;
+      }
       if (el.controller == ir::ControllerKind::kGravityCompensation || el.controller == ir::ControllerKind::kJointSpring) {
-        int other = graph_.other_end(el.bonds[0], int(i));
-        auto robot = std::find_if(graph_.robots.begin(), graph_.robots.end(),
-                                  [&](const ir::Robot& r) { return r.junction == other; });
-        if (robot == graph_.robots.end()) {
+        const int robot = joint_robot(graph_.other_end(el.bonds[0], int(i)));
+        if (robot < 0) {
           diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
                        what + " must be bonded to a robot's joint port")
               .note(el.name_range, "write 'bond " + el.name + " -> ROBOT;' with the robot's name");
           continue;
         }
-        el.robot = int(robot - graph_.robots.begin());
-        const ir::Element& q = graph_.elements[std::size_t(robot->q_storage)];
+        el.robot = robot;
+        const ir::Element& q = graph_.elements[std::size_t(graph_.robots[std::size_t(robot)].q_storage)];
         el.port_effort_units = q.port_effort_units;
         if (el.controller == ir::ControllerKind::kJointSpring) rest_at_initial(el, q);
         continue;
@@ -1653,6 +1682,75 @@ class Elaborator {
       }
       if (el.controller == ir::ControllerKind::kCartesianSpring) hold_initial_pose(el);
     }
+  }
+
+  // The robot whose joint velocities junction `j` carries: the robot's
+  // joint junction, or a 1-junction on port 2 of a NullspaceProjection whose
+  // port 1 carries them (f2 = f1); -1 for none.
+  int joint_robot(int j) const {
+    std::set<int> seen;
+    while (j >= 0 && seen.insert(j).second) {
+      for (std::size_t r = 0; r < graph_.robots.size(); ++r)
+        if (graph_.robots[r].junction == j) return int(r);
+      if (graph_.elements[std::size_t(j)].kind != ElementKind::kOne) return -1;
+      int above = -1;
+      for (int b : graph_.elements[std::size_t(j)].bonds) {
+        const int other = graph_.other_end(b, j);
+        const ir::Element& o = graph_.elements[std::size_t(other)];
+        if (o.controller == ir::ControllerKind::kNullspaceProjection && o.bonds[1] == b && o.bonds[0] >= 0)
+          above = graph_.other_end(o.bonds[0], other);
+      }
+      j = above;
+    }
+    return -1;
+  }
+
+  // A frame declared with `via = JUNCTION` hangs on projected joint torques:
+  // the junction must carry the same robot's joint velocities.
+  void bind_projected_frames() {
+    for (const ir::Element& el : graph_.elements) {
+      if (el.robot_frame.empty() || el.bonds[0] < 0) continue;
+      const int j = graph_.other_end(el.bonds[0], int(&el - graph_.elements.data()));
+      const ir::Robot& robot = graph_.robots[std::size_t(el.robot)];
+      if (j == robot.junction || joint_robot(j) == el.robot) continue;
+      const ir::Element& junction = graph_.elements[std::size_t(j)];
+      diags_.error("controller-binding", el.range,
+                   "frame '" + el.robot_frame + "' of '" + robot.name + "' hangs on '" + junction.name +
+                       "', which does not carry the robot's joint velocities")
+          .note(junction.name_range, "'via' takes a 1-junction on port 2 of a NullspaceProjection of '" +
+                                         robot.name + "' (bond ROBOT -> PROJECTION -> JUNCTION)");
+    }
+  }
+
+  // A projection between a robot's joint port (or projected torques of a
+  // higher-priority task) on port 1 and a 1-junction on port 2, for the task
+  // of a spring on the same robot.
+  void bind_projection(ir::Element& el, const std::string& what) {
+    const int index = int(&el - graph_.elements.data());
+    const int robot = joint_robot(graph_.other_end(el.bonds[0], index));
+    if (robot < 0) {
+      diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
+                   what + " must take a robot's joint velocities on its first port")
+          .note(el.name_range, "write 'bond ROBOT -> " + el.name + " -> JUNCTION;' (or bond it from the junction of "
+                               "a higher-priority projection)");
+      return;
+    }
+    el.robot = robot;
+    const ir::Element& q = graph_.elements[std::size_t(graph_.robots[std::size_t(robot)].q_storage)];
+    el.port_effort_units = {q.port_effort_units[0], q.port_effort_units[0]};
+    if (el.bonds[1] < 0) return;
+    const ir::Element& below = graph_.elements[std::size_t(graph_.other_end(el.bonds[1], index))];
+    if (below.kind != ElementKind::kOne)
+      diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[1])].range,
+                   what + " must pass the joint velocities to a 1-junction on its second port")
+          .note(below.name_range, "the lower-priority elements hang on that junction (frames with 'via = ...')");
+    if (el.damped_spring < 0) return;
+    const ir::Element& spring = graph_.elements[std::size_t(el.damped_spring)];
+    const int frame = frame_of(el.damped_spring);
+    if (frame < 0 || graph_.elements[std::size_t(frame)].robot != robot)
+      diags_.error("controller-binding", el.name_range, what + " projects the task of '" + spring.name +
+                                                            "', which is not on a frame of the same robot")
+          .note(spring.name_range, "'" + spring.name + "' declared here");
   }
 
   // The robot frame MTF whose twist reaches element `e`'s bond through

@@ -57,6 +57,12 @@ enum class ControllerKind {
   /// Se[n] on a robot's joint port: the torque -K (q - q_rest) of the
   /// potential 1/2 (q - q_rest)^T K (q - q_rest), K diagonal.
   kJointSpring,
+  /// MTF[n] between a robot's joint port (port 1) and a 1-junction of
+  /// projected joint torques (port 2): f2 = f1, e1 = N(q) e2 with N the
+  /// dynamically consistent nullspace projector of a CartesianSpring's task
+  /// (eq. 3.13, 3.15). Not power continuous (sec. 3.2.2): e1^T f1 = e2^T N^T f1
+  /// differs from e2^T f2.
+  kNullspaceProjection,
 };
 /// The spelling in the language ("CartesianSpring"); nullptr for kNone.
 const char* controller_kind_name(ControllerKind kind);
@@ -140,7 +146,8 @@ struct Element {
   /// bond carries; for a GravityCompensation: -1 (see `robot`).
   int controller_frame = -1;
   /// For a CartesianDamper: the CartesianSpring whose stiffness it is
-  /// designed for.
+  /// designed for; for a NullspaceProjection: the CartesianSpring whose
+  /// task it projects out.
   int damped_spring = -1;
 
   /// The field `name` of a controller element, nullptr when absent.

@@ -115,16 +115,19 @@ int add_robot(Graph& g, RobotSpec s) {
   return robot;
 }
 
-int add_robot_frame(Graph& g, int robot, const std::string& frame, SourceRange where) {
+int add_robot_frame(Graph& g, int robot, const std::string& frame, SourceRange where, int junction) {
   const Robot& r = g.robots[static_cast<std::size_t>(robot)];
-  const Element& junction = g.elements[static_cast<std::size_t>(r.junction)];
+  const int from = junction < 0 ? r.junction : junction;
+  const Element& joints = g.elements[static_cast<std::size_t>(r.junction)];
   std::vector<Unit> joint_units = g.elements[static_cast<std::size_t>(r.q_storage)].port_effort_units[0];
   Element m;
   m.kind = ElementKind::kMTF;
-  m.name = r.name + ".frame_" + frame;
+  // A frame on projected torques is a port of its own, named after the
+  // junction it hangs on.
+  m.name = r.name + ".frame_" + frame + (junction < 0 ? "" : "_via_" + g.elements[std::size_t(from)].name);
   m.range = where;
   m.name_range = where;
-  m.instance = junction.instance;
+  m.instance = joints.instance;
   m.dim = 0;  // p1 has the joint dimension, p2 six: fixed by infer_dimensions()
   m.bonds = {-1, -1};
   m.law_kind = LawKind::kModulus;
@@ -135,7 +138,7 @@ int add_robot_frame(Graph& g, int robot, const std::string& frame, SourceRange w
   m.port_effort_units = {std::move(joint_units), {n, n, n, nm, nm, nm}};
   std::string bond = m.name;
   int index = add_element(g, std::move(m));
-  bond_from_junction(g, r.junction, index, bond, where);
+  bond_from_junction(g, from, index, bond, where);
   return index;
 }
 

@@ -37,9 +37,11 @@ std::vector<Unit> urdf_coordinate_units(const robot::RobotModel& model);
 int add_robot(Graph& graph, RobotSpec spec);
 
 /// Appends an MTF for frame `frame` of robot `robot` (a frame of its
-/// model), bonded on p1 to the joint junction; returns the element, whose
-/// p2 is the frame's twist/wrench port. `where` is the endpoint that asks.
-int add_robot_frame(Graph& graph, int robot, const std::string& frame, SourceRange where);
+/// model), bonded on p1 to `junction` (-1: the robot's joint junction; else
+/// a 1-junction of projected joint torques, whose flow is the joint
+/// velocities); returns the element, whose p2 is the frame's twist/wrench
+/// port. `where` is the endpoint that asks.
+int add_robot_frame(Graph& graph, int robot, const std::string& frame, SourceRange where, int junction = -1);
 
 
 }  // namespace bondc::ir

@@ -107,6 +107,7 @@ struct Endpoint {
   bool is_frame = false;  // node.frame("link") (reserved for robots)
   std::string frame;
   ExprPtr frame_offset = nullptr;
+  Name frame_via;  // frame(..., via = JUNCTION): the joint junction the frame hangs on
   SourceRange range;
 };
 

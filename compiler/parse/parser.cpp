@@ -357,7 +357,17 @@ class Parser {
           } else {
             fail("expected a quoted link or frame name, found " + describe(tok_));
           }
-          if (!panic_ && accept(TokenKind::kComma)) e.frame_offset = parse_expr();
+          // frame("LINK" [, offset] [, via = JUNCTION])
+          while (!panic_ && accept(TokenKind::kComma)) {
+            if (tok_.is_identifier("via")) {
+              advance();
+              if (expect(TokenKind::kEqual, "after 'via'")) e.frame_via = take_name("after 'via ='");
+            } else if (!e.frame_offset && e.frame_via.text.empty()) {
+              e.frame_offset = parse_expr();
+            } else {
+              fail("expected 'via = JUNCTION' or ')' in frame(...), found " + describe(tok_));
+            }
+          }
           if (!panic_) expect(TokenKind::kRParen, "to close frame(...)");
         }
       } else {

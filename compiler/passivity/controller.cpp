@@ -13,6 +13,9 @@
 //    its torque the law -K (q - q_rest) itself; U >= 0 when K >= 0.
 //  - CartesianDamper: e = B f with B = B^T >= 0 by construction (eq. 3.34's
 //    negative eigenvalues clamped, kernel flag kIndefinite).
+//  - NullspaceProjection: f2 = f1, e1 = N(q) e2 is not power continuous
+//    (e1^T f1 = e2^T N^T f1, not e2^T f2; sec. 3.2.2, fig. 3.3), so no
+//    passivity argument goes through it: an obstacle.
 
 #include <algorithm>
 #include <initializer_list>
@@ -86,6 +89,20 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
                             "e = B(q) f, B symmetric positive semi-definite by construction (eq. 3.34, negative "
                             "eigenvalues clamped to zero)"});
       return;
+    case ir::ControllerKind::kNullspaceProjection: {
+      const ir::Element& task = cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.spring)].element)];
+      out.checks.push_back({Check::Subject::kPowerContinuity, c.element, Status::kNotProved,
+                            "e1 = N(q) e2, f2 = f1: not power continuous"});
+      Diagnostic& d = out.obstacle("passivity-power-continuity", el.range,
+                                   "NullspaceProjection '" + el.name + "' is not power continuous");
+      add_note(d, "it projects the torques of the elements below it (e1 = N(q) e2, eq. 3.16) but passes the joint "
+                  "velocities unchanged (f2 = f1): the power e2^T N^T q' it delivers to the robot is not the power "
+                  "e2^T q' those elements receive (sec. 3.2.2)");
+      add_note(d, "N is the dynamically consistent projector of the task of '" + task.name +
+                      "' (eq. 3.15); the energy the projection creates is bounded by nothing in the model: "
+                      "guard it (an energy tank) or shape the impedances instead (sec. 3.4)");
+      return;
+    }
     case ir::ControllerKind::kNone: return;
   }
 }

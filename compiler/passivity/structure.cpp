@@ -16,21 +16,40 @@ bool is_zero(const GiNaC::matrix& m) {
   return true;
 }
 
+// Whether `v` holds an entry of a NullspaceProjection's N, whose lack of
+// power continuity check_controller_element() reports at the element.
+bool through_projection(const Context& cx, const GiNaC::ex& v) {
+  for (const equations::ControllerTerms& c : cx.equations.controllers)
+    if (c.kind == ir::ControllerKind::kNullspaceProjection)
+      for (unsigned r = 0; r < c.N.rows(); ++r)
+        for (unsigned k = 0; k < c.N.cols(); ++k)
+          if (v.has(c.N(r, k))) return true;
+  return false;
+}
+
 }  // namespace
 
 void check_power_continuity(const Context& cx, Report& out) {
   const GiNaC::matrix& psi = cx.equations.psi;
   GiNaC::matrix sum = psi.add(psi.transpose());
   std::vector<std::string> entries;
+  std::size_t projected = 0;
   for (unsigned r = 0; r < sum.rows(); ++r)
     for (unsigned c = r; c < sum.cols(); ++c) {
       GiNaC::ex v = sum(r, c).normal();
-      if (!v.is_zero())
+      if (v.is_zero()) continue;
+      if (through_projection(cx, v))
+        ++projected;
+      else
         entries.push_back("(" + cx.equations.psi_labels[r] + ", " + cx.equations.psi_labels[c] + "): " + text(v));
     }
   std::string ports = std::to_string(psi.rows()) + " port variables";
   if (entries.empty()) {
-    out.checks.push_back({Check::Subject::kPowerContinuity, -1, Status::kProved, "Psi + Psi^T = 0 over " + ports});
+    out.checks.push_back(projected == 0 ? Check{Check::Subject::kPowerContinuity, -1, Status::kProved,
+                                                "Psi + Psi^T = 0 over " + ports}
+                                        : Check{Check::Subject::kPowerContinuity, -1, Status::kNotProved,
+                                                std::to_string(projected) + " nonzero entries of Psi + Psi^T, all "
+                                                "through nullspace projections (reported there)"});
     return;
   }
   out.checks.push_back({Check::Subject::kPowerContinuity, -1, Status::kNotProved,
