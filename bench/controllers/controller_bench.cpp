@@ -12,7 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "ch3_circle_nullspace.h"
 #include "ch3_circle_superposition.h"
+#include "ch3_line_nullspace.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
 
@@ -55,6 +57,8 @@ void BM_Step(benchmark::State& st) {
 
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineSuperposition>)->Name("Ch3LineSuperposition/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleSuperposition>)->Name("Ch3CircleSuperposition/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspace>)->Name("Ch3LineNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspace>)->Name("Ch3CircleNullspace/step");
 BENCHMARK(BM_Step<bondc::controllers::JointImpedance>)->Name("JointImpedance/step");
 
 }  // namespace

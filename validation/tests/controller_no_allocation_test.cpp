@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "ch3_circle_nullspace.h"
 #include "ch3_circle_superposition.h"
+#include "ch3_line_nullspace.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
 
@@ -40,6 +42,14 @@ TEST(ControllersDoNotAllocate, LineSuperposition) {
 
 TEST(ControllersDoNotAllocate, CircleSuperposition) {
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleSuperposition>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, LineNullspace) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch3LineNullspace>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, CircleNullspace) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch3CircleNullspace>(), 0);
 }
 
 TEST(ControllersDoNotAllocate, JointImpedance) {

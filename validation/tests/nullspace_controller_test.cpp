@@ -1,0 +1,200 @@
+// The generated nullspace-projection controllers of
+// models/bondgraphs/controllers (eqs. 3.58 and 3.63) against the same
+// equations evaluated directly: each task's spring and damper from the
+// kernels (as the superposition controllers, checked in controller_test.cpp),
+// composed with textbook projectors N = I - J^T Jbar^T, Jbar = M^-1 J^T
+// (J M^-1 J^T)^+ (eqs. 3.13, 3.15), the generalised inverse by a complete
+// orthogonal decomposition rather than the kernel's truncated
+// eigen-decomposition. Also the priority itself: the
+// torques below a dynamically consistent projector do not accelerate the
+// task above it.
+
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "bondc/control/cartesian_damping.h"
+#include "bondc/control/cartesian_impedance.h"
+#include "bondc/control/trajectory_circle.h"
+#include "bondc/control/trajectory_line.h"
+#include "ch3_circle_nullspace.h"
+#include "ch3_line_nullspace.h"
+#include "ch3_line_superposition.h"
+
+namespace bondc {
+namespace {
+
+using Vector = Eigen::Matrix<double, 7, 1>;
+using Matrix = Eigen::Matrix<double, 7, 7>;
+using Jacobian = Eigen::Matrix<double, 6, 7>;
+
+Vector line_q0() { return (Vector() << -0.27576, 0.52360, 0.42289, -1.57935, 0.11310, -1.04720, 0.63670).finished(); }
+Vector circle_q0() {
+  return (Vector() << -0.27297, 0.92659, 0.42289, -1.55282, -0.17820, -1.20847, 0.76672).finished();
+}
+
+std::string scientific(double v) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::scientific << v;
+  return os.str();
+}
+
+// Eq. (3.15) for the rows `rows` (0: translation, 3: rotation) of the body
+// Jacobian J, with Lambda = (J M^-1 J^T)^+ by a complete orthogonal
+// decomposition: the elbow task has rank 2 everywhere (the origin of
+// iiwa_link_4 lies on joint 3's and joint 4's axes), so (J M^-1 J^T)^-1 does
+// not exist. Singular values below 1e-9 of the largest count as zero (the
+// structural one is ~1e-17; the others are above 1e-3).
+Matrix textbook_projector(const Jacobian& J, int rows, const Matrix& M_inv) {
+  const Eigen::MatrixXd Jt = J.middleRows(rows, 3);
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Jt * M_inv * Jt.transpose());
+  cod.setThreshold(1e-9);
+  const Eigen::MatrixXd J_bar = M_inv * Jt.transpose() * cod.pseudoInverse();
+  return Matrix::Identity() - Jt.transpose() * J_bar.transpose();
+}
+
+// J^T (F - B J qd) of one task: the spring's wrench (eq. 3.8, D.7, D.14) and
+// the eq. (3.34) damper for its stiffness, on the frame's body twist.
+Vector task_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3& equilibrium, const Matrix& M_inv,
+                   const Vector& qd, double k_p, double k_eps, double zeta) {
+  const Eigen::Matrix3d Kp = k_p * Eigen::Matrix3d::Identity(), Ke = k_eps * Eigen::Matrix3d::Identity();
+  const control::CartesianImpedance spring = control::cartesian_impedance(X, equilibrium, Kp, Ke);
+  control::CartesianDampingParams design;
+  design.zeta_p = Eigen::Vector3d::Constant(k_p > 0.0 ? zeta : 0.0);
+  design.zeta_eps = Eigen::Vector3d::Constant(k_eps > 0.0 ? zeta : 0.0);
+  const control::CartesianDamping damper = control::cartesian_damping(J * M_inv * J.transpose(), Kp, Ke, design);
+  return J.transpose() * (spring.wrench.vector() - damper.B * (J * qd));
+}
+
+struct Sampler {
+  std::mt19937_64 rng{2027u};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  Vector near(const Vector& q0, double spread) {
+    Vector q;
+    for (int i = 0; i < 7; ++i) q[i] = q0[i] + uniform(-spread, spread);
+    return q;
+  }
+  Vector velocity() {
+    Vector qd;
+    for (int i = 0; i < 7; ++i) qd[i] = uniform(-0.8, 0.8);
+    return qd;
+  }
+};
+
+// Eq. (3.58): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 - N^2 beta qd) + g.
+TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
+  namespace robot = controllers::Ch3LineNullspace_iiwa;
+  const Vector q0 = line_q0();
+  const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
+  controllers::Ch3LineNullspace::Params params;
+  params.x0 = X0.p.x();
+  params.y0 = X0.p.y();
+  params.z0 = X0.p.z();
+  controllers::Ch3LineNullspace generated(params);
+  const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
+  Sampler s;
+  double worst = 0.0, worst_leak = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector q = s.near(q0, 0.4), qd = s.velocity();
+    const double t = s.uniform(0.0, 20.0);
+    const Matrix M_inv = robot::mass_matrix(q).inverse();
+    const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q), J2 = robot::body_jacobian_iiwa_link_4(q);
+    const Vector tau1 = task_torque(robot::pose_iiwa_link_ee(q), J1, spatial::SE3{X0.R, line.at(t).p}, M_inv, qd,
+                                    1500.0, 0.0, 0.8);
+    const Vector tau2 = task_torque(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.0, 0.8);
+    const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
+    const Vector below = N1 * (tau2 - N2 * (1.2 * qd));
+    const Vector direct = tau1 + below + robot::gravity_torques(q);
+    Vector tau;
+    generated.step(t, q, qd, tau);
+    worst = std::max(worst, (tau - direct).norm() / direct.norm());
+    // The priority: what the subordinate elements add does not accelerate
+    // the flange (J M^-1 N^1 = 0 on the translation rows).
+    worst_leak = std::max(worst_leak, (J1.topRows<3>() * M_inv * below).norm() /
+                                          (J1.topRows<3>() * M_inv * (tau2 - 1.2 * qd)).norm());
+  }
+  // Both generalised inverses are backward stable: ~kappa eps (measured
+  // ~1e-15).
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_leak, 1e-9);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+  RecordProperty("worst_relative_task_acceleration_leak", scientific(worst_leak));
+}
+
+// Eq. (3.63): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 + N^2 (tau^3 -
+// tau_B^3)) + g, table F.2's nullspace-projection gains.
+TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
+  namespace robot = controllers::Ch3CircleNullspace_iiwa;
+  const Vector q0 = circle_q0();
+  const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
+  controllers::Ch3CircleNullspace::Params params;
+  params.x0 = X0.p.x();
+  params.y0 = X0.p.y();
+  params.z0 = X0.p.z();
+  controllers::Ch3CircleNullspace generated(params);
+  const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
+  Sampler s;
+  double worst = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector q = s.near(q0, 0.4), qd = s.velocity();
+    const double t = s.uniform(0.0, 25.0);
+    const Matrix M_inv = robot::mass_matrix(q).inverse();
+    const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q), J2 = robot::body_jacobian_iiwa_link_4(q);
+    const spatial::SE3 X = robot::pose_iiwa_link_ee(q);
+    const Vector tau1 = task_torque(X, J1, spatial::SE3{X0.R, circle.at(t).p}, M_inv, qd, 1000.0, 0.0, 0.6);
+    const Vector tau2 = task_torque(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.0, 0.6);
+    const Vector tau3 = task_torque(X, J1, X0, M_inv, qd, 0.0, 40.0, 0.6);
+    const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
+    const Vector direct = tau1 + N1 * (tau2 + N2 * tau3) + robot::gravity_torques(q);
+    Vector tau;
+    generated.step(t, q, qd, tau);
+    worst = std::max(worst, (tau - direct).norm() / direct.norm());
+  }
+  EXPECT_LT(worst, 1e-9);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+}
+
+// The projection is not power continuous: near q0, moving slowly (so that
+// the dampers' dissipation, quadratic in q', is small against the springs'
+// power, linear in q'), the nullspace controller's storage sometimes grows
+// faster than the robot supplies power to it, S' > -(tau - g)^T q', which no
+// passive controller allows (S' = supplied - dissipated); the superposition
+// controller with the same springs and dampers never does. The trajectory
+// is at rest (t past its end), so that no reference power enters.
+template <class Controller>
+std::pair<double, int> created_power(double speed) {
+  Controller c;
+  Sampler s;
+  double largest = -std::numeric_limits<double>::infinity();
+  int states = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector q = s.near(line_q0(), 0.3), qd = speed * s.velocity();
+    Vector tau;
+    typename Controller::Telemetry tm;
+    c.step(100.0, q, qd, tau, &tm);
+    const double excess = tm.storage_rate - tm.supplied_power;
+    largest = std::max(largest, excess);
+    states += excess > 1e-9 ? 1 : 0;
+  }
+  return {largest, states};
+}
+
+TEST(NullspaceController, ProjectionCreatesEnergyWhereSuperpositionDoesNot) {
+  const auto [projected, projected_states] = created_power<controllers::Ch3LineNullspace>(0.05);
+  const auto [superposed, superposed_states] = created_power<controllers::Ch3LineSuperposition>(0.05);
+  EXPECT_GT(projected, 1e-3);  // measured: 0.18 W at 25 of 200 states
+  EXPECT_LE(superposed, 1e-9);  // measured: at most -2e-3 W
+  EXPECT_EQ(superposed_states, 0);
+  RecordProperty("largest_created_power_W", scientific(projected));
+  RecordProperty("states_with_created_power_of_200", std::to_string(projected_states));
+}
+
+}  // namespace
+}  // namespace bondc
