@@ -38,12 +38,19 @@ except ImportError as error:
 L_MAX = 0.52  # J, sec. 4.3.4
 STOP_THRESHOLD = 20.0  # N m, sec. 4.2.1
 
+# Each task's error column, the first of the candidates a run logged: the
+# hand-written stand-in, the superposition controllers (the flange spring's
+# rotation) and the nullspace-projection ones (a spring of its own).
 TASKS = [
-    ("tm_e_flange", "main task (flange) error", "m"),
-    ("tm_e_elbow", "elbow error", "m"),
-    ("tm_e_rotation", "orientation error", "rad"),  # the hand-written stand-in
-    ("tm_e_flange_rotation", "orientation error", "rad"),  # generated controllers
+    (("tm_e_flange",), "main task (flange) error", "m"),
+    (("tm_e_elbow",), "elbow error", "m"),
+    (("tm_e_rotation", "tm_e_flange_rotation", "tm_e_orientation_rotation"), "orientation error", "rad"),
 ]
+
+
+def task_column(run, columns):
+    """The first of `columns` that `run` has, None for none."""
+    return next((c for c in columns if c in run), None)
 
 
 def number(text):
@@ -75,15 +82,20 @@ def save(fig, directory, name):
     plt.close(fig)
 
 
+def logged_tasks(runs):
+    return [t for t in TASKS if any(has_signal(r, task_column(r, t[0])) for _, r in runs)]
+
+
 def task_errors(directory, runs):
-    tasks = [t for t in TASKS if any(has_signal(r, t[0]) for _, r in runs)]
+    tasks = logged_tasks(runs)
     if not tasks:
         return
     fig, axes = plt.subplots(len(tasks), 1, figsize=(9, 2.8 * len(tasks)), squeeze=False)
-    for ax, (column, title, unit) in zip(axes[:, 0], tasks):
+    for ax, (columns, title, unit) in zip(axes[:, 0], tasks):
         scale, shown = (1e3, "mm") if unit == "m" else (1.0, unit)
         for label, run in runs:
-            if column in run:
+            column = task_column(run, columns)
+            if column:
                 ax.plot(run["t"], [scale * v for v in run[column]], label=label)
         ax.set_xlabel("time (s)")
         ax.set_ylabel(f"{title} ({shown})")
@@ -93,15 +105,15 @@ def task_errors(directory, runs):
 
 
 def rmse_bars(directory, runs):
-    tasks = [t for t in TASKS if any(has_signal(r, t[0]) for _, r in runs)]
+    tasks = logged_tasks(runs)
     if not tasks:
         return
     fig, axes = plt.subplots(1, len(tasks), figsize=(4.2 * len(tasks), 3.6), squeeze=False)
-    for ax, (column, title, unit) in zip(axes[0], tasks):
+    for ax, (columns, title, unit) in zip(axes[0], tasks):
         scale, shown = (1e3, "mm") if unit == "m" else (1.0, unit)
         labels, values = [], []
         for label, run in runs:
-            e = run.get(column, [])
+            e = run.get(task_column(run, columns), [])
             labels.append(label)
             values.append(scale * math.sqrt(sum(v * v for v in e) / len(e)) if e else 0.0)
         ax.bar(range(len(values)), values, color=[f"C{i}" for i in range(len(values))])

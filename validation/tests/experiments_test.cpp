@@ -539,5 +539,27 @@ TEST(Experiments, Ch3RunsAccountThePlantEnergy) {
   }
 }
 
+// ch3-line, one stroke (3 s): the nullspace projection keeps the elbow
+// task out of the main task's accelerations (eq. 3.58), so the flange
+// follows its line better than under superposition (sec. 3.5.1, fig. 3.12b),
+// at the cost of the elbow.
+TEST(Experiments, Ch3LineNullspaceProjectionImprovesTheMainTask) {
+  ex::ExperimentOptions options;
+  options.duration = 3.0;
+  options.plots = false;
+  const ex::ExperimentResult r = ex::run_experiment("ch3-line", options);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.runs.size(), 2u);
+  ASSERT_EQ(r.runs[0].name, "superposition");
+  ASSERT_EQ(r.runs[1].name, "nullspace_projection");
+  const double superposition = ex::rmse(r.runs[0].table.column("tm_e_flange"));
+  const double nullspace = ex::rmse(r.runs[1].table.column("tm_e_flange"));
+  const double elbow_superposition = ex::rmse(r.runs[0].table.column("tm_e_elbow"));
+  const double elbow_nullspace = ex::rmse(r.runs[1].table.column("tm_e_elbow"));
+  std::printf("ch3-line 3 s: flange RMSE %.2f mm (superposition) vs %.2f mm (nullspace); elbow %.2f vs %.2f mm\n",
+              1e3 * superposition, 1e3 * nullspace, 1e3 * elbow_superposition, 1e3 * elbow_nullspace);
+  EXPECT_LT(nullspace, superposition);
+}
+
 }  // namespace
 }  // namespace bondc::test

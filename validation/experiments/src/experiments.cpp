@@ -21,7 +21,9 @@
 #include "bondc/experiments/loop.h"
 #include "bondc/experiments/metrics.h"
 #include "bondc/experiments/superposition_standin.h"
+#include "ch3_circle_nullspace.h"
 #include "ch3_circle_superposition.h"
+#include "ch3_line_nullspace.h"
 #include "ch3_line_superposition.h"
 
 extern char** environ;
@@ -52,6 +54,10 @@ constexpr const char* kSuperpositionLine =
     "superposition (generated from models/bondgraphs/controllers/ch3_line_superposition.bg)";
 constexpr const char* kSuperpositionCircle =
     "superposition (generated from models/bondgraphs/controllers/ch3_circle_superposition.bg)";
+constexpr const char* kNullspaceLine =
+    "nullspace projection (generated from models/bondgraphs/controllers/ch3_line_nullspace.bg)";
+constexpr const char* kNullspaceCircle =
+    "nullspace projection (generated from models/bondgraphs/controllers/ch3_circle_nullspace.bg)";
 // L_max of sec. 4.3.4 (the hand's transient threshold, table 4.2), J.
 constexpr double kLMax = 0.52;
 
@@ -118,15 +124,30 @@ double column_max_abs(const Table& t, const char* name) {
   return m;
 }
 
+// A task's error column: the first of `columns` the run logged (the
+// controllers name their springs differently: the orientation is the
+// flange spring's rotation in superposition, its own spring under
+// nullspace projection).
+struct TaskColumn {
+  std::vector<const char*> columns;
+  const char* title;
+};
+
+std::vector<double> task_errors(const Table& t, const TaskColumn& task) {
+  for (const char* c : task.columns)
+    if (t.index(c) >= 0) return t.column(c);
+  return {};
+}
+
 // The RMSE table of the chapter-3 experiments (eq. 3.53), one row per run.
-void rmse_tables(ExperimentResult& r, const std::vector<std::pair<const char*, const char*>>& tasks) {
+void rmse_tables(ExperimentResult& r, const std::vector<TaskColumn>& tasks) {
   std::ostringstream md;
   std::ostringstream console;
   md << "| controller |";
   console << "RMSE (eq. 3.53)";
-  for (const auto& [column, title] : tasks) {
-    md << " RMSE " << title << " |";
-    console << " | " << title;
+  for (const TaskColumn& task : tasks) {
+    md << " RMSE " << task.title << " |";
+    console << " | " << task.title;
   }
   md << " min controller balance (J) | max abs plant balance (J) |\n| --- |";
   console << "\n";
@@ -137,10 +158,9 @@ void rmse_tables(ExperimentResult& r, const std::vector<std::pair<const char*, c
   for (const ControllerRun& run : r.runs) {
     md << "| " << run.label << " |";
     console << "  " << run.label;
-    for (const auto& [column, title] : tasks) {
-      const std::vector<double> e = run.table.column(column);
-      const double value = rmse(e);
-      const bool angle = std::string(column).find("rotation") != std::string::npos;
+    for (const TaskColumn& task : tasks) {
+      const double value = rmse(task_errors(run.table, task));
+      const bool angle = std::string(task.columns.front()).find("rotation") != std::string::npos;
       const std::string text = angle ? fmt("%.4f rad", value) : fmt("%.2f mm", 1e3 * value);
       md << " " << text << " |";
       console << " | " << text;
@@ -194,6 +214,8 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
   const spatial::SE3 X0 = Robot::flange_pose(q0);
   auto superposition = generated_controller<controllers::Ch3LineSuperposition>(q0);
   if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionLine)) return r;
+  auto nullspace = generated_controller<controllers::Ch3LineNullspace>(q0);
+  if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceLine)) return r;
 
   std::ostringstream md;
   md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
@@ -203,10 +225,11 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
      << "5 ms control period, zero-order hold. Simulated " << fmt("%.3f", r.duration)
      << " s.\n\nFlange start " << fmt("(%.4f", X0.p.x()) << fmt(", %.4f", X0.p.y())
      << fmt(", %.4f) m.", X0.p.z()) << "\n\n"
-     << "Controllers: " << kSuperpositionLine << " (eq. 3.57). The nullspace-projection (3.58) "
-     << "and impedance-shaping (3.60) controllers run here once issue 5 generates them.\n\n";
+     << "Controllers: " << kSuperpositionLine << " (eq. 3.57); " << kNullspaceLine
+     << " (eq. 3.58, plain task torques J^T F). The impedance-shaping controller (3.60) runs here "
+     << "once issue 5 generates it.\n\n";
   r.summary = md.str();
-  rmse_tables(r, {{"tm_e_flange", "main task (flange)"}, {"tm_e_elbow", "elbow"}});
+  rmse_tables(r, {{{"tm_e_flange"}, "main task (flange)"}, {{"tm_e_elbow"}, "elbow"}});
   return r;
 }
 
@@ -219,6 +242,8 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
   const Vector q0 = table_f2_configuration();
   auto superposition = generated_controller<controllers::Ch3CircleSuperposition>(q0);
   if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionCircle)) return r;
+  auto nullspace = generated_controller<controllers::Ch3CircleNullspace>(q0);
+  if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceCircle)) return r;
 
   std::ostringstream md;
   md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
@@ -227,13 +252,14 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
      << "turn at constant speed, four turns, then holds; the elbow point and the flange "
      << "orientation are held. 5 ms control period, zero-order hold. Simulated "
      << fmt("%.3f", r.duration) << " s.\n\n"
-     << "Controllers: " << kSuperpositionCircle << " (eq. 3.62). Nullspace projection (3.63, the "
-     << "reduced gains of table F.2) and impedance shaping (3.64, b = 1400, with and "
-     << "without the hierarchical passivity check) run here once issue 5 generates them.\n\n";
+     << "Controllers: " << kSuperpositionCircle << " (eq. 3.62); " << kNullspaceCircle
+     << " (eq. 3.63, the reduced gains of table F.2, plain task torques J^T F). Impedance shaping "
+     << "(3.64, b = 1400, with and without the hierarchical passivity check) runs here once "
+     << "issue 5 generates it.\n\n";
   r.summary = md.str();
-  rmse_tables(r, {{"tm_e_flange", "main task (flange)"},
-                  {"tm_e_elbow", "elbow"},
-                  {"tm_e_flange_rotation", "orientation"}});
+  rmse_tables(r, {{{"tm_e_flange"}, "main task (flange)"},
+                  {{"tm_e_elbow"}, "elbow"},
+                  {{"tm_e_flange_rotation", "tm_e_orientation_rotation"}, "orientation"}});
   return r;
 }
 
