@@ -7,8 +7,6 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -18,6 +16,7 @@
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/iiwa14_model.h"
 #include "bondc/experiments/superposition_standin.h"
+#include "controller_samples.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
@@ -28,56 +27,20 @@ namespace {
 using experiments::Iiwa14Model;
 using Vector = Iiwa14Model::Vector;
 namespace iiwa = robots::iiwa14;
-
-// The models' q0 (table F.1 and F.2 in rad, as the .bg files write them).
-Vector line_q0() { return (Vector() << -0.27576, 0.52360, 0.42289, -1.57935, 0.11310, -1.04720, 0.63670).finished(); }
-Vector circle_q0() {
-  return (Vector() << -0.27297, 0.92659, 0.42289, -1.55282, -0.17820, -1.20847, 0.76672).finished();
-}
-
-struct Sampler {
-  std::mt19937_64 rng{2026u};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-  // A configuration near q0 (the experiments' workspace) and a velocity.
-  Vector near(const Vector& q0, double spread) {
-    Vector q;
-    for (int i = 0; i < 7; ++i) q[i] = q0[i] + uniform(-spread, spread);
-    return q;
-  }
-  Vector velocity() {
-    Vector qd;
-    for (int i = 0; i < 7; ++i) qd[i] = uniform(-0.8, 0.8);
-    return qd;
-  }
-};
-
-std::string scientific(double v) {
-  std::ostringstream os;
-  os.precision(2);
-  os << std::scientific << v;
-  return os.str();
-}
+using test::circle_q0;
+using test::line_q0;
+using test::Sampler;
+using test::scientific;
+using test::started_at;
 
 bool flagged(double flags, control::Flag f) {
   return (static_cast<std::uint32_t>(flags) & static_cast<std::uint32_t>(f)) != 0u;
 }
 
-// The generated controller with its trajectory starting at the flange's
-// position at q0 (the models give it to 1e-6 m).
-template <class Controller>
-Controller started_at(const Vector& q0) {
-  typename Controller::Params p;
-  const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
-  p.x0 = X0.p.x();
-  p.y0 = X0.p.y();
-  p.z0 = X0.p.z();
-  return Controller(p);
-}
-
 // Both controllers at 300 random states near q0, t in [0, t_max].
 template <class Generated, class Standin>
 void expect_same_torque(Generated& generated, Standin& standin, const Vector& q0, double t_max) {
-  Sampler s;
+  Sampler s(2026u);
   double worst = 0.0;
   int clamped = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -134,7 +97,7 @@ TEST(GeneratedController, JointImpedanceMatchesPdPlusGravity) {
   controllers::JointImpedance generated;
   const Vector q_rest = (Vector() << 0.0, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0).finished();
   control::JointPdGravity<7> reference(&iiwa::gravity_torques, Vector::Constant(200.0), Vector::Constant(20.0), q_rest);
-  Sampler s;
+  Sampler s(2026u);
   double worst = 0.0, storage_error = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
     const Vector q = s.near(q_rest, 1.0), qd = s.velocity();
@@ -156,7 +119,7 @@ TEST(GeneratedController, JointImpedanceMatchesPdPlusGravity) {
 template <class Controller>
 double worst_storage_rate_error(const Vector& q0) {
   Controller c;
-  Sampler s;
+  Sampler s(2026u);
   double worst = 0.0;
   for (int trial = 0; trial < 100; ++trial) {
     const Vector q = s.near(q0, 0.3), qd = s.velocity();

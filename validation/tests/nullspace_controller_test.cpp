@@ -11,10 +11,8 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
-#include <random>
-#include <sstream>
 #include <string>
+#include <utility>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -23,6 +21,7 @@
 #include "bondc/control/cartesian_impedance.h"
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
+#include "controller_samples.h"
 #include "ch3_circle_nullspace.h"
 #include "ch3_line_nullspace.h"
 #include "ch3_line_superposition.h"
@@ -33,18 +32,11 @@ namespace {
 using Vector = Eigen::Matrix<double, 7, 1>;
 using Matrix = Eigen::Matrix<double, 7, 7>;
 using Jacobian = Eigen::Matrix<double, 6, 7>;
-
-Vector line_q0() { return (Vector() << -0.27576, 0.52360, 0.42289, -1.57935, 0.11310, -1.04720, 0.63670).finished(); }
-Vector circle_q0() {
-  return (Vector() << -0.27297, 0.92659, 0.42289, -1.55282, -0.17820, -1.20847, 0.76672).finished();
-}
-
-std::string scientific(double v) {
-  std::ostringstream os;
-  os.precision(2);
-  os << std::scientific << v;
-  return os.str();
-}
+using test::circle_q0;
+using test::line_q0;
+using test::Sampler;
+using test::scientific;
+using test::started_at;
 
 // Eq. (3.15) for the rows `rows` (0: translation, 3: rotation) of the body
 // Jacobian J, with Lambda = (J M^-1 J^T)^+ by a complete orthogonal
@@ -73,33 +65,14 @@ Vector task_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3&
   return J.transpose() * (spring.wrench.vector() - damper.B * (J * qd));
 }
 
-struct Sampler {
-  std::mt19937_64 rng{2027u};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-  Vector near(const Vector& q0, double spread) {
-    Vector q;
-    for (int i = 0; i < 7; ++i) q[i] = q0[i] + uniform(-spread, spread);
-    return q;
-  }
-  Vector velocity() {
-    Vector qd;
-    for (int i = 0; i < 7; ++i) qd[i] = uniform(-0.8, 0.8);
-    return qd;
-  }
-};
-
 // Eq. (3.58): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 - N^2 beta qd) + g.
 TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
   namespace robot = controllers::Ch3LineNullspace_iiwa;
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  controllers::Ch3LineNullspace::Params params;
-  params.x0 = X0.p.x();
-  params.y0 = X0.p.y();
-  params.z0 = X0.p.z();
-  controllers::Ch3LineNullspace generated(params);
+  auto generated = started_at<controllers::Ch3LineNullspace>(q0);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
-  Sampler s;
+  Sampler s(2027u);
   double worst = 0.0, worst_leak = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
     const Vector q = s.near(q0, 0.4), qd = s.velocity();
@@ -134,13 +107,9 @@ TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
   namespace robot = controllers::Ch3CircleNullspace_iiwa;
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  controllers::Ch3CircleNullspace::Params params;
-  params.x0 = X0.p.x();
-  params.y0 = X0.p.y();
-  params.z0 = X0.p.z();
-  controllers::Ch3CircleNullspace generated(params);
+  auto generated = started_at<controllers::Ch3CircleNullspace>(q0);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
-  Sampler s;
+  Sampler s(2027u);
   double worst = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
     const Vector q = s.near(q0, 0.4), qd = s.velocity();
@@ -171,7 +140,7 @@ TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
 template <class Controller>
 std::pair<double, int> created_power(double speed) {
   Controller c;
-  Sampler s;
+  Sampler s(2027u);
   double largest = -std::numeric_limits<double>::infinity();
   int states = 0;
   for (int trial = 0; trial < 200; ++trial) {
