@@ -28,8 +28,9 @@ if(BONDC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "BONDC_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
   endif()
-  # Coverage instrumentation everywhere; the fuzzer's main only in its target.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation only in what the fuzzer exercises (the front
+  # end, tests/fuzz/CMakeLists.txt): on every file it cost a third of the
+  # sanitizer build's time (docs/benchmarks.md, "Build time").
 endif()
 
 if(BONDC_BUILD_TESTS)

@@ -1,5 +1,8 @@
 # The parser fuzzer (clang only: -DBONDC_FUZZ=ON with CMAKE_CXX_COMPILER=clang++-14).
+# Coverage guides the fuzzer through the front end it links.
+target_compile_options(bondc_frontend PRIVATE -fsanitize=fuzzer-no-link)
 add_executable(bondc_parser_fuzzer parser_fuzzer.cpp)
+target_compile_options(bondc_parser_fuzzer PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(bondc_parser_fuzzer PRIVATE bondc_frontend)
 target_link_options(bondc_parser_fuzzer PRIVATE -fsanitize=fuzzer)
 bondc_target_warnings(bondc_parser_fuzzer)
