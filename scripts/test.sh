@@ -3,8 +3,9 @@
 #   1. the GoogleTest suites through CTest (g++, -O2 without debug info,
 #      build/);
 #   2. the same suites under AddressSanitizer + UBSan with clang++-14
-#      (build-asan/, -O2 with line tables only: enough for the sanitizers'
-#      stack traces), which also builds the libFuzzer target;
+#      (build-asan/, -O1 as the sanitizers' documentation advises, with line
+#      tables only: enough for their stack traces), which also builds the
+#      libFuzzer target;
 #   3. the parser fuzzer for FUZZ_SECONDS (default 60) on a seed corpus of
 #      the bundled models and the diagnostics tests; any crash fails.
 # Debug information is most of the build time of the Eigen-heavy files
@@ -37,8 +38,8 @@ export LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp":print_suppressions=0
 
 step "build (clang++-14, ASan + UBSan, fuzzer)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DBONDC_FUZZ=ON -DBONDC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j "$jobs"
