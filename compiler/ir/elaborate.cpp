@@ -1712,7 +1712,7 @@ class Elaborator {
       if (el.robot_frame.empty() || el.bonds[0] < 0) continue;
       const int j = graph_.other_end(el.bonds[0], int(&el - graph_.elements.data()));
       const ir::Robot& robot = graph_.robots[std::size_t(el.robot)];
-      if (j == robot.junction || joint_robot(j) == el.robot) continue;
+      if (joint_robot(j) == el.robot) continue;
       const ir::Element& junction = graph_.elements[std::size_t(j)];
       diags_.error("controller-binding", el.range,
                    "frame '" + el.robot_frame + "' of '" + robot.name + "' hangs on '" + junction.name +

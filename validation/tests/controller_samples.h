@@ -1,7 +1,7 @@
 #pragma once
 // What the generated-controller tests share: the models' start
-// configurations, random states near them, a controller whose trajectory
-// starts at the flange, and the way measured errors are recorded.
+// configurations, random states near them, and the way measured errors are
+// recorded.
 
 #include <random>
 #include <sstream>
@@ -45,18 +45,6 @@ inline std::string scientific(double v) {
   os.precision(2);
   os << std::scientific << v;
   return os.str();
-}
-
-// The generated controller with its trajectory starting at the flange's
-// position at q0 (the models give it to 1e-6 m).
-template <class Controller>
-Controller started_at(const ControllerVector& q0) {
-  typename Controller::Params p;
-  const spatial::SE3 X0 = experiments::Iiwa14Model::flange_pose(q0);
-  p.x0 = X0.p.x();
-  p.y0 = X0.p.y();
-  p.z0 = X0.p.z();
-  return Controller(p);
 }
 
 }  // namespace bondc::test

@@ -16,6 +16,7 @@
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/iiwa14_model.h"
 #include "bondc/experiments/superposition_standin.h"
+#include "bondc/experiments/trajectory_start.h"
 #include "controller_samples.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_superposition.h"
@@ -31,7 +32,7 @@ using test::circle_q0;
 using test::line_q0;
 using test::Sampler;
 using test::scientific;
-using test::started_at;
+using experiments::starting_at;
 
 bool flagged(double flags, control::Flag f) {
   return (static_cast<std::uint32_t>(flags) & static_cast<std::uint32_t>(f)) != 0u;
@@ -69,7 +70,7 @@ void expect_same_torque(Generated& generated, Standin& standin, const Vector& q0
 TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
-  auto generated = started_at<controllers::Ch3LineSuperposition>(q0);
+  auto generated = starting_at<controllers::Ch3LineSuperposition>(q0);
   const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_elbow = 500.0,
                                               .zeta_elbow = 0.8, .beta = 1.2};
   experiments::SuperpositionStandin<Iiwa14Model, control::LineTrajectory> standin(
@@ -82,7 +83,7 @@ TEST(GeneratedController, LineSuperpositionMatchesHandWrittenEq357) {
 TEST(GeneratedController, CircleSuperpositionMatchesHandWrittenEq362) {
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = Iiwa14Model::flange_pose(q0);
-  auto generated = started_at<controllers::Ch3CircleSuperposition>(q0);
+  auto generated = starting_at<controllers::Ch3CircleSuperposition>(q0);
   const experiments::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
                                               .zeta_elbow = 0.6, .k_rotation = 60.0, .zeta_rotation = 0.6,
                                               .beta = 0.0};

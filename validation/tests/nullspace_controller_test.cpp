@@ -21,6 +21,7 @@
 #include "bondc/control/cartesian_impedance.h"
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
+#include "bondc/experiments/trajectory_start.h"
 #include "controller_samples.h"
 #include "ch3_circle_nullspace.h"
 #include "ch3_line_nullspace.h"
@@ -36,7 +37,7 @@ using test::circle_q0;
 using test::line_q0;
 using test::Sampler;
 using test::scientific;
-using test::started_at;
+using experiments::starting_at;
 
 // Eq. (3.15) for the rows `rows` (0: translation, 3: rotation) of the body
 // Jacobian J, with Lambda = (J M^-1 J^T)^+ by a complete orthogonal
@@ -70,7 +71,7 @@ TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
   namespace robot = controllers::Ch3LineNullspace_iiwa;
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  auto generated = started_at<controllers::Ch3LineNullspace>(q0);
+  auto generated = starting_at<controllers::Ch3LineNullspace>(q0);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
   Sampler s(2027u);
   double worst = 0.0, worst_leak = 0.0;
@@ -107,7 +108,7 @@ TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
   namespace robot = controllers::Ch3CircleNullspace_iiwa;
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  auto generated = started_at<controllers::Ch3CircleNullspace>(q0);
+  auto generated = starting_at<controllers::Ch3CircleNullspace>(q0);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
   Sampler s(2027u);
   double worst = 0.0;

@@ -21,6 +21,7 @@
 #include "bondc/experiments/loop.h"
 #include "bondc/experiments/metrics.h"
 #include "bondc/experiments/superposition_standin.h"
+#include "bondc/experiments/trajectory_start.h"
 #include "ch3_circle_nullspace.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
@@ -192,18 +193,6 @@ bool run_controller(ExperimentResult& r, const ExperimentOptions& options, const
   return true;
 }
 
-// A generated controller with its line or circle starting at the flange's
-// position at the plant's q0 (the models give it to 1e-6 m).
-template <class Controller>
-Controller generated_controller(const Vector& q0) {
-  typename Controller::Params p;
-  const spatial::SE3 X0 = Robot::flange_pose(q0);
-  p.x0 = X0.p.x();
-  p.y0 = X0.p.y();
-  p.z0 = X0.p.z();
-  return Controller(p);
-}
-
 ExperimentResult ch3_line(const ExperimentOptions& options) {
   ExperimentResult r;
   r.name = "ch3-line";
@@ -212,9 +201,9 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
   r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
   const Vector q0 = table_f1_configuration();
   const spatial::SE3 X0 = Robot::flange_pose(q0);
-  auto superposition = generated_controller<controllers::Ch3LineSuperposition>(q0);
+  auto superposition = starting_at<controllers::Ch3LineSuperposition>(q0);
   if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionLine)) return r;
-  auto nullspace = generated_controller<controllers::Ch3LineNullspace>(q0);
+  auto nullspace = starting_at<controllers::Ch3LineNullspace>(q0);
   if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceLine)) return r;
 
   std::ostringstream md;
@@ -240,9 +229,9 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
       Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
   r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
   const Vector q0 = table_f2_configuration();
-  auto superposition = generated_controller<controllers::Ch3CircleSuperposition>(q0);
+  auto superposition = starting_at<controllers::Ch3CircleSuperposition>(q0);
   if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionCircle)) return r;
-  auto nullspace = generated_controller<controllers::Ch3CircleNullspace>(q0);
+  auto nullspace = starting_at<controllers::Ch3CircleNullspace>(q0);
   if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceCircle)) return r;
 
   std::ostringstream md;
