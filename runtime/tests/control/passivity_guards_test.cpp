@@ -21,33 +21,25 @@ constexpr std::size_t kS = 4;  // task 2 (p, eps) and task 3 (p, eps)
 const std::array<SpringKind, kS> kKinds = {SpringKind::kTranslational, SpringKind::kRotational,
                                            SpringKind::kTranslational, SpringKind::kRotational};
 
-// Fig. 3.8 read as a search: the admitted increases are the longest prefix
-// (in priority order) of the subsystems requesting one whose sum, with all
-// decreases, is covered by what is available.
-std::vector<bool> direct_decision(const std::vector<double>& requests, double available) {
-  std::vector<std::size_t> increases;
-  double decreases = 0.0;
+// Fig. 3.8 read as a search, with the held increase cut back only as far as
+// needed: the increases (in priority order) are admitted in full along the
+// longest prefix whose sum, with all decreases, is covered by what is
+// available; the next one gets the part the rest covers, the others none.
+std::vector<double> direct_fractions(const std::vector<double>& requests, double available) {
+  std::vector<double> fraction(requests.size(), 1.0);
+  double covered = available;
+  for (const double r : requests)
+    if (r <= 0.0) covered -= r;
   for (std::size_t s = 0; s < requests.size(); ++s) {
-    if (requests[s] > 0.0) {
-      increases.push_back(s);
+    if (requests[s] <= 0.0) continue;
+    if (requests[s] <= covered) {
+      covered -= requests[s];
     } else {
-      decreases += requests[s];
+      fraction[s] = std::max(covered, 0.0) / requests[s];
+      covered = 0.0;
     }
   }
-  for (std::size_t k = increases.size() + 1; k-- > 0;) {
-    double sum = decreases;
-    for (std::size_t i = 0; i < k; ++i) {
-      sum += requests[increases[i]];
-    }
-    if (sum <= available) {
-      std::vector<bool> admitted(requests.size(), true);
-      for (std::size_t i = k; i < increases.size(); ++i) {
-        admitted[increases[i]] = false;
-      }
-      return admitted;
-    }
-  }
-  return std::vector<bool>(requests.size(), false);  // unreachable: k = 0 always fits
+  return fraction;
 }
 
 // A random sequence of stiffness candidates (scaled up and down as the
@@ -82,17 +74,20 @@ TEST(HierarchicalPassivityCheck, RandomStiffnessSequence) {
       for (std::size_t s = 0; s < kS; ++s) {
         requests[s] = (s % 2 == 0 ? 0.5 : 2.0) * x[s].dot((cand[s] - check.stiffness(s)) * x[s]);
       }
-      const std::vector<bool> expected = direct_decision(requests, available);
+      const std::vector<double> expected = direct_fractions(requests, available);
       std::array<Eigen::Matrix3d, kS> before;
       for (std::size_t s = 0; s < kS; ++s) {
         before[s] = check.stiffness(s);
       }
       const PassivityCheckStep<kS> step = check.step(cand, x, D);
       for (std::size_t s = 0; s < kS; ++s) {
-        EXPECT_EQ(step.admitted[s], expected[s]) << "cycle " << k << " subsystem " << s;
+        // Sums in another order: a fraction may differ by rounding over the
+        // request (measured below 1e-12).
+        EXPECT_NEAR(step.fraction[s], expected[s], 1e-9) << "cycle " << k << " subsystem " << s;
         EXPECT_NEAR(step.requested[s], requests[s], 1e-12 * (1.0 + std::abs(requests[s])));
-        EXPECT_EQ(check.stiffness(s), step.admitted[s] ? Eigen::Matrix3d(0.5 * (cand[s] + cand[s].transpose()))
-                                                       : before[s]);
+        const Eigen::Matrix3d K_expected =
+            before[s] + step.fraction[s] * (0.5 * (cand[s] + cand[s].transpose()) - before[s]);
+        EXPECT_LE((check.stiffness(s) - K_expected).norm(), 1e-12 * K_expected.norm());
       }
       injected += step.injected;
       dissipated += D;
@@ -110,8 +105,9 @@ TEST(HierarchicalPassivityCheck, RandomStiffnessSequence) {
   }
 }
 
-// The lowest priority gives way first: two equal increases, energy for one.
-TEST(HierarchicalPassivityCheck, LowestPriorityIsSuspendedFirst) {
+// The lowest priority gives way first: two equal increases, energy for one
+// and a half; the rest of the lower one's follows as dissipation allows.
+TEST(HierarchicalPassivityCheck, LowestPriorityIsCutBackFirst) {
   const std::array<SpringKind, 2> kinds = {SpringKind::kTranslational, SpringKind::kTranslational};
   const Eigen::Matrix3d K = 100.0 * Eigen::Matrix3d::Identity();
   HierarchicalPassivityCheck<2> check(kinds, {K, K});
@@ -119,22 +115,26 @@ TEST(HierarchicalPassivityCheck, LowestPriorityIsSuspendedFirst) {
   const std::array<Eigen::Vector3d, 2> x = {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.1, 0, 0)};
   // Each increase costs 1/2 * 0.01 * 100 = 0.5 J.
   PassivityCheckStep<2> s = check.step(up, x, 0.7);
-  EXPECT_TRUE(s.admitted[0]);
-  EXPECT_FALSE(s.admitted[1]);
+  EXPECT_EQ(s.fraction[0], 1.0);
+  EXPECT_NEAR(s.fraction[1], 0.4, 1e-15);
   EXPECT_TRUE(s.flags.has(Flag::kSuspended));
-  EXPECT_EQ(check.stiffness(1), K);
-  EXPECT_NEAR(s.injected, 0.5, 1e-15);
-  // Next cycle: task 1 is at 2K already; task 2's increase needs 0.5 J.
+  EXPECT_LT((check.stiffness(1) - 1.4 * K).norm(), 1e-12);
+  EXPECT_NEAR(s.injected, 0.7, 1e-15);
+  // Next cycle: task 1 is at 2K already; task 2's remaining 0.3 J of increase
+  // is covered by 0.4 J.
   s = check.step(up, x, 0.4);
-  EXPECT_FALSE(s.admitted[1]);
-  s = check.step(up, x, 0.5);
-  EXPECT_TRUE(s.admitted[1]);
+  EXPECT_EQ(s.fraction[1], 1.0);
+  EXPECT_NEAR(s.injected, 0.3, 1e-15);
+  EXPECT_LT((check.stiffness(1) - 2.0 * K).norm(), 1e-12);
+  // Nothing dissipated: an increase is held entirely.
+  s = check.step({2.0 * K, 3.0 * K}, x, 0.0);
+  EXPECT_EQ(s.fraction[1], 0.0);
   EXPECT_EQ(check.stiffness(1), 2.0 * K);
   // A decrease of task 1 pays for task 2's increase in the same cycle.
   const std::array<Eigen::Matrix3d, 2> mixed = {K, 3.0 * K};
   s = check.step(mixed, x, 0.0);
-  EXPECT_TRUE(s.admitted[0]);
-  EXPECT_TRUE(s.admitted[1]);
+  EXPECT_EQ(s.fraction[0], 1.0);
+  EXPECT_EQ(s.fraction[1], 1.0);
   EXPECT_NEAR(s.injected, 0.0, 1e-15);
 }
 
@@ -145,7 +145,7 @@ TEST(HierarchicalPassivityCheck, NonFiniteInputsKeepTheStiffness) {
   Eigen::Matrix3d bad = K;
   bad(0, 0) = std::numeric_limits<double>::quiet_NaN();
   PassivityCheckStep<1> s = check.step({bad}, {Eigen::Vector3d(0.1, 0.0, 0.0)}, 1.0);
-  EXPECT_FALSE(s.admitted[0]);
+  EXPECT_EQ(s.fraction[0], 0.0);
   EXPECT_TRUE(s.flags.has(Flag::kNonFiniteInput));
   EXPECT_EQ(check.stiffness(0), K);
   s = check.step({K}, {Eigen::Vector3d(0.1, 0.0, 0.0)}, std::numeric_limits<double>::infinity());

@@ -70,7 +70,7 @@ class EnergyTank {
   /// this period (negative: it returns energy).
   TankStep step(double demanded, double dissipated) noexcept {
     TankStep out;
-    dissipated = credit(dissipated, out.flags);
+    dissipated = credited_dissipation(dissipated, out.flags);
     const double available = level_ + dissipated;
     if (!std::isfinite(demanded)) {
       out.flags |= Flag::kNonFiniteInput;
@@ -100,7 +100,7 @@ class EnergyTank {
   /// keeps its previous value. Dissipation `dissipated` flows in first.
   TankStep try_pay(double delta_H, double dissipated = 0.0) noexcept {
     TankStep out;
-    dissipated = credit(dissipated, out.flags);
+    dissipated = credited_dissipation(dissipated, out.flags);
     const double available = level_ + dissipated;
     if (!std::isfinite(delta_H)) {
       out.flags |= Flag::kNonFiniteInput;
@@ -125,18 +125,6 @@ class EnergyTank {
 
  private:
   [[nodiscard]] double clamp(double T) const noexcept { return T < T_min_ ? T_min_ : (T > T_max_ ? T_max_ : T); }
-
-  static double credit(double dissipated, Flags& flags) noexcept {
-    if (!std::isfinite(dissipated)) {
-      flags |= Flag::kNonFiniteInput;
-      return 0.0;
-    }
-    if (dissipated < 0.0) {
-      flags |= Flag::kClamped;
-      return 0.0;
-    }
-    return dissipated;
-  }
 
   void settle(double T, TankStep& out) noexcept {
     if (T > T_max_) {

@@ -8,6 +8,7 @@
 /// previous stiffness, or a clamped value), so that a controller can always
 /// apply what it gets and report the flag in its telemetry.
 
+#include <cmath>
 #include <cstdint>
 
 namespace bondc::control {
@@ -75,5 +76,20 @@ class Flags {
 
 /// Flag | Flag gives Flags (the enumerators are not Flags themselves).
 [[nodiscard]] constexpr Flags operator|(Flag a, Flag b) noexcept { return Flags(a) | Flags(b); }
+
+/// A dissipated energy (J) as a guard credits it: NaN/Inf as 0, flagged
+/// kNonFiniteInput; a negative one (rounding in the caller's quadrature) as
+/// 0, flagged kClamped. A guard never pays from energy nobody dissipated.
+[[nodiscard]] inline double credited_dissipation(double dissipated, Flags& flags) noexcept {
+  if (!std::isfinite(dissipated)) {
+    flags |= Flag::kNonFiniteInput;
+    return 0.0;
+  }
+  if (dissipated < 0.0) {
+    flags |= Flag::kClamped;
+    return 0.0;
+  }
+  return dissipated;
+}
 
 }  // namespace bondc::control

@@ -30,6 +30,11 @@ template <int N>
 struct JointDamping {
   /// B_q' (eq. 3.40), symmetric positive definite when beta_ns > 0.
   Eigen::Matrix<double, N, N> B_q = Eigen::Matrix<double, N, N>::Zero();
+  /// The completion alone, B_q' - B_q^su = beta_ns U_0 U_0^T - U_0 diag(beta_0)
+  /// U_0^T, written as beta_ns U_0 U_0^T: the numerically zero beta_0 it
+  /// replaces are dropped, so B_ns is positive semi-definite by construction
+  /// and damps only the joint velocities that move no task.
+  Eigen::Matrix<double, N, N> B_ns = Eigen::Matrix<double, N, N>::Zero();
   /// Dimension of the nullspace found and damped with beta_ns.
   int nullspace_dimension = 0;
   /// kNonFiniteInput: B_q is beta_ns I (nullspace_dimension N), or zero when
@@ -56,6 +61,7 @@ template <int N>
   }
   if (!B_q_su.allFinite()) {
     out.B_q = beta_ns * Eigen::Matrix<double, N, N>::Identity();
+    out.B_ns = out.B_q;
     out.nullspace_dimension = N;
     out.flags = Flag::kNonFiniteInput;
     return out;
@@ -63,14 +69,17 @@ template <int N>
   // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; a fixed N of a few dozen joints never does (runtime_control_no_allocation_test)
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(0.5 * (B_q_su + B_q_su.transpose()));
   Eigen::Matrix<double, N, 1> beta = eig.eigenvalues();   // eq. (3.38)
+  Eigen::Matrix<double, N, 1> added = Eigen::Matrix<double, N, 1>::Zero();
   const double largest = beta[N - 1];
   for (int s = 0; s < N; ++s) {
     if (!(beta[s] > tolerance * largest)) {               // eq. (3.39)
       beta[s] = beta_ns;
+      added[s] = beta_ns;
       ++out.nullspace_dimension;
     }
   }
   out.B_q = eig.eigenvectors() * beta.asDiagonal() * eig.eigenvectors().transpose();  // eq. (3.40)
+  out.B_ns = eig.eigenvectors() * added.asDiagonal() * eig.eigenvectors().transpose();
   return out;
 }
 
