@@ -656,10 +656,13 @@ class UnitChecker {
     const Unit m = Unit::base(Unit::kMetre), kg = Unit::base(Unit::kKilogram);
     static const std::map<std::string, std::string> names = {
         {"K_p", "N/m"}, {"K_eps", "N*m"}, {"position", "m"}, {"orientation", "rad"},
-        {"zeta_p", "1"}, {"zeta_eps", "1"}, {"max_mass", "kg"}, {"max_inertia", "kg*m^2"}};
+        {"zeta_p", "1"}, {"zeta_eps", "1"}, {"max_mass", "kg"}, {"max_inertia", "kg*m^2"},
+        {"mass_ratio", "1"}, {"robot_mass", "kg"}, {"eccentricity", "1"}, {"beta_ns", "N*m*s"}};
     const std::map<std::string, Unit> want = {
         {"K_p", Unit::joule() / (m * m)}, {"K_eps", Unit::joule()}, {"position", m}, {"orientation", Unit{}},
-        {"zeta_p", Unit{}}, {"zeta_eps", Unit{}}, {"max_mass", kg}, {"max_inertia", kg * m * m}};
+        {"zeta_p", Unit{}}, {"zeta_eps", Unit{}}, {"max_mass", kg}, {"max_inertia", kg * m * m},
+        {"mass_ratio", Unit{}}, {"robot_mass", kg}, {"eccentricity", Unit{}},
+        {"beta_ns", Unit::joule() * Unit::base(Unit::kSecond)}};
     if (e.controller == ir::ControllerKind::kJointSpring) return check_joint_spring_fields(index);
     for (const auto& [name, expr] : e.controller_fields) {
       auto w = want.find(name);

@@ -54,12 +54,12 @@ void write_passivity_text(std::ostream& out, const SourceManager& sources, const
     std::size_t n = report.obstacle_count();
     out << " (" << n << (n == 1 ? " obstacle" : " obstacles") << ")";
   } else if (report.verdict == passivity::Verdict::kPassiveWithGuard) {
-    std::set<int> tanks;
-    for (const auto& s : report.guarded) tanks.insert(s.guard);
-    out << " (energy tank" << (tanks.size() == 1 ? " " : "s ");
-    std::string sep;
-    for (int t : tanks) {
-      out << sep << g.guards[std::size_t(t)].name;
+    std::set<int> guards;
+    for (const auto& s : report.guarded) guards.insert(s.guard);
+    std::string sep = " (";
+    for (int k : guards) {
+      const ir::Guard& guard = g.guards[std::size_t(k)];
+      out << sep << (guard.kind == ir::GuardKind::kTank ? "energy tank " : "passivity check ") << guard.name;
       sep = ", ";
     }
     out << ")";
@@ -95,8 +95,13 @@ void write_passivity_json(std::ostream& out, const SourceManager& sources, const
   w.key("guards").begin_array();
   for (std::size_t t = 0; t < g.guards.size(); ++t) {
     const ir::Guard& guard = g.guards[t];
-    w.begin_object().key("name").value(guard.name).key("x0").value(guard.x0);
-    w.key("T_min").value(guard.T_min).key("T_max").value(guard.T_max);
+    w.begin_object().key("name").value(guard.name);
+    if (guard.kind == ir::GuardKind::kTank) {
+      w.key("kind").value("tank").key("x0").value(guard.x0);
+      w.key("T_min").value(guard.T_min).key("T_max").value(guard.T_max);
+    } else {
+      w.key("kind").value("passivity_check").key("budget_max").value(guard.budget_max);
+    }
     w.key("storages").begin_array();
     for (const passivity::GuardedStorage& s : report.guarded) {
       if (s.guard != int(t)) continue;

@@ -403,12 +403,11 @@ class Deriver {
     c.sign = (spring ? b.head == i : b.tail == i) ? 1 : -1;
     const bool damper = el.controller == ir::ControllerKind::kCartesianDamper;
     const bool projection = el.controller == ir::ControllerKind::kNullspaceProjection;
-    if (damper || projection) {
+    if (el.controller == ir::ControllerKind::kNullspaceDamper) {
+      c.B = symmetric_symbols("B_" + id, unsigned(n));
+    } else if (damper || projection) {
       if (damper) {
-        c.B = matrix(6, 6);
-        for (unsigned r = 0; r < 6; ++r)
-          for (unsigned col = r; col < 6; ++col)
-            c.B(r, col) = c.B(col, r) = realsymbol("B_" + id + "_" + std::to_string(r) + "_" + std::to_string(col));
+        c.B = symmetric_symbols("B_" + id, 6);
       } else {
         c.N = matrix(unsigned(n), unsigned(n));
         for (unsigned r = 0; r < unsigned(n); ++r)
@@ -429,23 +428,45 @@ class Deriver {
       c.effort = symbols((spring ? "w_" : joint ? "tau_" : "g_") + id, n);
       c.energy = realsymbol("U_" + id);
     }
+    if (el.shaped_under >= 0) {
+      for (const ControllerTerms& other : eq_.controllers)
+        if (other.element == el.shaped_under) c.shaped_under = int(&other - eq_.controllers.data());
+      if (c.shaped_under < 0) {
+        const ir::Element& s = g_.elements[std::size_t(el.shaped_under)];
+        if (!controller_terms(el.shaped_under, std::max(s.dim, 1))) return nullptr;
+        c.shaped_under = int(eq_.controllers.size()) - 1;
+      }
+    }
+    c.guard = el.guard;
     if (joint && (!c.field("K") || !c.field("q_rest"))) return nullptr;  // reported by elaboration
     eq_.controllers.push_back(std::move(c));
     return &eq_.controllers.back();
   }
 
-  /// A CartesianDamper's law e = B f (B symmetric, from the kernel).
+  /// A d x d symmetric matrix of symbols: (i, j) and (j, i) are one.
+  static matrix symmetric_symbols(const std::string& prefix, unsigned d) {
+    matrix B(d, d);
+    for (unsigned r = 0; r < d; ++r)
+      for (unsigned col = r; col < d; ++col)
+        B(r, col) = B(col, r) = realsymbol(prefix + "_" + std::to_string(r) + "_" + std::to_string(col));
+    return B;
+  }
+
+  /// A CartesianDamper's or NullspaceDamper's law e = B f (B symmetric,
+  /// from the kernel).
   std::optional<std::vector<ex>> damper_output(const ResistorPort& r, const std::vector<ex>& input) {
     const ControllerTerms* c = controller_terms(r.element, int(r.v.size()));
     if (!c) return std::nullopt;
-    // Elaboration binds a damper to a frame through 1-junctions only, whose
-    // flow the frame imposes: it always receives the twist.
+    // Elaboration binds a Cartesian damper to a frame through 1-junctions
+    // only, whose flow the frame imposes, and a nullspace damper to a joint
+    // junction, whose flow the robot imposes: each receives the flow.
     if (!r.sets_effort) return std::nullopt;
-    matrix f(6, 1);
-    for (unsigned k = 0; k < 6; ++k) f(k, 0) = input[k];
+    const unsigned d = c->B.rows();
+    matrix f(d, 1);
+    for (unsigned k = 0; k < d; ++k) f(k, 0) = input[k];
     matrix e = c->B.mul(f);
     std::vector<ex> out;
-    for (unsigned k = 0; k < 6; ++k) out.push_back(e(k, 0).expand());
+    for (unsigned k = 0; k < d; ++k) out.push_back(e(k, 0).expand());
     return out;
   }
 
@@ -671,7 +692,8 @@ class Deriver {
   std::optional<std::vector<ex>> resistor_output(const ResistorPort& r, const std::vector<ex>& input) {
     const ir::Element& el = g_.elements[std::size_t(r.element)];
     int n = int(r.v.size());
-    if (el.controller == ir::ControllerKind::kCartesianDamper) return damper_output(r, input);
+    if (el.controller == ir::ControllerKind::kCartesianDamper || el.controller == ir::ControllerKind::kNullspaceDamper)
+      return damper_output(r, input);
     bool law_gives_effort = el.law_kind == ir::LawKind::kEffort;
     // The law in its own port symbols, then the input substituted.
     std::vector<realsymbol> pe = symbols("pe", n), pf = symbols("pf", n);

@@ -157,7 +157,11 @@ struct RobotTerms {
 ///   CartesianSpring:      e = -F^imp(0_H_b(q), 0_H_e(t))   (eq. D.7, D.14), energy U;
 ///   CartesianDamper:      e = B(q) f, B from eq. (3.34)-(3.35);
 ///   GravityCompensation:  e = g(q), energy -U_g(q);
-///   JointSpring:          e = -K (q - q_rest), energy 1/2 (q - q_rest)^T K (q - q_rest).
+///   JointSpring:          e = -K (q - q_rest), energy 1/2 (q - q_rest)^T K (q - q_rest);
+///   NullspaceDamper:      e = B(q) f, B = beta_ns U_0 U_0^T (eqs. 3.38-3.40).
+///
+/// A shaped CartesianSpring (impedance shaping, sec. 3.4) has the same
+/// terms with the stiffness its guard admitted (K' = K^pre' when held).
 ///
 /// (efforts in the bond's orientation; a spring's effort is the wrench the
 /// robot exerts on it, so its port power is dU/dt at a fixed equilibrium).
@@ -167,14 +171,20 @@ struct ControllerTerms {
   int robot = -1;  ///< index into Graph::robots
   int frame = -1;  ///< the frame MTF (Cartesian elements), -1 otherwise
   int spring = -1; ///< a damper's spring, a projection's task spring (index into Equations::controllers)
+  /// A shaped spring's next higher-priority spring (index into
+  /// Equations::controllers), -1 for an unshaped one (ir::Element::shaped_under).
+  int shaped_under = -1;
+  /// A shaped spring's guard (index into Graph::guards), -1 for none.
+  int guard = -1;
   /// The effort symbols (springs, gravity compensation) in the bond's
   /// orientation, and the sign that orientation adds to the kernel's value.
   std::vector<GiNaC::realsymbol> effort;
   int sign = 1;
   /// Stored energy (springs: U; gravity compensation: -U_g), J.
   GiNaC::realsymbol energy;
-  /// A damper's 6x6 matrix B, symmetric: B(i,j) and B(j,i) are one symbol
-  /// (GiNaC's default 1x1 zero for the other kinds).
+  /// A CartesianDamper's 6x6 (a NullspaceDamper's n x n) matrix B,
+  /// symmetric: B(i,j) and B(j,i) are one symbol (GiNaC's default 1x1 zero
+  /// for the other kinds).
   GiNaC::matrix B;
   /// A NullspaceProjection's n x n projector N(q) of eq. (3.15), one symbol
   /// per entry (1x1 zero for the other kinds).

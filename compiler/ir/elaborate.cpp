@@ -98,7 +98,7 @@ std::string join(const std::vector<std::string>& items) {
 std::optional<ElementKind> node_kind(const std::string& text) {
   if (auto k = ir::parse_kind(text)) return k;
   if (auto c = ir::parse_controller_kind(text)) {
-    if (*c == ir::ControllerKind::kCartesianDamper) return ElementKind::kR;
+    if (*c == ir::ControllerKind::kCartesianDamper || *c == ir::ControllerKind::kNullspaceDamper) return ElementKind::kR;
     if (*c == ir::ControllerKind::kNullspaceProjection) return ElementKind::kMTF;
     return ElementKind::kSe;
   }
@@ -112,17 +112,20 @@ struct ControllerField {
 };
 const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
   static const std::vector<ControllerField> spring = {
-      {"K_p", 3}, {"K_eps", 3}, {"position", 3}, {"orientation", 3}};
+      {"K_p", 3},         {"K_eps", 3},     {"position", 3},     {"orientation", 3}, {"shaped_under", 1},
+      {"mass_ratio", 1},  {"robot_mass", 1}, {"eccentricity", 1}, {"guard", 1}};
   static const std::vector<ControllerField> damper = {
       {"spring", 1}, {"zeta_p", 3}, {"zeta_eps", 3}, {"max_mass", 1}, {"max_inertia", 1}};
   static const std::vector<ControllerField> joint_spring = {{"K", 0}, {"q_rest", 0}};
   static const std::vector<ControllerField> projection = {{"task", 1}};
+  static const std::vector<ControllerField> nullspace_damper = {{"beta_ns", 1}};
   static const std::vector<ControllerField> none = {};
   switch (k) {
     case ir::ControllerKind::kCartesianSpring: return spring;
     case ir::ControllerKind::kCartesianDamper: return damper;
     case ir::ControllerKind::kJointSpring: return joint_spring;
     case ir::ControllerKind::kNullspaceProjection: return projection;
+    case ir::ControllerKind::kNullspaceDamper: return nullspace_damper;
     default: return none;
   }
 }
@@ -469,18 +472,22 @@ class Elaborator {
   }
 
   // --- guards ------------------------------------------------------------------
-  // `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`: constants, x0 in
-  // sqrt(J) and the limits in J (a plain number is read in that unit, as a
+  // `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }` and `guard
+  // passivity_check NAME { budget_max = ...; }`: constants, x0 in sqrt(J)
+  // and the energies in J (a plain number is read in that unit, as a
   // parameter default is in the parameter's).
   void declare_guard(Scope& scope, const ast::Guard& g) {
-    if (g.kind.text != "tank") {
+    const bool tank = g.kind.text == "tank";
+    if (!tank && g.kind.text != "passivity_check") {
       diags_.error("unknown-kind", g.kind.range, "unknown guard kind '" + g.kind.text + "'")
-          .note("the one guard kind is 'tank', an energy tank");
+          .note("the guard kinds are 'tank', an energy tank, and 'passivity_check', the hierarchical passivity "
+                "check of shaped impedances (sec. 3.4.6)");
       declare(scope, g.name, {Symbol::Kind::kGuard, -1, g.name.range});
       return;
     }
     ir::Guard guard;
     guard.name = scope.prefix + g.name.text;
+    guard.kind = tank ? ir::GuardKind::kTank : ir::GuardKind::kPassivityCheck;
     guard.instance = scope.instance;
     guard.range = g.range;
     guard.name_range = g.name.range;
@@ -488,19 +495,27 @@ class Elaborator {
       const char* name;
       ScaledUnit unit;
       double* value;
-      const ast::Field* field;
+      bool required;
+      const ast::Field* field = nullptr;
     };
-    Slot slots[] = {{"x0", {1.0, Unit::joule().pow({1, 2})}, &guard.x0, nullptr},
-                    {"T_min", {1.0, Unit::joule()}, &guard.T_min, nullptr},
-                    {"T_max", {1.0, Unit::joule()}, &guard.T_max, nullptr}};
+    std::vector<Slot> slots;
+    if (tank)
+      slots = {{"x0", {1.0, Unit::joule().pow({1, 2})}, &guard.x0, true},
+               {"T_min", {1.0, Unit::joule()}, &guard.T_min, true},
+               {"T_max", {1.0, Unit::joule()}, &guard.T_max, true}};
+    else
+      slots = {{"budget_max", {1.0, Unit::joule()}, &guard.budget_max, false}};
+    const std::string what = (tank ? "energy tank '" : "passivity check '") + g.name.text + "'";
+    std::vector<std::string> names;
+    for (const Slot& s : slots) names.push_back(s.name);
     for (const ast::Field& f : g.fields) {
       Slot* slot = nullptr;
       for (Slot& s : slots)
         if (!f.is_state && f.name.text == s.name) slot = &s;
       if (!slot) {
         diags_.error("unknown-field", f.is_state ? f.range : f.name.range,
-                     "energy tank '" + g.name.text + "' has no field '" + (f.is_state ? "state" : f.name.text) + "'")
-            .note("its fields are 'x0', 'T_min', 'T_max'");
+                     what + " has no field '" + (f.is_state ? "state" : f.name.text) + "'")
+            .note("its fields are " + join(names));
       } else if (slot->field) {
         diags_.error("duplicate-field", f.range, "'" + g.name.text + "' already has '" + slot->name + "'")
             .note(slot->field->range, "previous one is here");
@@ -511,8 +526,8 @@ class Elaborator {
     bool ok = true;
     for (Slot& s : slots) {
       if (!s.field) {
-        diags_.error("missing-field", g.name.range,
-                     "energy tank '" + g.name.text + "' needs a field '" + s.name + " = ...'")
+        if (!s.required) continue;
+        diags_.error("missing-field", g.name.range, what + " needs a field '" + s.name + " = ...'")
             .note("x0 (in sqrt(J)) is the initial tank state, T_min and T_max (in J) its limits");
         ok = false;
         continue;
@@ -521,8 +536,16 @@ class Elaborator {
       if (v) *s.value = *v;
       ok = ok && v;
     }
-    ok = ok && tank_limits_valid(guard, slots[0].field->value->range, slots[1].field->value->range,
-                                 slots[2].field->value->range);
+    if (ok && tank)
+      ok = tank_limits_valid(guard, slots[0].field->value->range, slots[1].field->value->range,
+                             slots[2].field->value->range);
+    if (ok && !tank && !(guard.budget_max >= 0 && std::isfinite(guard.budget_max))) {
+      diags_.error("bad-guard", slots[0].field->value->range,
+                   "budget_max of " + what + " must be non-negative and finite")
+          .note("it is the dissipated energy (J) the check keeps for later stiffness increases; 0 pays each "
+                "period's increases from that period's dissipation only (eq. 3.52)");
+      ok = false;
+    }
     int index = ok ? static_cast<int>(graph_.guards.size()) : -1;
     if (declare(scope, g.name, {Symbol::Kind::kGuard, index, g.name.range}) && ok) graph_.guards.push_back(guard);
   }
@@ -561,11 +584,16 @@ class Elaborator {
     for (std::size_t k = first; k < graph_.guards.size(); ++k) {
       bool used = std::any_of(graph_.elements.begin(), graph_.elements.end(),
                               [&](const ir::Element& e) { return e.guard == int(k); });
-      if (!used)
-        diags_.warning("unused-guard", graph_.guards[k].name_range,
-                       "energy tank '" + graph_.guards[k].name + "' guards no storage element")
-            .note("name it in the storage it pays for: 'C spring { ...; guard = " +
-                  graph_.guards[k].name.substr(graph_.guards[k].name.rfind('.') + 1) + "; }'");
+      if (used) continue;
+      const ir::Guard& g = graph_.guards[k];
+      const std::string local = g.name.substr(g.name.rfind('.') + 1);
+      if (g.kind == ir::GuardKind::kTank)
+        diags_.warning("unused-guard", g.name_range, "energy tank '" + g.name + "' guards no storage element")
+            .note("name it in the storage it pays for: 'C spring { ...; guard = " + local + "; }'");
+      else
+        diags_.warning("unused-guard", g.name_range, "passivity check '" + g.name + "' guards no shaped spring")
+            .note("name it in the shaped springs it checks: 'CartesianSpring elbow { ...; shaped_under = "
+                  "MAIN; guard = " + local + "; }'");
     }
   }
 
@@ -614,7 +642,7 @@ class Elaborator {
       // A Cartesian element carries a twist and a wrench; joint-space ones
       // take the dimension of the joint port they are bonded to.
       if (e.controller == ir::ControllerKind::kGravityCompensation || e.controller == ir::ControllerKind::kJointSpring ||
-          e.controller == ir::ControllerKind::kNullspaceProjection)
+          e.controller == ir::ControllerKind::kNullspaceProjection || e.controller == ir::ControllerKind::kNullspaceDamper)
         e.dim = 0;
       else if (e.controller != ir::ControllerKind::kNone) e.dim = 6;
       if (d.dim && e.controller != ir::ControllerKind::kNone)
@@ -632,7 +660,7 @@ class Elaborator {
     if (it == models_.end()) {
       std::vector<std::string> names = {"Se", "Sf", "C", "I", "R", "TF", "GY", "MTF", "MGY",
                                         "CartesianSpring", "CartesianDamper", "GravityCompensation",
-                                        "JointSpring"};
+                                        "JointSpring", "NullspaceProjection", "NullspaceDamper"};
       for (auto& [n, _] : models_) names.push_back(n);
       auto diag = diags_.error("unknown-kind", d.type.range,
                                "unknown element kind or model '" + d.type.text + "'");
@@ -969,7 +997,22 @@ class Elaborator {
         continue;
       }
       if (key == "spring" || key == "task") {
-        resolve_named_spring(scope, index, f);
+        graph_.elements[std::size_t(index)].damped_spring = resolve_named_spring(scope, f);
+        continue;
+      }
+      if (key == "shaped_under") {
+        ir::Element& el = graph_.elements[std::size_t(index)];
+        el.shaped_under = resolve_named_spring(scope, f);
+        el.shaped_under_range = f.range;
+        if (el.shaped_under == index) {
+          diags_.error("controller-binding", f.value->range, what + " cannot be shaped under itself")
+              .note("name the CartesianSpring of the next higher-priority task");
+          el.shaped_under = -1;
+        }
+        continue;
+      }
+      if (key == "guard") {
+        resolve_guard_field(scope, index, f);
         continue;
       }
       const ast::Expr& value = *f.value;
@@ -1003,6 +1046,17 @@ class Elaborator {
                 "its stiffness acts on");
     if (kind == ir::ControllerKind::kJointSpring && !seen.count("K"))
       diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K = [...]' (one per joint, or one for all)");
+    if (kind == ir::ControllerKind::kNullspaceDamper && !seen.count("beta_ns"))
+      diags_.error("missing-field", d.name.range, what + " needs a damping 'beta_ns = ...;' (N*m*s)")
+          .note("it damps the joint velocities that move no task, eqs. (3.39)-(3.40)");
+    if (kind == ir::ControllerKind::kCartesianSpring && !seen.count("shaped_under"))
+      for (const char* shaping : {"mass_ratio", "robot_mass", "eccentricity"})
+        if (seen.count(shaping))
+          for (const ast::Field& f : d.fields)
+            if (f.name.text == shaping)
+              diags_.error("bad-controller-field", f.range,
+                           "'" + std::string(shaping) + "' of " + what + " applies only to a shaped spring")
+                  .note("shape its stiffness under a higher-priority task with 'shaped_under = SPRING;' (sec. 3.4)");
   }
 
   static bool reads_time(const ir::Expr& e) {
@@ -1010,9 +1064,10 @@ class Elaborator {
     return std::any_of(e.args.begin(), e.args.end(), [](const ir::Expr& a) { return reads_time(a); });
   }
 
-  // `spring = NAME` of a damper, `task = NAME` of a projection: a
-  // CartesianSpring of the same model.
-  void resolve_named_spring(const Scope& scope, int element, const ast::Field& f) {
+  // `spring = NAME` of a damper, `task = NAME` of a projection,
+  // `shaped_under = NAME` of a spring: a CartesianSpring of the same model
+  // (its element index; -1 after an error).
+  int resolve_named_spring(const Scope& scope, const ast::Field& f) {
     const ast::Expr& value = *f.value;
     auto it = value.kind == ast::Expr::Kind::kName ? scope.names.find(value.name) : scope.names.end();
     const ir::Element* spring = it != scope.names.end() && it->second.kind == Symbol::Kind::kElement
@@ -1022,9 +1077,9 @@ class Elaborator {
       auto d = diags_.error("bad-controller-field", value.range,
                             "'" + f.name.text + " = ...' takes the name of a CartesianSpring");
       if (spring) d.note(spring->name_range, "'" + spring->name + "' is " + ir::display_kind(*spring) + " element");
-      return;
+      return -1;
     }
-    graph_.elements[std::size_t(element)].damped_spring = it->second.index;
+    return it->second.index;
   }
 
   // `guard = NAME;` in a storage element: NAME is a guard of the same model.
@@ -1047,7 +1102,17 @@ class Elaborator {
       return;
     }
     ir::Element& el = graph_.elements[static_cast<std::size_t>(element)];
-    el.guard = it->second.index;
+    const int index = it->second.index;
+    if (index >= 0 && graph_.guards[std::size_t(index)].kind == ir::GuardKind::kPassivityCheck &&
+        el.controller != ir::ControllerKind::kCartesianSpring) {
+      diags_.error("bad-guard", value.range,
+                   "passivity check '" + std::string(value.name) + "' can guard only shaped CartesianSprings")
+          .note(it->second.range, "'" + std::string(value.name) + "' declared here")
+          .note("it admits stiffness increases of impedance shaping (sec. 3.4.6); other modulated storage needs "
+                "an energy tank: 'guard tank T { x0 = ...; T_min = ...; T_max = ...; }'");
+      return;
+    }
+    el.guard = index;
     el.guard_range = field.range;
   }
 
@@ -1649,7 +1714,8 @@ class Elaborator {
         bind_projection(el, what);
         continue;
       }
-      if (el.controller == ir::ControllerKind::kGravityCompensation || el.controller == ir::ControllerKind::kJointSpring) {
+      if (el.controller == ir::ControllerKind::kGravityCompensation || el.controller == ir::ControllerKind::kJointSpring ||
+          el.controller == ir::ControllerKind::kNullspaceDamper) {
         const int robot = joint_robot(graph_.other_end(el.bonds[0], int(i)));
         if (robot < 0) {
           diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
@@ -1681,6 +1747,48 @@ class Elaborator {
               .note(spring.name_range, "'" + spring.name + "' declared here");
       }
       if (el.controller == ir::ControllerKind::kCartesianSpring) hold_initial_pose(el);
+    }
+    bind_shaping();
+  }
+
+  // Impedance shaping orders a robot's tasks in one chain of `shaped_under`
+  // links (sec. 3.4.4, fig. 3.7): the main task is the spring nothing is
+  // shaped under, and each shaped spring names the next higher priority.
+  void bind_shaping() {
+    std::map<int, int> below;  // spring -> the spring shaped under it
+    for (std::size_t i = 0; i < graph_.elements.size(); ++i) {
+      ir::Element& el = graph_.elements[i];
+      if (el.shaped_under < 0 || el.robot < 0) continue;
+      const ir::Element& above = graph_.elements[std::size_t(el.shaped_under)];
+      const std::string what = "CartesianSpring '" + el.name + "'";
+      if (above.robot != el.robot) {
+        diags_.error("controller-binding", el.shaped_under_range,
+                     what + " is shaped under '" + above.name + "', which acts on another robot")
+            .note(above.name_range, "'" + above.name + "' declared here");
+        el.shaped_under = -1;
+        continue;
+      }
+      auto [it, fresh] = below.emplace(el.shaped_under, int(i));
+      if (!fresh) {
+        const ir::Element& other = graph_.elements[std::size_t(it->second)];
+        diags_.error("controller-binding", el.shaped_under_range,
+                     what + " and '" + other.name + "' are both shaped under '" + above.name + "'")
+            .note(other.shaped_under_range, "'" + other.name + "' is shaped under it here")
+            .note("the tasks form one priority chain (eq. 3.44): shape one of them under the other");
+        el.shaped_under = -1;
+      }
+    }
+    // A cycle has no main task.
+    for (std::size_t i = 0; i < graph_.elements.size(); ++i) {
+      std::set<int> seen;
+      int j = int(i);
+      while (j >= 0 && seen.insert(j).second) j = graph_.elements[std::size_t(j)].shaped_under;
+      if (j != int(i)) continue;
+      ir::Element& el = graph_.elements[i];
+      diags_.error("controller-binding", el.shaped_under_range,
+                   "the shaping of CartesianSpring '" + el.name + "' is a cycle: no task is the main task")
+          .note("the main task is the spring that names no 'shaped_under'");
+      for (int k : seen) graph_.elements[std::size_t(k)].shaped_under = -1;
     }
   }
 

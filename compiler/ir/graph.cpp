@@ -26,12 +26,13 @@ std::optional<ElementKind> parse_kind(const std::string& text) {
 }
 
 namespace {
-constexpr std::array<std::pair<ControllerKind, const char*>, 5> kControllerKinds = {{
+constexpr std::array<std::pair<ControllerKind, const char*>, 6> kControllerKinds = {{
     {ControllerKind::kCartesianSpring, "CartesianSpring"},
     {ControllerKind::kCartesianDamper, "CartesianDamper"},
     {ControllerKind::kGravityCompensation, "GravityCompensation"},
     {ControllerKind::kJointSpring, "JointSpring"},
     {ControllerKind::kNullspaceProjection, "NullspaceProjection"},
+    {ControllerKind::kNullspaceDamper, "NullspaceDamper"},
 }};
 }  // namespace
 

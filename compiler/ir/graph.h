@@ -63,6 +63,11 @@ enum class ControllerKind {
   /// (eq. 3.13, 3.15). Not power continuous (sec. 3.2.2): e1^T f1 = e2^T N^T f1
   /// differs from e2^T f2.
   kNullspaceProjection,
+  /// R[n] on a robot's joint port: e = beta_ns U_0 U_0^T f, the damping of
+  /// the joint velocities that move no task, where U_0 spans the nullspace
+  /// of B_q^su = sum of J^T B J over the robot's CartesianDampers (sec.
+  /// 3.4.3, eqs. 3.36-3.40). With those dampers it makes B_q' of eq. (3.40).
+  kNullspaceDamper,
 };
 /// The spelling in the language ("CartesianSpring"); nullptr for kNone.
 const char* controller_kind_name(ControllerKind kind);
@@ -123,8 +128,9 @@ struct Element {
   std::optional<Expr> law;
   SourceRange law_range;
   PortCausality port_causality = PortCausality::kFree;  ///< kPort only
-  /// C and I: the runtime guard (index into Graph::guards) named by the
-  /// field `guard = NAME;`, -1 for none; `guard_range` is that field.
+  /// C, I and a shaped CartesianSpring: the runtime guard (index into
+  /// Graph::guards) named by the field `guard = NAME;`, -1 for none;
+  /// `guard_range` is that field.
   int guard = -1;
   SourceRange guard_range;
   /// Effort units the element fixes itself, per port and per component
@@ -149,6 +155,11 @@ struct Element {
   /// designed for; for a NullspaceProjection: the CartesianSpring whose
   /// task it projects out.
   int damped_spring = -1;
+  /// For a CartesianSpring with `shaped_under = NAME;`: the CartesianSpring
+  /// of the next higher-priority task, under whose tasks this one's
+  /// stiffness is scaled by impedance shaping (sec. 3.4); -1 when unshaped.
+  int shaped_under = -1;
+  SourceRange shaped_under_range;
 
   /// The field `name` of a controller element, nullptr when absent.
   const Expr* controller_field(const std::string& field) const {
@@ -186,13 +197,30 @@ struct Robot {
   SourceRange range;
 };
 
-/// A runtime guard `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`:
-/// an energy tank (Duindam and Stramigioli 2004) with state x_t and energy
-/// T = x_t^2/2 that pays for the modulation of the storage elements naming
-/// it (docs/design.md, "Energy tanks", gives the semantics code generation
-/// implements).
+/// What a guard does with the energy a modulation requests.
+enum class GuardKind {
+  /// An energy tank (Duindam and Stramigioli 2004): pays from its level,
+  /// refills from dissipation.
+  kTank,
+  /// The hierarchical passivity check of sec. 3.4.6 (fig. 3.8): admits the
+  /// stiffness increases of shaped springs only while the dampers'
+  /// dissipation covers them, the lowest priority held back first.
+  kPassivityCheck,
+};
+
+/// A runtime guard that pays for the modulation of the elements naming it
+/// (`guard = NAME;`):
+///  - `guard tank NAME { x0 = ...; T_min = ...; T_max = ...; }`: an energy
+///    tank with state x_t and energy T = x_t^2/2 (docs/design.md, "Energy
+///    tanks", gives the semantics code generation implements);
+///  - `guard passivity_check NAME { budget_max = ...; }`: the hierarchical
+///    passivity check, for shaped CartesianSprings only.
 struct Guard {
   std::string name;  ///< qualified
+  GuardKind kind = GuardKind::kTank;
+  /// kPassivityCheck: dissipated energy kept for later increases, J (0: each
+  /// period's dissipation pays only that period's increases, eq. 3.52).
+  double budget_max = 0.0;
   double x0 = 0.0;     ///< initial tank state, sqrt(J)
   double T_min = 0.0;  ///< lower tank limit, J: below it modulation is suspended
   double T_max = 0.0;  ///< upper tank limit, J (may be inf): above it the tank stops absorbing

@@ -13,6 +13,13 @@
 //    its torque the law -K (q - q_rest) itself; U >= 0 when K >= 0.
 //  - CartesianDamper: e = B f with B = B^T >= 0 by construction (eq. 3.34's
 //    negative eigenvalues clamped, kernel flag kIndefinite).
+//  - A shaped CartesianSpring (sec. 3.4): its stiffness K'(q) is scaled
+//    along the principal directions of Lambda^{ic}(q)^-1, so its energy is
+//    modulated; a guard (the hierarchical passivity check of sec. 3.4.6, or
+//    an energy tank) pays for every increase from dissipated energy, else
+//    nothing bounds the energy the modulation injects (eq. 3.50).
+//  - NullspaceDamper: e = beta_ns U_0 U_0^T f, positive semi-definite for
+//    beta_ns >= 0 (eqs. 3.38-3.40).
 //  - NullspaceProjection: f2 = f1, e1 = N(q) e2 is not power continuous
 //    (e1^T f1 = e2^T N^T f1, not e2^T f2; sec. 3.2.2, fig. 3.3), so no
 //    passivity argument goes through it: an obstacle.
@@ -48,6 +55,58 @@ bool stiffness_nonnegative(const Context& cx, const equations::ControllerTerms& 
   return false;
 }
 
+// The modulation of a shaped spring: paid by its guard (a remark, the
+// verdict passive-with-guard) or an obstacle naming the modulated stiffness.
+void check_shaping(const Context& cx, const equations::ControllerTerms& c, Report& out) {
+  const ir::Element& el = cx.graph.elements[std::size_t(c.element)];
+  const ir::Element& above =
+      cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.shaped_under)].element)];
+  const std::string stiffness = "the stiffness of CartesianSpring '" + el.name + "'";
+  auto acts = [&](const char* field) {
+    const std::vector<GiNaC::ex>* K = c.field(field);
+    return K && std::any_of(K->begin(), K->end(), [](const GiNaC::ex& k) { return !k.is_zero(); });
+  };
+  const std::string scalings =
+      acts("K_p") && acts("K_eps") ? "constrained task masses, eqs. 3.21-3.25, and inertias, eqs. 3.28-3.32"
+      : acts("K_eps")              ? "constrained task inertias, eqs. 3.28-3.32"
+                                   : "constrained task masses, eqs. 3.21-3.25";
+  const std::string how = "it is scaled along the principal directions of its consistent mobility "
+                          "Lambda^{ic}(q)^-1 under the tasks above it (" + scalings + ")";
+  if (c.guard < 0) {
+    out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved,
+                          "stiffness modulated by impedance shaping, no guard"});
+    Diagnostic& d = out.obstacle("passivity-modulated-storage", el.shaped_under_range,
+                                 stiffness + " is modulated by impedance shaping under '" + above.name + "'");
+    add_note(d, how);
+    add_note(d, "raising it injects the energy c x^T (K' - K^pre') x at the current displacement, which no port "
+                "supplies (eq. 3.50): the controller can be active");
+    add_note(d, "guard it: 'guard passivity_check check {}' and 'guard = check;' in '" + el.name +
+                    "' (sec. 3.4.6), or an energy tank");
+    return;
+  }
+  const ir::Guard& guard = cx.graph.guards[std::size_t(c.guard)];
+  const bool tank = guard.kind == ir::GuardKind::kTank;
+  const std::string by = tank ? "energy tank '" + guard.name + "'" : "passivity check '" + guard.name + "'";
+  out.checks.push_back({Check::Subject::kStorage, c.element, Status::kGuarded,
+                        "stiffness modulated by impedance shaping, increases paid by " + by});
+  Diagnostic& d = out.remark("passivity-guarded-storage", el.guard_range,
+                             stiffness + " is modulated by impedance shaping and guarded by " + by);
+  add_note(d, how);
+  if (tank)
+    add_note(d, guard.name_range,
+             "tank '" + guard.name + "' starts at " + text(guard.x0 * guard.x0 / 2) +
+                 " J and pays an increase only while it stays above T_min = " + text(guard.T_min) +
+                 " J; the dampers' dissipation refills it up to T_max = " + text(guard.T_max) + " J");
+  else
+    add_note(d, guard.name_range,
+             "check '" + guard.name + "' admits an increase only while the energy the dampers dissipated covers "
+             "it, holding the lowest-priority spring at its previous stiffness first (fig. 3.8); " +
+                 (guard.budget_max > 0 ? "it keeps up to " + text(guard.budget_max) + " J of dissipation for later"
+                                       : std::string("each period's dissipation pays that period's increases "
+                                                     "(eq. 3.52)")));
+  out.guarded.push_back({c.element, c.guard, {}});
+}
+
 }  // namespace
 
 void check_controller_element(const Context& cx, const equations::ControllerTerms& c, Report& out) {
@@ -60,7 +119,13 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
           "frame energy U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps >= 0 (K_p, K_eps diagonal >= 0); its wrench is "
           "-dU along the body twist (eqs. D.7, D.14)";
       if (c.moving) detail += "; the equilibrium moves with t: the trajectory supplies dU/dt at fixed q (a port)";
+      if (c.shaped_under >= 0) return check_shaping(cx, c, out);
       out.checks.push_back({Check::Subject::kStorage, c.element, Status::kProved, detail});
+      if (c.guard >= 0) {
+        const ir::Guard& guard = cx.graph.guards[std::size_t(c.guard)];
+        out.remark("passivity-unneeded-guard", el.guard_range,
+                   "'" + guard.name + "' guards CartesianSpring '" + el.name + "', whose stiffness nothing modulates");
+      }
       return;
     }
     case ir::ControllerKind::kGravityCompensation: {
@@ -89,6 +154,19 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
                             "e = B(q) f, B symmetric positive semi-definite by construction (eq. 3.34, negative "
                             "eigenvalues clamped to zero)"});
       return;
+    case ir::ControllerKind::kNullspaceDamper: {
+      const std::vector<GiNaC::ex>* beta = c.field("beta_ns");
+      if (beta && proves_nonnegative(beta->front(), cx.domain)) {
+        out.checks.push_back({Check::Subject::kResistor, c.element, Status::kProved,
+                              "e = beta_ns U_0 U_0^T f, positive semi-definite (beta_ns >= 0; eqs. 3.38-3.40)"});
+        return;
+      }
+      out.checks.push_back({Check::Subject::kResistor, c.element, Status::kNotProved, "beta_ns not shown >= 0"});
+      Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.range,
+                                   "the damping beta_ns of NullspaceDamper '" + el.name + "' is not shown non-negative");
+      add_note(d, "declare it with a range, e.g. 'param beta_ns: N*m*s = 1.2 in [0, inf];'");
+      return;
+    }
     case ir::ControllerKind::kNullspaceProjection: {
       const ir::Element& task = cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.spring)].element)];
       out.checks.push_back({Check::Subject::kPowerContinuity, c.element, Status::kNotProved,
