@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "bondc/robot/robot_model.h"
 #include "codegen/cpp_expr_writer.h"
 #include "codegen/params_struct.h"
 #include "codegen/robot_embedding.h"
@@ -97,10 +98,11 @@ class Generator {
           for (unsigned col = 0; col < c.N.cols(); ++col)
             symbol_[sym_name(c.N(row, col))] =
                 id(c.element) + ".N_tau(" + std::to_string(row) + ", " + std::to_string(col) + ")";
-      if (c.kind != ir::ControllerKind::kCartesianDamper) continue;
+      if (c.kind != ir::ControllerKind::kCartesianDamper && c.kind != ir::ControllerKind::kNullspaceDamper) continue;
+      const std::string B = c.kind == ir::ControllerKind::kCartesianDamper ? ".B(" : ".B_ns(";
       for (unsigned row = 0; row < c.B.rows(); ++row)
         for (unsigned col = 0; col < c.B.cols(); ++col)
-          symbol_[sym_name(c.B(row, col))] = id(c.element) + ".B(" + std::to_string(row) + ", " + std::to_string(col) + ")";
+          symbol_[sym_name(c.B(row, col))] = id(c.element) + B + std::to_string(row) + ", " + std::to_string(col) + ")";
     }
     for (const equations::Assignment& a : eq_.program) symbol_[sym_name(a.target)] = sym_name(a.target);
   }
@@ -164,52 +166,238 @@ class Generator {
     return p && r ? "kBoth" : r ? "kRotation" : "kTranslation";
   }
 
-  // The controller elements' kernels, in model order (dampers and
-  // projections after the springs they name).
+  const std::vector<ex>& field_or_zeros(const ControllerTerms& t, const char* name) const {
+    static const std::vector<ex> zeros(3, ex(0));
+    const std::vector<ex>* v = t.field(name);
+    return v ? *v : zeros;
+  }
+
+  // A spring's equilibrium and nominal stiffness; an unshaped spring
+  // applies it as it is (<e>_Kp, <e>_Keps).
+  std::string spring_setup(const ControllerTerms& t) {
+    std::ostringstream c;
+    const std::string e = id(t.element);
+    const ir::Element& el = g_.elements[std::size_t(t.element)];
+    c << "  // CartesianSpring " << el.name << " on " << g_.elements[std::size_t(t.frame)].robot_frame
+      << ": U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).\n";
+    c << vector3(field_or_zeros(t, "position"), e + "_position", "  ");
+    c << vector3(field_or_zeros(t, "orientation"), e + "_orientation", "  ");
+    c << vector3(field_or_zeros(t, "K_p"), e + "_K_p", "  ");
+    c << vector3(field_or_zeros(t, "K_eps"), e + "_K_eps", "  ");
+    c << "  const spatial::SE3 " << e << "_equilibrium = spatial::SE3::from_xyz_rpy(" << e << "_position, " << e
+      << "_orientation);\n";
+    if (t.shaped_under < 0)
+      c << "  const Eigen::Matrix3d " << e << "_Kp(" << e << "_K_p.asDiagonal());\n"
+        << "  const Eigen::Matrix3d " << e << "_Keps(" << e << "_K_eps.asDiagonal());\n";
+    return c.str();
+  }
+
+  // A spring's wrench with the stiffness it applies.
+  std::string spring_wrench(const ControllerTerms& t) {
+    std::ostringstream c;
+    const std::string e = id(t.element), f = frame_id(t.frame);
+    c << "  const control::CartesianImpedance " << e << " = control::cartesian_impedance(X_" << f << ", " << e
+      << "_equilibrium, " << e << "_Kp, " << e << "_Keps);\n";
+    c << "  // Its effort: the wrench the robot exerts on it, -F^imp.\n";
+    c << "  const Eigen::Matrix<double, 6, 1> " << e << "_e = " << (t.sign > 0 ? "-" : "") << e
+      << ".wrench.vector();\n";
+    c << "  flags |= " << e << ".flags;\n";
+    if (t.moving) {
+      // dU/dt at fixed q: F^imp.f . (b_R_0 p_e'), the reference's supply.
+      std::vector<ex> rate;
+      for (const ex& x : field_or_zeros(t, "position")) rate.push_back(x.diff(GiNaC::ex_to<GiNaC::symbol>(time())));
+      c << vector3(rate, e + "_velocity", "  ");
+      c << "  const double " << e << "_reference_power = " << e << ".wrench.f.dot(X_" << f << ".R.transpose() * "
+        << e << "_velocity);\n";
+    }
+    springs_.push_back(&t);
+    return c.str();
+  }
+
+  // One subsystem of impedance shaping: a shaped spring's translational or
+  // rotational stiffness.
+  struct Subsystem {
+    const ControllerTerms* spring;
+    bool rotational;
+  };
+
+  // Impedance shaping (sec. 3.4): per priority chain the consistent task
+  // hierarchy (eqs. 3.43-3.45), per shaped spring its candidate stiffness
+  // (CTM, eqs. 3.21-3.25; CTI, eqs. 3.28-3.32), then each guard's cycle
+  // (sec. 3.4.6), which defines the stiffness the spring applies.
+  std::string shaping() {
+    std::ostringstream c;
+    std::vector<const ControllerTerms*> heads;
+    for (const ControllerTerms& t : eq_.controllers)
+      if (t.shaped_under >= 0 && eq_.controllers[std::size_t(t.shaped_under)].shaped_under < 0 &&
+          std::find(heads.begin(), heads.end(), &eq_.controllers[std::size_t(t.shaped_under)]) == heads.end())
+        heads.push_back(&eq_.controllers[std::size_t(t.shaped_under)]);
+    if (heads.empty()) return {};
+    needs_mass_ = needs_shaping_ = true;
+    const std::string n = std::to_string(n_);
+    std::vector<Subsystem> unguarded;
+    for (const ControllerTerms* head : heads) {
+      // The chain below `head`, in priority order.
+      std::vector<const ControllerTerms*> chain = {head};
+      for (bool more = true; more;) {
+        more = false;
+        for (const ControllerTerms& t : eq_.controllers)
+          if (t.shaped_under == int(chain.back() - eq_.controllers.data())) {
+            chain.push_back(&t);
+            more = true;
+            break;
+          }
+      }
+      const std::string h = id(head->element) + "_hierarchy";
+      c << "  // Impedance shaping, tasks in priority order:";
+      for (const ControllerTerms* t : chain) c << " " << g_.elements[std::size_t(t->element)].name;
+      c << ". Consistent Jacobians and mobilities, eqs. (3.43)-(3.45).\n";
+      c << "  control::ConsistentTaskHierarchy<" << n << "> " << h << "(M_inv);\n";
+      for (const ControllerTerms* t : chain) {
+        const std::string e = id(t->element);
+        c << "  const control::ConsistentTask<" << n << "> " << e << "_task = " << h << ".add(J_" << frame_id(t->frame)
+          << ", control::TaskRows::" << task_rows(*t) << ");\n";
+        c << "  flags |= " << e << "_task.flags;\n";
+        if (t == head) continue;
+        c << candidate_stiffness(*t);
+        if (t->guard >= 0)
+          c << "  const control::SpringDisplacement " << e << "_displacement = control::spring_displacement(X_"
+            << frame_id(t->frame) << ", " << e << "_equilibrium);\n";
+        for (bool rotational : {false, true}) {
+          if (!acts(*t, rotational ? "K_eps" : "K_p")) continue;
+          if (t->guard < 0) unguarded.push_back({t, rotational});
+          else guarded_[t->guard].push_back({t, rotational});
+        }
+        shaped_.push_back(t);
+      }
+    }
+    for (const Subsystem& s : unguarded) {
+      const std::string e = id(s.spring->element);
+      c << "  // " << g_.elements[std::size_t(s.spring->element)].name << " applies its candidate: no guard (bondc passivity: not-proved).\n";
+      c << "  const Eigen::Matrix3d " << e << (s.rotational ? "_Keps = " : "_Kp = ") << e
+        << (s.rotational ? "_cti" : "_ctm") << ".K_scaled;\n";
+    }
+    for (const ControllerTerms* t : shaped_)
+      for (bool rotational : {false, true})
+        if (!acts(*t, rotational ? "K_eps" : "K_p"))
+          c << "  const Eigen::Matrix3d " << id(t->element) << (rotational ? "_Keps" : "_Kp") << " = Eigen::Matrix3d::Zero();\n";
+    for (const auto& [guard, subsystems] : guarded_) c << guard_cycle(guard, subsystems);
+    return c.str();
+  }
+
+  // Whether a spring's stiffness field is not literally zero.
+  static bool acts(const ControllerTerms& spring, const char* name) {
+    const std::vector<ex>* K = spring.field(name);
+    return K && std::any_of(K->begin(), K->end(), [](const ex& k) { return !k.is_zero(); });
+  }
+
+  // The scaled stiffness a shaped spring asks for this cycle.
+  std::string candidate_stiffness(const ControllerTerms& t) {
+    std::ostringstream c;
+    const std::string e = id(t.element);
+    auto scalar = [&](const char* name, const std::string& fallback) {
+      if (const std::vector<ex>* v = t.field(name)) {
+        c << scalars({{e + "_" + name, v->front()}}, "  ");
+        return e + "_" + name;
+      }
+      return fallback;
+    };
+    if (acts(t, "K_p")) {
+      double robot_mass = 0.0;  // the moving bodies of the URDF
+      for (const robot::Joint& j : robot_->model->joints()) robot_mass += j.inertia.mass;
+      const std::string mass = scalar("robot_mass", double_literal(robot_mass));
+      const std::string a = scalar("mass_ratio", "control::kDefaultMassRatio");
+      c << "  // Constrained task masses along the principal directions of Lambda_p^{ic}(q)^-1 and the scaling\n"
+           "  // gamma_j = min(1, a m_rob / m_j) of the translational stiffness, eqs. (3.21)-(3.25).\n";
+      c << "  const control::PrincipalStiffnessScaling " << e << "_ctm = control::constrained_task_mass(" << e
+        << "_task.lambda_c_inv.topLeftCorner<3, 3>(), " << e << "_task.lambda_inv.topLeftCorner<3, 3>(), Eigen::Matrix3d("
+        << e << "_K_p.asDiagonal()), " << mass << ", " << a << ");\n";
+      c << "  flags |= " << e << "_ctm.flags;\n";
+    }
+    if (acts(t, "K_eps")) {
+      const std::string b = scalar("eccentricity", "control::kDefaultEccentricity");
+      c << "  // Constrained task inertias about the principal directions of Lambda_eps^{ic}(q)^-1 and the scaling\n"
+           "  // mu_r = min(1, b I_min / I_r) of the rotational stiffness, eqs. (3.28)-(3.32).\n";
+      c << "  const control::PrincipalStiffnessScaling " << e << "_cti = control::constrained_task_inertia(" << e
+        << "_task.lambda_c_inv.bottomRightCorner<3, 3>(), " << e
+        << "_task.lambda_inv.bottomRightCorner<3, 3>(), Eigen::Matrix3d(" << e << "_K_eps.asDiagonal()), " << b
+        << ");\n";
+      c << "  flags |= " << e << "_cti.flags;\n";
+    }
+    return c.str();
+  }
+
+  // One cycle of a guard over its subsystems (priority order): the check of
+  // fig. 3.8, or the same admission paid from an energy tank.
+  std::string guard_cycle(int guard, const std::vector<Subsystem>& subsystems) {
+    std::ostringstream c;
+    const ir::Guard& g = g_.guards[std::size_t(guard)];
+    const std::string gid = symbolic::identifier(g.name), S = std::to_string(subsystems.size());
+    const bool tank = g.kind == ir::GuardKind::kTank;
+    std::string kinds, candidates, displacements, zeros;
+    for (const Subsystem& s : subsystems) {
+      const std::string e = id(s.spring->element), sep = kinds.empty() ? "" : ", ";
+      kinds += sep + (s.rotational ? "control::SpringKind::kRotational" : "control::SpringKind::kTranslational");
+      candidates += sep + e + (s.rotational ? "_cti" : "_ctm") + ".K_scaled";
+      displacements += sep + e + (s.rotational ? "_displacement.b_Q_e.xyz" : "_displacement.dp");
+      zeros += sep + "Eigen::Matrix3d::Zero()";
+    }
+    std::ostringstream member;
+    const std::string type = std::string(tank ? "control::TankGuardedStiffness<" : "control::HierarchicalPassivityCheck<") + S + ">";
+    if (tank)
+      member << "  " << type << " " << gid << "_{{" << kinds << "}, {" << zeros << "}, control::EnergyTank("
+             << double_literal(g.x0 * g.x0 / 2) << ", {" << double_literal(g.T_min) << ", " << double_literal(g.T_max)
+             << "})};\n";
+    else
+      member << "  " << type << " " << gid << "_{{" << kinds << "}, {" << zeros << "}, " << double_literal(g.budget_max)
+             << "};\n";
+    members_ += member.str();
+    c << "  // " << (tank ? "Energy tank " : "Hierarchical passivity check ") << g.name
+      << (tank ? ": the shaping's stiffness increases paid from the tank, the lowest priority held back first.\n"
+               : ": stiffness increases admitted while the dampers' dissipation covers them, the lowest\n"
+                 "  // priority held back first (sec. 3.4.6, fig. 3.8).\n");
+    c << "  const std::array<Eigen::Matrix3d, " << S << "> " << gid << "_candidates = {" << candidates << "};\n";
+    c << "  if (!started_) {\n"
+         "    // The controller starts with the stiffness it first asks for: nothing to pay.\n";
+    if (tank)
+      c << "    " << gid << "_ = " << type << "({" << kinds << "}, " << gid << "_candidates, " << gid << "_.tank());\n";
+    else
+      c << "    " << gid << "_ = " << type << "({" << kinds << "}, " << gid << "_candidates, " << double_literal(g.budget_max)
+        << ");\n";
+    c << "  }\n";
+    c << "  const control::PassivityCheckStep<" << S << "> " << gid << " = " << gid << "_.step(" << gid
+      << "_candidates, {" << displacements << "}, dissipated);\n";
+    c << "  flags |= " << gid << ".flags;\n";
+    for (std::size_t k = 0; k < subsystems.size(); ++k)
+      c << "  const Eigen::Matrix3d& " << id(subsystems[k].spring->element) << (subsystems[k].rotational ? "_Keps" : "_Kp")
+        << " = " << gid << "_.stiffness(" << k << ");\n";
+    guards_.push_back({guard, tank});
+    return c.str();
+  }
+
+  // The controller elements' kernels, in model order: springs first (the
+  // shaped ones with their guards between their set-up and their wrench),
+  // then the rest, with dampers and projections after the springs they name
+  // and nullspace dampers after every Cartesian damper.
   std::string kernels() {
     std::ostringstream c;
     std::vector<const ControllerTerms*> order;
     for (const ControllerTerms& t : eq_.controllers) order.push_back(&t);
-    std::stable_sort(order.begin(), order.end(), [](const ControllerTerms* a, const ControllerTerms* b) {
-      return (a->spring >= 0) < (b->spring >= 0);
-    });
-    const std::vector<ex> zeros(3, ex(0));
-    auto field = [&](const ControllerTerms& t, const char* name) -> const std::vector<ex>& {
-      const std::vector<ex>* v = t.field(name);
-      return v ? *v : zeros;
+    auto rank = [](const ControllerTerms* t) {
+      return t->kind == ir::ControllerKind::kNullspaceDamper ? 2 : t->spring >= 0 ? 1 : 0;
     };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const ControllerTerms* a, const ControllerTerms* b) { return rank(a) < rank(b); });
+    for (const ControllerTerms* t : order)
+      if (t->kind == ir::ControllerKind::kCartesianSpring) c << spring_setup(*t);
+    c << shaping();
+    for (const ControllerTerms* t : order)
+      if (t->kind == ir::ControllerKind::kCartesianSpring) c << spring_wrench(*t);
     for (const ControllerTerms* t : order) {
       const std::string e = id(t->element), sign = t->sign > 0 ? "" : "-";
       const ir::Element& el = g_.elements[std::size_t(t->element)];
       switch (t->kind) {
-        case ir::ControllerKind::kCartesianSpring: {
-          const std::string f = frame_id(t->frame);
-          c << "  // CartesianSpring " << el.name << " on " << g_.elements[std::size_t(t->frame)].robot_frame
-            << ": U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).\n";
-          c << vector3(field(*t, "position"), e + "_position", "  ");
-          c << vector3(field(*t, "orientation"), e + "_orientation", "  ");
-          c << vector3(field(*t, "K_p"), e + "_K_p", "  ");
-          c << vector3(field(*t, "K_eps"), e + "_K_eps", "  ");
-          c << "  const spatial::SE3 " << e << "_equilibrium = spatial::SE3::from_xyz_rpy(" << e << "_position, " << e
-            << "_orientation);\n";
-          c << "  const control::CartesianImpedance " << e << " = control::cartesian_impedance(X_" << f << ", " << e
-            << "_equilibrium, Eigen::Matrix3d(" << e << "_K_p.asDiagonal()), Eigen::Matrix3d(" << e
-            << "_K_eps.asDiagonal()));\n";
-          c << "  // Its effort: the wrench the robot exerts on it, -F^imp.\n";
-          c << "  const Eigen::Matrix<double, 6, 1> " << e << "_e = " << (t->sign > 0 ? "-" : "") << e
-            << ".wrench.vector();\n";
-          c << "  flags |= " << e << ".flags;\n";
-          if (t->moving) {
-            // dU/dt at fixed q: F^imp.f . (b_R_0 p_e'), the reference's supply.
-            std::vector<ex> rate;
-            for (const ex& x : field(*t, "position")) rate.push_back(x.diff(GiNaC::ex_to<GiNaC::symbol>(time())));
-            c << vector3(rate, e + "_velocity", "  ");
-            c << "  const double " << e << "_reference_power = " << e << ".wrench.f.dot(X_" << f << ".R.transpose() * "
-              << e << "_velocity);\n";
-          }
-          springs_.push_back(t);
-          break;
-        }
+        case ir::ControllerKind::kCartesianSpring: break;
         case ir::ControllerKind::kCartesianDamper: {
           const ControllerTerms& s = spring_of(*t);
           const std::string f = frame_id(t->frame), se = id(s.element);
@@ -224,10 +412,24 @@ class Generator {
               c << "  " << e << "_design." << m << " = " << e << "_" << m << ";\n";
             }
           c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(J_" << f
-            << " * M_inv * J_" << f << ".transpose(), Eigen::Matrix3d(" << se << "_K_p.asDiagonal()), Eigen::Matrix3d("
-            << se << "_K_eps.asDiagonal()), " << e << "_design);\n";
+            << " * M_inv * J_" << f << ".transpose(), " << se << "_Kp, " << se << "_Keps, " << e << "_design);\n";
           c << "  flags |= " << e << ".flags;\n";
           needs_mass_ = true;
+          dampers_.push_back(t);
+          break;
+        }
+        case ir::ControllerKind::kNullspaceDamper: {
+          c << "  // NullspaceDamper " << el.name << ": beta_ns on the joint velocities that move no task damper, "
+               "eqs. (3.36)-(3.40).\n";
+          c << "  robot::Matrix " << e << "_B_q_su = robot::Matrix::Zero();\n";
+          for (const ControllerTerms* d : dampers_)
+            c << "  control::add_task_damping<" << n_ << ">(" << e << "_B_q_su, J_" << frame_id(d->frame) << ", "
+              << id(d->element) << ".B);\n";
+          c << scalars({{e + "_beta_ns", t->field("beta_ns")->front()}}, "  ");
+          c << "  const control::JointDamping<" << n_ << "> " << e << " = control::complete_nullspace_damping<" << n_
+            << ">(" << e << "_B_q_su, " << e << "_beta_ns);\n";
+          c << "  flags |= " << e << ".flags;\n";
+          nullspace_dampers_.push_back(t);
           break;
         }
         case ir::ControllerKind::kJointSpring: {
@@ -300,6 +502,35 @@ class Generator {
     return c.str();
   }
 
+  // `target = P;` with P the power into the controller's resistors:
+  // xi^T B xi per Cartesian damper, q'^T B_ns q' per nullspace damper, e^T f
+  // per plain resistor (the robot's own damper is the plant's).
+  std::string dissipated_power(const std::string& target) {
+    std::ostringstream c;
+    std::string sum;
+    for (const ControllerTerms* d : dampers_) {
+      const std::string e = id(d->element);
+      c << "  const Eigen::Matrix<double, 6, 1> " << e << "_twist = J_" << frame_id(d->frame) << " * qd;\n";
+      sum += (sum.empty() ? "" : " + ") + e + "_twist.dot(" + e + ".B * " + e + "_twist)";
+    }
+    for (const ControllerTerms* d : nullspace_dampers_)
+      sum += (sum.empty() ? "" : " + ") + std::string("qd.dot(") + id(d->element) + ".B_ns * qd)";
+    ex plain = 0;
+    for (const equations::ResistorPort& r : eq_.resistors) {
+      if (g_.elements[std::size_t(r.element)].controller != ir::ControllerKind::kNone || r.element == robot_->damper)
+        continue;
+      for (std::size_t k = 0; k < r.e.size(); ++k) plain += r.e[k] * r.f[k];
+    }
+    if (!plain.is_zero()) {
+      CppExprWriter w([this](const GiNaC::symbol& sy) { return spell(sy); }, "resistor_power_t");
+      w.assign("const double resistor_power", plain.expand());
+      c << w.body("  ");
+      sum += (sum.empty() ? "" : " + ") + std::string("resistor_power");
+    }
+    c << target << " = " << (sum.empty() ? "0.0" : sum) << ";\n";
+    return c.str();
+  }
+
   std::string step_body(const equations::RobotTerms& r) {
     std::string kernel_code = kernels();
     std::string program = bond_program(r);
@@ -326,6 +557,10 @@ class Generator {
                       "rule out (robot_controller_no_allocation_test)\n"
                       "  const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());\n"
                     : "";
+    if (!guards_.empty())
+      c << "  // The energy the dampers dissipated over the last period (rectangle rule), which pays for\n"
+           "  // stiffness increases this cycle (eq. 3.52).\n"
+           "  const double dissipated = (t > t_last_ ? t - t_last_ : 0.0) * dissipated_power_;\n";
     c << mass << kernel_code;
     c << "  // The bond graph in causal order: the controller's torque at the joint port.\n" << program;
     c << "  if (!tau.allFinite()) {\n"
@@ -333,6 +568,9 @@ class Generator {
          "    flags |= control::Flag::kNonFiniteInput;\n"
          "  }\n"
          "  tau_hold_ = tau;\n";
+    if (!guards_.empty())
+      c << "  // The power the dampers dissipate now, for the next cycle's guards.\n"
+        << dissipated_power("  dissipated_power_") << "  t_last_ = t;\n  started_ = true;\n";
     c << "  if (telemetry == nullptr) return;\n";
     c << "  Telemetry& tm = *telemetry;\n";
     std::string storage = "0.0", rate = "0.0", gravity_torque;
@@ -358,6 +596,28 @@ class Generator {
       c << "  tm.U_" << e << " = -robot::potential_energy(q);\n";
       gravity_torque += " - " + e + "_e";
     }
+    for (const ControllerTerms* s : shaped_) {
+      const std::string e = id(s->element);
+      for (const char* scaling : {"ctm", "cti"}) {
+        if (!acts(*s, scaling == std::string("ctm") ? "K_p" : "K_eps")) continue;
+        const std::string factor = scaling == std::string("ctm") ? "gamma" : "mu";
+        for (int j = 0; j < 3; ++j)
+          c << "  tm." << scaling << "_" << e << "_" << j + 1 << " = " << e << "_" << scaling << ".values[" << j
+            << "];\n  tm." << factor << "_" << e << "_" << j + 1 << " = " << e << "_" << scaling << ".factors[" << j
+            << "];\n";
+      }
+    }
+    for (const auto& [guard, tank] : guards_) {
+      const std::string gid = symbolic::identifier(g_.guards[std::size_t(guard)].name);
+      c << "  tm." << gid << (tank ? "_level" : "_budget") << " = " << gid << ".budget;\n";
+      c << "  tm." << gid << "_injected = " << gid << ".injected;\n";
+      c << "  tm." << gid << "_dissipated = " << gid << ".dissipated;\n";
+    }
+    if (!guards_.empty()) c << "  tm.dissipated_power = dissipated_power_;\n";
+    std::string reference;
+    for (const ControllerTerms* s : springs_)
+      if (s->moving) reference += " + " + id(s->element) + "_reference_power";
+    if (!reference.empty()) c << "  tm.reference_power = 0.0" << reference << ";\n";
     c << "  tm.storage = " << storage << ";\n";
     c << "  tm.storage_rate = " << rate << ";\n";
     c << "  tm.supplied_power = -(tau" << gravity_torque << ").dot(qd);\n";
@@ -389,6 +649,38 @@ class Generator {
     for (const ControllerTerms* gc : gravity_)
       fields.emplace_back("U_" + id(gc->element), "energy -U_g(q) of GravityCompensation " +
                                                       g_.elements[std::size_t(gc->element)].name + ", J");
+    for (const ControllerTerms* s : shaped_) {
+      const std::string e = id(s->element), name = g_.elements[std::size_t(s->element)].name;
+      if (acts(*s, "K_p"))
+        for (int j = 1; j <= 3; ++j) {
+          fields.emplace_back("ctm_" + e + "_" + std::to_string(j),
+                              "constrained task mass of " + name + " along principal direction " + std::to_string(j) +
+                                  " (largest mobility first; inf: no consistent motion), kg");
+          fields.emplace_back("gamma_" + e + "_" + std::to_string(j),
+                              "its stiffness scaling gamma_" + std::to_string(j) + " (eq. 3.24), 1");
+        }
+      if (acts(*s, "K_eps"))
+        for (int j = 1; j <= 3; ++j) {
+          fields.emplace_back("cti_" + e + "_" + std::to_string(j),
+                              "constrained task inertia of " + name + " about principal direction " + std::to_string(j) +
+                                  " (largest mobility first; inf: no consistent motion), kg*m^2");
+          fields.emplace_back("mu_" + e + "_" + std::to_string(j),
+                              "its stiffness scaling mu_" + std::to_string(j) + " (eq. 3.31), 1");
+        }
+    }
+    for (const auto& [guard, tank] : guards_) {
+      const std::string gid = symbolic::identifier(g_.guards[std::size_t(guard)].name);
+      fields.emplace_back(gid + (tank ? "_level" : "_budget"),
+                          tank ? "energy in tank " + gid + " after the cycle, J"
+                               : "dissipated energy check " + gid + " keeps for later increases, J");
+      fields.emplace_back(gid + "_injected", "energy the admitted stiffness changes injected this cycle, J");
+      fields.emplace_back(gid + "_dissipated", "dissipated energy credited this cycle, J");
+    }
+    if (!guards_.empty())
+      fields.emplace_back("dissipated_power", "power the controller's dampers dissipate at the sample, W");
+    if (std::any_of(springs_.begin(), springs_.end(), [](const ControllerTerms* s) { return s->moving; }))
+      fields.emplace_back("reference_power", "dU/dt at fixed q: the power the moving equilibria (trajectories) "
+                                             "supply to the springs, W");
     fields.emplace_back("storage", "S: the springs' energies (gravity compensation excluded), J");
     fields.emplace_back("storage_rate", "S' at the sample, W");
     fields.emplace_back("supplied_power", "-(tau - tau_g)^T q', the power the robot supplies to the controller "
@@ -407,11 +699,21 @@ class Generator {
     std::ostringstream h;
     h << "// Generated by bondc from " << o_.source_label << " (model " << g_.model << "). Do not edit.\n"
       << "// Regenerate: " << o_.command_line << "\n#pragma once\n\n";
-    h << "#include <algorithm>\n#include <cmath>\n#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
+    h << "#include <algorithm>\n" << (guards_.empty() ? "" : "#include <array>\n") << "#include <cmath>\n"
+      << (guards_.empty() ? "" : "#include <limits>\n") << "#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
     h << "#include \"bondc/control/cartesian_damping.h\"\n#include \"bondc/control/cartesian_impedance.h\"\n"
          "#include \"bondc/control/flags.h\"\n";
+    if (needs_shaping_)
+      h << "#include \"bondc/control/consistent_task_hierarchy.h\"\n"
+           "#include \"bondc/control/constrained_task_inertia.h\"\n"
+           "#include \"bondc/control/constrained_task_mass.h\"\n";
+    if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return !g.second; }))
+      h << "#include \"bondc/control/hierarchical_passivity_check.h\"\n";
+    if (!nullspace_dampers_.empty()) h << "#include \"bondc/control/joint_damping.h\"\n";
     if (needs_projection_) h << "#include \"bondc/control/nullspace_projection.h\"\n";
     h << "#include \"bondc/spatial/se3.h\"\n";
+    if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return g.second; }))
+      h << "#include \"bondc/control/tank_guarded_stiffness.h\"\n";
     h << robot_code;
     h << "namespace " << o_.cpp_namespace << " {\n\n";
     h << "/// Controller " << g_.model << " for robot " << robot_->name << " (" << n_ << " joints): the torque its\n"
@@ -432,7 +734,15 @@ class Generator {
     std::istringstream lines(step);
     for (std::string line; std::getline(lines, line);) h << (line.empty() ? "" : "  ") << line << "\n";
     h << "  }\n\n";
-    h << " private:\n  Params p_;\n  Vector tau_hold_ = Vector::Zero();\n};\n\n}  // namespace " << o_.cpp_namespace << "\n";
+    h << " private:\n  Params p_;\n  Vector tau_hold_ = Vector::Zero();\n";
+    if (!guards_.empty())
+      h << "  // The guards' state, updated once per step: the stiffnesses of the last cycle K^pre' (sec. 3.4.6),\n"
+           "  // the dissipation that pays the next cycle's increases.\n"
+        << members_
+        << "  double dissipated_power_ = 0.0;\n"
+           "  double t_last_ = std::numeric_limits<double>::quiet_NaN();\n"
+           "  bool started_ = false;\n";
+    h << "};\n\n}  // namespace " << o_.cpp_namespace << "\n";
     return h.str();
   }
 
@@ -445,9 +755,13 @@ class Generator {
   std::map<std::string, std::string> symbol_;
   std::vector<std::string> unbound_;
   std::vector<std::string> frames_;
-  std::vector<const ControllerTerms*> springs_, joint_springs_, gravity_;
+  std::vector<const ControllerTerms*> springs_, joint_springs_, gravity_, dampers_, nullspace_dampers_, shaped_;
+  std::map<int, std::vector<Subsystem>> guarded_;  // guard -> its subsystems, priority order
+  std::vector<std::pair<int, bool>> guards_;       // guard, is a tank
+  std::string members_;                            // the guards' member declarations
   bool needs_mass_ = false;
   bool needs_projection_ = false;
+  bool needs_shaping_ = false;
 };
 
 }  // namespace

@@ -2029,6 +2029,7 @@ class Ch3LineNullspace {
     double e_elbow = 0.0;  ///< distance of elbow's frame from its equilibrium, m
     double e_elbow_rotation = 0.0;  ///< rotation angle of elbow's frame from its equilibrium, rad
     double U_gravity = 0.0;  ///< energy -U_g(q) of GravityCompensation gravity, J
+    double reference_power = 0.0;  ///< dU/dt at fixed q: the power the moving equilibria (trajectories) supply to the springs, W
     double storage = 0.0;  ///< S: the springs' energies (gravity compensation excluded), J
     double storage_rate = 0.0;  ///< S' at the sample, W
     double supplied_power = 0.0;  ///< -(tau - tau_g)^T q', the power the robot supplies to the controller (gravity compensation excluded), W
@@ -2044,6 +2045,7 @@ class Ch3LineNullspace {
       f(std::string_view("e_elbow"), e_elbow);
       f(std::string_view("e_elbow_rotation"), e_elbow_rotation);
       f(std::string_view("U_gravity"), U_gravity);
+      f(std::string_view("reference_power"), reference_power);
       f(std::string_view("storage"), storage);
       f(std::string_view("storage_rate"), storage_rate);
       f(std::string_view("supplied_power"), supplied_power);
@@ -2085,7 +2087,17 @@ class Ch3LineNullspace {
     const Eigen::Vector3d flange_K_p(p_.k_flange, p_.k_flange, p_.k_flange);
     const Eigen::Vector3d flange_K_eps(0.0, 0.0, 0.0);
     const spatial::SE3 flange_equilibrium = spatial::SE3::from_xyz_rpy(flange_position, flange_orientation);
-    const control::CartesianImpedance flange = control::cartesian_impedance(X_iiwa_link_ee, flange_equilibrium, Eigen::Matrix3d(flange_K_p.asDiagonal()), Eigen::Matrix3d(flange_K_eps.asDiagonal()));
+    const Eigen::Matrix3d flange_Kp(flange_K_p.asDiagonal());
+    const Eigen::Matrix3d flange_Keps(flange_K_eps.asDiagonal());
+    // CartesianSpring elbow on iiwa_link_4: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
+    const Eigen::Vector3d elbow_position(0.2020663227720384, -0.05717856459852643, 0.7237304124648344);
+    const Eigen::Vector3d elbow_orientation(-1.9877006631047338, 1.0393856608772782, 2.872759919901011);
+    const Eigen::Vector3d elbow_K_p(p_.k_elbow, p_.k_elbow, p_.k_elbow);
+    const Eigen::Vector3d elbow_K_eps(0.0, 0.0, 0.0);
+    const spatial::SE3 elbow_equilibrium = spatial::SE3::from_xyz_rpy(elbow_position, elbow_orientation);
+    const Eigen::Matrix3d elbow_Kp(elbow_K_p.asDiagonal());
+    const Eigen::Matrix3d elbow_Keps(elbow_K_eps.asDiagonal());
+    const control::CartesianImpedance flange = control::cartesian_impedance(X_iiwa_link_ee, flange_equilibrium, flange_Kp, flange_Keps);
     // Its effort: the wrench the robot exerts on it, -F^imp.
     const Eigen::Matrix<double, 6, 1> flange_e = -flange.wrench.vector();
     flags |= flange.flags;
@@ -2096,13 +2108,7 @@ class Ch3LineNullspace {
     const double flange_velocity_2 = 0.0;
     const Eigen::Vector3d flange_velocity(flange_velocity_0, flange_velocity_1, flange_velocity_2);
     const double flange_reference_power = flange.wrench.f.dot(X_iiwa_link_ee.R.transpose() * flange_velocity);
-    // CartesianSpring elbow on iiwa_link_4: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
-    const Eigen::Vector3d elbow_position(0.2020663227720384, -0.05717856459852643, 0.7237304124648344);
-    const Eigen::Vector3d elbow_orientation(-1.9877006631047338, 1.0393856608772782, 2.872759919901011);
-    const Eigen::Vector3d elbow_K_p(p_.k_elbow, p_.k_elbow, p_.k_elbow);
-    const Eigen::Vector3d elbow_K_eps(0.0, 0.0, 0.0);
-    const spatial::SE3 elbow_equilibrium = spatial::SE3::from_xyz_rpy(elbow_position, elbow_orientation);
-    const control::CartesianImpedance elbow = control::cartesian_impedance(X_iiwa_link_4, elbow_equilibrium, Eigen::Matrix3d(elbow_K_p.asDiagonal()), Eigen::Matrix3d(elbow_K_eps.asDiagonal()));
+    const control::CartesianImpedance elbow = control::cartesian_impedance(X_iiwa_link_4, elbow_equilibrium, elbow_Kp, elbow_Keps);
     // Its effort: the wrench the robot exerts on it, -F^imp.
     const Eigen::Matrix<double, 6, 1> elbow_e = -elbow.wrench.vector();
     flags |= elbow.flags;
@@ -2120,7 +2126,7 @@ class Ch3LineNullspace {
     flange_damper_design.zeta_p = flange_damper_zeta_p;
     const Eigen::Vector3d flange_damper_zeta_eps(0.0, 0.0, 0.0);
     flange_damper_design.zeta_eps = flange_damper_zeta_eps;
-    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), Eigen::Matrix3d(flange_K_p.asDiagonal()), Eigen::Matrix3d(flange_K_eps.asDiagonal()), flange_damper_design);
+    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), flange_Kp, flange_Keps, flange_damper_design);
     flags |= flange_damper.flags;
     // CartesianDamper elbow_damper for elbow: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams elbow_damper_design;
@@ -2128,7 +2134,7 @@ class Ch3LineNullspace {
     elbow_damper_design.zeta_p = elbow_damper_zeta_p;
     const Eigen::Vector3d elbow_damper_zeta_eps(0.0, 0.0, 0.0);
     elbow_damper_design.zeta_eps = elbow_damper_zeta_eps;
-    const control::CartesianDamping elbow_damper = control::cartesian_damping(J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose(), Eigen::Matrix3d(elbow_K_p.asDiagonal()), Eigen::Matrix3d(elbow_K_eps.asDiagonal()), elbow_damper_design);
+    const control::CartesianDamping elbow_damper = control::cartesian_damping(J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose(), elbow_Kp, elbow_Keps, elbow_damper_design);
     flags |= elbow_damper.flags;
     // The bond graph in causal order: the controller's torque at the joint port.
     const double f_iiwa_p_0 = qd[0];
@@ -2362,6 +2368,7 @@ class Ch3LineNullspace {
     tm.e_elbow = elbow.dp.norm();
     tm.e_elbow_rotation = 2.0 * std::atan2(elbow.b_Q_e.xyz.norm(), elbow.b_Q_e.w);
     tm.U_gravity = -robot::potential_energy(q);
+    tm.reference_power = 0.0 + flange_reference_power;
     tm.storage = 0.0 + tm.U_flange + tm.U_elbow;
     tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + flange_reference_power - elbow.wrench.vector().dot(J_iiwa_link_4 * qd);
     tm.supplied_power = -(tau - gravity_e).dot(qd);
