@@ -13,8 +13,11 @@
 #include <benchmark/benchmark.h>
 
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_shaping.h"
+#include "ch3_circle_shaping_tank.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
 
@@ -59,6 +62,9 @@ BENCHMARK(BM_Step<bondc::controllers::Ch3LineSuperposition>)->Name("Ch3LineSuper
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleSuperposition>)->Name("Ch3CircleSuperposition/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspace>)->Name("Ch3LineNullspace/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspace>)->Name("Ch3CircleNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineShaping>)->Name("Ch3LineShaping/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShaping>)->Name("Ch3CircleShaping/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShapingTank>)->Name("Ch3CircleShapingTank/step");
 BENCHMARK(BM_Step<bondc::controllers::JointImpedance>)->Name("JointImpedance/step");
 
 }  // namespace

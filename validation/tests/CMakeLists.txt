@@ -117,7 +117,7 @@ gtest_discover_tests(robot_experiments_no_allocation_test PROPERTIES LABELS robo
 # The generated controllers (issue 5): against the hand-written
 # superposition, telemetry, non-finite inputs; and no heap allocation in
 # step() (no gtest_main: the binary replaces the global operator new).
-bondc_robot_test(robot_controller_test SOURCES controller_test.cpp nullspace_controller_test.cpp
+bondc_robot_test(robot_controller_test SOURCES controller_test.cpp nullspace_controller_test.cpp shaping_controller_test.cpp
                  LIBS bondc_experiments bondc::generated_controllers)
 add_executable(robot_controller_no_allocation_test controller_no_allocation_test.cpp)
 target_link_libraries(robot_controller_no_allocation_test PRIVATE bondc::generated_controllers

@@ -7,8 +7,12 @@
 
 #include "allocation_counter.h"
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_shaping.h"
+#include "ch3_circle_shaping_tank.h"
+#include "ch3_circle_shaping_unchecked.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
 
@@ -50,6 +54,16 @@ TEST(ControllersDoNotAllocate, LineNullspace) {
 
 TEST(ControllersDoNotAllocate, CircleNullspace) {
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleNullspace>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, LineShaping) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch3LineShaping>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, CircleShaping) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch3CircleShaping>(), 0);
+  EXPECT_EQ(allocations_in_step<controllers::Ch3CircleShapingUnchecked>(), 0);
+  EXPECT_EQ(allocations_in_step<controllers::Ch3CircleShapingTank>(), 0);
 }
 
 TEST(ControllersDoNotAllocate, JointImpedance) {

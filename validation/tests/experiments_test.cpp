@@ -540,25 +540,52 @@ TEST(Experiments, Ch3RunsAccountThePlantEnergy) {
 }
 
 // ch3-line, one stroke (3 s): the nullspace projection keeps the elbow
-// task out of the main task's accelerations (eq. 3.58), so the flange
-// follows its line better than under superposition (sec. 3.5.1, fig. 3.12b),
-// at the cost of the elbow.
-TEST(Experiments, Ch3LineNullspaceProjectionImprovesTheMainTask) {
+// task out of the main task's accelerations (eq. 3.58), and impedance
+// shaping softens the elbow where it conflicts with the flange (eq. 3.60),
+// so with either the flange follows its line better than under
+// superposition (sec. 3.5.1, fig. 3.12b), at the cost of the elbow.
+TEST(Experiments, Ch3LinePriorityImprovesTheMainTask) {
   ex::ExperimentOptions options;
   options.duration = 3.0;
   options.plots = false;
   const ex::ExperimentResult r = ex::run_experiment("ch3-line", options);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.runs.size(), 2u);
+  ASSERT_EQ(r.runs.size(), 3u);
   ASSERT_EQ(r.runs[0].name, "superposition");
   ASSERT_EQ(r.runs[1].name, "nullspace_projection");
-  const double superposition = ex::rmse(r.runs[0].table.column("tm_e_flange"));
-  const double nullspace = ex::rmse(r.runs[1].table.column("tm_e_flange"));
-  const double elbow_superposition = ex::rmse(r.runs[0].table.column("tm_e_elbow"));
-  const double elbow_nullspace = ex::rmse(r.runs[1].table.column("tm_e_elbow"));
-  std::printf("ch3-line 3 s: flange RMSE %.2f mm (superposition) vs %.2f mm (nullspace); elbow %.2f vs %.2f mm\n",
-              1e3 * superposition, 1e3 * nullspace, 1e3 * elbow_superposition, 1e3 * elbow_nullspace);
-  EXPECT_LT(nullspace, superposition);
+  ASSERT_EQ(r.runs[2].name, "impedance_shaping");
+  double flange[3], elbow[3];
+  for (int k = 0; k < 3; ++k) {
+    flange[k] = ex::rmse(r.runs[std::size_t(k)].table.column("tm_e_flange"));
+    elbow[k] = ex::rmse(r.runs[std::size_t(k)].table.column("tm_e_elbow"));
+  }
+  std::printf("ch3-line 3 s: flange RMSE %.2f / %.2f / %.2f mm (superposition / nullspace / shaping); "
+              "elbow %.2f / %.2f / %.2f mm\n",
+              1e3 * flange[0], 1e3 * flange[1], 1e3 * flange[2], 1e3 * elbow[0], 1e3 * elbow[1], 1e3 * elbow[2]);
+  EXPECT_LT(flange[1], flange[0]);
+  EXPECT_LT(flange[2], flange[0]);
+}
+
+// ch3-circle, one turn (5 s): with the hierarchical passivity check the
+// shaping controller's energy balance over its two ports (the robot's and
+// the trajectory's) never goes negative (sec. 3.4.6, fig. 3.18); without it
+// the run reports whatever happens.
+TEST(Experiments, Ch3CircleCheckKeepsTheShapingControllerPassive) {
+  ex::ExperimentOptions options;
+  options.duration = 5.0;
+  options.plots = false;
+  const ex::ExperimentResult r = ex::run_experiment("ch3-circle", options);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.runs.size(), 4u);
+  ASSERT_EQ(r.runs[2].name, "impedance_shaping");
+  ASSERT_EQ(r.runs[3].name, "impedance_shaping_unchecked");
+  auto min_balance = [](const ex::Table& t) {
+    const std::vector<double> b = t.column("controller_balance");
+    return *std::min_element(b.begin(), b.end());
+  };
+  const double checked = min_balance(r.runs[2].table), unchecked = min_balance(r.runs[3].table);
+  std::printf("ch3-circle 5 s: min controller balance %.3e J (checked), %.3e J (unchecked)\n", checked, unchecked);
+  EXPECT_GE(checked, -1e-6);
 }
 
 }  // namespace

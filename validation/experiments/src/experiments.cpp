@@ -23,8 +23,11 @@
 #include "bondc/experiments/superposition_standin.h"
 #include "bondc/experiments/trajectory_start.h"
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_shaping.h"
+#include "ch3_circle_shaping_unchecked.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
 
 extern char** environ;
@@ -59,6 +62,13 @@ constexpr const char* kNullspaceLine =
     "nullspace projection (generated from models/bondgraphs/controllers/ch3_line_nullspace.bg)";
 constexpr const char* kNullspaceCircle =
     "nullspace projection (generated from models/bondgraphs/controllers/ch3_circle_nullspace.bg)";
+constexpr const char* kShapingLine =
+    "impedance shaping (generated from models/bondgraphs/controllers/ch3_line_shaping.bg)";
+constexpr const char* kShapingCircle =
+    "impedance shaping (generated from models/bondgraphs/controllers/ch3_circle_shaping.bg)";
+constexpr const char* kShapingUncheckedCircle =
+    "impedance shaping without the passivity check (generated from "
+    "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg)";
 // L_max of sec. 4.3.4 (the hand's transient threshold, table 4.2), J.
 constexpr double kLMax = 0.52;
 
@@ -205,6 +215,8 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
   if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionLine)) return r;
   auto nullspace = starting_at<controllers::Ch3LineNullspace>(q0);
   if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceLine)) return r;
+  auto shaping = starting_at<controllers::Ch3LineShaping>(q0);
+  if (!run_controller(r, options, q0, shaping, {}, {}, "impedance_shaping", kShapingLine)) return r;
 
   std::ostringstream md;
   md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
@@ -215,8 +227,11 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
      << " s.\n\nFlange start " << fmt("(%.4f", X0.p.x()) << fmt(", %.4f", X0.p.y())
      << fmt(", %.4f) m.", X0.p.z()) << "\n\n"
      << "Controllers: " << kSuperpositionLine << " (eq. 3.57); " << kNullspaceLine
-     << " (eq. 3.58, plain task torques J^T F). The impedance-shaping controller (3.60) runs here "
-     << "once issue 5 generates it.\n\n";
+     << " (eq. 3.58, plain task torques J^T F); " << kShapingLine
+     << " (eq. 3.60, a = 0.3, m_rob = 26.334 kg, the hierarchical passivity check).\n\n"
+     << "The controller balance is the energy the controller received from the robot, -(tau - g)^T dq "
+     << "summed over the cycles, plus what the trajectory supplied (telemetry reference_power, "
+     << "trapezoidal rule), minus the change of its springs' energy: >= 0 for a passive controller.\n\n";
   r.summary = md.str();
   rmse_tables(r, {{{"tm_e_flange"}, "main task (flange)"}, {{"tm_e_elbow"}, "elbow"}});
   return r;
@@ -233,6 +248,11 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
   if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionCircle)) return r;
   auto nullspace = starting_at<controllers::Ch3CircleNullspace>(q0);
   if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceCircle)) return r;
+  auto shaping = starting_at<controllers::Ch3CircleShaping>(q0);
+  if (!run_controller(r, options, q0, shaping, {}, {}, "impedance_shaping", kShapingCircle)) return r;
+  auto unchecked = starting_at<controllers::Ch3CircleShapingUnchecked>(q0);
+  if (!run_controller(r, options, q0, unchecked, {}, {}, "impedance_shaping_unchecked", kShapingUncheckedCircle))
+    return r;
 
   std::ostringstream md;
   md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
@@ -242,9 +262,11 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
      << "orientation are held. 5 ms control period, zero-order hold. Simulated "
      << fmt("%.3f", r.duration) << " s.\n\n"
      << "Controllers: " << kSuperpositionCircle << " (eq. 3.62); " << kNullspaceCircle
-     << " (eq. 3.63, the reduced gains of table F.2, plain task torques J^T F). Impedance shaping "
-     << "(3.64, b = 1400, with and without the hierarchical passivity check) runs here once "
-     << "issue 5 generates it.\n\n";
+     << " (eq. 3.63, the reduced gains of table F.2, plain task torques J^T F); " << kShapingCircle
+     << " and " << kShapingUncheckedCircle << " (eq. 3.64, a = 0.3, b = 1400).\n\n"
+     << "The controller balance is the energy the controller received from the robot, -(tau - g)^T dq "
+     << "summed over the cycles, plus what the trajectory supplied (telemetry reference_power, "
+     << "trapezoidal rule), minus the change of its springs' energy: >= 0 for a passive controller.\n\n";
   r.summary = md.str();
   rmse_tables(r, {{{"tm_e_flange"}, "main task (flange)"},
                   {{"tm_e_elbow"}, "elbow"},

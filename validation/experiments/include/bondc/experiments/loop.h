@@ -24,7 +24,10 @@
 /// energy the controller received from the robot, gravity compensation
 /// excluded); then the telemetry, and when the telemetry has a field
 /// "storage", controller_balance = controller_received minus the change of
-/// the storage (>= 0 for a passive controller).
+/// the storage (>= 0 for a passive controller), plus, when it also has a
+/// field "reference_power" (the power a moving equilibrium supplies), that
+/// power's integral by the trapezoidal rule: the energy balance of the
+/// controller over both its ports, the robot's and the trajectory's.
 
 #include <algorithm>
 #include <cmath>
@@ -103,8 +106,8 @@ Table run_loop(validation::SimbodyPlant& plant, Controller& controller, const Lo
                         "plant_work", "plant_balance", "controller_received"}) {
     table.columns.push_back(c);
   }
-  bool has_storage = false;
-  std::size_t storage_field = 0;
+  bool has_storage = false, has_reference = false;
+  std::size_t storage_field = 0, reference_field = 0;
   if constexpr (detail::StepsWithTelemetry<Controller>) {
     std::size_t k = 0;
     typename Controller::Telemetry probe{};
@@ -113,6 +116,10 @@ Table run_loop(validation::SimbodyPlant& plant, Controller& controller, const Lo
       if (name == "storage") {
         has_storage = true;
         storage_field = k;
+      }
+      if (name == "reference_power") {
+        has_reference = true;
+        reference_field = k;
       }
       ++k;
     });
@@ -138,6 +145,7 @@ Table run_loop(validation::SimbodyPlant& plant, Controller& controller, const Lo
   double received = 0.0;
   double energy0 = 0.0;
   double storage0 = 0.0;
+  double reference_supplied = 0.0, reference_power_prev = 0.0;
   double next_progress = t0 + 1.0;
   std::vector<double> telemetry_values;
   for (long k = 0; k <= steps; ++k) {
@@ -194,8 +202,15 @@ Table run_loop(validation::SimbodyPlant& plant, Controller& controller, const Lo
                            static_cast<double>(plant.locked_joints()), plant.brake_lock_energy(),
                            work, work - (energy - energy0), received});
     row.insert(row.end(), telemetry_values.begin(), telemetry_values.end());
+    if (has_reference) {
+      const double p = telemetry_values[reference_field];
+      if (k > 0) {
+        reference_supplied += 0.5 * options.period * (p + reference_power_prev);
+      }
+      reference_power_prev = p;
+    }
     if (has_storage) {
-      row.push_back(received - (telemetry_values[storage_field] - storage0));
+      row.push_back(received + reference_supplied - (telemetry_values[storage_field] - storage0));
     }
     table.rows.push_back(std::move(row));
 
