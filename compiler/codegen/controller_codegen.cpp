@@ -77,7 +77,15 @@ class Generator {
   // The C++ spelling of every symbol step() reads.
   void bind_symbols(const equations::RobotTerms& r) {
     for (const ir::Param& p : g_.params) symbol_[symbolic::identifier(p.name)] = "p_." + symbolic::identifier(p.name);
-    symbol_["t"] = "t";
+    for (const ControllerTerms& c : eq_.controllers)
+      if (c.kind == ir::ControllerKind::kEnergyBudget) budget_ = &c;
+    // Under an energy budget the trajectories run on its effective time
+    // (eq. 4.11), the potentials are scaled by kappa and the dampers by
+    // sqrt(kappa) (eq. 4.14).
+    symbol_["t"] = budget_ ? "t_eff" : "t";
+    const std::string kappa = budget_ ? "(" + id(budget_->element) + ".kappa * " : "";
+    const std::string sqrt_kappa = budget_ ? "(" + id(budget_->element) + "_sqrt_kappa * " : "";
+    const std::string close = budget_ ? ")" : "";
     for (std::size_t k = 0; k < n_; ++k) {
       symbol_[sym_name(eq_.states[std::size_t(r.q_state) + k].x)] = "q[" + std::to_string(k) + "]";
       symbol_[sym_name(eq_.states[std::size_t(r.p_state) + k].z)] = "qd[" + std::to_string(k) + "]";
@@ -91,8 +99,11 @@ class Generator {
               "J_" + symbolic::identifier(f.frame) + "(" + std::to_string(row) + ", " + std::to_string(col) + ")";
     }
     for (const ControllerTerms& c : eq_.controllers) {
+      const bool potential =
+          c.kind == ir::ControllerKind::kCartesianSpring || c.kind == ir::ControllerKind::kJointSpring;
       for (std::size_t k = 0; k < c.effort.size(); ++k)
-        symbol_[sym_name(c.effort[k])] = id(c.element) + "_e[" + std::to_string(k) + "]";
+        symbol_[sym_name(c.effort[k])] = (potential ? kappa : "") + id(c.element) + "_e[" + std::to_string(k) + "]" +
+                                         (potential ? close : "");
       if (c.kind == ir::ControllerKind::kNullspaceProjection)
         for (unsigned row = 0; row < c.N.rows(); ++row)
           for (unsigned col = 0; col < c.N.cols(); ++col)
@@ -102,7 +113,8 @@ class Generator {
       const std::string B = c.kind == ir::ControllerKind::kCartesianDamper ? ".B(" : ".B_ns(";
       for (unsigned row = 0; row < c.B.rows(); ++row)
         for (unsigned col = 0; col < c.B.cols(); ++col)
-          symbol_[sym_name(c.B(row, col))] = id(c.element) + B + std::to_string(row) + ", " + std::to_string(col) + ")";
+          symbol_[sym_name(c.B(row, col))] =
+              sqrt_kappa + id(c.element) + B + std::to_string(row) + ", " + std::to_string(col) + ")" + close;
     }
     for (const equations::Assignment& a : eq_.program) symbol_[sym_name(a.target)] = sym_name(a.target);
   }
@@ -397,7 +409,8 @@ class Generator {
       const std::string e = id(t->element), sign = t->sign > 0 ? "" : "-";
       const ir::Element& el = g_.elements[std::size_t(t->element)];
       switch (t->kind) {
-        case ir::ControllerKind::kCartesianSpring: break;
+        case ir::ControllerKind::kCartesianSpring:
+        case ir::ControllerKind::kEnergyBudget: break;
         case ir::ControllerKind::kCartesianDamper: {
           const ControllerTerms& s = spring_of(*t);
           const std::string f = frame_id(t->frame), se = id(s.element);
@@ -461,6 +474,47 @@ class Generator {
         case ir::ControllerKind::kNone: break;
       }
     }
+    if (budget_) c << energy_budget(*budget_);
+    return c.str();
+  }
+
+  // The energy budget's cycle (sec. 4.3.3), after every spring: their
+  // energies decide kappa and rho; the bond program then applies them.
+  std::string energy_budget(const ControllerTerms& b) {
+    std::ostringstream c;
+    const std::string e = id(b.element);
+    std::string U_q = "0.0", U_x = "0.0";
+    for (const ControllerTerms* s : joint_springs_)
+      U_q += " + 0.5 * " + id(s->element) + "_dq.dot(" + id(s->element) + "_K.cwiseProduct(" + id(s->element) + "_dq))";
+    for (const ControllerTerms* s : springs_) U_x += " + " + id(s->element) + ".energy()";
+    c << "  // EnergyBudget " << g_.elements[std::size_t(b.element)].name
+      << ": L_c = T + U (eq. 4.8), kappa (eq. 4.10), rho and U* (eqs. 4.12, 4.13); the effective time\n"
+         "  // advances only within the budget (eq. 4.11).\n";
+    c << "  const double " << e << "_T = 0.5 * qd.dot(robot::mass_matrix(q) * qd);\n";
+    c << "  const control::EnergyBudgetStep<" << n_ << "> " << e << " = " << e << "_.update(" << e << "_T, " << U_q
+      << ", " << U_x << ", q, t > t_last_ ? t - t_last_ : 0.0);\n";
+    c << "  flags |= " << e << ".flags;\n";
+    c << "  const double " << e << "_sqrt_kappa = std::sqrt(" << e << ".kappa);\n";
+    c << "  // The joint potential's torque rho K* (q* - q), minus the gradient of U* (eq. 4.14).\n";
+    c << "  const robot::Vector " << e << "_e = " << (b.sign > 0 ? "" : "-") << "(" << e << ".rho * " << e
+      << "_.params().K_star) * (" << e << ".q_star - q);\n";
+    return c.str();
+  }
+
+  // Before the springs: the budget's parameters, its start, and the
+  // effective time the trajectories read.
+  std::string energy_budget_start(const ControllerTerms& b) {
+    std::ostringstream c;
+    const std::string e = id(b.element);
+    std::vector<std::pair<std::string, ex>> values;
+    for (const char* f : {"L_max", "Omega", "K_star", "rho_max"})
+      if (const std::vector<ex>* v = b.field(f)) values.emplace_back(e + "_params_" + f, v->front());
+    c << "  if (!started_) {\n";
+    c << "    control::EnergyBudgetParams " << e << "_params;\n";
+    c << scalars(values, "    ");
+    for (const auto& [name, value] : values) c << "    " << e << "_params." << name.substr(e.size() + 8) << " = " << name << ";\n";
+    c << "    " << e << "_ = control::EnergyBudget<" << n_ << ">(q, " << e << "_params, t);\n  }\n";
+    c << "  const double t_eff = " << e << "_.effective_time();\n";
     return c.str();
   }
 
@@ -561,6 +615,7 @@ class Generator {
       c << "  // The energy the dampers dissipated over the last period (rectangle rule), which pays for\n"
            "  // stiffness increases this cycle (eq. 3.52).\n"
            "  const double dissipated = (t > t_last_ ? t - t_last_ : 0.0) * dissipated_power_;\n";
+    if (budget_) c << energy_budget_start(*budget_);
     c << mass << kernel_code;
     c << "  // The bond graph in causal order: the controller's torque at the joint port.\n" << program;
     c << "  if (!tau.allFinite()) {\n"
@@ -570,7 +625,8 @@ class Generator {
          "  tau_hold_ = tau;\n";
     if (!guards_.empty())
       c << "  // The power the dampers dissipate now, for the next cycle's guards.\n"
-        << dissipated_power("  dissipated_power_") << "  t_last_ = t;\n  started_ = true;\n";
+        << dissipated_power("  dissipated_power_");
+    if (stateful()) c << "  t_last_ = t;\n  started_ = true;\n";
     c << "  if (telemetry == nullptr) return;\n";
     c << "  Telemetry& tm = *telemetry;\n";
     std::string storage = "0.0", rate = "0.0", gravity_torque;
@@ -614,6 +670,13 @@ class Generator {
       c << "  tm." << gid << "_dissipated = " << gid << ".dissipated;\n";
     }
     if (!guards_.empty()) c << "  tm.dissipated_power = dissipated_power_;\n";
+    if (budget_) {
+      const std::string e = id(budget_->element);
+      c << "  tm.kinetic_energy = " << e << "_T;\n";
+      c << "  tm.l_c = " << e << "_T + " << e << ".kappa * (" << e << ".L_c - " << e << "_T);\n";
+      c << "  tm.kappa = " << e << ".kappa;\n  tm.rho = " << e << ".rho;\n  tm.u_star = " << e << ".U_star;\n";
+      c << "  tm.t_eff = " << e << ".t_eff;\n";
+    }
     std::string reference;
     for (const ControllerTerms* s : springs_)
       if (s->moving) reference += " + " + id(s->element) + "_reference_power";
@@ -678,6 +741,14 @@ class Generator {
     }
     if (!guards_.empty())
       fields.emplace_back("dissipated_power", "power the controller's dampers dissipate at the sample, W");
+    if (budget_) {
+      fields.emplace_back("kinetic_energy", "T = 1/2 q'^T M(q) q', J");
+      fields.emplace_back("l_c", "controlled energy T + kappa (U(dq) + U(dp, eps)) the budget bounds (eqs. 4.8, 4.10), J");
+      fields.emplace_back("kappa", "potential scaling kappa (eq. 4.10), 1");
+      fields.emplace_back("rho", "joint-potential stiffening rho (eq. 4.13), 1");
+      fields.emplace_back("u_star", "joint potential U* about the stored q* (eq. 4.12), J");
+      fields.emplace_back("t_eff", "effective time the trajectories read (eq. 4.11), s");
+    }
     if (std::any_of(springs_.begin(), springs_.end(), [](const ControllerTerms* s) { return s->moving; }))
       fields.emplace_back("reference_power", "dU/dt at fixed q: the power the moving equilibria (trajectories) "
                                              "supply to the springs, W");
@@ -700,7 +771,7 @@ class Generator {
     h << "// Generated by bondc from " << o_.source_label << " (model " << g_.model << "). Do not edit.\n"
       << "// Regenerate: " << o_.command_line << "\n#pragma once\n\n";
     h << "#include <algorithm>\n" << (guards_.empty() ? "" : "#include <array>\n") << "#include <cmath>\n"
-      << (guards_.empty() ? "" : "#include <limits>\n") << "#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
+      << (stateful() ? "#include <limits>\n" : "") << "#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
     h << "#include \"bondc/control/cartesian_damping.h\"\n#include \"bondc/control/cartesian_impedance.h\"\n"
          "#include \"bondc/control/flags.h\"\n";
     if (needs_shaping_)
@@ -710,6 +781,7 @@ class Generator {
     if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return !g.second; }))
       h << "#include \"bondc/control/hierarchical_passivity_check.h\"\n";
     if (!nullspace_dampers_.empty()) h << "#include \"bondc/control/joint_damping.h\"\n";
+    if (budget_) h << "#include \"bondc/control/energy_budget.h\"\n";
     if (needs_projection_) h << "#include \"bondc/control/nullspace_projection.h\"\n";
     h << "#include \"bondc/spatial/se3.h\"\n";
     if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return g.second; }))
@@ -738,9 +810,12 @@ class Generator {
     if (!guards_.empty())
       h << "  // The guards' state, updated once per step: the stiffnesses of the last cycle K^pre' (sec. 3.4.6),\n"
            "  // the dissipation that pays the next cycle's increases.\n"
-        << members_
-        << "  double dissipated_power_ = 0.0;\n"
-           "  double t_last_ = std::numeric_limits<double>::quiet_NaN();\n"
+        << members_ << "  double dissipated_power_ = 0.0;\n";
+    if (budget_)
+      h << "  // The energy budget's state: effective time and the stored configuration q* (eqs. 4.11, 4.12).\n"
+        << "  control::EnergyBudget<" << n_ << "> " << id(budget_->element) << "_{Vector::Zero()};\n";
+    if (stateful())
+      h << "  double t_last_ = std::numeric_limits<double>::quiet_NaN();\n"
            "  bool started_ = false;\n";
     h << "};\n\n}  // namespace " << o_.cpp_namespace << "\n";
     return h.str();
@@ -762,6 +837,8 @@ class Generator {
   bool needs_mass_ = false;
   bool needs_projection_ = false;
   bool needs_shaping_ = false;
+  const ControllerTerms* budget_ = nullptr;
+  bool stateful() const { return !guards_.empty() || budget_; }
 };
 
 }  // namespace

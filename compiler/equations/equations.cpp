@@ -425,7 +425,7 @@ class Deriver {
       }
       if (projection) c.frame = eq_.controllers[std::size_t(c.spring)].frame;  // the task's Jacobian
     } else {
-      c.effort = symbols((spring ? "w_" : joint ? "tau_" : "g_") + id, n);
+      c.effort = symbols((spring ? "w_" : joint || el.controller == ir::ControllerKind::kEnergyBudget ? "tau_" : "g_") + id, n);
       c.energy = realsymbol("U_" + id);
     }
     if (el.shaped_under >= 0) {

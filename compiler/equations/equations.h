@@ -158,7 +158,9 @@ struct RobotTerms {
 ///   CartesianDamper:      e = B(q) f, B from eq. (3.34)-(3.35);
 ///   GravityCompensation:  e = g(q), energy -U_g(q);
 ///   JointSpring:          e = -K (q - q_rest), energy 1/2 (q - q_rest)^T K (q - q_rest);
-///   NullspaceDamper:      e = B(q) f, B = beta_ns U_0 U_0^T (eqs. 3.38-3.40).
+///   NullspaceDamper:      e = B(q) f, B = beta_ns U_0 U_0^T (eqs. 3.38-3.40);
+///   EnergyBudget:         e = rho K* (q* - q) out of the element (eqs. 4.12-4.14), and
+///                         the robot's springs scaled by kappa, dampers by sqrt(kappa).
 ///
 /// A shaped CartesianSpring (impedance shaping, sec. 3.4) has the same
 /// terms with the stiffness its guard admitted (K' = K^pre' when held).

@@ -119,6 +119,7 @@ const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
   static const std::vector<ControllerField> joint_spring = {{"K", 0}, {"q_rest", 0}};
   static const std::vector<ControllerField> projection = {{"task", 1}};
   static const std::vector<ControllerField> nullspace_damper = {{"beta_ns", 1}};
+  static const std::vector<ControllerField> budget = {{"L_max", 1}, {"Omega", 1}, {"K_star", 1}, {"rho_max", 1}};
   static const std::vector<ControllerField> none = {};
   switch (k) {
     case ir::ControllerKind::kCartesianSpring: return spring;
@@ -126,6 +127,7 @@ const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
     case ir::ControllerKind::kJointSpring: return joint_spring;
     case ir::ControllerKind::kNullspaceProjection: return projection;
     case ir::ControllerKind::kNullspaceDamper: return nullspace_damper;
+    case ir::ControllerKind::kEnergyBudget: return budget;
     default: return none;
   }
 }
@@ -642,7 +644,8 @@ class Elaborator {
       // A Cartesian element carries a twist and a wrench; joint-space ones
       // take the dimension of the joint port they are bonded to.
       if (e.controller == ir::ControllerKind::kGravityCompensation || e.controller == ir::ControllerKind::kJointSpring ||
-          e.controller == ir::ControllerKind::kNullspaceProjection || e.controller == ir::ControllerKind::kNullspaceDamper)
+          e.controller == ir::ControllerKind::kNullspaceProjection || e.controller == ir::ControllerKind::kNullspaceDamper ||
+          e.controller == ir::ControllerKind::kEnergyBudget)
         e.dim = 0;
       else if (e.controller != ir::ControllerKind::kNone) e.dim = 6;
       if (d.dim && e.controller != ir::ControllerKind::kNone)
@@ -660,7 +663,7 @@ class Elaborator {
     if (it == models_.end()) {
       std::vector<std::string> names = {"Se", "Sf", "C", "I", "R", "TF", "GY", "MTF", "MGY",
                                         "CartesianSpring", "CartesianDamper", "GravityCompensation",
-                                        "JointSpring", "NullspaceProjection", "NullspaceDamper"};
+                                        "JointSpring", "NullspaceProjection", "NullspaceDamper", "EnergyBudget"};
       for (auto& [n, _] : models_) names.push_back(n);
       auto diag = diags_.error("unknown-kind", d.type.range,
                                "unknown element kind or model '" + d.type.text + "'");
@@ -1715,7 +1718,7 @@ class Elaborator {
         continue;
       }
       if (el.controller == ir::ControllerKind::kGravityCompensation || el.controller == ir::ControllerKind::kJointSpring ||
-          el.controller == ir::ControllerKind::kNullspaceDamper) {
+          el.controller == ir::ControllerKind::kNullspaceDamper || el.controller == ir::ControllerKind::kEnergyBudget) {
         const int robot = joint_robot(graph_.other_end(el.bonds[0], int(i)));
         if (robot < 0) {
           diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
@@ -1749,6 +1752,16 @@ class Elaborator {
       if (el.controller == ir::ControllerKind::kCartesianSpring) hold_initial_pose(el);
     }
     bind_shaping();
+    for (std::size_t i = 0; i < graph_.elements.size(); ++i) {
+      const ir::Element& el = graph_.elements[i];
+      if (el.controller != ir::ControllerKind::kEnergyBudget || el.robot < 0) continue;
+      for (std::size_t j = 0; j < i; ++j)
+        if (graph_.elements[j].controller == ir::ControllerKind::kEnergyBudget && graph_.elements[j].robot == el.robot)
+          diags_.error("controller-binding", el.name_range,
+                       "robot '" + graph_.robots[std::size_t(el.robot)].name + "' already has an EnergyBudget")
+              .note(graph_.elements[j].name_range, "'" + graph_.elements[j].name + "' declared here")
+              .note("one budget bounds the energy of all the robot's controller elements (eq. 4.8)");
+    }
   }
 
   // Impedance shaping orders a robot's tasks in one chain of `shaped_under`

@@ -26,13 +26,14 @@ std::optional<ElementKind> parse_kind(const std::string& text) {
 }
 
 namespace {
-constexpr std::array<std::pair<ControllerKind, const char*>, 6> kControllerKinds = {{
+constexpr std::array<std::pair<ControllerKind, const char*>, 7> kControllerKinds = {{
     {ControllerKind::kCartesianSpring, "CartesianSpring"},
     {ControllerKind::kCartesianDamper, "CartesianDamper"},
     {ControllerKind::kGravityCompensation, "GravityCompensation"},
     {ControllerKind::kJointSpring, "JointSpring"},
     {ControllerKind::kNullspaceProjection, "NullspaceProjection"},
     {ControllerKind::kNullspaceDamper, "NullspaceDamper"},
+    {ControllerKind::kEnergyBudget, "EnergyBudget"},
 }};
 }  // namespace
 

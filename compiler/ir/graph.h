@@ -68,6 +68,13 @@ enum class ControllerKind {
   /// of B_q^su = sum of J^T B J over the robot's CartesianDampers (sec.
   /// 3.4.3, eqs. 3.36-3.40). With those dampers it makes B_q' of eq. (3.40).
   kNullspaceDamper,
+  /// Se[n] on a robot's joint port: the energy budget of chapter 4 (sec.
+  /// 4.3.3). It scales the robot's spring potentials by kappa and its
+  /// dampers by sqrt(kappa) so that T + kappa U <= L_max (eqs. 4.8, 4.10),
+  /// holds the trajectories' time while the budget is exceeded (eq. 4.11),
+  /// and applies the torque rho K* (q* - q) of the joint potential U* of
+  /// eqs. (4.12)-(4.13) while T > L_max.
+  kEnergyBudget,
 };
 /// The spelling in the language ("CartesianSpring"); nullptr for kNone.
 const char* controller_kind_name(ControllerKind kind);

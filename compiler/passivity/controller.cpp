@@ -20,6 +20,11 @@
 //    nothing bounds the energy the modulation injects (eq. 3.50).
 //  - NullspaceDamper: e = beta_ns U_0 U_0^T f, positive semi-definite for
 //    beta_ns >= 0 (eqs. 3.38-3.40).
+//  - EnergyBudget: scales the potentials by kappa(t), holds the
+//    trajectories' time and switches on a joint potential about a stored q*:
+//    the controlled energy is bounded, T + kappa U <= L_max while T <=
+//    L_max (eqs. 4.8-4.10), but raising kappa (and moving q*) changes the
+//    stored energy without port power, so passivity is not shown.
 //  - NullspaceProjection: f2 = f1, e1 = N(q) e2 is not power continuous
 //    (e1^T f1 = e2^T N^T f1, not e2^T f2; sec. 3.2.2, fig. 3.3), so no
 //    passivity argument goes through it: an obstacle.
@@ -165,6 +170,33 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
       Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.range,
                                    "the damping beta_ns of NullspaceDamper '" + el.name + "' is not shown non-negative");
       add_note(d, "declare it with a range, e.g. 'param beta_ns: N*m*s = 1.2 in [0, inf];'");
+      return;
+    }
+    case ir::ControllerKind::kEnergyBudget: {
+      // L_max as a number: a parameter's value (the budget is a constant).
+      std::string bound = "0.52 J";
+      if (const std::vector<GiNaC::ex>* L = c.field("L_max")) {
+        GiNaC::ex value = L->front();
+        for (std::size_t k = 0; k < cx.graph.params.size(); ++k)
+          value = value.subs(cx.symbols.param(int(k)) == cx.graph.params[k].value);
+        const GiNaC::ex number = value.evalf();
+        bound = (GiNaC::is_a<GiNaC::numeric>(number) ? text(GiNaC::ex_to<GiNaC::numeric>(number).to_double())
+                                                     : text(value)) + " J";
+      }
+      out.checks.push_back({Check::Subject::kStorage, c.element, Status::kNotProved,
+                            "controlled energy L_c = T + kappa U <= L_max = " + bound +
+                                " while T <= L_max (eqs. 4.8-4.10); kappa modulates the potentials"});
+      Diagnostic& d = out.obstacle("passivity-modulated-storage", el.range,
+                                   "EnergyBudget '" + el.name + "' modulates the potentials of robot '" + robot.name +
+                                       "' by kappa(t)");
+      add_note(d, "it bounds the controlled energy instead: L_c = T + kappa U <= L_max = " + bound +
+                      " whenever the kinetic energy T <= L_max (eqs. 4.8, 4.10), the bound ISO/TS 15066 sets on a "
+                      "collision (sec. 4.3)");
+      add_note(d, "raising kappa again after a collision, and the joint potential about the stored q* (eq. 4.12), "
+                  "change the stored energy without power at a port, so no storage function is shown");
+      out.remark("passivity-energy-budget", el.range,
+                 "EnergyBudget '" + el.name + "' bounds the controlled energy: L_c <= " + bound + " while T <= " +
+                     bound);
       return;
     }
     case ir::ControllerKind::kNullspaceProjection: {

@@ -21,6 +21,7 @@
 ///   notes, which do not block:
 ///     passivity-guarded-storage       a modulation paid from an energy tank
 ///     passivity-unneeded-guard        a tank on a storage nothing modulates
+///     passivity-energy-budget         the energy bound an EnergyBudget states
 
 #include <string>
 #include <vector>
