@@ -459,7 +459,8 @@ TEST(Experiments, Ch4CollisionClassicalStop) {
   options.plots = false;
   const ex::ExperimentResult r = ex::run_experiment("ch4-collision", options);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.runs.size(), 1u);
+  ASSERT_EQ(r.runs.size(), 2u);
+  ASSERT_EQ(r.runs[0].name, "classical_stop");
   const ex::Table& t = r.runs[0].table;
   const std::vector<double> force = t.column("device_force");
   const std::vector<double> stopped = t.column("stopped");
@@ -508,9 +509,44 @@ TEST(Experiments, Ch4CollisionClassicalStop) {
     ASSERT_TRUE(ex::write_experiment(again, options, warning).empty());
   }
   EXPECT_EQ(slurp(dir / "a" / "classical_stop.csv"), slurp(dir / "b" / "classical_stop.csv"));
+  EXPECT_EQ(slurp(dir / "a" / "energy_budget.csv"), slurp(dir / "b" / "energy_budget.csv"));
   EXPECT_EQ(slurp(dir / "a" / "summary.md"), slurp(dir / "b" / "summary.md"));
   EXPECT_FALSE(slurp(dir / "a" / "classical_stop.csv").empty());
   std::filesystem::remove_all(dir);
+}
+
+// ch4-collision with the energy budget (sec. 4.3.4): the controlled energy
+// stays within L_max, and the quasi-static force below the bound the budget
+// implies, sqrt(2 k L_max) for the stiffness k = 1500 N/m along the push, and
+// below the classical stop's (which brakes the arm wherever it is).
+TEST(Experiments, Ch4EnergyBudgetBoundsTheEnergyAndTheForce) {
+  ex::ExperimentOptions options;
+  options.duration = 3.5;
+  options.plots = false;
+  const ex::ExperimentResult r = ex::run_experiment("ch4-collision", options);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.runs.size(), 2u);
+  ASSERT_EQ(r.runs[1].name, "energy_budget");
+  const double L_max = 0.52;
+  const std::vector<double> l_c = r.runs[1].table.column("tm_l_c");
+  ASSERT_FALSE(l_c.empty());
+  const double l_c_max = *std::max_element(l_c.begin(), l_c.end());
+  auto quasi_static = [](const ex::Table& t) {
+    const std::vector<double> time = t.column("t"), force = t.column("device_force");
+    const auto contact = std::size_t(std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) -
+                                     force.begin());
+    if (contact >= force.size()) return std::nan("");
+    const std::size_t k = ex::first_sample_at(time, time[contact] + 0.5);
+    return k < force.size() ? force[k] : std::nan("");
+  };
+  const double budget_force = quasi_static(r.runs[1].table), classical_force = quasi_static(r.runs[0].table);
+  const double bound = std::sqrt(2.0 * 1500.0 * L_max);
+  std::printf("ch4 energy budget: max L_c %.4f J (L_max %.2f J); quasi-static force %.2f N (bound %.2f N, "
+              "classical %.2f N)\n", l_c_max, L_max, budget_force, bound, classical_force);
+  EXPECT_LE(l_c_max, 1.01 * L_max);
+  ASSERT_TRUE(std::isfinite(budget_force)) << "no contact within the run";
+  EXPECT_LT(budget_force, bound);
+  EXPECT_LT(budget_force, classical_force);
 }
 
 // ch3-line and ch3-circle, 1 s each: without brakes and device the plant's

@@ -29,6 +29,7 @@
 #include "ch3_line_nullspace.h"
 #include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
+#include "ch4_energy_budget.h"
 
 extern char** environ;
 
@@ -69,6 +70,8 @@ constexpr const char* kShapingCircle =
 constexpr const char* kShapingUncheckedCircle =
     "impedance shaping without the passivity check (generated from "
     "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg)";
+constexpr const char* kEnergyBudget =
+    "energy budget (generated from models/bondgraphs/controllers/ch4_energy_budget.bg)";
 // L_max of sec. 4.3.4 (the hand's transient threshold, table 4.2), J.
 constexpr double kLMax = 0.52;
 
@@ -274,6 +277,40 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
   return r;
 }
 
+// What ch4-collision reports of one run (NaN where it did not happen).
+struct CollisionMetrics {
+  double contact_time = std::nan("");
+  double contact_speed = std::nan("");
+  double peak_force = std::nan("");
+  double quasi_static_force = std::nan("");
+  double stop_time = std::nan("");
+  double max_l_c = std::nan("");
+};
+
+CollisionMetrics collision_metrics(const Table& t) {
+  CollisionMetrics m;
+  const std::vector<double> time = t.column("t");
+  const std::vector<double> force = t.column("device_force");
+  const std::vector<double> stopped = t.column("stopped");
+  const std::vector<double> l_c = t.column("tm_l_c");
+  const auto contact = static_cast<std::size_t>(
+      std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) - force.begin());
+  const auto stop = static_cast<std::size_t>(std::find(stopped.begin(), stopped.end(), 1.0) - stopped.begin());
+  if (contact < force.size()) {
+    m.contact_time = time[contact];
+    const Vector q = Eigen::Map<const Vector>(&t.rows[contact][1]);
+    const Vector qd = Eigen::Map<const Vector>(&t.rows[contact][1 + Robot::kDof]);
+    m.contact_speed = (Robot::flange_jacobian(q).topRows<3>() * qd).norm();
+    m.peak_force = *std::max_element(force.begin() + static_cast<long>(contact), force.end());
+    const std::size_t qs = first_sample_at(time, time[contact] + 0.5);
+    if (qs < force.size()) m.quasi_static_force = force[qs];
+  }
+  if (stop < stopped.size()) m.stop_time = time[stop];
+  // While the controller drives the robot (after a stop its torque is not applied).
+  if (!l_c.empty()) m.max_l_c = *std::max_element(l_c.begin(), l_c.begin() + static_cast<long>(std::min(stop, l_c.size() - 1) + 1));
+  return m;
+}
+
 ExperimentResult ch4_collision(const ExperimentOptions& options) {
   ExperimentResult r;
   r.name = "ch4-collision";
@@ -313,71 +350,46 @@ ExperimentResult ch4_collision(const ExperimentOptions& options) {
     return r;
   }
 
-  const Table& t = r.runs.front().table;
-  const std::vector<double> time = t.column("t");
-  const std::vector<double> force = t.column("device_force");
-  const std::vector<double> stopped = t.column("stopped");
-  const std::size_t contact =
-      static_cast<std::size_t>(std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) -
-                               force.begin());
-  const std::size_t stop = static_cast<std::size_t>(
-      std::find(stopped.begin(), stopped.end(), 1.0) - stopped.begin());
+  auto budget = starting_at<controllers::Ch4EnergyBudget>(q0);
+  LoopOptions budget_loop;
+  budget_loop.device = device.get();
+  if (!run_controller(r, options, q0, budget, budget_loop, {device}, "energy_budget", kEnergyBudget)) return r;
+
+  const double k_push = 1500.0;  // the controller's translational stiffness along the push, N/m
+  const double bound = std::sqrt(2.0 * k_push * kLMax);
   std::ostringstream md;
-  md << "# ch4-collision: the classical collision reaction (sec. 4.2.1)\n\n"
+  md << "# ch4-collision: the classical collision reaction against the energy budget (secs. 4.2.1, 4.3.4)\n\n"
      << "Initial configuration of table F.1, gains of appendix G.2; the flange moves along "
      << "-x (0.7 m in 4 s, table G.2's profile) towards the collision measurement device "
      << "(" << (hand ? "hand spring, 75 N/mm" : "arm spring, 25 N/mm")
-     << ", in series with a 10 mm pad) whose surface is 0.35 m ahead. Stop when any "
-     << "joint's external torque estimate (momentum observer, 100 1/s) exceeds 20 N m: "
-     << "drives off, brakes on (holding torques = the joint torque limits). Controller: "
-     << kStandinLabel << ". Simulated " << fmt("%.3f", r.duration) << " s.\n\n";
+     << ", in series with a 10 mm pad) whose surface is 0.35 m ahead. Classical reaction: stop when any "
+     << "joint's external torque estimate (momentum observer, 100 1/s) exceeds 20 N m, "
+     << "drives off, brakes on (holding torques = the joint torque limits), controller "
+     << kStandinLabel << ". Energy budget: " << kEnergyBudget << ", L_max = 0.52 J, no stop. Simulated "
+     << fmt("%.3f", r.duration) << " s.\n\n"
+     << "The energy budget bounds the quasi-static force by sqrt(2 k L_max) = " << fmt("%.2f N", bound)
+     << " for the controller stiffness k = 1500 N/m along the push.\n\n";
   std::ostringstream console;
-  md << "| quantity | value |\n| --- | ---: |\n";
-  if (contact < force.size()) {
-    const Vector q = Eigen::Map<const Vector>(&t.rows[contact][1]);
-    const Vector qd = Eigen::Map<const Vector>(&t.rows[contact][1 + Robot::kDof]);
-    const double v_col = (Robot::flange_jacobian(q).topRows<3>() * qd).norm();
-    md << "| first contact | " << fmt("%.3f s", time[contact]) << " |\n"
-       << "| flange speed at contact v_col | " << fmt("%.3f m/s", v_col) << " |\n";
-    console << "first contact " << fmt("%.3f s", time[contact]) << " at "
-            << fmt("%.3f m/s", v_col) << "\n";
-    const double peak = *std::max_element(force.begin() + static_cast<long>(contact), force.end());
-    md << "| peak (transient) force | " << fmt("%.2f N", peak) << " |\n";
-    console << "peak force " << fmt("%.2f N", peak) << "\n";
-    const std::size_t qs = first_sample_at(time, time[contact] + 0.5);
-    if (qs < force.size()) {
-      md << "| quasi-static force (0.5 s after first contact) | " << fmt("%.2f N", force[qs])
-         << " |\n";
-      console << "quasi-static force (contact + 0.5 s) " << fmt("%.2f N", force[qs]) << "\n";
-    } else {
-      md << "| quasi-static force (0.5 s after first contact) | run too short |\n";
-    }
-  } else {
-    md << "| first contact | none within the run |\n";
-    console << "no contact within " << fmt("%.3f s", r.duration) << "\n";
+  md << "| quantity | classical stop | energy budget |\n| --- | ---: | ---: |\n";
+  const CollisionMetrics classical = collision_metrics(r.runs[0].table);
+  const CollisionMetrics budgeted = collision_metrics(r.runs[1].table);
+  auto row = [&](const char* what, double a, double b, const char* format) {
+    md << "| " << what << " | " << (std::isfinite(a) ? fmt(format, a) : "-") << " | "
+       << (std::isfinite(b) ? fmt(format, b) : "-") << " |\n";
+  };
+  row("first contact (s)", classical.contact_time, budgeted.contact_time, "%.3f");
+  row("flange speed at contact v_col (m/s)", classical.contact_speed, budgeted.contact_speed, "%.3f");
+  row("peak (transient) force (N)", classical.peak_force, budgeted.peak_force, "%.2f");
+  row("quasi-static force, 0.5 s after first contact (N)", classical.quasi_static_force,
+      budgeted.quasi_static_force, "%.2f");
+  row("stop triggered (s)", classical.stop_time, budgeted.stop_time, "%.3f");
+  row("max L_c while the controller drives (J)", classical.max_l_c, budgeted.max_l_c, "%.3f");
+  md << "\nL_c is the controlled energy T + kappa U of eqs. (4.8), (4.10) (kappa = 1 for the classical "
+     << "controller, which does not limit it), against L_max = " << fmt("%.2f J", kLMax) << ".\n";
+  for (const auto& [name, m] : {std::pair{"classical stop", classical}, std::pair{"energy budget", budgeted}}) {
+    console << name << ": peak force " << fmt("%.2f N", m.peak_force) << ", quasi-static force "
+            << fmt("%.2f N", m.quasi_static_force) << ", max L_c " << fmt("%.3f J", m.max_l_c) << "\n";
   }
-  if (stop < stopped.size()) {
-    md << "| stop triggered | " << fmt("%.3f s", time[stop]) << " |\n";
-    if (contact < force.size()) {
-      md << "| detection delay after first contact | "
-         << fmt("%.1f ms", 1e3 * (time[stop] - time[contact])) << " |\n";
-    }
-  } else {
-    md << "| stop triggered | no |\n";
-  }
-  // L_c of the controller's telemetry while it drives the robot (after the
-  // stop its torque is not applied).
-  const std::vector<double> l_c = t.column("tm_l_c");
-  const double l_c_max =
-      l_c.empty() ? 0.0 : *std::max_element(l_c.begin(), l_c.begin() + static_cast<long>(std::min(stop, l_c.size() - 1) + 1));
-  md << "| max L_c = T + U (eq. 4.8) until the stop, not limited here | "
-     << fmt("%.3f J", l_c_max) << " (L_max = " << fmt("%.2f J", kLMax)
-     << " for the energy budget) |\n"
-     << "| joints locked at the end | " << fmt("%.0f", t.rows.back()[static_cast<std::size_t>(t.index("locked_joints"))]) << " |\n"
-     << "| energy removed by the brake locks | " << fmt("%.3e J", t.rows.back()[static_cast<std::size_t>(t.index("brake_lock_energy"))]) << " |\n"
-     << "| device energy at the end | " << fmt("%.4f J", t.rows.back()[static_cast<std::size_t>(t.index("device_energy"))]) << " |\n";
-  md << "\nThe energy-budget controller of sec. 4.3.4 (L_max = 0.52 J) runs here once issue 5 "
-     << "generates it.\n";
   r.summary = md.str();
   r.console = console.str();
   return r;
