@@ -19,6 +19,7 @@
 #include "ch3_line_nullspace.h"
 #include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
+#include "ch4_energy_budget.h"
 #include "joint_impedance.h"
 
 namespace {
@@ -65,6 +66,7 @@ BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspace>)->Name("Ch3CircleNulls
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineShaping>)->Name("Ch3LineShaping/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShaping>)->Name("Ch3CircleShaping/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShapingTank>)->Name("Ch3CircleShapingTank/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch4EnergyBudget>)->Name("Ch4EnergyBudget/step");
 BENCHMARK(BM_Step<bondc::controllers::JointImpedance>)->Name("JointImpedance/step");
 
 }  // namespace

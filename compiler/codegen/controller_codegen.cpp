@@ -269,6 +269,7 @@ class Generator {
         const std::string e = id(t->element);
         c << "  const control::ConsistentTask<" << n << "> " << e << "_task = " << h << ".add(J_" << frame_id(t->frame)
           << ", control::TaskRows::" << task_rows(*t) << ");\n";
+        tasks_.push_back(t);
         c << "  flags |= " << e << "_task.flags;\n";
         if (t == head) continue;
         c << candidate_stiffness(*t);
@@ -424,8 +425,12 @@ class Generator {
               c << scalars({{e + "_" + m, t->field(m)->front()}}, "  ");
               c << "  " << e << "_design." << m << " = " << e << "_" << m << ";\n";
             }
-          c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(J_" << f
-            << " * M_inv * J_" << f << ".transpose(), " << se << "_Kp, " << se << "_Keps, " << e << "_design);\n";
+          // A task of a shaping hierarchy has its Lambda^-1 already (ConsistentTask::lambda_inv).
+          const std::string lambda_inv = std::count(tasks_.begin(), tasks_.end(), &s)
+                                             ? se + "_task.lambda_inv"
+                                             : "J_" + f + " * M_inv * J_" + f + ".transpose()";
+          c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(" << lambda_inv << ", "
+            << se << "_Kp, " << se << "_Keps, " << e << "_design);\n";
           c << "  flags |= " << e << ".flags;\n";
           needs_mass_ = true;
           dampers_.push_back(t);
@@ -831,6 +836,7 @@ class Generator {
   std::vector<std::string> unbound_;
   std::vector<std::string> frames_;
   std::vector<const ControllerTerms*> springs_, joint_springs_, gravity_, dampers_, nullspace_dampers_, shaped_;
+  std::vector<const ControllerTerms*> tasks_;  // the springs of shaping hierarchies
   std::map<int, std::vector<Subsystem>> guarded_;  // guard -> its subsystems, priority order
   std::vector<std::pair<int, bool>> guards_;       // guard, is a tank
   std::string members_;                            // the guards' member declarations

@@ -13,6 +13,7 @@
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
 #include "ch3_line_shaping.h"
+#include "ch4_energy_budget.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
 
@@ -64,6 +65,10 @@ TEST(ControllersDoNotAllocate, CircleShaping) {
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleShaping>(), 0);
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleShapingUnchecked>(), 0);
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleShapingTank>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, EnergyBudget) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch4EnergyBudget>(), 0);
 }
 
 TEST(ControllersDoNotAllocate, JointImpedance) {
