@@ -52,6 +52,9 @@ namespace detail {
 /// eigen-decomposition (for symmetric PSD matrices the same as through its
 /// singular values), negative eigenvalues beyond rounding flagged.
 inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept {
+  if (A.isDiagonal(0.0) && (A.diagonal().array() >= 0.0).all()) {
+    return A.diagonal().cwiseSqrt().asDiagonal();  // K = diag(k), the unshaped springs: exact
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (A + A.transpose()));
   const Eigen::Vector3d& v = eig.eigenvalues();
   const double scale = v.cwiseAbs().maxCoeff();

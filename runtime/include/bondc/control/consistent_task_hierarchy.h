@@ -70,9 +70,11 @@ class ConsistentTaskHierarchy {
       out.flags = Flag::kNonFiniteInput;
       return out;
     }
-    out.J_c = J * P_T_;                                                   // eq. (3.44)
-    out.lambda_c_inv = symmetric(out.J_c * M_inv_ * out.J_c.transpose());  // eq. (3.45)
+    apply_pending();
+    const bool first = P_T_is_identity_;
+    out.J_c = first ? J : Jacobian(J * P_T_);                              // eq. (3.44)
     out.lambda_inv = symmetric(J * M_inv_ * J.transpose());
+    out.lambda_c_inv = first ? out.lambda_inv : symmetric(out.J_c * M_inv_ * out.J_c.transpose());  // eq. (3.45)
     // The task's own rows, and its projector for the tasks below.
     const Jacobian Jc_rows = task_rows<N>(out.J_c, rows);
     const Eigen::Matrix<double, 6, 6> rows_inv = symmetric(Jc_rows * M_inv_ * Jc_rows.transpose());
@@ -81,14 +83,20 @@ class ConsistentTaskHierarchy {
     const TaskInertia<6> inertia = task_inertia(rows_inv, reference.diagonal(), rows, expected, tolerance_);
     out.rank = inertia.rank;
     out.flags = inertia.flags;
-    const Eigen::Matrix<double, N, 6> J_bar = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)
-    P_T_ = ((Matrix::Identity() - J_bar * Jc_rows) * P_T_).eval();                            // eq. (3.15)^T
+    // This task's projector is applied when a task below needs it (the last
+    // task's is never computed).
+    pending_J_bar_ = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)
+    pending_Jc_rows_ = Jc_rows;
+    pending_ = true;
     return out;
   }
 
   /// The product P of the torque-side projectors of the tasks added so far
   /// (N^1 N^{2c} ...): tau^{ic} = P J^{iT} F^i for the next task.
-  [[nodiscard]] Matrix torque_projector() const noexcept { return P_T_.transpose(); }
+  [[nodiscard]] Matrix torque_projector() const noexcept {
+    return pending_ ? Matrix(((Matrix::Identity() - pending_J_bar_ * pending_Jc_rows_) * P_T_).transpose())
+                    : Matrix(P_T_.transpose());
+  }
 
  private:
   static Eigen::Matrix<double, 6, 6> symmetric(const Eigen::Matrix<double, 6, 6>& A) noexcept {
@@ -105,8 +113,22 @@ class ConsistentTaskHierarchy {
     return mask.asDiagonal() * A * mask.asDiagonal();
   }
 
+  void apply_pending() noexcept {
+    if (!pending_) {
+      return;
+    }
+    P_T_ = ((Matrix::Identity() - pending_J_bar_ * pending_Jc_rows_) * P_T_).eval();  // eq. (3.15)^T
+    P_T_is_identity_ = false;
+    pending_ = false;
+  }
+
   Matrix M_inv_;
   Matrix P_T_ = Matrix::Identity();  // motion side: P^T = ... (I - Jbar^{2c} J^{2c})(I - Jbar^1 J^1)
+  bool P_T_is_identity_ = true;
+  // The last task's (I - Jbar J) factor, not yet multiplied into P_T_.
+  Eigen::Matrix<double, N, 6> pending_J_bar_ = Eigen::Matrix<double, N, 6>::Zero();
+  Jacobian pending_Jc_rows_ = Jacobian::Zero();
+  bool pending_ = false;
   double tolerance_;
   Flags flags_;
 };

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
@@ -66,8 +67,23 @@ template <int N>
     out.flags = Flag::kNonFiniteInput;
     return out;
   }
+  const Eigen::Matrix<double, N, N> B_sym = 0.5 * (B_q_su + B_q_su.transpose());
+  // The common case needs no eigen-decomposition: when B_q^su is certainly
+  // far from singular, no eigenvalue is replaced. Certificate: every
+  // eigenvalue lies in [1 / trace(B^-1), trace(B)], so 1 / trace(B^-1) >
+  // tolerance * trace(B) proves beta_min > tolerance * beta_max (LDLT with
+  // pivoting gives B^-1; an indefinite or singular factor fails the test).
+  // rtcheck: allow(heap, exception) reason: Eigen's LDLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (runtime_control_no_allocation_test)
+  const Eigen::LDLT<Eigen::Matrix<double, N, N>> ldlt(B_sym);
+  if (ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0.0).all()) {
+    const double trace_inverse = ldlt.solve(Eigen::Matrix<double, N, N>::Identity()).trace();
+    if (std::isfinite(trace_inverse) && trace_inverse > 0.0 && 1.0 / trace_inverse > tolerance * B_sym.trace()) {
+      out.B_q = B_sym;
+      return out;
+    }
+  }
   // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; a fixed N of a few dozen joints never does (runtime_control_no_allocation_test)
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(0.5 * (B_q_su + B_q_su.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(B_sym);
   Eigen::Matrix<double, N, 1> beta = eig.eigenvalues();   // eq. (3.38)
   Eigen::Matrix<double, N, 1> added = Eigen::Matrix<double, N, 1>::Zero();
   const double largest = beta[N - 1];
