@@ -415,32 +415,30 @@ class Deriver {
             c.N(r, col) = realsymbol("N_" + id + "_" + std::to_string(r) + "_" + std::to_string(col));
       }
       if (el.damped_spring < 0) return nullptr;  // reported by elaboration
-      for (const ControllerTerms& other : eq_.controllers)
-        if (other.element == el.damped_spring) c.spring = int(&other - eq_.controllers.data());
-      if (c.spring < 0) {
-        // Springs are terms of their own bonds; make the named one now.
-        const ir::Element& s = g_.elements[std::size_t(el.damped_spring)];
-        if (!controller_terms(el.damped_spring, std::max(s.dim, 1))) return nullptr;
-        c.spring = int(eq_.controllers.size()) - 1;
-      }
+      c.spring = terms_index(el.damped_spring);
+      if (c.spring < 0) return nullptr;
       if (projection) c.frame = eq_.controllers[std::size_t(c.spring)].frame;  // the task's Jacobian
     } else {
       c.effort = symbols((spring ? "w_" : joint || el.controller == ir::ControllerKind::kEnergyBudget ? "tau_" : "g_") + id, n);
       c.energy = realsymbol("U_" + id);
     }
-    if (el.shaped_under >= 0) {
-      for (const ControllerTerms& other : eq_.controllers)
-        if (other.element == el.shaped_under) c.shaped_under = int(&other - eq_.controllers.data());
-      if (c.shaped_under < 0) {
-        const ir::Element& s = g_.elements[std::size_t(el.shaped_under)];
-        if (!controller_terms(el.shaped_under, std::max(s.dim, 1))) return nullptr;
-        c.shaped_under = int(eq_.controllers.size()) - 1;
-      }
-    }
+    if (el.shaped_under >= 0 && (c.shaped_under = terms_index(el.shaped_under)) < 0) return nullptr;
     c.guard = el.guard;
     if (joint && (!c.field("K") || !c.field("q_rest"))) return nullptr;  // reported by elaboration
     eq_.controllers.push_back(std::move(c));
     return &eq_.controllers.back();
+  }
+
+  /// The index in Equations::controllers of the terms of the spring
+  /// `element` another element names. Springs are terms of their own bonds;
+  /// one not met yet is made now (its terms are pushed last). -1 when they
+  /// cannot be made.
+  int terms_index(int element) {
+    for (const ControllerTerms& other : eq_.controllers)
+      if (other.element == element) return int(&other - eq_.controllers.data());
+    const ir::Element& s = g_.elements[std::size_t(element)];
+    if (!controller_terms(element, std::max(s.dim, 1))) return -1;
+    return int(eq_.controllers.size()) - 1;
   }
 
   /// A d x d symmetric matrix of symbols: (i, j) and (j, i) are one.

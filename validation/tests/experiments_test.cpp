@@ -450,14 +450,19 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// A shortened run of experiment `name` without plots.
+ex::ExperimentResult shortened(const char* name, double duration) {
+  ex::ExperimentOptions options;
+  options.duration = duration;
+  options.plots = false;
+  return ex::run_experiment(name, options);
+}
+
 // ch4-collision up to 0.6 s after contact (2.7 s): no stop in free motion,
 // the stop after contact, the brakes dissipate and lock the robot, after
 // which the device holds the quasi-static force; two runs are identical.
 TEST(Experiments, Ch4CollisionClassicalStop) {
-  ex::ExperimentOptions options;
-  options.duration = 2.7;
-  options.plots = false;
-  const ex::ExperimentResult r = ex::run_experiment("ch4-collision", options);
+  const ex::ExperimentResult r = shortened("ch4-collision", 2.7);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.runs.size(), 2u);
   ASSERT_EQ(r.runs[0].name, "classical_stop");
@@ -500,6 +505,9 @@ TEST(Experiments, Ch4CollisionClassicalStop) {
   EXPECT_LE(force.back(), peak);
 
   // Determinism: two runs write byte-identical CSVs.
+  ex::ExperimentOptions options;
+  options.duration = 2.7;
+  options.plots = false;
   const auto dir = std::filesystem::temp_directory_path() / "bondc_experiments_test";
   std::filesystem::remove_all(dir);
   std::string warning;
@@ -520,10 +528,7 @@ TEST(Experiments, Ch4CollisionClassicalStop) {
 // implies, sqrt(2 k L_max) for the stiffness k = 1500 N/m along the push, and
 // below the classical stop's (which brakes the arm wherever it is).
 TEST(Experiments, Ch4EnergyBudgetBoundsTheEnergyAndTheForce) {
-  ex::ExperimentOptions options;
-  options.duration = 3.5;
-  options.plots = false;
-  const ex::ExperimentResult r = ex::run_experiment("ch4-collision", options);
+  const ex::ExperimentResult r = shortened("ch4-collision", 3.5);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.runs.size(), 2u);
   ASSERT_EQ(r.runs[1].name, "energy_budget");
@@ -554,10 +559,7 @@ TEST(Experiments, Ch4EnergyBudgetBoundsTheEnergyAndTheForce) {
 // controller's telemetry is logged.
 TEST(Experiments, Ch3RunsAccountThePlantEnergy) {
   for (const char* name : {"ch3-line", "ch3-circle"}) {
-    ex::ExperimentOptions options;
-    options.duration = 1.0;
-    options.plots = false;
-    const ex::ExperimentResult r = ex::run_experiment(name, options);
+    const ex::ExperimentResult r = shortened(name, 1.0);
     ASSERT_TRUE(r.error.empty()) << r.error;
     const ex::Table& t = r.runs.at(0).table;
     EXPECT_EQ(t.rows.size(), 201u);
@@ -581,10 +583,7 @@ TEST(Experiments, Ch3RunsAccountThePlantEnergy) {
 // so with either the flange follows its line better than under
 // superposition (sec. 3.5.1, fig. 3.12b), at the cost of the elbow.
 TEST(Experiments, Ch3LinePriorityImprovesTheMainTask) {
-  ex::ExperimentOptions options;
-  options.duration = 3.0;
-  options.plots = false;
-  const ex::ExperimentResult r = ex::run_experiment("ch3-line", options);
+  const ex::ExperimentResult r = shortened("ch3-line", 3.0);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.runs.size(), 3u);
   ASSERT_EQ(r.runs[0].name, "superposition");
@@ -607,10 +606,7 @@ TEST(Experiments, Ch3LinePriorityImprovesTheMainTask) {
 // the trajectory's) never goes negative (sec. 3.4.6, fig. 3.18); without it
 // the run reports whatever happens.
 TEST(Experiments, Ch3CircleCheckKeepsTheShapingControllerPassive) {
-  ex::ExperimentOptions options;
-  options.duration = 5.0;
-  options.plots = false;
-  const ex::ExperimentResult r = ex::run_experiment("ch3-circle", options);
+  const ex::ExperimentResult r = shortened("ch3-circle", 5.0);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.runs.size(), 4u);
   ASSERT_EQ(r.runs[2].name, "impedance_shaping");
