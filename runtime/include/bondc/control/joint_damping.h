@@ -76,6 +76,7 @@ template <int N>
   // rtcheck: allow(heap, exception) reason: Eigen's LDLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (runtime_control_no_allocation_test)
   const Eigen::LDLT<Eigen::Matrix<double, N, N>> ldlt(B_sym);
   if (ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0.0).all()) {
+    // rtcheck: allow(heap, exception) reason: the triangular solves of a fixed-size LDLT keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (runtime_control_no_allocation_test)
     const double trace_inverse = ldlt.solve(Eigen::Matrix<double, N, N>::Identity()).trace();
     if (std::isfinite(trace_inverse) && trace_inverse > 0.0 && 1.0 / trace_inverse > tolerance * B_sym.trace()) {
       out.B_q = B_sym;
