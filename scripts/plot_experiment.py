@@ -217,6 +217,10 @@ def ctm_cti(directory, runs):
             ax.plot(run["t"], run[column], label=f"{label.split(' (')[0]}: {column[3:]}")
         ax.set_xlabel("time (s)")
         ax.set_ylabel(ylabel)
+        if ylabel.startswith(("CTM", "CTI")):
+            # Masses and inertias span decades near a conflict (fig. 3.11);
+            # an unbounded direction (inf) is left out of the plot.
+            ax.set_yscale("log")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     save(fig, directory, "ctm_cti.png")
