@@ -2,7 +2,8 @@
 # Builds bondc and runs every test:
 #   1. the GoogleTest suites through CTest (g++, -O2 without debug info,
 #      build/);
-#   2. the same suites under AddressSanitizer + UBSan with clang++-14
+#   2. the same suites (but rtcheck on the generated headers, see below)
+#      under AddressSanitizer + UBSan with clang++-14
 #      (build-asan/, -O1 as the sanitizers' documentation advises, with line
 #      tables only: enough for their stack traces), which also builds the
 #      libFuzzer target;
@@ -44,7 +45,10 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DBONDC_FUZZ=ON -DBONDC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j "$jobs"
 step "tests under ASan + UBSan"
-ctest --test-dir build-asan --output-on-failure -j "$jobs"
+# Except rtcheck on the generated headers (the longest tests, about 140 s
+# each here): a static analysis of committed files, which step 1 runs with
+# the same tool; the tool itself runs under the sanitizers on its corpus.
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_'
 
 seconds=${FUZZ_SECONDS:-60}
 step "parser fuzzer, ${seconds} s"
