@@ -170,11 +170,7 @@ class Generator {
   // The rows of a spring's task: those its stiffness acts on (a stiffness
   // field of literal zeros leaves its three rows out).
   static const char* task_rows(const ControllerTerms& spring) {
-    auto acts = [&](const char* name) {
-      const std::vector<ex>* K = spring.field(name);
-      return K && std::any_of(K->begin(), K->end(), [](const ex& k) { return !k.is_zero(); });
-    };
-    const bool p = acts("K_p"), r = acts("K_eps");
+    const bool p = spring.acts("K_p"), r = spring.acts("K_eps");
     return p && r ? "kBoth" : r ? "kRotation" : "kTranslation";
   }
 
@@ -277,7 +273,7 @@ class Generator {
           c << "  const control::SpringDisplacement " << e << "_displacement = control::spring_displacement(X_"
             << frame_id(t->frame) << ", " << e << "_equilibrium);\n";
         for (bool rotational : {false, true}) {
-          if (!acts(*t, rotational ? "K_eps" : "K_p")) continue;
+          if (!t->acts(rotational ? "K_eps" : "K_p")) continue;
           if (t->guard < 0) unguarded.push_back({t, rotational});
           else guarded_[t->guard].push_back({t, rotational});
         }
@@ -292,16 +288,10 @@ class Generator {
     }
     for (const ControllerTerms* t : shaped_)
       for (bool rotational : {false, true})
-        if (!acts(*t, rotational ? "K_eps" : "K_p"))
+        if (!t->acts(rotational ? "K_eps" : "K_p"))
           c << "  const Eigen::Matrix3d " << id(t->element) << (rotational ? "_Keps" : "_Kp") << " = Eigen::Matrix3d::Zero();\n";
     for (const auto& [guard, subsystems] : guarded_) c << guard_cycle(guard, subsystems);
     return c.str();
-  }
-
-  // Whether a spring's stiffness field is not literally zero.
-  static bool acts(const ControllerTerms& spring, const char* name) {
-    const std::vector<ex>* K = spring.field(name);
-    return K && std::any_of(K->begin(), K->end(), [](const ex& k) { return !k.is_zero(); });
   }
 
   // The scaled stiffness a shaped spring asks for this cycle.
@@ -315,7 +305,7 @@ class Generator {
       }
       return fallback;
     };
-    if (acts(t, "K_p")) {
+    if (t.acts("K_p")) {
       double robot_mass = 0.0;  // the moving bodies of the URDF
       for (const robot::Joint& j : robot_->model->joints()) robot_mass += j.inertia.mass;
       const std::string mass = scalar("robot_mass", double_literal(robot_mass));
@@ -327,7 +317,7 @@ class Generator {
         << e << "_K_p.asDiagonal()), " << mass << ", " << a << ");\n";
       c << "  flags |= " << e << "_ctm.flags;\n";
     }
-    if (acts(t, "K_eps")) {
+    if (t.acts("K_eps")) {
       const std::string b = scalar("eccentricity", "control::kDefaultEccentricity");
       c << "  // Constrained task inertias about the principal directions of Lambda_eps^{ic}(q)^-1 and the scaling\n"
            "  // mu_r = min(1, b I_min / I_r) of the rotational stiffness, eqs. (3.28)-(3.32).\n";
@@ -495,9 +485,9 @@ class Generator {
     c << "  // EnergyBudget " << g_.elements[std::size_t(b.element)].name
       << ": L_c = T + U (eq. 4.8), kappa (eq. 4.10), rho and U* (eqs. 4.12, 4.13); the effective time\n"
          "  // advances only within the budget (eq. 4.11).\n";
-    c << "  const double " << e << "_T = 0.5 * qd.dot(robot::mass_matrix(q) * qd);\n";
+    c << "  const double " << e << "_T = 0.5 * qd.dot(M * qd);\n";
     c << "  const control::EnergyBudgetStep<" << n_ << "> " << e << " = " << e << "_.update(" << e << "_T, " << U_q
-      << ", " << U_x << ", q, t > t_last_ ? t - t_last_ : 0.0);\n";
+      << ", " << U_x << ", q, period);\n";
     c << "  flags |= " << e << ".flags;\n";
     c << "  const double " << e << "_sqrt_kappa = std::sqrt(" << e << ".kappa);\n";
     c << "  // The joint potential's torque rho K* (q* - q), minus the gradient of U* (eq. 4.14).\n";
@@ -609,17 +599,18 @@ class Generator {
       c << "  const robot::Jacobian J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
         << "(q);\n";
     }
-    std::string mass =
-        needs_mass_ ? "  // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).\n"
-                      "  // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size "
-                      "matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes "
-                      "rule out (robot_controller_no_allocation_test)\n"
-                      "  const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());\n"
-                    : "";
+    std::string mass = needs_mass_ || budget_ ? "  const robot::Matrix M = robot::mass_matrix(q);\n" : "";
+    if (needs_mass_)
+      mass += "  // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).\n"
+              "  // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size "
+              "matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes "
+              "rule out (robot_controller_no_allocation_test)\n"
+              "  const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(M).solve(robot::Matrix::Identity());\n";
+    if (stateful()) c << "  // The time since the last step (0 at the first).\n  const double period = t > t_last_ ? t - t_last_ : 0.0;\n";
     if (!guards_.empty())
       c << "  // The energy the dampers dissipated over the last period (rectangle rule), which pays for\n"
            "  // stiffness increases this cycle (eq. 3.52).\n"
-           "  const double dissipated = (t > t_last_ ? t - t_last_ : 0.0) * dissipated_power_;\n";
+           "  const double dissipated = period * dissipated_power_;\n";
     if (budget_) c << energy_budget_start(*budget_);
     c << mass << kernel_code;
     c << "  // The bond graph in causal order: the controller's torque at the joint port.\n" << program;
@@ -660,7 +651,7 @@ class Generator {
     for (const ControllerTerms* s : shaped_) {
       const std::string e = id(s->element);
       for (const char* scaling : {"ctm", "cti"}) {
-        if (!acts(*s, scaling == std::string("ctm") ? "K_p" : "K_eps")) continue;
+        if (!s->acts(scaling == std::string("ctm") ? "K_p" : "K_eps")) continue;
         const std::string factor = scaling == std::string("ctm") ? "gamma" : "mu";
         for (int j = 0; j < 3; ++j)
           c << "  tm." << scaling << "_" << e << "_" << j + 1 << " = " << e << "_" << scaling << ".values[" << j
@@ -719,7 +710,7 @@ class Generator {
                                                       g_.elements[std::size_t(gc->element)].name + ", J");
     for (const ControllerTerms* s : shaped_) {
       const std::string e = id(s->element), name = g_.elements[std::size_t(s->element)].name;
-      if (acts(*s, "K_p"))
+      if (s->acts("K_p"))
         for (int j = 1; j <= 3; ++j) {
           fields.emplace_back("ctm_" + e + "_" + std::to_string(j),
                               "constrained task mass of " + name + " along principal direction " + std::to_string(j) +
@@ -727,7 +718,7 @@ class Generator {
           fields.emplace_back("gamma_" + e + "_" + std::to_string(j),
                               "its stiffness scaling gamma_" + std::to_string(j) + " (eq. 3.24), 1");
         }
-      if (acts(*s, "K_eps"))
+      if (s->acts("K_eps"))
         for (int j = 1; j <= 3; ++j) {
           fields.emplace_back("cti_" + e + "_" + std::to_string(j),
                               "constrained task inertia of " + name + " about principal direction " + std::to_string(j) +

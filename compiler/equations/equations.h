@@ -27,6 +27,7 @@
 /// with the derivatives x_d' of the dependent states and the torn loop
 /// variables w as the algebraic unknowns.
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -201,6 +202,12 @@ struct ControllerTerms {
     for (const auto& [n, v] : fields)
       if (n == name) return &v;
     return nullptr;
+  }
+  /// Whether the stiffness field `name` (K_p, K_eps) is present and not
+  /// literally zero: the rows the spring's task acts on.
+  bool acts(const std::string& name) const {
+    const std::vector<GiNaC::ex>* K = field(name);
+    return K && std::any_of(K->begin(), K->end(), [](const GiNaC::ex& k) { return !k.is_zero(); });
   }
 };
 

@@ -67,13 +67,9 @@ void check_shaping(const Context& cx, const equations::ControllerTerms& c, Repor
   const ir::Element& above =
       cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.shaped_under)].element)];
   const std::string stiffness = "the stiffness of CartesianSpring '" + el.name + "'";
-  auto acts = [&](const char* field) {
-    const std::vector<GiNaC::ex>* K = c.field(field);
-    return K && std::any_of(K->begin(), K->end(), [](const GiNaC::ex& k) { return !k.is_zero(); });
-  };
   const std::string scalings =
-      acts("K_p") && acts("K_eps") ? "constrained task masses, eqs. 3.21-3.25, and inertias, eqs. 3.28-3.32"
-      : acts("K_eps")              ? "constrained task inertias, eqs. 3.28-3.32"
+      c.acts("K_p") && c.acts("K_eps") ? "constrained task masses, eqs. 3.21-3.25, and inertias, eqs. 3.28-3.32"
+      : c.acts("K_eps")              ? "constrained task inertias, eqs. 3.28-3.32"
                                    : "constrained task masses, eqs. 3.21-3.25";
   const std::string how = "it is scaled along the principal directions of its consistent mobility "
                           "Lambda^{ic}(q)^-1 under the tasks above it (" + scalings + ")";

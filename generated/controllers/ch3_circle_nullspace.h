@@ -2083,9 +2083,10 @@ class Ch3CircleNullspace {
     const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
     const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q);
     const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q);
+    const robot::Matrix M = robot::mass_matrix(q);
     // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
     // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (robot_controller_no_allocation_test)
-    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());
+    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(M).solve(robot::Matrix::Identity());
     // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
     const Eigen::Vector3d flange_position(-0.5 * p_.D + 0.5 * p_.D * std::cos(6.283185307179586 * std::fmin(t, p_.period * p_.turns) / p_.period) + p_.x0, 0.5 * p_.D * std::sin(6.283185307179586 * std::fmin(t, p_.period * p_.turns) / p_.period) + p_.y0, p_.z0);
     const Eigen::Vector3d flange_orientation(1.1351445050928703, 0.5283096975860903, 1.3838225349494366);

@@ -2077,9 +2077,10 @@ class Ch3LineSuperposition {
     const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
     const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q);
     const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q);
+    const robot::Matrix M = robot::mass_matrix(q);
     // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
     // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (robot_controller_no_allocation_test)
-    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());
+    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(M).solve(robot::Matrix::Identity());
     // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
     const Eigen::Vector3d flange_position(-0.5 * p_.A * std::cos(3.141592653589793 * std::fmin(t, 2.0 * p_.T * p_.cycles) / p_.T) + 0.5 * p_.A + p_.x0, p_.y0, p_.z0);
     const Eigen::Vector3d flange_orientation(0.9785922474011369, 0.49910552499563726, 1.120557211362791);

@@ -1939,6 +1939,8 @@ class Ch4EnergyBudget {
     control::Flags flags;
     const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q);
     const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
+    // The time since the last step (0 at the first).
+    const double period = t > t_last_ ? t - t_last_ : 0.0;
     if (!started_) {
       control::EnergyBudgetParams budget_params;
       const double budget_params_L_max = p_.L_max;
@@ -1950,9 +1952,10 @@ class Ch4EnergyBudget {
       budget_ = control::EnergyBudget<7>(q, budget_params, t);
     }
     const double t_eff = budget_.effective_time();
+    const robot::Matrix M = robot::mass_matrix(q);
     // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
     // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (robot_controller_no_allocation_test)
-    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(robot::mass_matrix(q)).solve(robot::Matrix::Identity());
+    const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(M).solve(robot::Matrix::Identity());
     // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
     const Eigen::Vector3d flange_position(-0.5 * p_.A + 0.5 * p_.A * std::cos(3.141592653589793 * std::fmin(t_eff, p_.T) / p_.T) + p_.x0, p_.y0, p_.z0);
     const Eigen::Vector3d flange_orientation(0.9785922474011369, 0.49910552499563726, 1.120557211362791);
@@ -1989,8 +1992,8 @@ class Ch4EnergyBudget {
     flags |= nullspace.flags;
     // EnergyBudget budget: L_c = T + U (eq. 4.8), kappa (eq. 4.10), rho and U* (eqs. 4.12, 4.13); the effective time
     // advances only within the budget (eq. 4.11).
-    const double budget_T = 0.5 * qd.dot(robot::mass_matrix(q) * qd);
-    const control::EnergyBudgetStep<7> budget = budget_.update(budget_T, 0.0, 0.0 + flange.energy(), q, t > t_last_ ? t - t_last_ : 0.0);
+    const double budget_T = 0.5 * qd.dot(M * qd);
+    const control::EnergyBudgetStep<7> budget = budget_.update(budget_T, 0.0, 0.0 + flange.energy(), q, period);
     flags |= budget.flags;
     const double budget_sqrt_kappa = std::sqrt(budget.kappa);
     // The joint potential's torque rho K* (q* - q), minus the gradient of U* (eq. 4.14).
