@@ -9,13 +9,11 @@ gtest_discover_tests(runtime_spatial_test PROPERTIES LABELS robot)
 # Test support compiled once instead of in every test file (g++ spends most of
 # a test file's time on the Eigen instantiations it holds, more than linearly
 # in their number; docs/benchmarks.md, "Build time"): the dynamic-size
-# references (textbook.h), Random::spd, and the kernels with an
-# eigen-decomposition for the sizes the tests use (kernel_instances.h, opt-in:
-# the kernels stay header-only).
+# references (textbook.h) and Random::spd. The kernels with an
+# eigen-decomposition come compiled from bondc_runtime_kernels.
 add_library(bondc_control_test_support STATIC
   control/textbook.cpp
-  control/random_inputs.cpp
-  control/kernel_instances.cpp)
+  control/random_inputs.cpp)
 target_include_directories(bondc_control_test_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/control ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(bondc_control_test_support PUBLIC bondc::runtime)

@@ -9,7 +9,6 @@
 
 #include "bondc/control/consistent_task_hierarchy.h"
 #include "bondc/control/nullspace_projection.h"
-#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
 #include "textbook.h"

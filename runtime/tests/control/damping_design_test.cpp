@@ -12,7 +12,6 @@
 
 #include "bondc/control/cartesian_damping.h"
 #include "bondc/control/joint_damping.h"
-#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
 #include "textbook.h"

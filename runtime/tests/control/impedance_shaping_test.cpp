@@ -13,7 +13,6 @@
 #include "bondc/control/consistent_task_hierarchy.h"
 #include "bondc/control/constrained_task_inertia.h"
 #include "bondc/control/constrained_task_mass.h"
-#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
 #include "textbook.h"

@@ -11,7 +11,6 @@
 
 #include "allocation_counter.h"
 #include "experiment_cycle.h"
-#include "kernel_instances.h"
 
 namespace bondc::control::test {
 namespace {

@@ -11,7 +11,6 @@
 
 #include "bondc/control/nullspace_projection.h"
 #include "bondc/control/task_rows.h"
-#include "kernel_instances.h"
 #include "measured.h"
 #include "random_inputs.h"
 #include "textbook.h"

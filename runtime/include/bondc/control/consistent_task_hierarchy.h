@@ -133,4 +133,10 @@ class ConsistentTaskHierarchy {
   Flags flags_;
 };
 
+#ifdef BONDC_PRECOMPILED_KERNELS
+// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
+extern template class ConsistentTaskHierarchy<7>;
+#endif
+
 }  // namespace bondc::control

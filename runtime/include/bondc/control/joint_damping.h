@@ -100,4 +100,11 @@ template <int N>
   return out;
 }
 
+#ifdef BONDC_PRECOMPILED_KERNELS
+// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
+extern template JointDamping<7> complete_nullspace_damping<7>(const Eigen::Matrix<double, 7, 7>&, double,
+                                                              double) noexcept;
+#endif
+
 }  // namespace bondc::control

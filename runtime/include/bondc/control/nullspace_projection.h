@@ -105,4 +105,12 @@ template <int N, std::size_t T>
   return acc;
 }
 
+#ifdef BONDC_PRECOMPILED_KERNELS
+// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
+extern template NullspaceProjector<7> nullspace_projector<7>(const Eigen::Matrix<double, 6, 7>&,
+                                                             const Eigen::Matrix<double, 7, 7>&, TaskRows,
+                                                             double) noexcept;
+#endif
+
 }  // namespace bondc::control

@@ -118,4 +118,13 @@ template <int D>
   return out;
 }
 
+#ifdef BONDC_PRECOMPILED_KERNELS
+// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
+extern template TaskInertia<3> task_inertia<3>(const Eigen::Matrix<double, 3, 3>&, const Eigen::Matrix<double, 3, 1>&,
+                                               int, double) noexcept;
+extern template TaskInertia<6> task_inertia<6>(const Eigen::Matrix<double, 6, 6>&, const Eigen::Matrix<double, 6, 1>&,
+                                               int, double) noexcept;
+#endif
+
 }  // namespace bondc::control
