@@ -13,10 +13,12 @@
 #include <benchmark/benchmark.h>
 
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_nullspace_decoupled.h"
 #include "ch3_circle_shaping.h"
 #include "ch3_circle_shaping_tank.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_nullspace_decoupled.h"
 #include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
 #include "ch4_energy_budget.h"
@@ -62,7 +64,9 @@ void BM_Step(benchmark::State& st) {
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineSuperposition>)->Name("Ch3LineSuperposition/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleSuperposition>)->Name("Ch3CircleSuperposition/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspace>)->Name("Ch3LineNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspaceDecoupled>)->Name("Ch3LineNullspaceDecoupled/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspace>)->Name("Ch3CircleNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspaceDecoupled>)->Name("Ch3CircleNullspaceDecoupled/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3LineShaping>)->Name("Ch3LineShaping/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShaping>)->Name("Ch3CircleShaping/step");
 BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShapingTank>)->Name("Ch3CircleShapingTank/step");

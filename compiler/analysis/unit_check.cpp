@@ -658,13 +658,14 @@ class UnitChecker {
         {"K_p", "N/m"}, {"K_eps", "N*m"}, {"position", "m"}, {"orientation", "rad"},
         {"zeta_p", "1"}, {"zeta_eps", "1"}, {"max_mass", "kg"}, {"max_inertia", "kg*m^2"},
         {"mass_ratio", "1"}, {"robot_mass", "kg"}, {"eccentricity", "1"}, {"beta_ns", "N*m*s"},
-        {"L_max", "J"}, {"Omega", "1"}, {"K_star", "N*m"}, {"rho_max", "1"}};
+        {"L_max", "J"}, {"Omega", "1"}, {"K_star", "N*m"}, {"rho_max", "1"}, {"task_mass", "kg"},
+        {"task_inertia", "kg*m^2"}};
     const std::map<std::string, Unit> want = {
         {"K_p", Unit::joule() / (m * m)}, {"K_eps", Unit::joule()}, {"position", m}, {"orientation", Unit{}},
         {"zeta_p", Unit{}}, {"zeta_eps", Unit{}}, {"max_mass", kg}, {"max_inertia", kg * m * m},
         {"mass_ratio", Unit{}}, {"robot_mass", kg}, {"eccentricity", Unit{}},
         {"beta_ns", Unit::joule() * Unit::base(Unit::kSecond)}, {"L_max", Unit::joule()}, {"Omega", Unit{}},
-        {"K_star", Unit::joule()}, {"rho_max", Unit{}}};
+        {"K_star", Unit::joule()}, {"rho_max", Unit{}}, {"task_mass", kg}, {"task_inertia", kg * m * m}};
     if (e.controller == ir::ControllerKind::kJointSpring) return check_joint_spring_fields(index);
     for (const auto& [name, expr] : e.controller_fields) {
       auto w = want.find(name);

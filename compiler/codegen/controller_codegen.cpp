@@ -104,11 +104,13 @@ class Generator {
       for (std::size_t k = 0; k < c.effort.size(); ++k)
         symbol_[sym_name(c.effort[k])] = (potential ? kappa : "") + id(c.element) + "_e[" + std::to_string(k) + "]" +
                                          (potential ? close : "");
-      if (c.kind == ir::ControllerKind::kNullspaceProjection)
+      if (c.kind == ir::ControllerKind::kNullspaceProjection || c.kind == ir::ControllerKind::kDynamicDecoupling) {
+        const std::string modulus = c.kind == ir::ControllerKind::kNullspaceProjection ? ".N_tau(" : "_modulus(";
         for (unsigned row = 0; row < c.N.rows(); ++row)
           for (unsigned col = 0; col < c.N.cols(); ++col)
             symbol_[sym_name(c.N(row, col))] =
-                id(c.element) + ".N_tau(" + std::to_string(row) + ", " + std::to_string(col) + ")";
+                id(c.element) + modulus + std::to_string(row) + ", " + std::to_string(col) + ")";
+      }
       if (c.kind != ir::ControllerKind::kCartesianDamper && c.kind != ir::ControllerKind::kNullspaceDamper) continue;
       const std::string B = c.kind == ir::ControllerKind::kCartesianDamper ? ".B(" : ".B_ns(";
       for (unsigned row = 0; row < c.B.rows(); ++row)
@@ -461,6 +463,20 @@ class Generator {
           needs_mass_ = needs_projection_ = true;
           break;
         }
+        case ir::ControllerKind::kDynamicDecoupling: {
+          const ControllerTerms& s = spring_of(*t);
+          const std::string rows = task_rows(s);
+          c << "  // DynamicDecoupling " << el.name << " of " << g_.elements[std::size_t(s.element)].name << "'s task ("
+            << rows.substr(1) << " rows): F^ = Lambda Lambda_d^-1 F, sec. 3.5.\n";
+          c << scalars({{e + "_task_mass", t->field("task_mass") ? t->field("task_mass")->front() : ex(1)},
+                        {e + "_task_inertia", t->field("task_inertia") ? t->field("task_inertia")->front() : ex(1)}},
+                       "  ");
+          c << "  const Eigen::Matrix<double, 6, 6> " << e << "_modulus = control::decoupling_modulus(J_"
+            << frame_id(t->frame) << " * M_inv * J_" << frame_id(t->frame) << ".transpose(), control::TaskRows::"
+            << rows << ", " << e << "_task_mass, " << e << "_task_inertia, flags);\n";
+          needs_mass_ = needs_decoupling_ = true;
+          break;
+        }
         case ir::ControllerKind::kGravityCompensation:
           c << "  // GravityCompensation " << el.name << ": g(q) = dU_g/dq, energy -U_g(q).\n";
           c << "  const robot::Vector " << e << "_e = " << sign << "robot::gravity_torques(q);\n";
@@ -778,6 +794,7 @@ class Generator {
       h << "#include \"bondc/control/hierarchical_passivity_check.h\"\n";
     if (!nullspace_dampers_.empty()) h << "#include \"bondc/control/joint_damping.h\"\n";
     if (budget_) h << "#include \"bondc/control/energy_budget.h\"\n";
+    if (needs_decoupling_) h << "#include \"bondc/control/dynamic_decoupling.h\"\n";
     if (needs_projection_) h << "#include \"bondc/control/nullspace_projection.h\"\n";
     h << "#include \"bondc/spatial/se3.h\"\n";
     if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return g.second; }))
@@ -833,6 +850,7 @@ class Generator {
   std::string members_;                            // the guards' member declarations
   bool needs_mass_ = false;
   bool needs_projection_ = false;
+  bool needs_decoupling_ = false;
   bool needs_shaping_ = false;
   const ControllerTerms* budget_ = nullptr;
   bool stateful() const { return !guards_.empty() || budget_; }

@@ -402,7 +402,8 @@ class Deriver {
     bool spring = el.controller == ir::ControllerKind::kCartesianSpring;
     c.sign = (spring ? b.head == i : b.tail == i) ? 1 : -1;
     const bool damper = el.controller == ir::ControllerKind::kCartesianDamper;
-    const bool projection = el.controller == ir::ControllerKind::kNullspaceProjection;
+    const bool projection = el.controller == ir::ControllerKind::kNullspaceProjection ||
+                            el.controller == ir::ControllerKind::kDynamicDecoupling;
     if (el.controller == ir::ControllerKind::kNullspaceDamper) {
       c.B = symmetric_symbols("B_" + id, unsigned(n));
     } else if (damper || projection) {
@@ -501,15 +502,20 @@ class Deriver {
   }
 
   /// A NullspaceProjection: f2 = f1 (the joint velocities pass), e1 =
-  /// N(q) e2 (the lower-priority torques are projected, eq. 3.16), N's
-  /// entries as symbols.
+  /// N(q) e2 (the lower-priority torques are projected, eq. 3.16); a
+  /// DynamicDecoupling: f2 = f1 (the frame's twist passes), e1 = Lambda(q)
+  /// Lambda_d^-1 e2 (sec. 3.5). The modulus's entries are symbols.
   bool projection(int i, int n) {
     const ir::Element& el = g_.elements[std::size_t(i)];
     if (!sets_effort(i, 0)) {
+      const bool joint = el.controller == ir::ControllerKind::kNullspaceProjection;
       diags_.error("frame-causality", el.range,
-                   "the projection '" + el.name + "' would impose joint velocities on the robot")
-          .note("a NullspaceProjection passes the robot's joint velocities from its first port to its second: bond "
-                "only elements that take a flow (frames, springs, dampers) below it");
+                   "the " + std::string(joint ? "projection" : "decoupling") + " '" + el.name + "' would impose " +
+                       (joint ? "joint velocities on the robot" : "a twist on its frame"))
+          .note(std::string("a ") + ir::controller_kind_name(el.controller) + " passes the " +
+                (joint ? "robot's joint velocities" : "frame's twist") +
+                " from its first port to its second: bond only elements that take a flow (frames, springs, "
+                "dampers) below it");
       return false;
     }
     const ControllerTerms* c = controller_terms(i, n);
@@ -523,7 +529,9 @@ class Deriver {
     const ir::Element& el = g_.elements[std::size_t(i)];
     if (el.bonds.size() < 2 || el.bonds[1] < 0) return true;
     if (!el.robot_frame.empty()) return robot_frame(i);
-    if (el.controller == ir::ControllerKind::kNullspaceProjection) return projection(i, n);
+    if (el.controller == ir::ControllerKind::kNullspaceProjection ||
+        el.controller == ir::ControllerKind::kDynamicDecoupling)
+      return projection(i, n);
     auto r = lower(*el.law);
     if (!r) return false;
     matrix rm = *r;

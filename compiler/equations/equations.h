@@ -173,7 +173,7 @@ struct ControllerTerms {
   ir::ControllerKind kind = ir::ControllerKind::kNone;
   int robot = -1;  ///< index into Graph::robots
   int frame = -1;  ///< the frame MTF (Cartesian elements), -1 otherwise
-  int spring = -1; ///< a damper's spring, a projection's task spring (index into Equations::controllers)
+  int spring = -1; ///< a damper's spring, a projection's or decoupling's task spring (index into Equations::controllers)
   /// A shaped spring's next higher-priority spring (index into
   /// Equations::controllers), -1 for an unshaped one (ir::Element::shaped_under).
   int shaped_under = -1;
@@ -189,8 +189,9 @@ struct ControllerTerms {
   /// symmetric: B(i,j) and B(j,i) are one symbol (GiNaC's default 1x1 zero
   /// for the other kinds).
   GiNaC::matrix B;
-  /// A NullspaceProjection's n x n projector N(q) of eq. (3.15), one symbol
-  /// per entry (1x1 zero for the other kinds).
+  /// A NullspaceProjection's n x n projector N(q) of eq. (3.15), or a
+  /// DynamicDecoupling's 6x6 Lambda(q) Lambda_d^-1 (sec. 3.5): the modulus
+  /// of the MTF, one symbol per entry (1x1 zero for the other kinds).
   GiNaC::matrix N;
   /// The element's fields, lowered: three values each, one per joint for a
   /// JointSpring (a scalar fills them).

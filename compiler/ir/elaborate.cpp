@@ -99,7 +99,8 @@ std::optional<ElementKind> node_kind(const std::string& text) {
   if (auto k = ir::parse_kind(text)) return k;
   if (auto c = ir::parse_controller_kind(text)) {
     if (*c == ir::ControllerKind::kCartesianDamper || *c == ir::ControllerKind::kNullspaceDamper) return ElementKind::kR;
-    if (*c == ir::ControllerKind::kNullspaceProjection) return ElementKind::kMTF;
+    if (*c == ir::ControllerKind::kNullspaceProjection || *c == ir::ControllerKind::kDynamicDecoupling)
+      return ElementKind::kMTF;
     return ElementKind::kSe;
   }
   return std::nullopt;
@@ -120,6 +121,7 @@ const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
   static const std::vector<ControllerField> projection = {{"task", 1}};
   static const std::vector<ControllerField> nullspace_damper = {{"beta_ns", 1}};
   static const std::vector<ControllerField> budget = {{"L_max", 1}, {"Omega", 1}, {"K_star", 1}, {"rho_max", 1}};
+  static const std::vector<ControllerField> decoupling = {{"task", 1}, {"task_mass", 1}, {"task_inertia", 1}};
   static const std::vector<ControllerField> none = {};
   switch (k) {
     case ir::ControllerKind::kCartesianSpring: return spring;
@@ -128,6 +130,7 @@ const std::vector<ControllerField>& controller_fields(ir::ControllerKind k) {
     case ir::ControllerKind::kNullspaceProjection: return projection;
     case ir::ControllerKind::kNullspaceDamper: return nullspace_damper;
     case ir::ControllerKind::kEnergyBudget: return budget;
+    case ir::ControllerKind::kDynamicDecoupling: return decoupling;
     default: return none;
   }
 }
@@ -1047,6 +1050,10 @@ class Elaborator {
       diags_.error("missing-field", d.name.range, what + " needs 'task = NAME;'")
           .note("the projector of eq. (3.15) is built from the Jacobian of a CartesianSpring's frame, on the rows "
                 "its stiffness acts on");
+    if (kind == ir::ControllerKind::kDynamicDecoupling && !seen.count("task"))
+      diags_.error("missing-field", d.name.range, what + " needs 'task = NAME;'")
+          .note("the task inertia Lambda(q) is taken on the rows the stiffness of a CartesianSpring on the same "
+                "frame acts on");
     if (kind == ir::ControllerKind::kJointSpring && !seen.count("K"))
       diags_.error("missing-field", d.name.range, what + " needs a stiffness 'K = [...]' (one per joint, or one for all)");
     if (kind == ir::ControllerKind::kNullspaceDamper && !seen.count("beta_ns"))
@@ -1717,6 +1724,10 @@ class Elaborator {
         bind_projection(el, what);
         continue;
       }
+      if (el.controller == ir::ControllerKind::kDynamicDecoupling) {
+        bind_decoupling(el, what);
+        continue;
+      }
       if (el.controller == ir::ControllerKind::kGravityCompensation || el.controller == ir::ControllerKind::kJointSpring ||
           el.controller == ir::ControllerKind::kNullspaceDamper || el.controller == ir::ControllerKind::kEnergyBudget) {
         const int robot = joint_robot(graph_.other_end(el.bonds[0], int(i)));
@@ -1874,24 +1885,57 @@ class Elaborator {
           .note(spring.name_range, "'" + spring.name + "' declared here");
   }
 
+  // A decoupling between the twist of a frame on port 1 and a 1-junction of
+  // its task's spring and damper on port 2, for a spring on that frame.
+  void bind_decoupling(ir::Element& el, const std::string& what) {
+    const int index = int(&el - graph_.elements.data());
+    const int frame = frame_of(index);
+    if (frame < 0 || graph_.elements[std::size_t(frame)].bonds[1] != el.bonds[0]) {
+      diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[0])].range,
+                   what + " must take the twist of a robot frame on its first port")
+          .note(el.name_range, "write 'bond ROBOT.frame(\"LINK\") -> " + el.name + " -> JUNCTION;'");
+      return;
+    }
+    const ir::Element& f = graph_.elements[std::size_t(frame)];
+    el.controller_frame = frame;
+    el.robot = f.robot;
+    el.port_effort_units = {f.port_effort_units[1], f.port_effort_units[1]};
+    if (el.bonds[1] < 0) return;
+    const ir::Element& below = graph_.elements[std::size_t(graph_.other_end(el.bonds[1], index))];
+    if (below.kind != ElementKind::kOne)
+      diags_.error("controller-binding", graph_.bonds[std::size_t(el.bonds[1])].range,
+                   what + " must pass the twist to a 1-junction on its second port")
+          .note(below.name_range, "the task's spring and damper hang on that junction");
+    if (el.damped_spring < 0) return;
+    const ir::Element& spring = graph_.elements[std::size_t(el.damped_spring)];
+    if (frame_of(el.damped_spring) != frame)
+      diags_.error("controller-binding", el.name_range,
+                   what + " decouples the task of '" + spring.name + "', which is on another frame")
+          .note(spring.name_range, "'" + spring.name + "' declared here");
+  }
+
   // The robot frame MTF whose twist reaches element `e`'s bond through
-  // 1-junctions only; -1 when none or more than one does.
+  // 1-junctions, and through DynamicDecouplings from their second port to
+  // their first (f2 = f1); -1 when none or more than one does.
   int frame_of(int e) const {
     std::vector<int> stack = {e};
     std::set<int> seen = {e};
     int found = -1, count = 0;
     while (!stack.empty()) {
-      int node = stack.back();
+      const int node = stack.back();
       stack.pop_back();
-      for (int b : graph_.elements[std::size_t(node)].bonds) {
-        if (b < 0) continue;
+      const ir::Element& n = graph_.elements[std::size_t(node)];
+      const bool decoupling = node != e && n.controller == ir::ControllerKind::kDynamicDecoupling;
+      for (int b : n.bonds) {
+        if (b < 0 || (decoupling && b != n.bonds[0])) continue;
         int other = graph_.other_end(b, node);
         if (!seen.insert(other).second) continue;
         const ir::Element& o = graph_.elements[std::size_t(other)];
         if (!o.robot_frame.empty() && o.bonds.size() == 2 && o.bonds[1] == b) {
           found = other;
           ++count;
-        } else if (o.kind == ElementKind::kOne) {
+        } else if (o.kind == ElementKind::kOne ||
+                   (o.controller == ir::ControllerKind::kDynamicDecoupling && o.bonds[1] == b)) {
           stack.push_back(other);
         }
       }

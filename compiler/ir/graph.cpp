@@ -26,7 +26,7 @@ std::optional<ElementKind> parse_kind(const std::string& text) {
 }
 
 namespace {
-constexpr std::array<std::pair<ControllerKind, const char*>, 7> kControllerKinds = {{
+constexpr std::array<std::pair<ControllerKind, const char*>, 8> kControllerKinds = {{
     {ControllerKind::kCartesianSpring, "CartesianSpring"},
     {ControllerKind::kCartesianDamper, "CartesianDamper"},
     {ControllerKind::kGravityCompensation, "GravityCompensation"},
@@ -34,6 +34,7 @@ constexpr std::array<std::pair<ControllerKind, const char*>, 7> kControllerKinds
     {ControllerKind::kNullspaceProjection, "NullspaceProjection"},
     {ControllerKind::kNullspaceDamper, "NullspaceDamper"},
     {ControllerKind::kEnergyBudget, "EnergyBudget"},
+    {ControllerKind::kDynamicDecoupling, "DynamicDecoupling"},
 }};
 }  // namespace
 

@@ -75,6 +75,13 @@ enum class ControllerKind {
   /// and applies the torque rho K* (q* - q) of the joint potential U* of
   /// eqs. (4.12)-(4.13) while T > L_max.
   kEnergyBudget,
+  /// MTF[6] between a robot frame's twist (port 1) and a 1-junction of the
+  /// task's spring and damper (port 2): f2 = f1, e1 = Lambda(q) Lambda_d^-1 e2,
+  /// the non-linear dynamic decoupling F^ = Lambda F of sec. 3.5 (Khatib
+  /// 1987) with Lambda the task inertia on the rows of a CartesianSpring and
+  /// Lambda_d = diag(task_mass I, task_inertia I) the inertia the task is to
+  /// show. Not power continuous: e1^T f1 = e2^T Lambda_d^-1 Lambda f1.
+  kDynamicDecoupling,
 };
 /// The spelling in the language ("CartesianSpring"); nullptr for kNone.
 const char* controller_kind_name(ControllerKind kind);

@@ -28,6 +28,8 @@
 //  - NullspaceProjection: f2 = f1, e1 = N(q) e2 is not power continuous
 //    (e1^T f1 = e2^T N^T f1, not e2^T f2; sec. 3.2.2, fig. 3.3), so no
 //    passivity argument goes through it: an obstacle.
+//  - DynamicDecoupling: f2 = f1, e1 = Lambda(q) Lambda_d^-1 e2 (sec. 3.5),
+//    likewise not power continuous: an obstacle.
 
 #include <algorithm>
 #include <initializer_list>
@@ -207,6 +209,20 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
       add_note(d, "N is the dynamically consistent projector of the task of '" + task.name +
                       "' (eq. 3.15); the energy the projection creates is bounded by nothing in the model: "
                       "guard it (an energy tank) or shape the impedances instead (sec. 3.4)");
+      return;
+    }
+    case ir::ControllerKind::kDynamicDecoupling: {
+      const ir::Element& task = cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.spring)].element)];
+      out.checks.push_back({Check::Subject::kPowerContinuity, c.element, Status::kNotProved,
+                            "e1 = Lambda(q) Lambda_d^-1 e2, f2 = f1: not power continuous"});
+      Diagnostic& d = out.obstacle("passivity-power-continuity", el.range,
+                                   "DynamicDecoupling '" + el.name + "' is not power continuous");
+      add_note(d, "it scales the wrench of the elements below it by the task inertia (e1 = Lambda(q) Lambda_d^-1 e2, "
+                  "sec. 3.5) but passes the twist unchanged (f2 = f1): the power it delivers to the frame is not the "
+                  "power those elements receive");
+      add_note(d, "Lambda is the task inertia of '" + task.name +
+                      "' on the rows its stiffness acts on; the potential of the spring below no longer bounds the "
+                      "energy supplied to the robot");
       return;
     }
     case ir::ControllerKind::kNone: return;

@@ -16,11 +16,12 @@ bool is_zero(const GiNaC::matrix& m) {
   return true;
 }
 
-// Whether `v` holds an entry of a NullspaceProjection's N, whose lack of
-// power continuity check_controller_element() reports at the element.
+// Whether `v` holds an entry of the modulus of a NullspaceProjection or a
+// DynamicDecoupling, whose lack of power continuity
+// check_controller_element() reports at the element.
 bool through_projection(const Context& cx, const GiNaC::ex& v) {
   for (const equations::ControllerTerms& c : cx.equations.controllers)
-    if (c.kind == ir::ControllerKind::kNullspaceProjection)
+    if (c.kind == ir::ControllerKind::kNullspaceProjection || c.kind == ir::ControllerKind::kDynamicDecoupling)
       for (unsigned r = 0; r < c.N.rows(); ++r)
         for (unsigned k = 0; k < c.N.cols(); ++k)
           if (v.has(c.N(r, k))) return true;
@@ -49,7 +50,7 @@ void check_power_continuity(const Context& cx, Report& out) {
                                                 "Psi + Psi^T = 0 over " + ports}
                                         : Check{Check::Subject::kPowerContinuity, -1, Status::kNotProved,
                                                 std::to_string(projected) + " nonzero entries of Psi + Psi^T, all "
-                                                "through nullspace projections (reported there)"});
+                                                "through projections or decouplings (reported there)"});
     return;
   }
   out.checks.push_back({Check::Subject::kPowerContinuity, -1, Status::kNotProved,

@@ -25,6 +25,7 @@ add_executable(runtime_control_test
   control/cartesian_impedance_test.cpp
   control/damping_design_test.cpp
   control/nullspace_projection_test.cpp
+  control/dynamic_decoupling_test.cpp
   control/consistent_task_hierarchy_test.cpp
   control/impedance_shaping_test.cpp
   control/passivity_guards_test.cpp

@@ -7,11 +7,13 @@
 
 #include "allocation_counter.h"
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_nullspace_decoupled.h"
 #include "ch3_circle_shaping.h"
 #include "ch3_circle_shaping_tank.h"
 #include "ch3_circle_shaping_unchecked.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_nullspace_decoupled.h"
 #include "ch3_line_shaping.h"
 #include "ch4_energy_budget.h"
 #include "ch3_line_superposition.h"
@@ -53,8 +55,16 @@ TEST(ControllersDoNotAllocate, LineNullspace) {
   EXPECT_EQ(allocations_in_step<controllers::Ch3LineNullspace>(), 0);
 }
 
+TEST(ControllersDoNotAllocate, LineNullspaceDecoupled) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch3LineNullspaceDecoupled>(), 0);
+}
+
 TEST(ControllersDoNotAllocate, CircleNullspace) {
   EXPECT_EQ(allocations_in_step<controllers::Ch3CircleNullspace>(), 0);
+}
+
+TEST(ControllersDoNotAllocate, CircleNullspaceDecoupled) {
+  EXPECT_EQ(allocations_in_step<controllers::Ch3CircleNullspaceDecoupled>(), 0);
 }
 
 TEST(ControllersDoNotAllocate, LineShaping) {

@@ -585,7 +585,7 @@ TEST(Experiments, Ch3RunsAccountThePlantEnergy) {
 TEST(Experiments, Ch3LinePriorityImprovesTheMainTask) {
   const ex::ExperimentResult r = shortened("ch3-line", 3.0);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.runs.size(), 3u);
+  ASSERT_EQ(r.runs.size(), 4u);
   ASSERT_EQ(r.runs[0].name, "superposition");
   ASSERT_EQ(r.runs[1].name, "nullspace_projection");
   ASSERT_EQ(r.runs[2].name, "impedance_shaping");
@@ -601,16 +601,23 @@ TEST(Experiments, Ch3LinePriorityImprovesTheMainTask) {
   EXPECT_LT(flange[2], flange[0]);
 }
 
-// ch3-circle, one turn (5 s): with the hierarchical passivity check the
-// shaping controller's energy balance over its two ports (the robot's and
-// the trajectory's) never goes negative (sec. 3.4.6, fig. 3.18); without it
-// the run reports whatever happens.
-TEST(Experiments, Ch3CircleCheckKeepsTheShapingControllerPassive) {
+// ch3-circle, one turn (5 s), one run of the five controllers for two
+// findings. With the hierarchical passivity check the shaping controller's
+// energy balance over its two ports (the robot's and the trajectory's) never
+// goes negative (sec. 3.4.6, fig. 3.18); without it the run reports whatever
+// happens. With the plain task torques J^T F the nullspace projection does
+// not follow the circle (table F.2's gains had to be reduced, sec. 3.5.2);
+// with the dynamic decoupling of eq. (3.63) it does, better than
+// superposition (fig. 3.15: -51 % on the main task).
+TEST(Experiments, Ch3CircleCheckedShapingIsPassiveAndDecouplingStabilisesTheProjection) {
   const ex::ExperimentResult r = shortened("ch3-circle", 5.0);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.runs.size(), 4u);
+  ASSERT_EQ(r.runs.size(), 5u);
+  ASSERT_EQ(r.runs[0].name, "superposition");
+  ASSERT_EQ(r.runs[1].name, "nullspace_projection");
   ASSERT_EQ(r.runs[2].name, "impedance_shaping");
   ASSERT_EQ(r.runs[3].name, "impedance_shaping_unchecked");
+  ASSERT_EQ(r.runs[4].name, "nullspace_projection_decoupled");
   auto min_balance = [](const ex::Table& t) {
     const std::vector<double> b = t.column("controller_balance");
     return *std::min_element(b.begin(), b.end());
@@ -618,6 +625,13 @@ TEST(Experiments, Ch3CircleCheckKeepsTheShapingControllerPassive) {
   const double checked = min_balance(r.runs[2].table), unchecked = min_balance(r.runs[3].table);
   std::printf("ch3-circle 5 s: min controller balance %.3e J (checked), %.3e J (unchecked)\n", checked, unchecked);
   EXPECT_GE(checked, -1e-6);
+  double flange[3];
+  for (int k = 0; k < 2; ++k) flange[k] = ex::rmse(r.runs[std::size_t(k)].table.column("tm_e_flange"));
+  flange[2] = ex::rmse(r.runs[4].table.column("tm_e_flange"));
+  std::printf("ch3-circle 5 s: flange RMSE %.2f / %.2f / %.2f mm (superposition / nullspace / decoupled)\n",
+              1e3 * flange[0], 1e3 * flange[1], 1e3 * flange[2]);
+  EXPECT_LT(flange[2], flange[0]);
+  EXPECT_LT(flange[2], flange[1]);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "controller_samples.h"
 #include "ch3_circle_nullspace.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_nullspace_decoupled.h"
 #include "ch3_line_superposition.h"
 
 namespace bondc {
@@ -53,17 +54,35 @@ Matrix textbook_projector(const Jacobian& J, int rows, const Matrix& M_inv) {
   return Matrix::Identity() - Jt.transpose() * J_bar.transpose();
 }
 
-// J^T (F - B J qd) of one task: the spring's wrench (eq. 3.8, D.7, D.14) and
-// the eq. (3.34) damper for its stiffness, on the frame's body twist.
-Vector task_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3& equilibrium, const Matrix& M_inv,
-                   const Vector& qd, double k_p, double k_eps, double zeta) {
+// F - B J qd of one task: the spring's wrench (eq. 3.8, D.7, D.14) and the
+// eq. (3.34) damper for its stiffness, on the frame's body twist.
+Eigen::Matrix<double, 6, 1> task_wrench(const spatial::SE3& X, const Jacobian& J, const spatial::SE3& equilibrium,
+                                        const Matrix& M_inv, const Vector& qd, double k_p, double k_eps, double zeta) {
   const Eigen::Matrix3d Kp = k_p * Eigen::Matrix3d::Identity(), Ke = k_eps * Eigen::Matrix3d::Identity();
   const control::CartesianImpedance spring = control::cartesian_impedance(X, equilibrium, Kp, Ke);
   control::CartesianDampingParams design;
   design.zeta_p = Eigen::Vector3d::Constant(k_p > 0.0 ? zeta : 0.0);
   design.zeta_eps = Eigen::Vector3d::Constant(k_eps > 0.0 ? zeta : 0.0);
   const control::CartesianDamping damper = control::cartesian_damping(J * M_inv * J.transpose(), Kp, Ke, design);
-  return J.transpose() * (spring.wrench.vector() - damper.B * (J * qd));
+  return spring.wrench.vector() - damper.B * (J * qd);
+}
+
+// J^T (F - B J qd): the plain task torque.
+Vector task_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3& equilibrium, const Matrix& M_inv,
+                   const Vector& qd, double k_p, double k_eps, double zeta) {
+  return J.transpose() * task_wrench(X, J, equilibrium, M_inv, qd, k_p, k_eps, zeta);
+}
+
+// J_p^T Lambda_p (F - B J qd)_p / m_d: the decoupled torque of a translation
+// task (sec. 3.5), Lambda_p = (J_p M^-1 J_p^T)^+ on the translation rows by
+// the complete orthogonal decomposition of textbook_projector().
+Vector decoupled_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3& equilibrium,
+                        const Matrix& M_inv, const Vector& qd, double k_p, double zeta, double task_mass) {
+  const Eigen::MatrixXd Jp = J.topRows<3>();
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Jp * M_inv * Jp.transpose());
+  cod.setThreshold(1e-9);
+  const Eigen::Vector3d F = task_wrench(X, J, equilibrium, M_inv, qd, k_p, 0.0, zeta).head<3>();
+  return Jp.transpose() * (cod.pseudoInverse() * F) / task_mass;
 }
 
 // Eq. (3.58): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 - N^2 beta qd) + g.
@@ -100,6 +119,77 @@ TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
   EXPECT_LT(worst_leak, 1e-9);
   RecordProperty("worst_relative_torque_difference", scientific(worst));
   RecordProperty("worst_relative_task_acceleration_leak", scientific(worst_leak));
+}
+
+// Eq. (3.58) as printed, with the hats: tau = tau^1^ - tau_B^1^ + N^1
+// (tau^2^ - tau_B^2^ - N^2 beta qd) + g, each task's wrench scaled by its
+// task inertia (task mass 1 kg, F^ = Lambda F).
+TEST(NullspaceController, DecoupledLineMatchesEq358WithTextbookTaskInertias) {
+  namespace robot = controllers::Ch3LineNullspaceDecoupled_iiwa;
+  const Vector q0 = line_q0();
+  const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
+  auto generated = starting_at<controllers::Ch3LineNullspaceDecoupled>(q0);
+  const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
+  Sampler s(2028u);
+  double worst = 0.0, worst_leak = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector q = s.near(q0, 0.4), qd = s.velocity();
+    const double t = s.uniform(0.0, 20.0);
+    const Matrix M_inv = robot::mass_matrix(q).inverse();
+    const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q), J2 = robot::body_jacobian_iiwa_link_4(q);
+    const Vector tau1 = decoupled_torque(robot::pose_iiwa_link_ee(q), J1, spatial::SE3{X0.R, line.at(t).p}, M_inv,
+                                         qd, 1500.0, 0.8, 1.0);
+    const Vector tau2 = decoupled_torque(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.8, 1.0);
+    const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
+    const Vector below = N1 * (tau2 - N2 * (1.2 * qd));
+    const Vector direct = tau1 + below + robot::gravity_torques(q);
+    Vector tau;
+    generated.step(t, q, qd, tau);
+    worst = std::max(worst, (tau - direct).norm() / direct.norm());
+    worst_leak = std::max(worst_leak, (J1.topRows<3>() * M_inv * below).norm() /
+                                          (J1.topRows<3>() * M_inv * (tau2 - 1.2 * qd)).norm());
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_leak, 1e-9);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+  RecordProperty("worst_relative_task_acceleration_leak", scientific(worst_leak));
+}
+
+// The decoupling's purpose: with the wrench scaled by Lambda Lambda_d^-1,
+// the flange's acceleration from its own task torque is Lambda_d^-1 F on the
+// translation rows, J_p M^-1 J_p^T Lambda_p F / m_d = F / m_d wherever
+// Lambda_p is invertible. Checked on the generated controller's torque with
+// the other tasks' contribution and gravity removed (the flange task alone is
+// the difference of two steps whose subordinate terms are equal).
+TEST(NullspaceController, DecouplingGivesTheFlangeTheTaskMass) {
+  namespace robot = controllers::Ch3LineNullspaceDecoupled_iiwa;
+  const Vector q0 = line_q0();
+  const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0);
+  const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
+  Sampler s(2029u);
+  double worst = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vector q = s.near(q0, 0.4);
+    const double t1 = s.uniform(0.0, 3.0), t2 = s.uniform(0.0, 3.0);
+    // At rest, two equilibria: only the flange spring's wrench differs.
+    auto a = starting_at<controllers::Ch3LineNullspaceDecoupled>(q0);
+    auto b = starting_at<controllers::Ch3LineNullspaceDecoupled>(q0);
+    Vector tau_a, tau_b;
+    a.step(t1, q, Vector::Zero(), tau_a);
+    b.step(t2, q, Vector::Zero(), tau_b);
+    const spatial::SE3 X = robot::pose_iiwa_link_ee(q);
+    const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q);
+    const Eigen::Vector3d dF =
+        control::cartesian_impedance(X, spatial::SE3{X0.R, line.at(t1).p}, 1500.0 * Eigen::Matrix3d::Identity(),
+                                     Eigen::Matrix3d::Zero()).wrench.vector().head<3>() -
+        control::cartesian_impedance(X, spatial::SE3{X0.R, line.at(t2).p}, 1500.0 * Eigen::Matrix3d::Identity(),
+                                     Eigen::Matrix3d::Zero()).wrench.vector().head<3>();
+    if (dF.norm() < 1.0) continue;
+    const Eigen::Vector3d acceleration = J1.topRows<3>() * robot::mass_matrix(q).inverse() * (tau_a - tau_b);
+    worst = std::max(worst, (acceleration - dF / 1.0).norm() / dF.norm());
+  }
+  EXPECT_LT(worst, 1e-9);
+  RecordProperty("worst_relative_acceleration_difference", scientific(worst));
 }
 
 // Eq. (3.63): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 + N^2 (tau^3 -

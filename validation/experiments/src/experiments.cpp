@@ -23,10 +23,12 @@
 #include "bondc/experiments/superposition_standin.h"
 #include "bondc/experiments/trajectory_start.h"
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_nullspace_decoupled.h"
 #include "ch3_circle_shaping.h"
 #include "ch3_circle_shaping_unchecked.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
+#include "ch3_line_nullspace_decoupled.h"
 #include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
 #include "ch4_energy_budget.h"
@@ -63,6 +65,11 @@ constexpr const char* kNullspaceLine =
     "nullspace projection (generated from models/bondgraphs/controllers/ch3_line_nullspace.bg)";
 constexpr const char* kNullspaceCircle =
     "nullspace projection (generated from models/bondgraphs/controllers/ch3_circle_nullspace.bg)";
+constexpr const char* kDecoupledLine =
+    "nullspace projection, decoupled (generated from models/bondgraphs/controllers/ch3_line_nullspace_decoupled.bg)";
+constexpr const char* kDecoupledCircle =
+    "nullspace projection, decoupled (generated from models/bondgraphs/controllers/"
+    "ch3_circle_nullspace_decoupled.bg)";
 constexpr const char* kShapingLine =
     "impedance shaping (generated from models/bondgraphs/controllers/ch3_line_shaping.bg)";
 constexpr const char* kShapingCircle =
@@ -220,6 +227,8 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
   if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceLine)) return r;
   auto shaping = starting_at<controllers::Ch3LineShaping>(q0);
   if (!run_controller(r, options, q0, shaping, {}, {}, "impedance_shaping", kShapingLine)) return r;
+  auto decoupled = starting_at<controllers::Ch3LineNullspaceDecoupled>(q0);
+  if (!run_controller(r, options, q0, decoupled, {}, {}, "nullspace_projection_decoupled", kDecoupledLine)) return r;
 
   std::ostringstream md;
   md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
@@ -231,7 +240,8 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
      << fmt(", %.4f) m.", X0.p.z()) << "\n\n"
      << "Controllers: " << kSuperpositionLine << " (eq. 3.57); " << kNullspaceLine
      << " (eq. 3.58, plain task torques J^T F); " << kShapingLine
-     << " (eq. 3.60, a = 0.3, m_rob = 26.334 kg, the hierarchical passivity check).\n\n"
+     << " (eq. 3.60, a = 0.3, m_rob = 26.334 kg, the hierarchical passivity check); " << kDecoupledLine
+     << " (eq. 3.58 with the hats: task torques J^T Lambda F, task mass 1 kg).\n\n"
      << "The controller balance is the energy the controller received from the robot, -(tau - g)^T dq "
      << "summed over the cycles, plus what the trajectory supplied (telemetry reference_power, "
      << "trapezoidal rule), minus the change of its springs' energy: >= 0 for a passive controller.\n\n";
@@ -256,6 +266,9 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
   auto unchecked = starting_at<controllers::Ch3CircleShapingUnchecked>(q0);
   if (!run_controller(r, options, q0, unchecked, {}, {}, "impedance_shaping_unchecked", kShapingUncheckedCircle))
     return r;
+  auto decoupled = starting_at<controllers::Ch3CircleNullspaceDecoupled>(q0);
+  if (!run_controller(r, options, q0, decoupled, {}, {}, "nullspace_projection_decoupled", kDecoupledCircle))
+    return r;
 
   std::ostringstream md;
   md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
@@ -266,7 +279,8 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
      << fmt("%.3f", r.duration) << " s.\n\n"
      << "Controllers: " << kSuperpositionCircle << " (eq. 3.62); " << kNullspaceCircle
      << " (eq. 3.63, the reduced gains of table F.2, plain task torques J^T F); " << kShapingCircle
-     << " and " << kShapingUncheckedCircle << " (eq. 3.64, a = 0.3, b = 1400).\n\n"
+     << " and " << kShapingUncheckedCircle << " (eq. 3.64, a = 0.3, b = 1400); " << kDecoupledCircle
+     << " (eq. 3.63 with the hats: task torques J^T Lambda F, task mass 1 kg and inertia 1 kg m^2).\n\n"
      << "The controller balance is the energy the controller received from the robot, -(tau - g)^T dq "
      << "summed over the cycles, plus what the trajectory supplied (telemetry reference_power, "
      << "trapezoidal rule), minus the change of its springs' energy: >= 0 for a passive controller.\n\n";
