@@ -16,16 +16,16 @@ bondc_target_warnings(rtcheck_tests)
 gtest_discover_tests(rtcheck_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS rtcheck TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
-# The checks of all generated code, in two shards that run in parallel
-# (each took about a minute alone).
-set(shards 2)
-math(EXPR last_shard "${shards} - 1")
-foreach(shard RANGE ${last_shard})
-  add_test(NAME rtcheck_generated_${shard}
-    COMMAND ${CMAKE_COMMAND} -DRTCHECK=$<TARGET_FILE:bondc-rtcheck> -DSHARD=${shard} -DSHARDS=${shards}
+# The checks of all generated code. The controllers are read in one
+# translation unit (they share the kernels' instantiations), the models and
+# robots file by file; ctest runs the parts in parallel.
+set(unit ${CMAKE_CURRENT_BINARY_DIR}/generated_controllers_unit.cpp)
+foreach(part other controllers)
+  add_test(NAME rtcheck_generated_${part}
+    COMMAND ${CMAKE_COMMAND} -DRTCHECK=$<TARGET_FILE:bondc-rtcheck> -DPART=${part} -DUNIT=${unit}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(rtcheck_generated_${shard} PROPERTIES LABELS rtcheck TIMEOUT 300)
+  set_tests_properties(rtcheck_generated_${part} PROPERTIES LABELS rtcheck TIMEOUT 300)
 endforeach()
 
 # The -Weverything compile does not depend on how this tree is built, so a
@@ -35,11 +35,20 @@ if(NOT BONDC_SANITIZE AND NOT BONDC_FUZZ)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   get_target_property(eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
   list(GET eigen_include_dirs 0 eigen_include_dir)
-  foreach(shard RANGE ${last_shard})
-    add_test(NAME generated_weverything_${shard}
-      COMMAND ${CMAKE_COMMAND} -DCLANGXX=${BONDC_CLANGXX_14} -DEIGEN_DIR=${eigen_include_dir}
-              -DSHARD=${shard} -DSHARDS=${shards} -P ${CMAKE_CURRENT_SOURCE_DIR}/weverything_generated.cmake
+  set(weverything ${CMAKE_COMMAND} -DCLANGXX=${BONDC_CLANGXX_14} -DEIGEN_DIR=${eigen_include_dir})
+  set(weverything_unit ${CMAKE_CURRENT_BINARY_DIR}/weverything_controllers_unit.cpp)
+  foreach(part other controllers)
+    add_test(NAME generated_weverything_${part}
+      COMMAND ${weverything} -DPART=${part} -DUNIT=${weverything_unit}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/weverything_generated.cmake
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(generated_weverything_${shard} PROPERTIES LABELS rtcheck TIMEOUT 300)
+    set_tests_properties(generated_weverything_${part} PROPERTIES LABELS rtcheck TIMEOUT 300)
+  endforeach()
+  foreach(shard 0 1)
+    add_test(NAME generated_self_contained_${shard}
+      COMMAND ${weverything} -DPART=self-contained -DSHARD=${shard} -DSHARDS=2
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/weverything_generated.cmake
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(generated_self_contained_${shard} PROPERTIES LABELS rtcheck TIMEOUT 300)
   endforeach()
 endif()

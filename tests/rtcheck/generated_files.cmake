@@ -17,15 +17,38 @@ list(SORT GENERATED_FILES)
 if(NOT GENERATED_FILES)
   message(FATAL_ERROR "no generated code under generated/ (run from the source root)")
 endif()
-# -DSHARD=k -DSHARDS=n keeps every n-th file from the k-th: the checks run
-# as n tests that ctest spreads over the cores.
-if(DEFINED SHARDS)
-  set(all ${GENERATED_FILES})
-  set(GENERATED_FILES)
-  list(LENGTH all count)
-  math(EXPR last "${count} - 1")
-  foreach(i RANGE ${SHARD} ${last} ${SHARDS})
-    list(GET all ${i} file)
-    list(APPEND GENERATED_FILES ${file})
+# The controllers apart: each instantiates the same controller kernels, so
+# the checks that need their bodies read all of them in one translation unit
+# (CONTROLLER_UNIT) instead of one each (12 headers: 15 s against 156 s for
+# clang -Weverything). OTHER_FILES: the models and robots.
+set(CONTROLLER_HEADERS ${GENERATED_FILES})
+list(FILTER CONTROLLER_HEADERS INCLUDE REGEX "^generated/controllers/.*\\.h$")
+set(OTHER_FILES ${GENERATED_FILES})
+list(FILTER OTHER_FILES EXCLUDE REGEX "^generated/controllers/.*\\.h$")
+
+# bondc_controller_unit(PATH): writes a file including every controller header.
+function(bondc_controller_unit path)
+  set(text "// Every generated controller, one translation unit (tests/rtcheck).\n")
+  foreach(header IN LISTS CONTROLLER_HEADERS)
+    string(REGEX REPLACE "^generated/" "" included "${header}")
+    string(APPEND text "#include \"${included}\"\n")
   endforeach()
-endif()
+  file(WRITE ${path} "${text}")
+endfunction()
+
+# bondc_shard(LIST): keeps every SHARDS-th entry of LIST from the SHARD-th
+# (-DSHARD=k -DSHARDS=n), so that n tests spread a check over the cores.
+macro(bondc_shard list)
+  if(DEFINED SHARDS)
+    set(_all ${${list}})
+    set(${list})
+    list(LENGTH _all _count)
+    if(_count GREATER ${SHARD})
+      math(EXPR _last "${_count} - 1")
+      foreach(_i RANGE ${SHARD} ${_last} ${SHARDS})
+        list(GET _all ${_i} _file)
+        list(APPEND ${list} ${_file})
+      endforeach()
+    endif()
+  endif()
+endmacro()
