@@ -110,6 +110,25 @@ void check_shaping(const Context& cx, const equations::ControllerTerms& c, Repor
   out.guarded.push_back({c.element, c.guard, {}});
 }
 
+// The name of the spring whose task a projection or decoupling acts on.
+std::string task_name(const Context& cx, const equations::ControllerTerms& c) {
+  return cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.spring)].element)].name;
+}
+
+// A modulated transformer `el` that passes its first port's flow unchanged
+// but not the effort: the check and the obstacle at the element, with why
+// (`relation`, its power) and what its modulus is.
+void not_power_continuous(const equations::ControllerTerms& c, const ir::Element& el, const std::string& relation,
+                          const std::string& power, const std::string& modulus, Report& out) {
+  out.checks.push_back(
+      {Check::Subject::kPowerContinuity, c.element, Status::kNotProved, relation + ": not power continuous"});
+  Diagnostic& d = out.obstacle("passivity-power-continuity", el.range,
+                               std::string(ir::controller_kind_name(c.kind)) + " '" + el.name +
+                                   "' is not power continuous");
+  add_note(d, power);
+  add_note(d, modulus);
+}
+
 }  // namespace
 
 void check_controller_element(const Context& cx, const equations::ControllerTerms& c, Report& out) {
@@ -198,31 +217,27 @@ void check_controller_element(const Context& cx, const equations::ControllerTerm
       return;
     }
     case ir::ControllerKind::kNullspaceProjection: {
-      const ir::Element& task = cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.spring)].element)];
-      out.checks.push_back({Check::Subject::kPowerContinuity, c.element, Status::kNotProved,
-                            "e1 = N(q) e2, f2 = f1: not power continuous"});
-      Diagnostic& d = out.obstacle("passivity-power-continuity", el.range,
-                                   "NullspaceProjection '" + el.name + "' is not power continuous");
-      add_note(d, "it projects the torques of the elements below it (e1 = N(q) e2, eq. 3.16) but passes the joint "
-                  "velocities unchanged (f2 = f1): the power e2^T N^T q' it delivers to the robot is not the power "
-                  "e2^T q' those elements receive (sec. 3.2.2)");
-      add_note(d, "N is the dynamically consistent projector of the task of '" + task.name +
-                      "' (eq. 3.15); the energy the projection creates is bounded by nothing in the model: "
-                      "guard it (an energy tank) or shape the impedances instead (sec. 3.4)");
+      const std::string task = task_name(cx, c);
+      not_power_continuous(c, el, "e1 = N(q) e2, f2 = f1",
+                           "it projects the torques of the elements below it (e1 = N(q) e2, eq. 3.16) but passes the "
+                           "joint velocities unchanged (f2 = f1): the power e2^T N^T q' it delivers to the robot is not "
+                           "the power e2^T q' those elements receive (sec. 3.2.2)",
+                           "N is the dynamically consistent projector of the task of '" + task +
+                               "' (eq. 3.15); the energy the projection creates is bounded by nothing in the model: "
+                               "guard it (an energy tank) or shape the impedances instead (sec. 3.4)",
+                           out);
       return;
     }
     case ir::ControllerKind::kDynamicDecoupling: {
-      const ir::Element& task = cx.graph.elements[std::size_t(cx.equations.controllers[std::size_t(c.spring)].element)];
-      out.checks.push_back({Check::Subject::kPowerContinuity, c.element, Status::kNotProved,
-                            "e1 = Lambda(q) Lambda_d^-1 e2, f2 = f1: not power continuous"});
-      Diagnostic& d = out.obstacle("passivity-power-continuity", el.range,
-                                   "DynamicDecoupling '" + el.name + "' is not power continuous");
-      add_note(d, "it scales the wrench of the elements below it by the task inertia (e1 = Lambda(q) Lambda_d^-1 e2, "
-                  "sec. 3.5) but passes the twist unchanged (f2 = f1): the power it delivers to the frame is not the "
-                  "power those elements receive");
-      add_note(d, "Lambda is the task inertia of '" + task.name +
-                      "' on the rows its stiffness acts on; the potential of the spring below no longer bounds the "
-                      "energy supplied to the robot");
+      const std::string task = task_name(cx, c);
+      not_power_continuous(c, el, "e1 = Lambda(q) Lambda_d^-1 e2, f2 = f1",
+                           "it scales the wrench of the elements below it by the task inertia (e1 = Lambda(q) "
+                           "Lambda_d^-1 e2, sec. 3.5) but passes the twist unchanged (f2 = f1): the power it delivers "
+                           "to the frame is not the power those elements receive",
+                           "Lambda is the task inertia of '" + task +
+                               "' on the rows its stiffness acts on; the potential of the spring below no longer "
+                               "bounds the energy supplied to the robot",
+                           out);
       return;
     }
     case ir::ControllerKind::kNone: return;

@@ -85,74 +85,71 @@ Vector decoupled_torque(const spatial::SE3& X, const Jacobian& J, const spatial:
   return Jp.transpose() * (cod.pseudoInverse() * F) / task_mass;
 }
 
-// Eq. (3.58): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 - N^2 beta qd) + g.
-TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
+// What a line controller is checked for.
+struct LineCheck {
+  double worst = 0.0;       // relative torque difference to eq. (3.58)
+  double worst_leak = 0.0;  // relative flange acceleration from the subordinate terms
+};
+
+// Eq. (3.58), tau = tau^1 + N^1 (tau^2 - N^2 beta qd) + g, with each task's
+// torque from `task(X, J, equilibrium, M_inv, qd, k_p, zeta)`, against the
+// generated `Controller` over 300 states near q0; and the priority: what the
+// subordinate elements add does not accelerate the flange (J M^-1 N^1 = 0 on
+// the translation rows).
+template <class Controller, class TaskTorque>
+LineCheck check_line(TaskTorque task, unsigned seed) {
   namespace robot = controllers::Ch3LineNullspace_iiwa;
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  auto generated = starting_at<controllers::Ch3LineNullspace>(q0);
+  auto generated = starting_at<Controller>(q0);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
-  Sampler s(2027u);
-  double worst = 0.0, worst_leak = 0.0;
+  Sampler s(seed);
+  LineCheck out;
   for (int trial = 0; trial < 300; ++trial) {
     const Vector q = s.near(q0, 0.4), qd = s.velocity();
     const double t = s.uniform(0.0, 20.0);
     const Matrix M_inv = robot::mass_matrix(q).inverse();
     const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q), J2 = robot::body_jacobian_iiwa_link_4(q);
-    const Vector tau1 = task_torque(robot::pose_iiwa_link_ee(q), J1, spatial::SE3{X0.R, line.at(t).p}, M_inv, qd,
-                                    1500.0, 0.0, 0.8);
-    const Vector tau2 = task_torque(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.0, 0.8);
+    const Vector tau1 = task(robot::pose_iiwa_link_ee(q), J1, spatial::SE3{X0.R, line.at(t).p}, M_inv, qd, 1500.0, 0.8);
+    const Vector tau2 = task(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.8);
     const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
     const Vector below = N1 * (tau2 - N2 * (1.2 * qd));
     const Vector direct = tau1 + below + robot::gravity_torques(q);
     Vector tau;
     generated.step(t, q, qd, tau);
-    worst = std::max(worst, (tau - direct).norm() / direct.norm());
-    // The priority: what the subordinate elements add does not accelerate
-    // the flange (J M^-1 N^1 = 0 on the translation rows).
-    worst_leak = std::max(worst_leak, (J1.topRows<3>() * M_inv * below).norm() /
-                                          (J1.topRows<3>() * M_inv * (tau2 - 1.2 * qd)).norm());
+    out.worst = std::max(out.worst, (tau - direct).norm() / direct.norm());
+    out.worst_leak = std::max(out.worst_leak, (J1.topRows<3>() * M_inv * below).norm() /
+                                                  (J1.topRows<3>() * M_inv * (tau2 - 1.2 * qd)).norm());
   }
-  // Both generalised inverses are backward stable: ~kappa eps (measured
-  // ~1e-15).
-  EXPECT_LT(worst, 1e-9);
-  EXPECT_LT(worst_leak, 1e-9);
-  RecordProperty("worst_relative_torque_difference", scientific(worst));
-  RecordProperty("worst_relative_task_acceleration_leak", scientific(worst_leak));
+  return out;
 }
 
-// Eq. (3.58) as printed, with the hats: tau = tau^1^ - tau_B^1^ + N^1
-// (tau^2^ - tau_B^2^ - N^2 beta qd) + g, each task's wrench scaled by its
+// Eq. (3.58) with the plain task torques: tau = tau^1 - tau_B^1 + N^1
+// (tau^2 - tau_B^2 - N^2 beta qd) + g.
+TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
+  const LineCheck c = check_line<controllers::Ch3LineNullspace>(
+      [](const spatial::SE3& X, const Jacobian& J, const spatial::SE3& e, const Matrix& M_inv, const Vector& qd,
+         double k_p, double zeta) { return task_torque(X, J, e, M_inv, qd, k_p, 0.0, zeta); },
+      2027u);
+  // Both generalised inverses are backward stable: ~kappa eps (measured
+  // ~1e-15).
+  EXPECT_LT(c.worst, 1e-9);
+  EXPECT_LT(c.worst_leak, 1e-9);
+  RecordProperty("worst_relative_torque_difference", scientific(c.worst));
+  RecordProperty("worst_relative_task_acceleration_leak", scientific(c.worst_leak));
+}
+
+// Eq. (3.58) as printed, with the hats: each task's wrench scaled by its
 // task inertia (task mass 1 kg, F^ = Lambda F).
 TEST(NullspaceController, DecoupledLineMatchesEq358WithTextbookTaskInertias) {
-  namespace robot = controllers::Ch3LineNullspaceDecoupled_iiwa;
-  const Vector q0 = line_q0();
-  const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  auto generated = starting_at<controllers::Ch3LineNullspaceDecoupled>(q0);
-  const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
-  Sampler s(2028u);
-  double worst = 0.0, worst_leak = 0.0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const Vector q = s.near(q0, 0.4), qd = s.velocity();
-    const double t = s.uniform(0.0, 20.0);
-    const Matrix M_inv = robot::mass_matrix(q).inverse();
-    const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q), J2 = robot::body_jacobian_iiwa_link_4(q);
-    const Vector tau1 = decoupled_torque(robot::pose_iiwa_link_ee(q), J1, spatial::SE3{X0.R, line.at(t).p}, M_inv,
-                                         qd, 1500.0, 0.8, 1.0);
-    const Vector tau2 = decoupled_torque(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.8, 1.0);
-    const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
-    const Vector below = N1 * (tau2 - N2 * (1.2 * qd));
-    const Vector direct = tau1 + below + robot::gravity_torques(q);
-    Vector tau;
-    generated.step(t, q, qd, tau);
-    worst = std::max(worst, (tau - direct).norm() / direct.norm());
-    worst_leak = std::max(worst_leak, (J1.topRows<3>() * M_inv * below).norm() /
-                                          (J1.topRows<3>() * M_inv * (tau2 - 1.2 * qd)).norm());
-  }
-  EXPECT_LT(worst, 1e-9);
-  EXPECT_LT(worst_leak, 1e-9);
-  RecordProperty("worst_relative_torque_difference", scientific(worst));
-  RecordProperty("worst_relative_task_acceleration_leak", scientific(worst_leak));
+  const LineCheck c = check_line<controllers::Ch3LineNullspaceDecoupled>(
+      [](const spatial::SE3& X, const Jacobian& J, const spatial::SE3& e, const Matrix& M_inv, const Vector& qd,
+         double k_p, double zeta) { return decoupled_torque(X, J, e, M_inv, qd, k_p, zeta, 1.0); },
+      2028u);
+  EXPECT_LT(c.worst, 1e-9);
+  EXPECT_LT(c.worst_leak, 1e-9);
+  RecordProperty("worst_relative_torque_difference", scientific(c.worst));
+  RecordProperty("worst_relative_task_acceleration_leak", scientific(c.worst_leak));
 }
 
 // The decoupling's purpose: with the wrench scaled by Lambda Lambda_d^-1,
