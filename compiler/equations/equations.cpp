@@ -974,6 +974,17 @@ class Deriver {
       eq_.ph_missing_reason = "storage in derivative causality";
       return;
     }
+    // A projection or a decoupling makes the junction structure create power:
+    // splitting its relation into J = -J^T and R = R^T would describe no
+    // Dirac structure (and expanding their moduli times the robot's
+    // Jacobians took a three-task controller 40 s).
+    for (const ControllerTerms& c : eq_.controllers)
+      if (c.kind == ir::ControllerKind::kNullspaceProjection || c.kind == ir::ControllerKind::kDynamicDecoupling) {
+        eq_.ph_missing_reason = "the junction structure is not power continuous (" +
+                                std::string(ir::controller_kind_name(c.kind)) + " '" +
+                                g_.elements[std::size_t(c.element)].name + "')";
+        return;
+      }
     // Linear resistors v = K r_in (K independent of port variables).
     std::size_t nz = 0, nv = 0, nu = 0;
     for (const auto& p : storage_ports_) nz += p.in.size();
