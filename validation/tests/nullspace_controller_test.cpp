@@ -5,9 +5,10 @@
 // composed with textbook projectors N = I - J^T Jbar^T, Jbar = M^-1 J^T
 // (J M^-1 J^T)^+ (eqs. 3.13, 3.15), the generalised inverse by a complete
 // orthogonal decomposition rather than the kernel's truncated
-// eigen-decomposition. Also the priority itself: the
+// eigen-decomposition, with plain (J^T F) and decoupled (J^T Lambda F,
+// the DynamicDecoupling element) task torques. Also the priority itself: the
 // torques below a dynamically consistent projector do not accelerate the
-// task above it.
+// task above it, and the decoupled flange task moves as its task mass.
 
 #include <cmath>
 #include <limits>
@@ -24,6 +25,7 @@
 #include "bondc/experiments/trajectory_start.h"
 #include "controller_samples.h"
 #include "ch3_circle_nullspace.h"
+#include "ch3_circle_nullspace_decoupled.h"
 #include "ch3_line_nullspace.h"
 #include "ch3_line_nullspace_decoupled.h"
 #include "ch3_line_superposition.h"
@@ -73,16 +75,20 @@ Vector task_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3&
   return J.transpose() * task_wrench(X, J, equilibrium, M_inv, qd, k_p, k_eps, zeta);
 }
 
-// J_p^T Lambda_p (F - B J qd)_p / m_d: the decoupled torque of a translation
-// task (sec. 3.5), Lambda_p = (J_p M^-1 J_p^T)^+ on the translation rows by
-// the complete orthogonal decomposition of textbook_projector().
+// J_t^T Lambda_t (F - B J qd)_t / lambda_d: the decoupled torque of a task
+// on the translation rows (k_eps = 0, lambda_d the task mass) or the
+// rotation rows (k_p = 0, the task inertia), sec. 3.5, with Lambda_t =
+// (J_t M^-1 J_t^T)^+ by the complete orthogonal decomposition of
+// textbook_projector().
 Vector decoupled_torque(const spatial::SE3& X, const Jacobian& J, const spatial::SE3& equilibrium,
-                        const Matrix& M_inv, const Vector& qd, double k_p, double zeta, double task_mass) {
-  const Eigen::MatrixXd Jp = J.topRows<3>();
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Jp * M_inv * Jp.transpose());
+                        const Matrix& M_inv, const Vector& qd, double k_p, double k_eps, double zeta,
+                        double lambda_d) {
+  const int rows = k_p > 0.0 ? 0 : 3;
+  const Eigen::MatrixXd Jt = J.middleRows(rows, 3);
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Jt * M_inv * Jt.transpose());
   cod.setThreshold(1e-9);
-  const Eigen::Vector3d F = task_wrench(X, J, equilibrium, M_inv, qd, k_p, 0.0, zeta).head<3>();
-  return Jp.transpose() * (cod.pseudoInverse() * F) / task_mass;
+  const Eigen::Vector3d F = task_wrench(X, J, equilibrium, M_inv, qd, k_p, k_eps, zeta).segment<3>(rows);
+  return Jt.transpose() * (cod.pseudoInverse() * F) / lambda_d;
 }
 
 // What a line controller is checked for.
@@ -144,7 +150,7 @@ TEST(NullspaceController, LineMatchesEq358WithTextbookProjectors) {
 TEST(NullspaceController, DecoupledLineMatchesEq358WithTextbookTaskInertias) {
   const LineCheck c = check_line<controllers::Ch3LineNullspaceDecoupled>(
       [](const spatial::SE3& X, const Jacobian& J, const spatial::SE3& e, const Matrix& M_inv, const Vector& qd,
-         double k_p, double zeta) { return decoupled_torque(X, J, e, M_inv, qd, k_p, zeta, 1.0); },
+         double k_p, double zeta) { return decoupled_torque(X, J, e, M_inv, qd, k_p, 0.0, zeta, 1.0); },
       2028u);
   EXPECT_LT(c.worst, 1e-9);
   EXPECT_LT(c.worst_leak, 1e-9);
@@ -189,13 +195,16 @@ TEST(NullspaceController, DecouplingGivesTheFlangeTheTaskMass) {
   RecordProperty("worst_relative_acceleration_difference", scientific(worst));
 }
 
-// Eq. (3.63): tau = tau^1 - tau_B^1 + N^1 (tau^2 - tau_B^2 + N^2 (tau^3 -
-// tau_B^3)) + g, table F.2's nullspace-projection gains.
-TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
+// The worst relative difference of the generated circle `Controller`'s
+// torque from eq. (3.63), tau = tau^1 + N^1 (tau^2 + N^2 tau^3) + g with
+// table F.2's nullspace-projection gains, each task's torque from
+// `task(X, J, equilibrium, M_inv, qd, k_p, k_eps, zeta)`, over 300 states.
+template <class Controller, class TaskTorque>
+double check_circle(TaskTorque task) {
   namespace robot = controllers::Ch3CircleNullspace_iiwa;
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
-  auto generated = starting_at<controllers::Ch3CircleNullspace>(q0);
+  auto generated = starting_at<Controller>(q0);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
   Sampler s(2027u);
   double worst = 0.0;
@@ -205,15 +214,36 @@ TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
     const Matrix M_inv = robot::mass_matrix(q).inverse();
     const Jacobian J1 = robot::body_jacobian_iiwa_link_ee(q), J2 = robot::body_jacobian_iiwa_link_4(q);
     const spatial::SE3 X = robot::pose_iiwa_link_ee(q);
-    const Vector tau1 = task_torque(X, J1, spatial::SE3{X0.R, circle.at(t).p}, M_inv, qd, 1000.0, 0.0, 0.6);
-    const Vector tau2 = task_torque(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.0, 0.6);
-    const Vector tau3 = task_torque(X, J1, X0, M_inv, qd, 0.0, 40.0, 0.6);
+    const Vector tau1 = task(X, J1, spatial::SE3{X0.R, circle.at(t).p}, M_inv, qd, 1000.0, 0.0, 0.6);
+    const Vector tau2 = task(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.0, 0.6);
+    const Vector tau3 = task(X, J1, X0, M_inv, qd, 0.0, 40.0, 0.6);
     const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
     const Vector direct = tau1 + N1 * (tau2 + N2 * tau3) + robot::gravity_torques(q);
     Vector tau;
     generated.step(t, q, qd, tau);
     worst = std::max(worst, (tau - direct).norm() / direct.norm());
   }
+  return worst;
+}
+
+// Eq. (3.63) with the plain task torques.
+TEST(NullspaceController, CircleMatchesEq363WithTextbookProjectors) {
+  const double worst = check_circle<controllers::Ch3CircleNullspace>(
+      [](const spatial::SE3& X, const Jacobian& J, const spatial::SE3& e, const Matrix& M_inv, const Vector& qd,
+         double k_p, double k_eps, double zeta) { return task_torque(X, J, e, M_inv, qd, k_p, k_eps, zeta); });
+  EXPECT_LT(worst, 1e-9);
+  RecordProperty("worst_relative_torque_difference", scientific(worst));
+}
+
+// Eq. (3.63) as printed, with the hats: the orientation task's wrench scaled
+// by its rotational task inertia (1 kg m^2), the others by their task mass
+// (1 kg).
+TEST(NullspaceController, DecoupledCircleMatchesEq363WithTextbookTaskInertias) {
+  const double worst = check_circle<controllers::Ch3CircleNullspaceDecoupled>(
+      [](const spatial::SE3& X, const Jacobian& J, const spatial::SE3& e, const Matrix& M_inv, const Vector& qd,
+         double k_p, double k_eps, double zeta) {
+        return decoupled_torque(X, J, e, M_inv, qd, k_p, k_eps, zeta, 1.0);
+      });
   EXPECT_LT(worst, 1e-9);
   RecordProperty("worst_relative_torque_difference", scientific(worst));
 }
