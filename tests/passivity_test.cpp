@@ -106,6 +106,19 @@ INSTANTIATE_TEST_SUITE_P(Passivity, GoldenPassivity, ::testing::ValuesIn(testing
 // tests/unit/passivity_test.cpp feeds it broken equations instead.
 const std::set<std::string> kUnreachable = {"passivity-ph-form"};
 
+// The verdict a bundled model's header states (`// expect: passivity VERDICT
+// CODE...`, default passive), and warnings only where it names them (a model
+// that shows what is not passive, e.g. nullspace projection).
+void expect_header_verdict(const fs::path& file, const passivity::Report& report) {
+  const Expected want = expected(file).value_or(Expected{"passive", {}});
+  EXPECT_EQ(passivity::verdict_name(report.verdict), want.verdict) << file;
+  for (const Diagnostic& d : report.findings) {
+    if (d.severity == Severity::Warning) {
+      EXPECT_TRUE(want.codes.count(d.code)) << file << ": " << d.code << ": " << d.message;
+    }
+  }
+}
+
 // The bundled controllers' verdicts, whole: tests/passivity/controllers/
 // NAME.json is what `bondc passivity --json` prints for
 // models/bondgraphs/controllers/NAME.bg.
@@ -113,8 +126,10 @@ class ControllerPassivity : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ControllerPassivity, MatchesGoldenJson) {
   fs::current_path(BONDC_SOURCE_DIR);
-  auto c = verify(fs::path("models/bondgraphs/controllers") / (GetParam() + ".bg"));
+  const fs::path file = fs::path("models/bondgraphs/controllers") / (GetParam() + ".bg");
+  auto c = verify(file);
   ASSERT_TRUE(c->ok() && c->passivity) << testing::rendered(*c);
+  expect_header_verdict(file, *c->passivity);
   std::ostringstream json;
   write_passivity_json(json, c->sources, *c->graph, *c->equations, *c->passivity);
   fs::path golden = fs::path("tests/passivity/controllers") / (GetParam() + ".json");
@@ -177,20 +192,21 @@ class BundledModelPassivity : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BundledModelPassivity, GetsTheVerdictOfItsHeader) {
   fs::path file = fs::path(BONDC_SOURCE_DIR) / "models" / "bondgraphs" / (GetParam() + ".bg");
-  const Expected want = expected(file).value_or(Expected{"passive", {}});
   auto c = verify(file);
   ASSERT_TRUE(c->ok() && c->passivity) << testing::rendered(*c);
-  EXPECT_EQ(passivity::verdict_name(c->passivity->verdict), want.verdict);
-  // Warnings only where the header names them (a model that shows what is
-  // not passive, e.g. nullspace projection).
-  for (const Diagnostic& d : c->passivity->findings) {
-    if (d.severity == Severity::Warning) {
-      EXPECT_TRUE(want.codes.count(d.code)) << d.code << ": " << d.message;
-    }
-  }
+  expect_header_verdict(file, *c->passivity);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, BundledModelPassivity, ::testing::ValuesIn(testing::bundled_models()),
+// The controllers' headers are checked by ControllerPassivity, with the
+// same verification (the longest of the front end's: not twice).
+std::vector<std::string> models_but_controllers() {
+  std::vector<std::string> out;
+  for (const std::string& m : testing::bundled_models())
+    if (m.rfind("controllers/", 0) != 0) out.push_back(m);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, BundledModelPassivity, ::testing::ValuesIn(models_but_controllers()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return testing::test_name(p.param); });
 
 }  // namespace
