@@ -18,7 +18,7 @@ add_executable(bondc_tests
   passivity_test.cpp
   cli_test.cpp
 )
-target_link_libraries(bondc_tests PRIVATE bondc_frontend GTest::gtest_main)
+target_link_libraries(bondc_tests PRIVATE bondc_frontend bondc::test_support GTest::gtest_main)
 target_include_directories(bondc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bondc_tests PRIVATE
   BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -43,7 +43,8 @@ bondc_generate(bondc_simulation_tests simulation/models/rigid_inertias_reduced.b
 target_link_libraries(bondc_simulation_tests PRIVATE
   bondc::generated_models bondc::generated_robots bondc::simulate bondc::allocation_counter bondc::test_support
   GTest::gtest_main)
-target_compile_definitions(bondc_simulation_tests PRIVATE BONDC_EXE="$<TARGET_FILE:bondc>")
+target_compile_definitions(bondc_simulation_tests PRIVATE BONDC_EXE="$<TARGET_FILE:bondc>"
+                                                   BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bondc_target_warnings(bondc_simulation_tests)
 gtest_discover_tests(bondc_simulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 

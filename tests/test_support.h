@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bg_files.h"
 #include "driver/pipeline.h"
 
 namespace bondc::testing {
@@ -34,16 +35,6 @@ inline std::string rendered(const Compilation& c) {
   std::ostringstream s;
   c.diags.print(s);
   return s.str();
-}
-
-/// The stems of the .bg files directly in `dir` (relative to the source
-/// tree), sorted: the parameters of the file-driven test suites.
-inline std::vector<std::string> bg_files_in(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(BONDC_SOURCE_DIR) / dir))
-    if (entry.path().extension() == ".bg") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 /// The bundled models: the stems in models/bondgraphs and, prefixed with

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "bg_files.h"
 #include "dc_motor.h"
 #include "hierarchical.h"
 #include "iiwa_free.h"
@@ -37,42 +38,44 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Regenerates every model in `models` into a scratch directory and compares
+// Regenerates model `stem` of `models` into a scratch directory and compares
 // each file with the extensions `written` against `committed`; files with
-// the extensions `absent` must not be written. Returns the model count.
-int expect_up_to_date(const fs::path& models, const fs::path& committed, const std::vector<std::string>& written,
-                      const std::vector<std::string>& absent, const std::string& target) {
+// the extensions `absent` must not be written.
+void expect_up_to_date(const fs::path& models, const std::string& stem, const fs::path& committed,
+                       const std::vector<std::string>& written, const std::vector<std::string>& absent,
+                       const std::string& target) {
   const fs::path scratch = fs::temp_directory_path() / ("bondc_generated_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  int count = 0;
-  for (const auto& entry : fs::directory_iterator(models)) {
-    if (entry.path().extension() != ".bg") continue;
-    ++count;
-    const std::string rel = (models / entry.path().filename()).string();
-    const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    const std::string stem = entry.path().stem().string();
-    for (const std::string& ext : written)
-      EXPECT_TRUE(slurp(scratch / (stem + ext)) == slurp(committed / (stem + ext)))
-          << (committed / (stem + ext)).string() << " is stale: run `cmake --build build --target " << target << "`";
-    for (const std::string& ext : absent) EXPECT_FALSE(fs::exists(scratch / (stem + ext))) << stem + ext;
-  }
+  const std::string rel = (models / (stem + ".bg")).string();
+  const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const std::string& ext : written)
+    EXPECT_TRUE(slurp(scratch / (stem + ext)) == slurp(committed / (stem + ext)))
+        << (committed / (stem + ext)).string() << " is stale: run `cmake --build build --target " << target << "`";
+  for (const std::string& ext : absent) EXPECT_FALSE(fs::exists(scratch / (stem + ext))) << stem + ext;
   fs::remove_all(scratch);
-  return count;
 }
 
 // generated/models must be what this compiler writes for models/bondgraphs.
 TEST(GeneratedCode, IsUpToDate) {
-  EXPECT_GE(expect_up_to_date("models/bondgraphs", "generated/models", {".h", ".cpp"}, {}, "bondc_regenerate_models"),
-            10);
+  const std::vector<std::string> models = bondc::testing::bg_files_in("models/bondgraphs");
+  EXPECT_GE(models.size(), 10u);
+  for (const std::string& stem : models)
+    expect_up_to_date("models/bondgraphs", stem, "generated/models", {".h", ".cpp"}, {}, "bondc_regenerate_models");
 }
 
-// The same for the bundled controllers, one header each.
-TEST(GeneratedCode, ControllersAreUpToDate) {
-  EXPECT_GE(expect_up_to_date("models/bondgraphs/controllers", "generated/controllers", {".h"}, {".cpp"},
-                              "bondc_regenerate_controllers"),
-            2);
+// The same for the bundled controllers, one header each, one test each (the
+// longest generations: ctest spreads them over the cores).
+class GeneratedController : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GeneratedController, IsUpToDate) {
+  expect_up_to_date("models/bondgraphs/controllers", GetParam(), "generated/controllers", {".h"}, {".cpp"},
+                    "bondc_regenerate_controllers");
 }
+
+INSTANTIATE_TEST_SUITE_P(Controllers, GeneratedController,
+                         ::testing::ValuesIn(bondc::testing::bg_files_in("models/bondgraphs/controllers")),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 volatile double g_sink = 0.0;
 
