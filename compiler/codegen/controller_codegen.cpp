@@ -104,7 +104,7 @@ class Generator {
       for (std::size_t k = 0; k < c.effort.size(); ++k)
         symbol_[sym_name(c.effort[k])] = (potential ? kappa : "") + id(c.element) + "_e[" + std::to_string(k) + "]" +
                                          (potential ? close : "");
-      if (c.kind == ir::ControllerKind::kNullspaceProjection || c.kind == ir::ControllerKind::kDynamicDecoupling) {
+      if (ir::is_controller_mtf(c.kind)) {
         const std::string modulus = c.kind == ir::ControllerKind::kNullspaceProjection ? ".N_tau(" : "_modulus(";
         for (unsigned row = 0; row < c.N.rows(); ++row)
           for (unsigned col = 0; col < c.N.cols(); ++col)

@@ -402,8 +402,7 @@ class Deriver {
     bool spring = el.controller == ir::ControllerKind::kCartesianSpring;
     c.sign = (spring ? b.head == i : b.tail == i) ? 1 : -1;
     const bool damper = el.controller == ir::ControllerKind::kCartesianDamper;
-    const bool projection = el.controller == ir::ControllerKind::kNullspaceProjection ||
-                            el.controller == ir::ControllerKind::kDynamicDecoupling;
+    const bool projection = ir::is_controller_mtf(el.controller);
     if (el.controller == ir::ControllerKind::kNullspaceDamper) {
       c.B = symmetric_symbols("B_" + id, unsigned(n));
     } else if (damper || projection) {
@@ -529,9 +528,7 @@ class Deriver {
     const ir::Element& el = g_.elements[std::size_t(i)];
     if (el.bonds.size() < 2 || el.bonds[1] < 0) return true;
     if (!el.robot_frame.empty()) return robot_frame(i);
-    if (el.controller == ir::ControllerKind::kNullspaceProjection ||
-        el.controller == ir::ControllerKind::kDynamicDecoupling)
-      return projection(i, n);
+    if (ir::is_controller_mtf(el.controller)) return projection(i, n);
     auto r = lower(*el.law);
     if (!r) return false;
     matrix rm = *r;
@@ -979,7 +976,7 @@ class Deriver {
     // Dirac structure (and expanding their moduli times the robot's
     // Jacobians took a three-task controller 40 s).
     for (const ControllerTerms& c : eq_.controllers)
-      if (c.kind == ir::ControllerKind::kNullspaceProjection || c.kind == ir::ControllerKind::kDynamicDecoupling) {
+      if (ir::is_controller_mtf(c.kind)) {
         eq_.ph_missing_reason = "the junction structure is not power continuous (" +
                                 std::string(ir::controller_kind_name(c.kind)) + " '" +
                                 g_.elements[std::size_t(c.element)].name + "')";

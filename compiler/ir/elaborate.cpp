@@ -99,8 +99,7 @@ std::optional<ElementKind> node_kind(const std::string& text) {
   if (auto k = ir::parse_kind(text)) return k;
   if (auto c = ir::parse_controller_kind(text)) {
     if (*c == ir::ControllerKind::kCartesianDamper || *c == ir::ControllerKind::kNullspaceDamper) return ElementKind::kR;
-    if (*c == ir::ControllerKind::kNullspaceProjection || *c == ir::ControllerKind::kDynamicDecoupling)
-      return ElementKind::kMTF;
+    if (ir::is_controller_mtf(*c)) return ElementKind::kMTF;
     return ElementKind::kSe;
   }
   return std::nullopt;

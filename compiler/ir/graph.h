@@ -83,6 +83,13 @@ enum class ControllerKind {
   /// show. Not power continuous: e1^T f1 = e2^T Lambda_d^-1 Lambda f1.
   kDynamicDecoupling,
 };
+/// The controller elements that are MTFs whose modulus the runtime computes
+/// from q each cycle (NullspaceProjection, DynamicDecoupling): f2 = f1 and
+/// e1 = modulus e2, with the modulus's entries as symbols. Neither is power
+/// continuous.
+constexpr bool is_controller_mtf(ControllerKind kind) {
+  return kind == ControllerKind::kNullspaceProjection || kind == ControllerKind::kDynamicDecoupling;
+}
 /// The spelling in the language ("CartesianSpring"); nullptr for kNone.
 const char* controller_kind_name(ControllerKind kind);
 /// Parses a controller element kind; nullopt when `text` names none.

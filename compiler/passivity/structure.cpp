@@ -21,7 +21,7 @@ bool is_zero(const GiNaC::matrix& m) {
 // check_controller_element() reports at the element.
 bool through_projection(const Context& cx, const GiNaC::ex& v) {
   for (const equations::ControllerTerms& c : cx.equations.controllers)
-    if (c.kind == ir::ControllerKind::kNullspaceProjection || c.kind == ir::ControllerKind::kDynamicDecoupling)
+    if (ir::is_controller_mtf(c.kind))
       for (unsigned r = 0; r < c.N.rows(); ++r)
         for (unsigned k = 0; k < c.N.cols(); ++k)
           if (v.has(c.N(r, k))) return true;
