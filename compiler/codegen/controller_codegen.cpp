@@ -296,6 +296,15 @@ class Generator {
     return c.str();
   }
 
+  // The name of frame `frame`'s mobility J_b M^-1 J_b^T, written to `c` at
+  // its first use: the dampers and decouplings of one frame share it.
+  std::string mobility(int frame, std::ostringstream& c) {
+    const std::string f = frame_id(frame), name = "lambda_inv_" + f;
+    if (mobilities_.insert(f).second)
+      c << "  const Eigen::Matrix<double, 6, 6> " << name << " = J_" << f << " * M_inv * J_" << f << ".transpose();\n";
+    return name;
+  }
+
   // The scaled stiffness a shaped spring asks for this cycle.
   std::string candidate_stiffness(const ControllerTerms& t) {
     std::ostringstream c;
@@ -406,7 +415,7 @@ class Generator {
         case ir::ControllerKind::kEnergyBudget: break;
         case ir::ControllerKind::kCartesianDamper: {
           const ControllerTerms& s = spring_of(*t);
-          const std::string f = frame_id(t->frame), se = id(s.element);
+          const std::string se = id(s.element);
           c << "  // CartesianDamper " << el.name << " for " << g_.elements[std::size_t(s.element)].name
             << ": B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.\n";
           c << "  control::CartesianDampingParams " << e << "_design;\n";
@@ -418,9 +427,8 @@ class Generator {
               c << "  " << e << "_design." << m << " = " << e << "_" << m << ";\n";
             }
           // A task of a shaping hierarchy has its Lambda^-1 already (ConsistentTask::lambda_inv).
-          const std::string lambda_inv = std::count(tasks_.begin(), tasks_.end(), &s)
-                                             ? se + "_task.lambda_inv"
-                                             : "J_" + f + " * M_inv * J_" + f + ".transpose()";
+          const std::string lambda_inv =
+              std::count(tasks_.begin(), tasks_.end(), &s) ? se + "_task.lambda_inv" : mobility(t->frame, c);
           c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(" << lambda_inv << ", "
             << se << "_Kp, " << se << "_Keps, " << e << "_design);\n";
           c << "  flags |= " << e << ".flags;\n";
@@ -471,9 +479,9 @@ class Generator {
           c << scalars({{e + "_task_mass", t->field("task_mass") ? t->field("task_mass")->front() : ex(1)},
                         {e + "_task_inertia", t->field("task_inertia") ? t->field("task_inertia")->front() : ex(1)}},
                        "  ");
-          c << "  const Eigen::Matrix<double, 6, 6> " << e << "_modulus = control::decoupling_modulus(J_"
-            << frame_id(t->frame) << " * M_inv * J_" << frame_id(t->frame) << ".transpose(), control::TaskRows::"
-            << rows << ", " << e << "_task_mass, " << e << "_task_inertia, flags);\n";
+          const std::string lambda_inv = mobility(t->frame, c);
+          c << "  const Eigen::Matrix<double, 6, 6> " << e << "_modulus = control::decoupling_modulus(" << lambda_inv
+            << ", control::TaskRows::" << rows << ", " << e << "_task_mass, " << e << "_task_inertia, flags);\n";
           needs_mass_ = needs_decoupling_ = true;
           break;
         }
@@ -843,6 +851,7 @@ class Generator {
   std::map<std::string, std::string> symbol_;
   std::vector<std::string> unbound_;
   std::vector<std::string> frames_;
+  std::set<std::string> mobilities_;  // frames whose J_b M^-1 J_b^T step() has computed
   std::vector<const ControllerTerms*> springs_, joint_springs_, gravity_, dampers_, nullspace_dampers_, shaped_;
   std::vector<const ControllerTerms*> tasks_;  // the springs of shaping hierarchies
   std::map<int, std::vector<Subsystem>> guarded_;  // guard -> its subsystems, priority order

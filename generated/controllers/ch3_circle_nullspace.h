@@ -2146,7 +2146,8 @@ class Ch3CircleNullspace {
     flange_damper_design.zeta_p = flange_damper_zeta_p;
     const Eigen::Vector3d flange_damper_zeta_eps(0.0, 0.0, 0.0);
     flange_damper_design.zeta_eps = flange_damper_zeta_eps;
-    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), flange_Kp, flange_Keps, flange_damper_design);
+    const Eigen::Matrix<double, 6, 6> lambda_inv_iiwa_link_ee = J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose();
+    const control::CartesianDamping flange_damper = control::cartesian_damping(lambda_inv_iiwa_link_ee, flange_Kp, flange_Keps, flange_damper_design);
     flags |= flange_damper.flags;
     // CartesianDamper elbow_damper for elbow: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams elbow_damper_design;
@@ -2154,7 +2155,8 @@ class Ch3CircleNullspace {
     elbow_damper_design.zeta_p = elbow_damper_zeta_p;
     const Eigen::Vector3d elbow_damper_zeta_eps(0.0, 0.0, 0.0);
     elbow_damper_design.zeta_eps = elbow_damper_zeta_eps;
-    const control::CartesianDamping elbow_damper = control::cartesian_damping(J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose(), elbow_Kp, elbow_Keps, elbow_damper_design);
+    const Eigen::Matrix<double, 6, 6> lambda_inv_iiwa_link_4 = J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose();
+    const control::CartesianDamping elbow_damper = control::cartesian_damping(lambda_inv_iiwa_link_4, elbow_Kp, elbow_Keps, elbow_damper_design);
     flags |= elbow_damper.flags;
     // CartesianDamper orientation_damper for orientation: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams orientation_damper_design;
@@ -2162,7 +2164,7 @@ class Ch3CircleNullspace {
     orientation_damper_design.zeta_p = orientation_damper_zeta_p;
     const Eigen::Vector3d orientation_damper_zeta_eps(p_.zeta, p_.zeta, p_.zeta);
     orientation_damper_design.zeta_eps = orientation_damper_zeta_eps;
-    const control::CartesianDamping orientation_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), orientation_Kp, orientation_Keps, orientation_damper_design);
+    const control::CartesianDamping orientation_damper = control::cartesian_damping(lambda_inv_iiwa_link_ee, orientation_Kp, orientation_Keps, orientation_damper_design);
     flags |= orientation_damper.flags;
     // The bond graph in causal order: the controller's torque at the joint port.
     const double f_iiwa_p_0 = qd[0];

@@ -2138,28 +2138,30 @@ class Ch3CircleNullspaceDecoupled {
     // DynamicDecoupling flange_hat of flange's task (Translation rows): F^ = Lambda Lambda_d^-1 F, sec. 3.5.
     const double flange_hat_task_mass = 1.0;
     const double flange_hat_task_inertia = 1.0;
-    const Eigen::Matrix<double, 6, 6> flange_hat_modulus = control::decoupling_modulus(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), control::TaskRows::kTranslation, flange_hat_task_mass, flange_hat_task_inertia, flags);
+    const Eigen::Matrix<double, 6, 6> lambda_inv_iiwa_link_ee = J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose();
+    const Eigen::Matrix<double, 6, 6> flange_hat_modulus = control::decoupling_modulus(lambda_inv_iiwa_link_ee, control::TaskRows::kTranslation, flange_hat_task_mass, flange_hat_task_inertia, flags);
     // NullspaceProjection below_flange of flange's task (Translation rows): N = I - J^T Jbar^T, eqs. (3.13), (3.15).
     const control::NullspaceProjector<7> below_flange = control::nullspace_projector<7>(J_iiwa_link_ee, M_inv, control::TaskRows::kTranslation);
     flags |= below_flange.flags;
     // DynamicDecoupling elbow_hat of elbow's task (Translation rows): F^ = Lambda Lambda_d^-1 F, sec. 3.5.
     const double elbow_hat_task_mass = 1.0;
     const double elbow_hat_task_inertia = 1.0;
-    const Eigen::Matrix<double, 6, 6> elbow_hat_modulus = control::decoupling_modulus(J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose(), control::TaskRows::kTranslation, elbow_hat_task_mass, elbow_hat_task_inertia, flags);
+    const Eigen::Matrix<double, 6, 6> lambda_inv_iiwa_link_4 = J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose();
+    const Eigen::Matrix<double, 6, 6> elbow_hat_modulus = control::decoupling_modulus(lambda_inv_iiwa_link_4, control::TaskRows::kTranslation, elbow_hat_task_mass, elbow_hat_task_inertia, flags);
     // NullspaceProjection below_elbow of elbow's task (Translation rows): N = I - J^T Jbar^T, eqs. (3.13), (3.15).
     const control::NullspaceProjector<7> below_elbow = control::nullspace_projector<7>(J_iiwa_link_4, M_inv, control::TaskRows::kTranslation);
     flags |= below_elbow.flags;
     // DynamicDecoupling orientation_hat of orientation's task (Rotation rows): F^ = Lambda Lambda_d^-1 F, sec. 3.5.
     const double orientation_hat_task_mass = 1.0;
     const double orientation_hat_task_inertia = 1.0;
-    const Eigen::Matrix<double, 6, 6> orientation_hat_modulus = control::decoupling_modulus(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), control::TaskRows::kRotation, orientation_hat_task_mass, orientation_hat_task_inertia, flags);
+    const Eigen::Matrix<double, 6, 6> orientation_hat_modulus = control::decoupling_modulus(lambda_inv_iiwa_link_ee, control::TaskRows::kRotation, orientation_hat_task_mass, orientation_hat_task_inertia, flags);
     // CartesianDamper flange_damper for flange: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams flange_damper_design;
     const Eigen::Vector3d flange_damper_zeta_p(p_.zeta, p_.zeta, p_.zeta);
     flange_damper_design.zeta_p = flange_damper_zeta_p;
     const Eigen::Vector3d flange_damper_zeta_eps(0.0, 0.0, 0.0);
     flange_damper_design.zeta_eps = flange_damper_zeta_eps;
-    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), flange_Kp, flange_Keps, flange_damper_design);
+    const control::CartesianDamping flange_damper = control::cartesian_damping(lambda_inv_iiwa_link_ee, flange_Kp, flange_Keps, flange_damper_design);
     flags |= flange_damper.flags;
     // CartesianDamper elbow_damper for elbow: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams elbow_damper_design;
@@ -2167,7 +2169,7 @@ class Ch3CircleNullspaceDecoupled {
     elbow_damper_design.zeta_p = elbow_damper_zeta_p;
     const Eigen::Vector3d elbow_damper_zeta_eps(0.0, 0.0, 0.0);
     elbow_damper_design.zeta_eps = elbow_damper_zeta_eps;
-    const control::CartesianDamping elbow_damper = control::cartesian_damping(J_iiwa_link_4 * M_inv * J_iiwa_link_4.transpose(), elbow_Kp, elbow_Keps, elbow_damper_design);
+    const control::CartesianDamping elbow_damper = control::cartesian_damping(lambda_inv_iiwa_link_4, elbow_Kp, elbow_Keps, elbow_damper_design);
     flags |= elbow_damper.flags;
     // CartesianDamper orientation_damper for orientation: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
     control::CartesianDampingParams orientation_damper_design;
@@ -2175,7 +2177,7 @@ class Ch3CircleNullspaceDecoupled {
     orientation_damper_design.zeta_p = orientation_damper_zeta_p;
     const Eigen::Vector3d orientation_damper_zeta_eps(p_.zeta, p_.zeta, p_.zeta);
     orientation_damper_design.zeta_eps = orientation_damper_zeta_eps;
-    const control::CartesianDamping orientation_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), orientation_Kp, orientation_Keps, orientation_damper_design);
+    const control::CartesianDamping orientation_damper = control::cartesian_damping(lambda_inv_iiwa_link_ee, orientation_Kp, orientation_Keps, orientation_damper_design);
     flags |= orientation_damper.flags;
     // The bond graph in causal order: the controller's torque at the joint port.
     const double f_iiwa_p_0 = qd[0];

@@ -1982,7 +1982,8 @@ class Ch4EnergyBudget {
     flange_damper_design.zeta_p = flange_damper_zeta_p;
     const Eigen::Vector3d flange_damper_zeta_eps(p_.zeta, p_.zeta, p_.zeta);
     flange_damper_design.zeta_eps = flange_damper_zeta_eps;
-    const control::CartesianDamping flange_damper = control::cartesian_damping(J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose(), flange_Kp, flange_Keps, flange_damper_design);
+    const Eigen::Matrix<double, 6, 6> lambda_inv_iiwa_link_ee = J_iiwa_link_ee * M_inv * J_iiwa_link_ee.transpose();
+    const control::CartesianDamping flange_damper = control::cartesian_damping(lambda_inv_iiwa_link_ee, flange_Kp, flange_Keps, flange_damper_design);
     flags |= flange_damper.flags;
     // NullspaceDamper nullspace: beta_ns on the joint velocities that move no task damper, eqs. (3.36)-(3.40).
     robot::Matrix nullspace_B_q_su = robot::Matrix::Zero();
