@@ -73,6 +73,11 @@ TEST_P(GeneratedController, IsUpToDate) {
                     "bondc_regenerate_controllers");
 }
 
+// The glob above is not empty by accident.
+TEST(GeneratedCode, ControllersAreBundled) {
+  EXPECT_GE(bondc::testing::bg_files_in("models/bondgraphs/controllers").size(), 2u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Controllers, GeneratedController,
                          ::testing::ValuesIn(bondc::testing::bg_files_in("models/bondgraphs/controllers")),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
