@@ -59,6 +59,12 @@ struct Typed {
   std::vector<Monomial> parts;  // per component of a mixed vector; empty otherwise
 };
 
+// True when an exponent of `t` overflowed (Rational::valid()).
+bool out_of_range(const Typed& t) {
+  auto bad = [](const Monomial& m) { return !m.c.valid() || !m.k.valid(); };
+  return bad(t.unit) || std::any_of(t.parts.begin(), t.parts.end(), bad);
+}
+
 // Weighted union-find: E_x = off[x] * E_parent^sign[x].
 class UnitSolver {
  public:
@@ -150,22 +156,24 @@ class UnitChecker {
   UnitChecker(ir::Graph& g, DiagnosticEngine& diags)
       : g_(g), diags_(&diags), offset_(offsets(g)), solver_(static_cast<std::size_t>(offset_.back())) {}
 
-  // Structure first (junctions, two-ports), then the units elements fix
-  // themselves (robot ports, kernels: given, not derived from a law), then
-  // the one unit per port of a matrix modulus, then storage, whose energies
-  // are checked to be in joules and so are the most trustworthy, then
-  // sources: a conflict is then reported at the law that is most likely
-  // wrong.
+  // Junctions first (they carry no unit of their own), then the units
+  // elements fix themselves (robot ports, kernels: given, not derived from
+  // a law), then storage, whose energies are checked to be in joules and so
+  // are the most trustworthy, then the two-ports' moduli and the one unit
+  // per port of a matrix modulus, then sources: a conflict is then reported
+  // at the law that is most likely wrong (a transformer's ratio rather than
+  // the storage behind it).
   void run() {
     auto pass = [&](auto wanted) {
       for (std::size_t e = 0; e < g_.elements.size(); ++e)
         if (wanted(g_.elements[e].kind)) constrain(static_cast<int>(e));
     };
-    pass([](ElementKind k) { return ir::is_junction(k) || ir::is_two_port(k); });
+    pass([](ElementKind k) { return ir::is_junction(k); });
     for (std::size_t e = 0; e < g_.elements.size(); ++e) pin(static_cast<int>(e));
     for (std::size_t e = 0; e < g_.elements.size(); ++e) check_controller_fields(static_cast<int>(e));
-    tie_matrix_ports();
     pass([](ElementKind k) { return ir::is_storage(k); });
+    pass([](ElementKind k) { return ir::is_two_port(k); });
+    tie_matrix_ports();
     pass([](ElementKind k) { return k == ElementKind::kSe || k == ElementKind::kSf || k == ElementKind::kR; });
     solve_resistors();
     for (std::size_t b = 0; b < g_.bonds.size(); ++b) {
@@ -352,9 +360,15 @@ class UnitChecker {
                         "the exponent of a quantity with unit '" + show(*a) + "' must be a constant number");
           return std::nullopt;
         }
-        Rational r = Rational::of(std::lround(*p * 12.0), 12);
-        if (a->mixed()) return each(*a, [&](const Monomial& x) { return Monomial{x.c.pow(r), x.k * r}; });
-        return Typed{{a->unit.c.pow(r), a->unit.k * r}, a->shape};
+        Rational r = Rational::twelfths(*p);
+        Typed out = a->mixed() ? each(*a, [&](const Monomial& x) { return Monomial{x.c.pow(r), x.k * r}; })
+                               : Typed{{a->unit.c.pow(r), a->unit.k * r}, a->shape};
+        if (!out_of_range(out)) return out;
+        diags_->error("unit-exponent-range", e.args[1].range,
+                      "this exponent takes the unit '" + show(*a) + "' past the range of unit exponents")
+            .note("a unit's exponents are fractions with numerator and denominator up to " +
+                  std::to_string(Rational::kMax));
+        return std::nullopt;
       }
       default: return std::nullopt;
     }

@@ -1,5 +1,6 @@
 #include "support/units.h"
 
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -9,10 +10,26 @@
 namespace bondc {
 
 Rational Rational::of(long n, long d) {
+  // An operand that is invalid, or a value whose negation overflows, stays
+  // invalid; operands within kMax keep every product below 2^42.
+  if (d == 0 || n == LONG_MIN || d == LONG_MIN) return {0, 0};
   if (d < 0) n = -n, d = -d;
   long g = std::gcd(std::labs(n), d);
-  if (g == 0) return {0, 1};
-  return {static_cast<int>(n / g), static_cast<int>(d / g)};
+  n /= g;
+  d /= g;
+  if (std::labs(n) > kMax || d > kMax) return {0, 0};
+  return {static_cast<int>(n), static_cast<int>(d)};
+}
+
+Rational Rational::twelfths(double x) {
+  if (!std::isfinite(x) || std::abs(x) > double(kMax)) return {0, 0};
+  return of(std::lround(x * 12.0), 12);
+}
+
+bool Unit::valid() const {
+  for (const Rational& r : exp_)
+    if (!r.valid()) return false;
+  return true;
 }
 
 Unit Unit::base(Base b, Rational power) {
@@ -100,6 +117,7 @@ Unit Unit::joule() { return make(2, 1, -2); }
 Unit Unit::second() { return make(0, 0, 1); }
 
 std::string Unit::str() const {
+  if (!valid()) return "(exponent out of range)";
   if (is_dimensionless()) return "1";
   // Named units first, in the table's order of preference (Hz is shown as 1/s).
   for (const NamedUnit& n : named_units()) {

@@ -11,18 +11,26 @@
 
 namespace bondc {
 
-/// A rational exponent p/q with q > 0, always reduced.
+/// A rational exponent p/q with q > 0, always reduced, and |p|, q at most
+/// kMax. A result past that (an exponent no physical unit has, such as
+/// f^(10^120)) is the invalid value {0, 0}, which every operation keeps:
+/// callers report it where it arises (Unit::valid()).
 struct Rational {
+  static constexpr long kMax = 1L << 20;
   int num = 0;
   int den = 1;
   static Rational of(long n, long d = 1);
+  /// The exponent nearest to x in twelfths (the unit checker's reading of a
+  /// numeric exponent); invalid when x is not finite or out of range.
+  static Rational twelfths(double x);
+  bool valid() const { return den != 0; }
   bool operator==(const Rational&) const = default;
   Rational operator+(Rational o) const { return of(long(num) * o.den + long(o.num) * den, long(den) * o.den); }
   Rational operator-(Rational o) const { return of(long(num) * o.den - long(o.num) * den, long(den) * o.den); }
   Rational operator*(Rational o) const { return of(long(num) * o.num, long(den) * o.den); }
   Rational operator/(Rational o) const { return of(long(num) * o.den, long(den) * o.num); }
-  Rational operator-() const { return {-num, den}; }
-  bool is_zero() const { return num == 0; }
+  Rational operator-() const { return of(-long(num), den); }
+  bool is_zero() const { return num == 0 && den != 0; }
 };
 
 /// A unit of measure: kg^a m^b s^c A^d K^e mol^f cd^g. Radians are
@@ -39,6 +47,8 @@ class Unit {
   Unit operator/(const Unit& o) const;
   Unit pow(Rational p) const;
   bool operator==(const Unit&) const = default;
+  /// False when an exponent overflowed (Rational::valid()).
+  bool valid() const;
   bool is_dimensionless() const;
   Rational exponent(Base b) const { return exp_[b]; }
 

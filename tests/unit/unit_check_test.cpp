@@ -112,8 +112,8 @@ TEST(UnitCheck, TransformerModulusMustFit) {
     input F: N;
     Se a { e = F; }
     Se b { e = F; }
-    TF t { r = n; }
-    bond a -> t -> b;
+    TF tf { r = n; }
+    bond a -> tf -> b;
   })", Stage::kUnits);
   EXPECT_EQ(codes(*c), (V{"unit-mismatch"}));
 }
@@ -285,20 +285,22 @@ TEST(UnitCheckComponents, UniformLawOnAMixedBondNamesTheComponent) {
 }
 
 TEST(UnitCheckComponents, ConflictAcrossAJunctionAndATransformerNamesTheComponent) {
-  // Junctions and two-ports relate before any element fixes a unit, so the
-  // second pin reports the conflict, at the component where it arises.
+  // The units elements fix come before the two-ports' moduli, so the
+  // transformer reports the conflict, at the component where it arises.
   auto c = check_patched(R"(model M {
     Sf a[6] { f = 0; }
-    TF t[6] { r = 1; }
+    TF tf[6] { r = 1; }
     Se z[6] { e = 0; }
     1 v[6];
-    bond a -> v; bond ba: v -> t; bond t -> z;
+    bond a -> v; bond ba: v -> tf; bond tf -> z;
   })", [](ir::Graph& g) {
     pin(g, "a", {kWrench});
     pin(g, "z", {{kN, kN, kN, kNm, kNm, kN}});  // t scales by 1: component 5 disagrees
   });
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
-  EXPECT_NE(messages(*c).find("component 5 of bond"), std::string::npos) << messages(*c);
+  EXPECT_NE(messages(*c).find("the modulus of 'tf' (unit '1') contradicts the units of component 5 of"),
+            std::string::npos)
+      << messages(*c);
 }
 
 // A scalar TF (r in m) between a pinned wrench and a source of zero.
@@ -340,22 +342,22 @@ TEST(UnitCheckComponents, ScalarTransformerConflictNamesTheComponent) {
     pin(g, "env", {{kNm, kNm, kNm, kNm * unit("m"), kNm * unit("m"), kNm}});
   });
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
+  // Both ends are given: the ratio between them is what is wrong.
   EXPECT_EQ(c->diags.diagnostics()[0].message,
-            "'env' needs effort unit '" + kNm.str() + "' on component 5 of bond 'b1' (the unit it fixes on its port), "
-            "but it is '" + (kNm * unit("m")).str() + "'");
+            "the modulus of 'arm' (unit 'm') contradicts the units of component 5 of the bonds on its two ports");
 }
 
 TEST(UnitCheckComponents, MatrixModulusNeedsOneUnitPerPort) {
   // A matrix modulus mixes all components of p2 into each of p1.
   auto c = check_patched(R"(model M {
     Sf frame[2] { f = 0; }
-    TF t { r = [[1, 0], [0, 1]]; }
+    TF tf { r = [[1, 0], [0, 1]]; }
     Se env[2] { e = 0; }
-    bond env -> t; bond b: t -> frame;
+    bond env -> tf; bond b: tf -> frame;
   })", [](ir::Graph& g) { pin(g, "frame", {{kN, kNm}}); });
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
   EXPECT_EQ(c->diags.diagnostics()[0].message,
-            "the modulus of 't' needs one effort unit on all components of bond 'b', but component 1 is '" +
+            "the modulus of 'tf' needs one effort unit on all components of bond 'b', but component 1 is '" +
                 kNm.str() + "' and component 0 is 'N'");
   ASSERT_FALSE(c->diags.diagnostics()[0].notes.empty());
   EXPECT_EQ(c->diags.diagnostics()[0].notes[0].message, "'frame' fixes the units of components 1 and 0 of bond 'b'");
@@ -671,8 +673,8 @@ TEST(UnitCheckExpressions, MatricesHaveOneUnit) {
     input F: N;
     Se a[2] { e = [F, F]; }
     Se b[2] { e = [F, F]; }
-    TF t { r = [[k, 0], [0, k]]; }
-    bond a -> t -> b;
+    TF tf { r = [[k, 0], [0, k]]; }
+    bond a -> tf -> b;
   })", Stage::kUnits);
   ASSERT_EQ(codes(*c), (V{"unit-mismatch"}));
   const Diagnostic& d = c->diags.diagnostics()[0];
@@ -686,8 +688,8 @@ TEST(UnitCheckExpressions, MatricesHaveOneUnit) {
     input F: N;
     Se a[2] { e = [F, F]; }
     Se b[2] { e = [F, F]; }
-    TF t { r = [[k, k], [c, c]]; }
-    bond a -> t -> b;
+    TF tf { r = [[k, k], [c, c]]; }
+    bond a -> tf -> b;
   })", Stage::kUnits);
   ASSERT_EQ(codes(*rows), (V{"unit-mismatch"}));
   EXPECT_EQ(first_message(*rows), "the entries of a matrix must share a unit: '" + (kN * unit("s") / unit("m")).str() +

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
+#include <limits>
+
 namespace bondc {
 namespace {
 
@@ -16,6 +19,30 @@ TEST(Units, DerivedUnitsAreConsistent) {
   EXPECT_EQ(parse("Wb") / parse("A"), parse("H"));
   EXPECT_EQ(parse("Pa") * parse("m").pow({3, 1}), parse("J"));
   EXPECT_TRUE(parse("rad").is_dimensionless());
+}
+
+// Exponents past Rational::kMax (and the lround of a huge double, which
+// once reached std::gcd as LONG_MIN) give the invalid rational, which every
+// operation keeps, instead of undefined behaviour.
+TEST(Units, ExponentOverflowIsInvalidNotUndefined) {
+  EXPECT_FALSE(Rational::twelfths(3e120).valid());
+  EXPECT_FALSE(Rational::twelfths(-1e300).valid());
+  EXPECT_FALSE(Rational::twelfths(std::numeric_limits<double>::quiet_NaN()).valid());
+  EXPECT_FALSE(Rational::of(LONG_MIN, 12).valid());
+  EXPECT_EQ(Rational::twelfths(1.5), (Rational{3, 2}));
+  Rational big = Rational::of(Rational::kMax);
+  EXPECT_TRUE(big.valid());
+  EXPECT_FALSE(((big + Rational{1, 1}).valid()));
+  EXPECT_FALSE((big * big).valid());
+  EXPECT_FALSE(((Rational{0, 0} + Rational{1, 1}).valid()));
+  EXPECT_FALSE(((Rational{1, 1} / Rational{0, 1}).valid()));
+  EXPECT_FALSE((Rational{0, 0}.is_zero()));
+  Unit m = parse("m");
+  EXPECT_TRUE((m.pow({1000, 1}).valid()));
+  EXPECT_FALSE((m.pow({1000, 1}).pow({1000, 1}).pow({1000, 1}).valid()));
+  EXPECT_FALSE(((m.pow(big) * m).valid()));
+  EXPECT_FALSE((m.pow(big).pow({2, 1}).is_dimensionless()));
+  EXPECT_EQ((m.pow(big).pow({2, 1}).str()), "(exponent out of range)");
 }
 
 TEST(Units, PrefixesScale) {
