@@ -35,9 +35,12 @@ constexpr int proxy_ref(int k) { return -2 - k; }
 constexpr int proxy_index(int ref) { return -2 - ref; }
 
 struct Symbol {
-  enum class Kind { kParam, kInput, kElement, kInstance, kPort, kGuard, kRobot, kReserved };
+  // kBoundParam: a parameter whose value is an expression of other
+  // parameters (an override `c = c_top` or a default `b = 2*c`); it is no
+  // parameter of its own, every use reads that expression.
+  enum class Kind { kParam, kBoundParam, kInput, kElement, kInstance, kPort, kGuard, kRobot, kReserved };
   Kind kind;
-  int index;  // param, input, element, scope (instance), proxy/element (port), guard or robot
+  int index;  // param, bound param, input, element, scope (instance), proxy/element (port), guard or robot
   SourceRange range;
 };
 
@@ -57,7 +60,8 @@ struct End {
 
 const char* symbol_kind_name(Symbol::Kind k) {
   switch (k) {
-    case Symbol::Kind::kParam: return "parameter";
+    case Symbol::Kind::kParam:
+    case Symbol::Kind::kBoundParam: return "parameter";
     case Symbol::Kind::kInput: return "input";
     case Symbol::Kind::kElement: return "element";
     case Symbol::Kind::kInstance: return "submodel instance";
@@ -192,7 +196,7 @@ class Elaborator {
 
   // --- scopes ------------------------------------------------------------------
   bool declare(Scope& scope, const ast::Name& name, Symbol symbol) {
-    if (name.text.empty()) return false;
+    if (name.text.empty() || reserved(name)) return false;
     auto [it, inserted] = scope.names.emplace(name.text, symbol);
     if (!inserted) {
       diags_.error("duplicate-name", name.range, "redefinition of '" + name.text + "'")
@@ -200,6 +204,22 @@ class Elaborator {
                                       symbol_kind_name(it->second.kind) + " is here");
     }
     return inserted;
+  }
+
+  // The built-in names (dsl/reference.md, 2): a declaration of one would be
+  // read as the built-in by some passes and as the declaration by others.
+  bool reserved(const ast::Name& name) {
+    static const std::map<std::string_view, const char*> kBuiltins = {
+        {"t", "the time (s)"},
+        {"pi", "the constant pi"},
+        {"inf", "infinity (in ranges)"},
+        {"e", "the effort of an element's own port"},
+        {"f", "the flow of an element's own port"}};
+    auto it = kBuiltins.find(name.text);
+    if (it == kBuiltins.end()) return false;
+    diags_.error("reserved-name", name.range, "'" + name.text + "' is a built-in name and cannot be declared")
+        .note(std::string("'") + name.text + "' is " + it->second + "; choose another name");
+    return true;
   }
 
   // Reports an unknown name, suggesting a close spelling among the names of
@@ -246,7 +266,10 @@ class Elaborator {
       case K::kPow: {
         auto a = eval_unit(*u.lhs);
         if (!a) return std::nullopt;
-        return ScaledUnit{std::pow(a->scale, double(u.power.num) / u.power.den), a->unit.pow(u.power)};
+        ScaledUnit out{std::pow(a->scale, double(u.power.num) / u.power.den), a->unit.pow(u.power)};
+        if (out.unit.valid()) return out;
+        diags_.error("unit-exponent-range", u.range, "this unit's exponents are out of range");
+        return std::nullopt;
       }
     }
     return std::nullopt;
@@ -270,6 +293,8 @@ class Elaborator {
           const ir::Param& p = graph_.params[static_cast<std::size_t>(it->second.index)];
           return Quantity{p.value, p.unit};
         }
+        if (it != scope.names.end() && it->second.kind == Symbol::Kind::kBoundParam)
+          return bound_params_[static_cast<std::size_t>(it->second.index)].value;
         if (it == scope.names.end() && e.name == "pi") return Quantity{std::numbers::pi, {}};
         if (it == scope.names.end() && e.name == "inf")
           return Quantity{std::numeric_limits<double>::infinity(), {}};
@@ -279,7 +304,8 @@ class Elaborator {
                            a_symbol_kind(it->second.kind))
               .note(it->second.range, "'" + std::string(e.name) + "' declared here");
         } else {
-          undefined(scope, {std::string(e.name), e.range}, "parameter", {"pi", "inf"}, {Symbol::Kind::kParam});
+          undefined(scope, {std::string(e.name), e.range}, "parameter", {"pi", "inf"},
+                    {Symbol::Kind::kParam, Symbol::Kind::kBoundParam});
         }
         return std::nullopt;
       }
@@ -309,8 +335,14 @@ class Elaborator {
               diags_.error("unit-mismatch", e.args[1]->range, "an exponent must be dimensionless");
               return std::nullopt;
             }
-            Rational p = Rational::of(std::lround(b->value * 12), 12);
-            if (!a->unit.is_dimensionless() && std::abs(double(p.num) / p.den - b->value) > 1e-12) {
+            if (a->unit.is_dimensionless()) return Quantity{std::pow(a->value, b->value), {}};
+            Rational p = Rational::twelfths(b->value);
+            if (!p.valid() || !a->unit.pow(p).valid()) {
+              diags_.error("unit-exponent-range", e.args[1]->range,
+                           "this exponent takes the unit '" + a->unit.str() + "' past the range of unit exponents");
+              return std::nullopt;
+            }
+            if (std::abs(double(p.num) / p.den - b->value) > 1e-12) {
               diags_.error("unit-mismatch", e.args[1]->range,
                            "a quantity with unit '" + a->unit.str() + "' needs a rational exponent");
               return std::nullopt;
@@ -438,28 +470,44 @@ class Elaborator {
       param.range = p.range;
       ScaledUnit su = unit.value_or(ScaledUnit{});
       auto it = given.find(p.name.text);
+      const ast::Field* override_field = it != given.end() ? it->second : nullptr;
+      if (override_field) given.erase(it);
+      // The value: the instance's override (read in the instantiating
+      // scope) or the default.
+      const ast::Expr* value_expr = override_field ? override_field->value : p.value;
+      const Scope& value_scope = override_field ? *parent : scope;
+      std::string what = (override_field ? "the value of '" : "the default of '") + p.name.text + "'";
       std::optional<double> value;
-      if (it != given.end()) {
-        value = value_in_unit(*it->second->value, *parent, su, "the value of '" + p.name.text + "'");
-        given.erase(it);
-      } else if (p.value) {
-        value = value_in_unit(*p.value, scope, su, "the default of '" + p.name.text + "'");
-      }
+      if (value_expr) value = finite(value_in_unit(*value_expr, value_scope, su, what), *value_expr, what);
       param.value = value.value_or(0.0);
       if (p.lower && p.upper) {
         auto lo = value_in_unit(*p.lower, scope, su, "the lower bound");
         auto hi = value_in_unit(*p.upper, scope, su, "the upper bound");
-        if (lo && hi) {
+        if (lo && hi && (std::isnan(*lo) || std::isnan(*hi))) {
+          diags_.error("bad-range", (std::isnan(*lo) ? p.lower : p.upper)->range,
+                       "the range of '" + p.name.text + "' has a bound that is not a number");
+        } else if (lo && hi) {
           param.lower = *lo;
           param.upper = *hi;
           param.has_range = true;
           if (*lo > *hi) {
             diags_.error("bad-range", p.lower->range, "empty parameter range: lower bound exceeds upper bound");
           } else if (value && (*value < *lo || *value > *hi)) {
-            diags_.error("value-out-of-range", it != given.end() ? p.range : p.value->range,
+            diags_.error("value-out-of-range", value_expr->range,
                          "value of '" + p.name.text + "' lies outside its declared range")
                 .note(p.lower->range, "range declared here");
           }
+        }
+      }
+      // A value that reads other parameters binds this one to them: laws
+      // read the expression, so the ranges and the generated code are those
+      // of the parameters it was bound to, not of a copy of their value.
+      if (value && mentions_param(*value_expr, value_scope)) {
+        if (auto bound = bind(param, su, *value_expr, value_scope, p.name.text)) {
+          int index = static_cast<int>(bound_params_.size());
+          if (declare(scope, p.name, {Symbol::Kind::kBoundParam, index, p.name.range}))
+            bound_params_.push_back({std::move(*bound), {param.value, param.unit}});
+          continue;
         }
       }
       int index = static_cast<int>(graph_.params.size());
@@ -473,6 +521,75 @@ class Elaborator {
       if (auto s = closest_spelling(name, names)) d.note("did you mean '" + *s + "'?");
       d.note(model.name.range, "model '" + model.name.text + "' declared here");
     }
+  }
+
+  // A parameter value must be a number: 0/0 or inf would reach every law
+  // that reads it (inf belongs in ranges only).
+  std::optional<double> finite(std::optional<double> v, const ast::Expr& e, const std::string& what) {
+    if (v && !std::isfinite(*v)) {
+      diags_.error("non-finite-value", e.range, what + " is " + (std::isnan(*v) ? "not a number" : "infinite"))
+          .note("values must be finite numbers; 'inf' is meant for ranges");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  // True when `e` reads a parameter of `scope`.
+  static bool mentions_param(const ast::Expr& e, const Scope& scope) {
+    if (e.kind == ast::Expr::Kind::kName) {
+      auto it = scope.names.find(e.name);
+      return it != scope.names.end() &&
+             (it->second.kind == Symbol::Kind::kParam || it->second.kind == Symbol::Kind::kBoundParam);
+    }
+    for (const ast::Expr* a : e.args)
+      if (mentions_param(*a, scope)) return true;
+    return false;
+  }
+
+  // The expression parameter `param` (declared in `unit`) is bound to: `e`
+  // over the parameters of `scope`, in SI. A plain number next to a scaled
+  // unit is in that unit, as value_in_unit reads it. A binding to a single
+  // parameter with a range must stay inside the bound parameter's own range.
+  std::optional<ir::Expr> bind(const ir::Param& param, const ScaledUnit& unit, const ast::Expr& e, const Scope& scope,
+                               const std::string& name) {
+    auto q = eval_constant(e, scope);
+    if (!q) return std::nullopt;
+    if (q->unit.is_dimensionless() && !unit.unit.is_dimensionless()) {
+      diags_.error("unit-mismatch", e.range,
+                   "'" + name + "' has unit '" + unit.unit.str() + "', but the parameters its value reads give '" +
+                       q->unit.str() + "'")
+          .note("declare the parameters it reads with units, or multiply by the unit");
+      return std::nullopt;
+    }
+    auto definition = resolve(e, ExprContext{&scope});
+    if (!definition) return std::nullopt;
+    if (q->unit.is_dimensionless() && unit.scale != 1.0) {
+      ir::Expr scaled;
+      scaled.kind = ir::Expr::Kind::kBinary;
+      scaled.op = '*';
+      scaled.range = e.range;
+      scaled.args = {std::move(*definition), ir::Expr::constant(unit.scale, e.range)};
+      definition = std::move(scaled);
+    }
+    if (param.has_range && definition->kind == ir::Expr::Kind::kParam) {
+      const ir::Param& to = graph_.params[static_cast<std::size_t>(definition->index)];
+      if (to.lower < param.lower || to.upper > param.upper)
+        diags_.error("value-out-of-range", e.range,
+                     "'" + to.name + "' may take values outside the range of '" + name + "'")
+            .note(to.range, "'" + to.name + "' ranges over " + range_text(to.lower, to.upper))
+            .note(param.range, "'" + name + "' is declared in " + range_text(param.lower, param.upper));
+    }
+    return definition;
+  }
+
+  static std::string range_text(double lo, double hi) {
+    auto bound = [](double v) {
+      if (std::isinf(v)) return std::string(v < 0 ? "-inf" : "inf");
+      std::ostringstream os;
+      os << v;
+      return os.str();
+    };
+    return "[" + bound(lo) + ", " + bound(hi) + "]";
   }
 
   // --- guards ------------------------------------------------------------------
@@ -675,10 +792,18 @@ class Elaborator {
     }
     const ast::Model& sub = *it->second;
     if (d.dim) diags_.error("bad-dimension", d.dim_range, "a submodel instance takes no dimension");
-    if (active_.count(&sub) || depth + 1 > options_.max_instance_depth) {
+    if (active_.count(&sub)) {
       diags_.error("recursive-instance", d.type.range,
                    "model '" + sub.name.text + "' instantiates itself (directly or through other models)")
           .note(sub.name.range, "model '" + sub.name.text + "' declared here");
+      declare(scope, d.name, {Symbol::Kind::kReserved, -1, d.name.range});
+      return;
+    }
+    if (depth + 1 > options_.max_instance_depth) {
+      diags_.error("instance-depth-limit", d.type.range,
+                   "submodels are nested more than " + std::to_string(options_.max_instance_depth) +
+                       " levels deep here (the limit)")
+          .note("flatten some levels of the hierarchy into one model");
       declare(scope, d.name, {Symbol::Kind::kReserved, -1, d.name.range});
       return;
     }
@@ -795,12 +920,16 @@ class Elaborator {
       } else {
         std::vector<std::string> extra = {"t", "pi"};
         if (self && self->state) extra.push_back(self->state->name);
-        undefined(*cx.scope, {std::string(e.name), e.range}, "name", extra, {Symbol::Kind::kParam, Symbol::Kind::kInput});
+        undefined(*cx.scope, {std::string(e.name), e.range}, "name", extra,
+                  {Symbol::Kind::kParam, Symbol::Kind::kBoundParam, Symbol::Kind::kInput});
         return std::nullopt;
       }
     } else if (it->second.kind == Symbol::Kind::kParam) {
       out.kind = ir::Expr::Kind::kParam;
       out.index = it->second.index;
+    } else if (it->second.kind == Symbol::Kind::kBoundParam) {
+      out = bound_params_[static_cast<std::size_t>(it->second.index)].definition;
+      out.range = e.range;
     } else if (it->second.kind == Symbol::Kind::kInput) {
       out.kind = ir::Expr::Kind::kInput;
       out.index = it->second.index;
@@ -884,6 +1013,7 @@ class Elaborator {
     if (field == d.fields.end()) return;
     const ast::Field* state = &*field;
     ir::Element& el = graph_.elements[static_cast<std::size_t>(index)];
+    if (reserved(state->name)) return;
     ir::State st;
     st.name = state->name.text;
     st.range = state->range;
@@ -901,10 +1031,11 @@ class Elaborator {
                          std::to_string(state->value->args.size()) + " initial values are given");
       } else {
         for (std::size_t i = 0; i < dim; ++i)
-          st.initial[i] = value_in_unit(*state->value->args[i], scope, su, what).value_or(0.0);
+          st.initial[i] = finite(value_in_unit(*state->value->args[i], scope, su, what), *state->value->args[i], what)
+                              .value_or(0.0);
       }
     } else if (state->value) {
-      st.initial.assign(dim, value_in_unit(*state->value, scope, su, what).value_or(0.0));
+      st.initial.assign(dim, finite(value_in_unit(*state->value, scope, su, what), *state->value, what).value_or(0.0));
     }
     el.state = std::move(st);
   }
@@ -1452,6 +1583,7 @@ class Elaborator {
         return End{pit->second.index, 1};
       }
       case Symbol::Kind::kParam:
+      case Symbol::Kind::kBoundParam:
       case Symbol::Kind::kInput:
       case Symbol::Kind::kGuard:
         diags_.error("not-a-node", ep.node.range,
@@ -2006,6 +2138,12 @@ class Elaborator {
   ElaborateOptions options_;
   std::map<std::string, const ast::Model*> models_;
   std::set<const ast::Model*> active_;
+  /// Parameters bound to an expression of other parameters (Symbol::Kind::kBoundParam).
+  struct BoundParam {
+    ir::Expr definition;  // over independent parameters only, SI
+    Quantity value;
+  };
+  std::vector<BoundParam> bound_params_;
   std::vector<std::unique_ptr<Scope>> scopes_;
   std::map<int, const Scope*> instance_scope_;
   std::vector<Proxy> proxies_;

@@ -6,6 +6,8 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace bondc {
 namespace {
@@ -570,14 +572,36 @@ class Parser {
   }
 
   // One left-associative precedence level: operand { (a | b) operand }.
+  // A short chain folds to the left as written; a long one (a sum of many
+  // terms) is built as a balanced tree, so that its height, which bounds
+  // the recursion of every later pass, grows with log n and a flat sum is
+  // not mistaken for deep nesting.
   ExprPtr left_assoc(ExprPtr (Parser::*operand)(), TokenKind a, TokenKind b) {
-    ExprPtr lhs = (this->*operand)();
+    std::vector<std::pair<char, ExprPtr>> chain = {{0, (this->*operand)()}};
     while (!panic_ && (tok_.is(a) || tok_.is(b))) {
       char op = tok_.text[0];
       advance();
-      lhs = binary(op, lhs, (this->*operand)());
+      chain.emplace_back(op, (this->*operand)());
     }
-    return lhs;
+    if (chain.size() <= kBalancedChain) {
+      ExprPtr lhs = chain[0].second;
+      for (std::size_t i = 1; i < chain.size(); ++i) lhs = binary(chain[i].first, lhs, chain[i].second);
+      return lhs;
+    }
+    return balanced(chain, 0, chain.size(), false);
+  }
+  static constexpr std::size_t kBalancedChain = 16;
+
+  // Terms [l, r) of `chain` as a balanced tree; term l counts positively
+  // (its operator is dropped) and `flip` inverts the operators of the rest:
+  // a - (b + c) for the terms a, -b, -c.
+  ExprPtr balanced(const std::vector<std::pair<char, ExprPtr>>& chain, std::size_t l, std::size_t r, bool flip) {
+    if (r - l == 1) return chain[l].second;
+    auto inverse = [](char op) { return op == '+' ? '-' : op == '-' ? '+' : op == '*' ? '/' : '*'; };
+    std::size_t m = l + (r - l) / 2;
+    char op = flip ? inverse(chain[m].first) : chain[m].first;
+    ExprPtr lhs = balanced(chain, l, m, flip);
+    return binary(op, lhs, balanced(chain, m, r, flip != (op == '-' || op == '/')));
   }
 
   ExprPtr parse_expr() { return left_assoc(&Parser::parse_term, TokenKind::kPlus, TokenKind::kMinus); }

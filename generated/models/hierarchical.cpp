@@ -18,34 +18,34 @@ TwoMassChain::State TwoMassChain::initial_state() noexcept {
 }
 
 double TwoMassChain::hamiltonian([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u) const noexcept {
-  return 0.5 * (x[1] * x[1]) / p_.m1 + 0.5 * (x[3] * x[3]) / p_.m2 + 0.5 * p_.sd1_k * (x[0] * x[0]) + 0.5 * p_.sd2_k * (x[2] * x[2]);
+  return 0.5 * p_.k1 * (x[0] * x[0]) + 0.5 * (x[1] * x[1]) / p_.m1 + 0.5 * (x[3] * x[3]) / p_.m2 + 0.5 * p_.sd2_k * (x[2] * x[2]);
 }
 
 void TwoMassChain::derivatives([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, State& xdot) const noexcept {
-  [[maybe_unused]] const double dH_sd1_spring_x = p_.sd1_k * x[0];
+  [[maybe_unused]] const double dH_sd1_spring_x = p_.k1 * x[0];
   [[maybe_unused]] const double dH_mass1_p = x[1] / p_.m1;
   [[maybe_unused]] const double dH_sd2_spring_x = p_.sd2_k * x[2];
   [[maybe_unused]] const double dH_mass2_p = x[3] / p_.m2;
   xdot[0] = -dH_mass1_p + p_.v_wall;
-  xdot[1] = -dH_mass1_p * p_.sd1_c - dH_mass1_p * p_.sd2_c - dH_sd2_spring_x + dH_mass2_p * p_.sd2_c + dH_sd1_spring_x + p_.sd1_c * p_.v_wall;
+  xdot[1] = -p_.c1 * dH_mass1_p - dH_mass1_p * p_.sd2_c - dH_sd2_spring_x + p_.c1 * p_.v_wall + dH_mass2_p * p_.sd2_c + dH_sd1_spring_x;
   xdot[2] = -dH_mass2_p + dH_mass1_p;
   xdot[3] = -dH_mass2_p * p_.sd2_c + u[0] + dH_mass1_p * p_.sd2_c + dH_sd2_spring_x;
 }
 
 void TwoMassChain::outputs([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& y) const noexcept {
-  y[0] = -x[1] * p_.sd1_c / p_.m1 + p_.sd1_c * p_.v_wall + p_.sd1_k * x[0];
+  y[0] = -p_.c1 * x[1] / p_.m1 + p_.c1 * p_.v_wall + p_.k1 * x[0];
   y[1] = x[3] / p_.m2;
 }
 
 void TwoMassChain::port_variables([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] Output& effort, [[maybe_unused]] Output& flow) const noexcept {
-  effort[0] = -x[1] * p_.sd1_c / p_.m1 + p_.sd1_c * p_.v_wall + p_.sd1_k * x[0];
+  effort[0] = -p_.c1 * x[1] / p_.m1 + p_.c1 * p_.v_wall + p_.k1 * x[0];
   flow[0] = p_.v_wall;
   effort[1] = u[0];
   flow[1] = x[3] / p_.m2;
 }
 
 void TwoMassChain::port_powers([[maybe_unused]] double t, [[maybe_unused]] const State& x, [[maybe_unused]] const Input& u, [[maybe_unused]] PortPowers& power) const noexcept {
-  power[0] = -x[1] * p_.sd1_c * p_.v_wall / p_.m1 + p_.sd1_c * (p_.v_wall * p_.v_wall) + p_.sd1_k * x[0] * p_.v_wall;
+  power[0] = -p_.c1 * x[1] * p_.v_wall / p_.m1 + p_.c1 * (p_.v_wall * p_.v_wall) + p_.k1 * x[0] * p_.v_wall;
   power[1] = u[0] * x[3] / p_.m2;
 }
 
@@ -53,7 +53,7 @@ double TwoMassChain::dissipated_power([[maybe_unused]] double t, [[maybe_unused]
   const double t0 = 1.0 / p_.m1;
   const double t1 = 1.0 / (p_.m1 * p_.m1);
   const double t2 = (x[1] * x[1]);
-  double dissipated = -2.0 * t0 * x[1] * x[3] * p_.sd2_c / p_.m2 - 2.0 * t0 * x[1] * p_.sd1_c * p_.v_wall + t1 * t2 * p_.sd1_c + t1 * t2 * p_.sd2_c + (x[3] * x[3]) * p_.sd2_c / (p_.m2 * p_.m2) + p_.sd1_c * (p_.v_wall * p_.v_wall);
+  double dissipated = -2.0 * p_.c1 * t0 * x[1] * p_.v_wall - 2.0 * t0 * x[1] * x[3] * p_.sd2_c / p_.m2 + p_.c1 * t1 * t2 + p_.c1 * (p_.v_wall * p_.v_wall) + t1 * t2 * p_.sd2_c + (x[3] * x[3]) * p_.sd2_c / (p_.m2 * p_.m2);
   return dissipated;
 }
 
@@ -70,10 +70,8 @@ Model::Params params_from(const double* a) noexcept {
   p.k1 = a[2];
   p.c1 = a[3];
   p.v_wall = a[4];
-  p.sd1_k = a[5];
-  p.sd1_c = a[6];
-  p.sd2_k = a[7];
-  p.sd2_c = a[8];
+  p.sd2_k = a[5];
+  p.sd2_c = a[6];
   return p;
 }
 
@@ -86,12 +84,12 @@ const double kInitial[] = {0.0, 0.0, 0.0, 0.0};
 const char* const kInputNames[] = {"F"};
 const char* const kPortNames[] = {"wall", "push"};
 const char* const kOutputNames[] = {"y_wall", "y_push"};
-const char* const kParamNames[] = {"m1", "m2", "k1", "c1", "v_wall", "sd1_k", "sd1_c", "sd2_k", "sd2_c"};
-const double kParamDefaults[] = {1.0, 0.5, 2000.0, 15.0, 0.0, 2000.0, 15.0, 1000.0, 20.0};
+const char* const kParamNames[] = {"m1", "m2", "k1", "c1", "v_wall", "sd2_k", "sd2_c"};
+const double kParamDefaults[] = {1.0, 0.5, 2000.0, 15.0, 0.0, 1000.0, 20.0};
 const int kDifferential[] = {1, 1, 1, 1};
 
 const bondc_model_abi kAbi = Abi::table(
-    "TwoMassChain", 9, kStateNames, kStateUnits, kIndependent,
+    "TwoMassChain", 7, kStateNames, kStateUnits, kIndependent,
     kInitial, kInputNames, kPortNames, kOutputNames,
     kParamNames, kParamDefaults, kDifferential);
 

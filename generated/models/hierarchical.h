@@ -36,8 +36,6 @@ class TwoMassChain {
     double k1 = 2000.0;  ///< kg/s^2, in [0.0, inf]
     double c1 = 15.0;  ///< kg/s, in [0.0, inf]
     double v_wall = 0.0;  ///< m/s
-    double sd1_k = 2000.0;  ///< kg/s^2, in [0.0, inf]
-    double sd1_c = 15.0;  ///< kg/s, in [0.0, inf]
     double sd2_k = 1000.0;  ///< kg/s^2, in [0.0, inf]
     double sd2_c = 20.0;  ///< kg/s, in [0.0, inf]
   };

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -20,10 +21,10 @@ using V = std::vector<std::string>;
 TEST(Elaborate, ResolvesAFlatModel) {
   auto c = compile(R"(model M {
     param k: N/mm = 2;
-    Se f { e = k * 0.001 * 1; }
+    Se push { e = k * 0.001 * 1; }
     C s { state x: m = 10 * 1; H = 0.5 * k * x^2; }
     1 v;
-    bond f -> v -> s;
+    bond push -> v -> s;
   })", Stage::kElaborate);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
   const ir::Graph& g = *c->graph;
@@ -33,7 +34,7 @@ TEST(Elaborate, ResolvesAFlatModel) {
   int s = element(g, "s");
   ASSERT_TRUE(g.elements[std::size_t(s)].state);
   EXPECT_EQ(g.elements[std::size_t(s)].state->initial[0], 10.0);
-  EXPECT_EQ(g.bonds[0].tail, element(g, "f"));
+  EXPECT_EQ(g.bonds[0].tail, element(g, "push"));
   EXPECT_EQ(g.bonds[1].head, s);
 }
 
@@ -60,17 +61,17 @@ TEST(Elaborate, PortCountOfOnePortElements) {
 TEST(Elaborate, TwoPortsTakeP1InAndP2Out) {
   auto c = compile(R"(model M {
     param n: 1 = 2;
-    TF t { r = n; }
+    TF tf { r = n; }
     0 a; 0 b; 0 x; 0 y;
-    bond a -> t;
-    bond t -> b;
+    bond a -> tf;
+    bond tf -> b;
     TF u { r = n; }
     bond u.p2 -> x;
     bond y -> u.p1;
   })", Stage::kElaborate);
   ASSERT_TRUE(c->ok()) << testing::rendered(*c);
   const ir::Graph& g = *c->graph;
-  const ir::Element& t = g.elements[std::size_t(element(g, "t"))];
+  const ir::Element& t = g.elements[std::size_t(element(g, "tf"))];
   EXPECT_EQ(g.bonds[std::size_t(t.bonds[0])].tail, element(g, "a"));
   EXPECT_EQ(g.bonds[std::size_t(t.bonds[1])].head, element(g, "b"));
   const ir::Element& u = g.elements[std::size_t(element(g, "u"))];
@@ -80,9 +81,9 @@ TEST(Elaborate, TwoPortsTakeP1InAndP2Out) {
 TEST(Elaborate, ConstantElementsRejectSignals) {
   auto c = compile(R"(model M {
     input u: 1;
-    TF t { r = u; }
+    TF tf { r = u; }
     0 a; 0 b;
-    bond a -> t -> b;
+    bond a -> tf -> b;
   })", Stage::kElaborate);
   EXPECT_EQ(codes(*c), (V{"modulated-constant-element"}));
 }
@@ -90,9 +91,9 @@ TEST(Elaborate, ConstantElementsRejectSignals) {
 TEST(Elaborate, UnconnectedPortsAreErrors) {
   auto c = compile(R"(model M {
     C s { state x: m; H = x^2; }
-    TF t { r = 2; }
+    TF tf { r = 2; }
     0 j;
-    bond j -> t;
+    bond j -> tf;
   })", Stage::kElaborate);
   EXPECT_EQ(codes(*c), (V{"unconnected-port", "unconnected-port"}));
 }
@@ -314,6 +315,63 @@ TEST(Elaborate, ParameterRangesAndValues) {
     param m: kg = 2 * k;
   })", Stage::kElaborate);
   EXPECT_EQ(codes(*c), (V{"value-out-of-range", "bad-range", "unit-mismatch"}));
+}
+
+// An override or default that reads parameters binds to them: the laws
+// read those parameters (with their ranges), and no copy of their value is
+// a parameter of its own.
+TEST(Elaborate, ValuesThatReadParametersBindToThem) {
+  auto c = compile(R"(
+    model Damper { param c: N*s/m = 1; param c2: N*s/m = 2 * c; port a; R d { e = (c + c2) * f; } bond a -> d; }
+    model Stage { param cs: N*s/m = 1; port a; Damper inner { c = cs; } bond a -> inner.a; }
+    model Top {
+      param c_top: N*s/m = 3 in [-1, 5];
+      param fixed: N*s/m = 4;
+      Sf v { f = 0; }
+      1 j;
+      Stage s { cs = c_top; }
+      Damper plain { c = 7; }
+      bond v -> j;
+      bond j -> s.a;
+      bond j -> plain.a;
+    })", Stage::kElaborate);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  std::vector<std::string> names;
+  for (const ir::Param& p : g.params) names.push_back(p.name);
+  EXPECT_EQ(names, (V{"c_top", "fixed", "plain.c"}));
+  // s.inner.d: e = (c_top + 2 * c_top) * f.
+  const ir::Expr& law = *g.elements[std::size_t(element(g, "s.inner.d"))].law;
+  const ir::Expr& sum = law.args[0];
+  ASSERT_EQ(sum.args[0].kind, ir::Expr::Kind::kParam);
+  EXPECT_EQ(sum.args[0].index, 0);
+  ASSERT_EQ(sum.args[1].args[1].kind, ir::Expr::Kind::kParam);
+  EXPECT_EQ(sum.args[1].args[1].index, 0);
+  EXPECT_EQ(g.params[2].value, 7.0);
+}
+
+TEST(Elaborate, BuiltinNamesAreReserved) {
+  auto c = compile("model M { param t: s = 1; input pi: 1; param inf: 1 = 1; Se e { e = 1; } C c { state f: m; H = 1; } }",
+                   Stage::kElaborate);
+  V all = codes(*c);
+  EXPECT_EQ(std::count(all.begin(), all.end(), "reserved-name"), 5) << testing::rendered(*c);
+}
+
+TEST(Elaborate, NonFiniteValuesAreRejected) {
+  auto c = compile("model M { param a: 1 = 0/0; param b: 1 = -1/0; param c: 1 = 1 in [0/0, 1]; param d: 1 = 1 in [-inf, inf]; }",
+                   Stage::kElaborate);
+  EXPECT_EQ(codes(*c), (V{"non-finite-value", "non-finite-value", "bad-range"}));
+}
+
+// Deep but not recursive hierarchies hit the depth limit, named as such.
+TEST(Elaborate, InstanceDepthLimitIsNotRecursion) {
+  std::string text = "model L0 { port a; R r { e = f; } bond a -> r; }\n";
+  for (int i = 1; i <= 70; ++i)
+    text += "model L" + std::to_string(i) + " { port a; L" + std::to_string(i - 1) + " sub; bond a -> sub.a; }\n";
+  text += "model Top { Se s { e = 1; } L70 chain; bond s -> chain.a; }\n";
+  auto c = compile(text, Stage::kElaborate);
+  ASSERT_FALSE(codes(*c).empty());
+  EXPECT_EQ(codes(*c)[0], "instance-depth-limit");
 }
 
 class ImportTest : public ::testing::Test {

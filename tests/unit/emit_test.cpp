@@ -84,8 +84,8 @@ TEST(Dot, MultibondsAreDoubleLines) {
     I mass[2] { state p: N*s; H = dot(p, p)/(2*m); }
     1 v; bond v -> mass;
     input F: N;
-    Se f[2] { e = [F, F]; }
-    bond f -> v;
+    Se push[2] { e = [F, F]; }
+    bond push -> v;
   })");
   ASSERT_TRUE(c->causality) << testing::rendered(*c);
   std::ostringstream out;

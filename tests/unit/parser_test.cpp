@@ -101,13 +101,51 @@ TEST(Parser, DeepNestingIsAnErrorNotACrash) {
   EXPECT_EQ(p->diags.diagnostics()[0].code, "nesting-limit");
 }
 
-TEST(Parser, LongFlatChainsAreBounded) {
-  std::string chain = "model M { R r { e = f";
-  for (int i = 0; i < 200000; ++i) chain += "+f";
-  chain += "; } }";
-  auto p = parse(chain);
-  ASSERT_GE(p->diags.error_count(), 1u);
-  EXPECT_EQ(p->diags.diagnostics()[0].code, "nesting-limit");
+// The value of a tree of numbers and + - * / (the chains below).
+double value(const ast::Expr& e) {
+  if (e.kind == ast::Expr::Kind::kNumber) return e.number;
+  double a = value(*e.args[0]), b = value(*e.args[1]);
+  switch (e.op) {
+    case '+': return a + b;
+    case '-': return a - b;
+    case '*': return a * b;
+    default: return a / b;
+  }
+}
+
+// A flat chain is one level of the language, however long: the parser
+// builds it as a balanced tree whose height grows with log n, with the
+// value of the chain as written.
+TEST(Parser, LongFlatChainsAreBalancedNotRejected) {
+  std::string sum = "model M { R r { e = 1", product = "model M { R r { e = 1";
+  double expected_sum = 1.0, expected_product = 1.0;
+  for (int i = 1; i < 200000; ++i) {
+    // Signs and operators in an irregular pattern; integers and powers of
+    // two keep every intermediate result exact.
+    bool minus = (i * 7919) % 3 == 0;
+    sum.append(minus ? " - " : " + ").push_back(char('0' + i % 10));
+    expected_sum += (minus ? -1 : 1) * (i % 10);
+  }
+  for (int i = 1; i < 300; ++i) {
+    bool divide = (i * 104729) % 5 < 2;
+    product.append(divide ? " / 2" : " * 2");
+    expected_product *= divide ? 0.5 : 2.0;
+  }
+  for (auto [text, expected] : {std::pair{sum, expected_sum}, std::pair{product, expected_product}}) {
+    auto p = parse(text + "; } }");
+    ASSERT_EQ(p->diags.error_count(), 0u);
+    const ast::Expr& e = *p->module.models[0].declarations[0].fields[0].value;
+    EXPECT_LE(e.height, 20);
+    EXPECT_EQ(value(e), expected);
+  }
+}
+
+TEST(Parser, ShortChainsFoldToTheLeft) {
+  auto p = parse("model M { R r { e = 1 - 2 - 3 - 4; } }");
+  ASSERT_EQ(p->diags.error_count(), 0u);
+  const ast::Expr& e = *p->module.models[0].declarations[0].fields[0].value;
+  EXPECT_EQ(e.args[1]->number, 4.0);  // ((1 - 2) - 3) - 4
+  EXPECT_EQ(value(e), -8.0);
 }
 
 TEST(Parser, BinaryGarbageTerminates) {

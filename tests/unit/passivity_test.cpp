@@ -489,16 +489,17 @@ TEST(PassivityModels, LawsWithPolesAreNeitherEvaluatedNorProved) {
   EXPECT_EQ(r.findings[1].code, "passivity-unproved-dissipation");
 }
 
-TEST(PassivityModels, AParameterThatIsNotANumberAssumesNothing) {
-  Report r = verdict_of(R"(model M {
+// A value that is not a number never reaches the verifier: elaboration
+// rejects it (it once reached the verdict as the assumption 'k = -nan').
+TEST(PassivityModels, AParameterThatIsNotANumberIsRejected) {
+  auto c = testing::compile(R"(model M {
     param k: N/m = 0 / 0;
     port a;
     C spring { state x: m; H = k * x^2 / 2; }
     bond a -> spring;
-  })");
-  EXPECT_EQ(r.verdict, Verdict::kNotProved);
-  ASSERT_EQ(r.findings.size(), 1u);
-  EXPECT_EQ(r.findings[0].code, "passivity-unbounded-storage");
+  })", Stage::kPassivity);
+  EXPECT_FALSE(c->passivity);
+  EXPECT_EQ(testing::codes(*c), (std::vector<std::string>{"non-finite-value"}));
 }
 
 TEST(PassivityModels, ADissipativeLawMustPassThroughTheOrigin) {
