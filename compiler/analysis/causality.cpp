@@ -127,8 +127,8 @@ class Scap {
       }
       case ElementKind::kOne: {  // the junction sets the effort on exactly one bond
         if (m > 1) return conflict(e, "more than one bond sets the flow of 1-junction '" + el.name +
-                                          "'; a 1-junction takes its flow from exactly one bond");
-        if (m == 0 && u == 0) return conflict(e, "no bond sets the flow of 1-junction '" + el.name + "'");
+                                          "'; a 1-junction takes its flow from exactly one bond", kFlow);
+        if (m == 0 && u == 0) return conflict(e, "no bond sets the flow of 1-junction '" + el.name + "'", kFlow);
         if (m == 1 && u > 0) return force_rest(e, false);
         if (m == 0 && u == 1) return force_rest(e, true);
         return;
@@ -149,13 +149,15 @@ class Scap {
         if (a == 1 && m == 0) return conflict(e, "effort source '" + el.name + "' cannot set its effort: it is already set");
         return;
       case ElementKind::kSf:
-        if (a == 1 && m == 1) return conflict(e, "flow source '" + el.name + "' cannot set its flow: it is already set");
+        if (a == 1 && m == 1)
+          return conflict(e, "flow source '" + el.name + "' cannot set its flow: it is already set", kFlow);
         return;
       case ElementKind::kPort:
         if (a == 1 && el.port_causality != ir::PortCausality::kFree && (m == 1) != fixed_sets_effort(el))
           return conflict(e, "port '" + el.name + "' is declared " +
                                  (fixed_sets_effort(el) ? "effort_in" : "flow_in") + ", but its " +
-                                 (fixed_sets_effort(el) ? "effort" : "flow") + " is already set inside the model");
+                                 (fixed_sets_effort(el) ? "effort" : "flow") + " is already set inside the model",
+                          fixed_sets_effort(el) ? kEffort : kFlow);
         return;
       case ElementKind::kC:
       case ElementKind::kI:
@@ -170,7 +172,10 @@ class Scap {
       if (b >= 0 && !is_assigned(b)) force(e, b, e_sets_effort);
   }
 
-  void conflict(int e, const std::string& message) {
+  // The variable a conflict is about; the notes say who sets it on each bond.
+  enum Variable { kEffort, kFlow };
+
+  void conflict(int e, const std::string& message, Variable variable = kEffort) {
     auto ue = static_cast<std::size_t>(e);
     settled_[ue] = true;
     ++c_.conflicts;
@@ -179,9 +184,12 @@ class Scap {
     for (int b : el.bonds) {
       if (b < 0 || !is_assigned(b)) continue;
       const ir::Bond& bond = g_.bonds[static_cast<std::size_t>(b)];
-      int setter = c_.sets_effort(g_, b, bond.tail) ? bond.tail : bond.head;
+      // One end sets the effort, the other the flow.
+      bool tail_sets_effort = c_.sets_effort(g_, b, bond.tail);
+      int setter = tail_sets_effort == (variable == kEffort) ? bond.tail : bond.head;
       int origin = c_.origin[static_cast<std::size_t>(b)];
-      std::string note = "the effort on bond '" + bond.name + "' is set by '" +
+      std::string note = std::string(variable == kEffort ? "the effort" : "the flow") + " on bond '" + bond.name +
+                         "' is set by '" +
                          g_.elements[static_cast<std::size_t>(setter)].name + "'";
       if (origin >= 0 && origin != setter)
         note += ", which follows from '" + g_.elements[static_cast<std::size_t>(origin)].name + "'";
