@@ -174,6 +174,22 @@ TEST(Cli, SimulateWritesTheCsvAndTheEnergyBalance) {
   fs::remove(csv);
 }
 
+// A time grid that cannot be integrated is a usage error before anything
+// is compiled; no run reports a balance over an interval it did not cover.
+TEST(Cli, SimulateRefusesTimeGridsItCannotIntegrate) {
+  for (const char* grid : {"--t-end inf --dt-out 0.1", "--t-end 1 --dt-out inf", "--t-end nan --dt-out 0.1",
+                           "--t-end 1 --dt-out 1e-300", "--t-end 1e300 --dt-out 1", "--t-end 1e300 --dt-out 1e-20",
+                           "--t-end 1 --dt-out 0.1 --rtol inf"}) {
+    CliRun r = bondc(std::string("simulate models/bondgraphs/mass_spring_damper.bg ") + grid + " --out x.csv");
+    EXPECT_EQ(r.status, 2) << grid << "\n" << r.out;
+    EXPECT_EQ(r.out.find("simulated"), std::string::npos) << grid << "\n" << r.out;
+    EXPECT_EQ(r.out.find("energy balance"), std::string::npos) << grid << "\n" << r.out;
+  }
+  CliRun r = bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 1e-300 --out x.csv");
+  EXPECT_NE(r.out.find("output rows"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists("x.csv"));
+}
+
 TEST(Cli, EquationsAndGenerate) {
   CliRun eq = bondc("equations models/bondgraphs/rigid_inertias.bg");
   EXPECT_EQ(eq.status, 0) << eq.out;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -91,7 +92,8 @@ int parse(const std::vector<std::string>& a, Options& o) {
     if (s == "--t-end" || s == "--dt-out" || s == "--rtol" || s == "--atol") {
       const std::string* v = value();
       double d = 0.0;
-      if (!v || !parse_double(*v, d) || !(d > 0.0)) return usage(s + " takes a positive number");
+      if (!v || !parse_double(*v, d) || !std::isfinite(d) || !(d > 0.0))
+        return usage(s + " takes a positive finite number");
       (s == "--t-end" ? o.t_end : s == "--dt-out" ? o.dt_out : s == "--rtol" ? o.sim.rtol : o.sim.atol) = d;
     } else if (s == "--input" || s == "--param") {
       const std::string* v = value();
@@ -101,7 +103,8 @@ int parse(const std::vector<std::string>& a, Options& o) {
         o.inputs[name] = rhs;
       } else {
         double d = 0.0;
-        if (!parse_double(rhs, d)) return usage("--param " + name + " takes a number (SI), not '" + rhs + "'");
+        if (!parse_double(rhs, d) || !std::isfinite(d))
+          return usage("--param " + name + " takes a finite number (SI), not '" + rhs + "'");
         o.params[name] = d;
       }
     } else if (s == "--method") {
@@ -126,6 +129,7 @@ int parse(const std::vector<std::string>& a, Options& o) {
   }
   if (o.file.empty()) return usage("no input file");
   if (o.t_end <= 0.0 || o.dt_out <= 0.0) return usage("--t-end and --dt-out are required");
+  if (std::string why = simulate::check_time_grid(o.t_end, o.dt_out); !why.empty()) return usage(why);
   if (o.out.empty()) return usage("--out run.csv is required");
   o.sim.t_end = o.t_end;
   o.sim.dt_out = o.dt_out;

@@ -184,6 +184,18 @@ void write_header(std::ostream& csv, const bondc_model_abi& m) {
 
 }  // namespace
 
+std::string check_time_grid(double t_end, double dt_out) {
+  if (!std::isfinite(t_end) || !(t_end > 0.0)) return "--t-end must be a positive finite number of seconds";
+  if (!std::isfinite(dt_out) || !(dt_out > 0.0)) return "--dt-out must be a positive finite number of seconds";
+  if (t_end / dt_out > kMaxOutputIntervals)
+    return "--t-end / --dt-out asks for " + number(t_end / dt_out) + " output rows, more than " +
+           number(kMaxOutputIntervals) + "; raise --dt-out";
+  // Each output time k dt_out must be a time the integrator can tell from
+  // the previous one.
+  if (t_end + dt_out == t_end) return "--dt-out is too small to advance the time near --t-end";
+  return {};
+}
+
 SimulationResult simulate(const bondc_model_abi& m, const SimulationOptions& o, const InputFunction& inputs,
                           std::ostream& csv) {
   SimulationResult r;
@@ -193,7 +205,7 @@ SimulationResult simulate(const bondc_model_abi& m, const SimulationOptions& o, 
   };
   if (m.abi_version != BONDC_MODEL_ABI_VERSION) return fail("the model was generated for another ABI version");
   if (m.n_states + m.n_algebraic == 0) return fail("model '" + std::string(m.name) + "' has no state to simulate");
-  if (!(o.t_end > 0.0) || !(o.dt_out > 0.0)) return fail("--t-end and --dt-out must be positive");
+  if (std::string why = check_time_grid(o.t_end, o.dt_out); !why.empty()) return fail(why);
   Problem p;
   p.m = &m;
   p.params = o.params.empty() ? std::vector<double>(m.param_defaults, m.param_defaults + m.n_params) : o.params;
@@ -329,6 +341,11 @@ SimulationResult simulate(const bondc_model_abi& m, const SimulationOptions& o, 
       CVodeGetQuad(s.cvode, &t, s.q);
     write_row(t);
     if (o.progress) o.progress(t);
+  }
+  // A balance is only reported for the interval that was integrated.
+  if (!(t >= o.t_end * (1.0 - 1e-12))) {
+    r.t_reached = t;
+    return fail("the integration ended at t = " + number(t) + " s, before --t-end " + number(o.t_end) + " s");
   }
   long steps = 0;
   if (dae)

@@ -19,6 +19,15 @@ namespace bondc::simulate {
 
 enum class Method { kBdf, kAdams };
 
+/// The most output intervals (CSV rows) one run writes: t_end / dt_out
+/// past this is refused rather than truncated.
+inline constexpr double kMaxOutputIntervals = 1e7;
+
+/// Why `t_end` and `dt_out` cannot be simulated (not finite, not
+/// positive, too many rows, an interval too short to advance t_end's
+/// floating-point time); empty when they can.
+std::string check_time_grid(double t_end, double dt_out);
+
 struct SimulationOptions {
   double t_end = 1.0;   ///< s
   double dt_out = 0.01; ///< output interval, s
