@@ -7,8 +7,9 @@
 #      (build-asan/, -O1 as the sanitizers' documentation advises, with line
 #      tables only: enough for their stack traces), which also builds the
 #      libFuzzer target;
-#   3. the parser fuzzer for FUZZ_SECONDS (default 60) on a seed corpus of
-#      the bundled models and the diagnostics tests; any crash fails.
+#   3. the parser and pipeline fuzzers for FUZZ_SECONDS (default 60) in
+#      all, on a seed corpus of every bundled model and the diagnostics and
+#      passivity tests; any crash fails.
 # Debug information is most of the build time of the Eigen-heavy files
 # (docs/benchmarks.md, "Build time"), and a test run does not need it.
 # BONDC_QUICK=1 runs step 1 only (for a fast edit-test loop).
@@ -50,20 +51,27 @@ step "tests under ASan + UBSan"
 # the same tool; the tool itself runs under the sanitizers on its corpus.
 ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_'
 
+# The fuzzers share the 60 s: the parser fuzzer on raw bytes, the pipeline
+# fuzzer on the models its bytes choose. The seed corpus is every bundled
+# model (controllers and robots too) and the diagnostics and passivity tests.
 seconds=${FUZZ_SECONDS:-60}
-step "parser fuzzer, ${seconds} s"
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
-cp models/bondgraphs/*.bg models/bondgraphs/lib/*.bg tests/diagnostics/*.bg "$corpus"/
+find models/bondgraphs tests/diagnostics tests/passivity -name '*.bg' -exec cp {} "$corpus"/ \;
 # libFuzzer writes the inputs it finds to the first directory; crashes go
 # to build-asan/fuzz-artifacts/ and fail this step.
 mkdir -p build-asan/fuzz-artifacts
-ASAN_OPTIONS=detect_leaks=1 build-asan/tests/fuzz/bondc_parser_fuzzer "$corpus" \
-  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-  -artifact_prefix=build-asan/fuzz-artifacts/ -print_final_stats=1 2>build-asan/fuzz.log || {
-  tail -50 build-asan/fuzz.log
-  echo "fuzzer found a failure; the input is in build-asan/fuzz-artifacts/" >&2
-  exit 1
-}
-grep -E "stat::number_of_executed_units|stat::peak_rss_mb" build-asan/fuzz.log || true
-echo "fuzzer: no crash in ${seconds} s"
+for fuzzer in parser pipeline; do
+  share=$((seconds / 2))
+  step "$fuzzer fuzzer, ${share} s"
+  mkdir -p "$corpus/$fuzzer"
+  ASAN_OPTIONS=detect_leaks=1 build-asan/tests/fuzz/bondc_${fuzzer}_fuzzer "$corpus/$fuzzer" "$corpus" \
+    -max_total_time="$share" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    -artifact_prefix=build-asan/fuzz-artifacts/ -print_final_stats=1 2>build-asan/fuzz-$fuzzer.log || {
+    tail -50 build-asan/fuzz-$fuzzer.log
+    echo "the $fuzzer fuzzer found a failure; the input is in build-asan/fuzz-artifacts/" >&2
+    exit 1
+  }
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" build-asan/fuzz-$fuzzer.log || true
+  echo "$fuzzer fuzzer: no crash in ${share} s"
+done
