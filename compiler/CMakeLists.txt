@@ -1,3 +1,9 @@
+# Bounded reading of input files (support/read_file.h), shared by the front
+# end and the URDF loader of bondc_robot.
+add_library(bondc_read_file STATIC support/read_file.cpp)
+target_include_directories(bondc_read_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bondc_target_warnings(bondc_read_file)
+
 # The bondc compiler: one library with every stage (linked by the driver,
 # the tests, the benchmarks and the fuzzer) and the command-line tool.
 add_library(bondc_frontend STATIC
@@ -48,7 +54,7 @@ target_include_directories(bondc_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 # Robot elements load their URDF at elaboration (compiler/robot).
-target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC bondc::robot)
+target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC bondc::robot bondc_read_file)
 bondc_target_warnings(bondc_frontend)
 
 # analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).

@@ -24,6 +24,7 @@
 #include "codegen/model_codegen.h"
 #include "emit/equations_report.h"
 #include "emit/passivity_report.h"
+#include "support/read_file.h"
 
 namespace {
 
@@ -335,11 +336,10 @@ int cmd_generate(const Args& args) {
   fs::create_directories(args.output, ec);
   for (const auto& [ext, text] : files) {
     fs::path out = fs::path(args.output) / (o.stem + ext);
-    // Rewrite only on change, so that build systems do not recompile.
-    std::ifstream old(out);
-    std::stringstream have;
-    have << old.rdbuf();
-    if (old && have.str() == text) continue;
+    // Rewrite only on change, so that build systems do not recompile (a
+    // larger or unreadable old file differs).
+    const bondc::FileText old = bondc::read_regular_file(out.string(), text.size());
+    if (old.text && *old.text == text) continue;
     std::ofstream f(out);
     f << text;
     if (!f) {

@@ -1,11 +1,9 @@
 #include "support/source_manager.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <utility>
+
+#include "support/read_file.h"
 
 namespace bondc {
 
@@ -19,31 +17,12 @@ SourceRange SourceRange::join(SourceRange a, SourceRange b) {
 }
 
 std::optional<FileId> SourceManager::load(const std::string& path, std::string& error) {
-  // Only regular files: reading a FIFO or a device (/dev/zero) could block or
-  // never end.
-  std::error_code ec;
-  auto status = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-    error = "not a regular file";
+  FileText read = read_regular_file(path, max_file_size_);
+  if (!read.text) {
+    error = std::move(read.error);
     return std::nullopt;
   }
-  if (!ec && std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > max_file_size_) {
-    error = "file larger than " + std::to_string(max_file_size_ >> 10) + " KiB";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = std::strerror(errno);
-    return std::nullopt;
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    error = "read error";
-    return std::nullopt;
-  }
-  std::string text = buffer.str();
-  return add(path, std::move(text));
+  return add(path, std::move(*read.text));
 }
 
 FileId SourceManager::add(std::string path, std::string text) {

@@ -47,8 +47,9 @@ class SourceManager {
   /// system file cannot stall it).
   void set_max_file_size(std::uintmax_t bytes) { max_file_size_ = bytes; }
 
-  /// Reads `path` from disk. On failure returns nullopt and sets `error` to
-  /// the operating system's reason.
+  /// Reads `path` from disk (a regular file of at most the size limit, see
+  /// read_regular_file()). On failure returns nullopt and sets `error` to the
+  /// reason.
   std::optional<FileId> load(const std::string& path, std::string& error);
   /// Adds an in-memory buffer (tests, fuzzing) under the display name `path`.
   FileId add(std::string path, std::string text);

@@ -24,7 +24,7 @@ TEST(SourceManager, RefusesNonRegularFiles) {
   SourceManager sm;
   std::string error;
   EXPECT_FALSE(sm.load("/dev/zero", error).has_value());
-  EXPECT_EQ(error, "not a regular file");
+  EXPECT_EQ(error, "not a regular file (a device, a FIFO or a socket)");
   EXPECT_FALSE(sm.load("/nonexistent/file.bg", error).has_value());
 }
 
