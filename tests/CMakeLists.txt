@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(bondc_tests
   unit/source_manager_test.cpp
   unit/read_file_test.cpp
+  unit/urdf_validation_test.cpp
   unit/lexer_test.cpp
   unit/parser_test.cpp
   unit/units_test.cpp

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -202,3 +203,56 @@ TEST(Cli, EquationsKeepNonlinearFrictionOutOfR) {
 }
 
 }  // namespace
+
+TEST(Cli, InputsThatAreNoRegularFileAreErrorsNotAborts) {
+  // Exit 1 with a message for the model, an analysed URDF and the files of
+  // analyze; /dev/zero used to abort analyze with std::bad_alloc.
+  for (const char* cmd : {"check /dev/zero", "passivity /dev/zero", "analyze /dev/zero --q 0",
+                          "analyze models/robots/planar_2link.urdf --q 0,0 --tasks /dev/zero"}) {
+    const CliRun r = bondc(cmd);
+    EXPECT_EQ(r.status, 1) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find("/dev/zero"), std::string::npos) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find("not a regular file (a device, a FIFO or a socket)"), std::string::npos) << cmd << "\n"
+                                                                                                 << r.out;
+  }
+  for (const char* cmd : {"check models/robots", "analyze models/robots --q 0"}) {
+    const CliRun r = bondc(cmd);
+    EXPECT_EQ(r.status, 1) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find("models/robots"), std::string::npos) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find("it is a directory, not a file"), std::string::npos) << cmd << "\n" << r.out;
+    EXPECT_EQ(r.out.find("malformed XML"), std::string::npos) << cmd << "\n" << r.out;
+  }
+}
+
+TEST(Cli, IndefiniteLinkInertiaIsAnError) {
+  // ixx = iyy = izz = 1, ixy = -5: the diagonal alone looks positive.
+  const CliRun passivity = bondc("passivity tests/data/urdf/indefinite_arm.bg");
+  EXPECT_EQ(passivity.status, 1) << passivity.out;
+  EXPECT_EQ(passivity.out.find("passive"), std::string::npos) << passivity.out;
+  EXPECT_NE(passivity.out.find("link 'arm' has an inertia that is not positive semi-definite"), std::string::npos)
+      << passivity.out;
+  const CliRun analyze = bondc("analyze tests/data/urdf/indefinite_inertia.urdf --q 0");
+  EXPECT_EQ(analyze.status, 1) << analyze.out;
+  EXPECT_NE(analyze.out.find("tests/data/urdf/indefinite_inertia.urdf:8:5: error: link 'arm' has an inertia that "
+                             "is not positive semi-definite: its principal moments are -4, 1 and 6 kg m^2"),
+            std::string::npos)
+      << analyze.out;
+  EXPECT_EQ(analyze.out.find("moves no mass"), std::string::npos) << analyze.out;
+}
+
+TEST(Cli, AnalyzeNamesTheRealCause) {
+  // A joint that moves nothing (a valid, massless link) and a URDF that is
+  // no tree (the loop's link used to be counted twice).
+  const std::pair<const char*, const char*> cases[] = {
+      {"analyze tests/data/urdf/massless_arm.urdf --q 0",
+       "the mass matrix of robot 'massless_arm' is not positive definite here: joint 'j1' moves no mass and no "
+       "rotational inertia"},
+      {"analyze tests/data/urdf/two_parents.urdf --q 0,0,0,0",
+       "tests/data/urdf/two_parents.urdf:24:27: error: link 'tip' is the child of two joints, 'left_tip' (line 20) "
+       "and 'right_tip'"}};
+  for (const auto& [cmd, message] : cases) {
+    const CliRun r = bondc(cmd);
+    EXPECT_EQ(r.status, 1) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << cmd << "\n" << r.out;
+  }
+}

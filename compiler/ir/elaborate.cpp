@@ -1127,24 +1127,18 @@ class Elaborator {
 
 
   // --- robots --------------------------------------------------------------------
-  static constexpr std::uintmax_t kMaxUrdfBytes = 64u << 20;
-
   void declare_robot(Scope& scope, const ast::Robot& r) {
     namespace fs = std::filesystem;
     const std::string& file = diags_.sources().path(r.range.begin.file);
     std::string path = (fs::path(file).parent_path() / r.urdf_path).lexically_normal().string();
-    // Only regular files (a path to /dev/zero would never finish loading).
-    std::error_code ec;
-    robot::UrdfLoadResult loaded;
-    if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > kMaxUrdfBytes || ec)
-      loaded.error = path + ": error: no such URDF file (or not a regular file of at most 64 MiB)";
-    else
-      loaded = robot::load_urdf(path);
+    const robot::UrdfLoadResult loaded = robot::load_urdf(path);
     if (!loaded) {
-      std::string what = loaded.error;  // "FILE: error: WHAT"
+      std::string what = loaded.error;  // "FILE[:LINE:COLUMN]: error: WHAT"
       if (auto k = what.find(": error: "); k != std::string::npos) what = what.substr(k + 9);
-      diags_.error("bad-urdf", r.path_range, "cannot load robot '" + r.name.text + "': " + what)
-          .note("URDF paths are relative to the model's file: this one is '" + path + "'");
+      auto d = diags_.error("bad-urdf", r.path_range, "cannot load robot '" + r.name.text + "': " + what);
+      if (loaded.line > 0)
+        d.note("in " + path + ":" + std::to_string(loaded.line) + ":" + std::to_string(loaded.column));
+      d.note("URDF paths are relative to the model's file: this one is '" + path + "'");
       declare(scope, r.name, {Symbol::Kind::kReserved, -1, r.name.range});
       return;
     }

@@ -1,12 +1,43 @@
 #include "bondc/dexterity/configuration_analysis.h"
 
+#include <cmath>
 #include <cstddef>
 #include <sstream>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "bondc/dexterity/kinematics.h"
 #include "bondc/dexterity/mass_matrix.h"
 
 namespace bondc::dexterity {
+
+namespace {
+
+// The joint motion that moves nothing: the eigenvector of M's smallest
+// eigenvalue. The loader accepts only physical link inertias (positive
+// semi-definite), so M is singular only where a motion moves no mass and no
+// rotational inertia.
+std::string massless_motion(const robot::RobotModel& model, const Eigen::MatrixXd& M) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(M);
+  Eigen::VectorXd v = eigen.eigenvectors().col(0);
+  v /= v.cwiseAbs().maxCoeff();
+  std::ostringstream s;
+  std::vector<std::size_t> moving;
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::abs(v[i]) > 1e-6) moving.push_back(static_cast<std::size_t>(i));
+  if (moving.size() == 1) {
+    s << "joint '" << model.joints()[moving.front()].name << "'";
+  } else {
+    s << "the joint velocities in the ratio";
+    for (std::size_t i : moving) s << (i == moving.front() ? " " : ", ") << model.joints()[i].name << ": " << v[Eigen::Index(i)];
+  }
+  s << (moving.size() == 1 ? " moves" : " move") << " no mass and no rotational inertia (smallest eigenvalue of M: "
+    << eigen.eigenvalues()[0] << ")";
+  return s.str();
+}
+
+}  // namespace
 
 AnalysisOutcome analyse_configuration(const robot::RobotModel& model, Data& data,
                                       const robot::Frame& frame, const JointCoordinates& coordinates,
@@ -37,8 +68,8 @@ AnalysisOutcome analyse_configuration(const robot::RobotModel& model, Data& data
   a.JJt = a.J_hybrid * a.J_hybrid.transpose();
   std::optional<Mobility> mobility = analyse_mobility(a.J_hybrid, a.M, options.tolerance);
   if (!mobility) {
-    out.error = "the mass matrix of robot '" + model.name() +
-                "' is not positive definite here: a joint moves no mass or inertia";
+    out.error = "the mass matrix of robot '" + model.name() + "' is not positive definite here: " +
+                massless_motion(model, a.M);
     return out;
   }
   a.mobility = *mobility;

@@ -116,7 +116,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "validation/tests/data/mimic_joint.urdf: error: joint 'right_finger' mimics "
                  "joint 'left_finger'; bondc does not support mimic joints"},
         BadInput{"models/robots/no_such_robot.urdf",
-                 "models/robots/no_such_robot.urdf: error: cannot open the URDF file"}),
+                 "models/robots/no_such_robot.urdf: error: cannot read the URDF file: No such file or "
+                 "directory"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) {
       // The file's stem, e.g. "floating_joint".
       std::string name = param_info.param.path;

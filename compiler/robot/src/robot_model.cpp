@@ -1,5 +1,12 @@
 #include "bondc/robot/robot_model.h"
 
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
 #include "bondc/spatial/skew.h"
 
 namespace bondc::robot {
@@ -28,6 +35,38 @@ Inertia Inertia::transformed(const spatial::SE3& a_H_b) const noexcept {
   out.com = a_H_b.act(com);
   out.inertia_com = a_H_b.R * inertia_com * a_H_b.R.transpose();
   return out;
+}
+
+Eigen::Vector3d Inertia::principal_moments() const {
+  if (!inertia_com.allFinite()) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia_com, Eigen::EigenvaluesOnly).eigenvalues();
+}
+
+std::string Inertia::physical_problem() const {
+  const auto number = [](double v) {
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+  };
+  if (!std::isfinite(mass) || mass < 0.0) return "mass " + number(mass) + " kg; a mass must be finite and >= 0";
+  const Eigen::Vector3d I = principal_moments();
+  if (!I.allFinite()) return "an inertia that is not finite";
+  const std::string moments = number(I[0]) + ", " + number(I[1]) + " and " + number(I[2]) + " kg m^2";
+  // URDF files print inertias with a few significant digits: a rod or a
+  // lamina (I1 = 0 or I1 + I2 = I3) misses the bound by the rounding of the
+  // printed values, which this tolerance (relative to the largest moment)
+  // accepts.
+  const double tolerance = 1e-6 * std::abs(I[2]);
+  if (I[0] < -tolerance)
+    return "an inertia that is not positive semi-definite: its principal moments are " + moments;
+  if (I[0] + I[1] < I[2] - tolerance)
+    return "principal moments of inertia " + moments + ", which violate the triangle inequality I1 + I2 >= I3 " +
+           "of a rigid body";
+  return {};
+}
+
+bool Inertia::positive_definite() const {
+  return std::isfinite(mass) && mass > 0.0 && principal_moments()[0] > 0.0;
 }
 
 const Frame* RobotModel::find_frame(const std::string& name) const noexcept {

@@ -1,13 +1,13 @@
 #include "bondc/robot/urdf_loader.h"
 
-#include <fstream>
-#include <map>
-#include <sstream>
+#include <cstdint>
 #include <utility>
 
 #include <console_bridge/console.h>
-#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include "support/read_file.h"
+#include "urdf_document.h"
 
 namespace bondc::robot {
 
@@ -80,50 +80,27 @@ const char* type_name(int type) {
   }
 }
 
+// No robot description is near this; the bound keeps a wrong path (a log,
+// an image) from filling the memory.
+constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{64} << 20;
+
 constexpr const char* kSupported = "bondc supports revolute, continuous, prismatic and fixed joints";
 
-// Checks well-formedness and joint types before urdfdom sees the text, so the
-// message can point at the line (urdfdom's XML errors carry none) and every
-// unsupported joint type, including ones urdfdom does not know, reads alike.
-std::string precheck(const std::string& xml, const std::string& file) {
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error()) {
-    // TinyXML counts from 1 and reports 0 when it has no location (end of text).
-    const std::string where = doc.ErrorRow() > 0 ? ":" + std::to_string(doc.ErrorRow()) + ":" +
-                                                       std::to_string(doc.ErrorCol())
-                                                 : "";
-    return file + where + ": error: malformed XML: " + doc.ErrorDesc();
-  }
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (robot == nullptr) {
-    return file + ": error: malformed URDF: no <robot> element";
-  }
-  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
-       joint = joint->NextSiblingElement("joint")) {
-    const char* name = joint->Attribute("name");
-    const char* type = joint->Attribute("type");
-    const std::string type_text = type ? type : "";
-    if (type_text == "revolute" || type_text == "continuous" || type_text == "prismatic" ||
-        type_text == "fixed") {
-      continue;
-    }
-    const std::string joint_name = name ? name : "";
-    if (type == nullptr) {
-      return file + ":" + std::to_string(joint->Row()) + ": error: joint '" + joint_name +
-             "' has no type; " + kSupported;
-    }
-    return file + ": error: joint '" + joint_name + "' has type '" + type_text + "'; " + kSupported;
-  }
-  return {};
+UrdfLoadResult failure(const std::string& file, const detail::UrdfProblem& p) {
+  UrdfLoadResult r;
+  r.line = p.line;
+  r.column = p.column;
+  r.error = file + (p.line > 0 ? ":" + std::to_string(p.line) + ":" + std::to_string(p.column) : "") +
+            ": error: " + p.message;
+  return r;
 }
 
 }  // namespace
 
 class UrdfLoader {
  public:
-  UrdfLoader(std::string display_name, const urdf::ModelInterface& urdf)
-      : file_(std::move(display_name)), urdf_(urdf) {}
+  UrdfLoader(std::string display_name, const urdf::ModelInterface& urdf, const detail::UrdfDocument& document)
+      : file_(std::move(display_name)), urdf_(urdf), document_(document) {}
 
   UrdfLoadResult run() {
     model_.name_ = urdf_.getName();
@@ -132,19 +109,27 @@ class UrdfLoader {
     model_.base_link_ = root->name;
     model_.frames_.push_back(Frame{root->name, -1, spatial::SE3{}, true});
     // The base is fixed to the world, so its inertia (and that of links fixed
-    // to it) does not enter the dynamics.
-    if (!visit_children(*root, -1, spatial::SE3{})) {
-      return UrdfLoadResult{std::nullopt, error_};
-    }
+    // to it) does not enter the dynamics; a URDF that gives it a non-physical
+    // one is still wrong.
+    if (!check_inertia(*root) || !visit_children(*root, -1, spatial::SE3{})) return failure(file_, error_);
     return UrdfLoadResult{std::move(model_), {}};
   }
 
  private:
+  // The values urdfdom parsed, which the model uses, are those checked.
+  bool check_inertia(const urdf::Link& link) {
+    const std::string problem = to_inertia(link).physical_problem();
+    if (problem.empty()) return true;
+    error_ = document_.at_inertial(link.name, "link '" + link.name + "' has " + problem);
+    return false;
+  }
+
   // Adds the subtree below `link`, which is rigidly attached to body `body`
   // with body_H_link = `body_H_link`.
   bool visit_children(const urdf::Link& link, int body, const spatial::SE3& body_H_link) {
     for (const urdf::JointSharedPtr& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
+      if (!check_inertia(*child)) return false;
       const spatial::SE3 body_H_child = body_H_link * to_se3(joint->parent_to_joint_origin_transform);
       if (joint->type == urdf::Joint::FIXED) {
         // Merge: the child's inertia joins the body, its frame becomes a frame
@@ -161,15 +146,14 @@ class UrdfLoader {
       }
       if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS &&
           joint->type != urdf::Joint::PRISMATIC) {
-        error_ = file_ + ": error: joint '" + joint->name + "' has type '" +
-                 type_name(joint->type) + "'; " + kSupported;
+        error_.message = "joint '" + joint->name + "' has type '" + type_name(joint->type) + "'; " + kSupported;
         return false;
       }
       if (joint->mimic) {
         // A mimic joint is a constraint between coordinates; treating it as
         // independent would silently change the robot.
-        error_ = file_ + ": error: joint '" + joint->name + "' mimics joint '" +
-                 joint->mimic->joint_name + "'; bondc does not support mimic joints";
+        error_.message = "joint '" + joint->name + "' mimics joint '" + joint->mimic->joint_name +
+                         "'; bondc does not support mimic joints";
         return false;
       }
       Joint j;
@@ -180,7 +164,7 @@ class UrdfLoader {
       j.placement = body_H_child;
       const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
       if (!(axis.norm() > 1e-12)) {
-        error_ = file_ + ": error: joint '" + joint->name + "' has a zero axis; give <axis xyz> a non-zero direction";
+        error_.message = "joint '" + joint->name + "' has a zero axis; give <axis xyz> a non-zero direction";
         return false;
       }
       j.axis = axis.normalized();
@@ -210,14 +194,14 @@ class UrdfLoader {
 
   std::string file_;
   const urdf::ModelInterface& urdf_;
+  const detail::UrdfDocument& document_;
   RobotModel model_;
-  std::string error_;
+  detail::UrdfProblem error_;
 };
 
 UrdfLoadResult load_urdf_string(const std::string& xml, const std::string& display_name) {
-  if (std::string error = precheck(xml, display_name); !error.empty()) {
-    return UrdfLoadResult{std::nullopt, error};
-  }
+  const detail::UrdfDocument document(xml);
+  if (document.problem()) return failure(display_name, *document.problem());
   urdf::ModelInterfaceSharedPtr urdf;
   std::string parser_error;
   {
@@ -229,19 +213,15 @@ UrdfLoadResult load_urdf_string(const std::string& xml, const std::string& displ
     if (parser_error.empty()) {
       parser_error = "not a valid URDF document";
     }
-    return UrdfLoadResult{std::nullopt, display_name + ": error: malformed URDF: " + parser_error};
+    return failure(display_name, {"malformed URDF: " + parser_error});
   }
-  return UrdfLoader(display_name, *urdf).run();
+  return UrdfLoader(display_name, *urdf, document).run();
 }
 
 UrdfLoadResult load_urdf(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return UrdfLoadResult{std::nullopt, path + ": error: cannot open the URDF file"};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_urdf_string(text.str(), path);
+  FileText read = read_regular_file(path, kMaxUrdfBytes);
+  if (!read.text) return failure(path, {"cannot read the URDF file: " + read.error});
+  return load_urdf_string(*read.text, path);
 }
 
 }  // namespace bondc::robot

@@ -34,6 +34,17 @@ struct Inertia {
   /// This inertia re-expressed in frame a, given a_H_b where b is the frame it
   /// is expressed in now.
   [[nodiscard]] Inertia transformed(const spatial::SE3& a_H_b) const noexcept;
+  /// The eigenvalues of inertia_com (the principal moments), ascending, kg m^2.
+  [[nodiscard]] Eigen::Vector3d principal_moments() const;
+  /// Why this is no rigid body's inertia, or empty: the mass must be finite
+  /// and >= 0, the principal moments finite, >= 0 and obey the triangle
+  /// inequality I1 + I2 >= I3 (mass densities are non-negative). Massless
+  /// bodies (mass 0, inertia 0) are valid.
+  [[nodiscard]] std::string physical_problem() const;
+  /// True when mass > 0 and every principal moment > 0 (all finite): the
+  /// body's spatial inertia is then positive definite, and a tree of such
+  /// bodies on non-zero joint axes has a positive definite M(q).
+  [[nodiscard]] bool positive_definite() const;
 };
 
 /// One moving joint and the body it moves. Joint i moves body i; bodies are in
