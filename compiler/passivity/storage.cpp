@@ -136,7 +136,10 @@ namespace {
 /// A robot's H = 1/2 p^T M(q)^-1 p + U_g(q) is not modulated (its
 /// co-energies are its gradient, from the generated dynamics) and is bounded
 /// below when M(q) is positive definite and U_g bounded below: checked on
-/// the RobotModel, once, on the p storage.
+/// the RobotModel, once, on the p storage. M(q) = sum_i J_i^T M_i J_i is
+/// positive definite when every body's spatial inertia M_i is (mass > 0 and
+/// the eigenvalues of its rotational inertia > 0, not only the diagonal) and
+/// the stacked body Jacobians have full rank (a tree on non-zero axes).
 void check_robot_storage(const Context& cx, int element, Report& out) {
   const ir::Element& el = cx.graph.elements[std::size_t(element)];
   const ir::Robot& robot = cx.graph.robots[std::size_t(el.robot)];
@@ -144,12 +147,12 @@ void check_robot_storage(const Context& cx, int element, Report& out) {
   const robot::RobotModel& model = *robot.model;
   for (const robot::Joint& j : model.joints()) {
     const robot::Inertia& I = j.inertia;
-    if (!(I.mass > 0.0) || !(I.inertia_com.diagonal().minCoeff() > 0.0)) {
+    if (!I.positive_definite()) {
       out.checks.push_back({Check::Subject::kStorage, element, Status::kNotProved, "M(q) not shown positive definite"});
       Diagnostic& d = out.obstacle("passivity-unbounded-storage", robot.range,
                                    "the kinetic energy of robot '" + robot.name + "' is not shown positive definite");
-      add_note(d, "the body moved by joint '" + j.name + "' has no positive mass and principal inertia in " +
-                      model.source());
+      add_note(d, "the body moved by joint '" + j.name + "' (link '" + j.link + "' in " + model.source() +
+                      ", with the links fixed to it) needs a positive mass and positive principal moments of inertia");
       return;
     }
   }
@@ -164,8 +167,8 @@ void check_robot_storage(const Context& cx, int element, Report& out) {
   }
   const double lower = -*bound;
   out.checks.push_back({Check::Subject::kStorage, element, Status::kProved,
-                        "robot: H = 1/2 p^T M(q)^-1 p + U_g(q), M(q) positive definite (every body has mass and "
-                        "inertia), revolute joints: U_g >= " + text(lower) + " J"});
+                        "robot: H = 1/2 p^T M(q)^-1 p + U_g(q), M(q) positive definite (every body has a positive "
+                        "mass and positive principal moments of inertia), revolute joints: U_g >= " + text(lower) + " J"});
 }
 
 }  // namespace
