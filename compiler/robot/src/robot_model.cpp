@@ -66,7 +66,10 @@ std::string Inertia::physical_problem() const {
 }
 
 bool Inertia::positive_definite() const {
-  return std::isfinite(mass) && mass > 0.0 && principal_moments()[0] > 0.0;
+  // The computed eigenvalues of a singular tensor (a rod) are off by about
+  // eps * I3 and may come out positive: the margin keeps them from counting.
+  const Eigen::Vector3d I = principal_moments();
+  return std::isfinite(mass) && mass > 0.0 && I[0] > 1e-9 * I[2];
 }
 
 const Frame* RobotModel::find_frame(const std::string& name) const noexcept {

@@ -41,7 +41,8 @@ struct Inertia {
   /// inequality I1 + I2 >= I3 (mass densities are non-negative). Massless
   /// bodies (mass 0, inertia 0) are valid.
   [[nodiscard]] std::string physical_problem() const;
-  /// True when mass > 0 and every principal moment > 0 (all finite): the
+  /// True when mass > 0 and every principal moment > 1e-9 of the largest
+  /// (all finite; the margin covers the rounding of the eigenvalues): the
   /// body's spatial inertia is then positive definite, and a tree of such
   /// bodies on non-zero joint axes has a positive definite M(q).
   [[nodiscard]] bool positive_definite() const;
