@@ -17,6 +17,7 @@ add_library(bondc_frontend STATIC
   symbolic/symbols.cpp
   symbolic/lower.cpp
   symbolic/canonical.cpp
+  symbolic/sparse_matrix.cpp
   equations/equations.cpp
   passivity/interval.cpp
   passivity/bounds.cpp

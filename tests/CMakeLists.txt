@@ -27,6 +27,21 @@ bondc_target_warnings(bondc_tests)
 add_dependencies(bondc_tests bondc)
 gtest_discover_tests(bondc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
+# A test binary on the front end with its own ctest label and timeout.
+function(bondc_labelled_tests target label timeout)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE bondc_frontend bondc::test_support GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  bondc_target_warnings(${target})
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
+# Passivity of multibonds of the documented maximum dimension: bounded by
+# the TIMEOUT, which the entry-by-entry expansion exceeded.
+bondc_labelled_tests(bondc_scale_tests scale 60 scale/passivity_scale_test.cpp)
+
 # Generated code of the bundled models, simulated with SUNDIALS; one more
 # model (a hand-reduced reference) is generated at build time through
 # bondc_generate(), as a user's project would.

@@ -16,7 +16,7 @@ std::string str(const GiNaC::ex& e) { return symbolic::canonical_string(e); }
 
 std::string name_of(const GiNaC::ex& sym) { return GiNaC::ex_to<GiNaC::symbol>(sym).get_name(); }
 
-std::string matrix_text(const GiNaC::matrix& m, const std::string& indent) {
+std::string matrix_text(const symbolic::SparseMatrix& m, const std::string& indent) {
   std::ostringstream s;
   for (unsigned r = 0; r < m.rows(); ++r) {
     s << indent << "[ ";
@@ -26,12 +26,6 @@ std::string matrix_text(const GiNaC::matrix& m, const std::string& indent) {
   return s.str();
 }
 
-bool is_zero(const GiNaC::matrix& m) {
-  for (unsigned r = 0; r < m.rows(); ++r)
-    for (unsigned c = 0; c < m.cols(); ++c)
-      if (!m(r, c).is_zero()) return false;
-  return true;
-}
 
 std::string list(const std::vector<GiNaC::realsymbol>& v) {
   std::string s;
@@ -59,7 +53,7 @@ void write_equations_text(std::ostream& out, const ir::Graph& g, const Equations
     out << "J =\n" << matrix_text(eq.ph->J, "  ") << "R =\n" << matrix_text(eq.ph->R, "  ");
     out << "G =\n" << matrix_text(eq.ph->G, "  ");
     for (const auto& [name, m] : {std::pair{"P", &eq.ph->P}, {"M", &eq.ph->M}, {"S", &eq.ph->S}})
-      if (!is_zero(*m)) out << name << " =\n" << matrix_text(*m, "  ");
+      if (!m->is_zero()) out << name << " =\n" << matrix_text(*m, "  ");
   } else {
     out << "\nno port-Hamiltonian matrix form: " << eq.ph_missing_reason << "\n";
   }
@@ -120,7 +114,7 @@ void write_equations_json(std::ostream& out, const ir::Graph& g, const Equations
     for (const GiNaC::ex& e : v) w.value(str(e));
     w.end_array();
   };
-  auto matrix = [&](const GiNaC::matrix& m) {
+  auto matrix = [&](const symbolic::SparseMatrix& m) {
     w.begin_array();
     for (unsigned r = 0; r < m.rows(); ++r) {
       w.begin_array();

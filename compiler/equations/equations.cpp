@@ -16,6 +16,16 @@ using GiNaC::realsymbol;
 using ir::ElementKind;
 using SymbolIndex = std::map<ex, int, GiNaC::ex_is_less>;
 
+/// The largest block of resistor variables coupled through resistive loops
+/// whose linear system the pH form solves symbolically (GiNaC's inverse is
+/// cubic in it).
+constexpr unsigned kMaxResistiveLoop = 64;
+
+/// Options of subs() for maps whose keys are symbols: looked up per node,
+/// and no scan of the map for products. Without them GiNaC walks the whole
+/// map at every node, which is quadratic in a multibond's dimension.
+constexpr unsigned kSymbols = GiNaC::subs_options::no_pattern | GiNaC::subs_options::pattern_is_not_product;
+
 /// Whether the bond's half-arrow agrees with the element's natural power
 /// direction on that port: into storage, resistors and two-port p1; out of
 /// sources, top-level ports and two-port p2. Against it, the element's flow
@@ -89,10 +99,7 @@ class Deriver {
     auto all = [](std::vector<ex>& v) {
       for (ex& e : v) e = e.expand();
     };
-    auto mat = [](GiNaC::matrix& m) {
-      for (unsigned r = 0; r < m.rows(); ++r)
-        for (unsigned c = 0; c < m.cols(); ++c) m(r, c) = m(r, c).expand();
-    };
+    auto mat = [](symbolic::SparseMatrix& m) { m = m.expanded(); };
     for (StateVar& v : eq_.states) v.dH = v.dH.expand();
     eq_.H = eq_.H.expand();
     for (ExternalPort& p : eq_.ports) {
@@ -115,7 +122,7 @@ class Deriver {
       for (auto& [name, values] : c.fields) all(values);
     mat(eq_.psi);
     if (eq_.ph)
-      for (GiNaC::matrix* m : {&eq_.ph->J, &eq_.ph->R, &eq_.ph->G, &eq_.ph->P, &eq_.ph->M, &eq_.ph->S}) mat(*m);
+      for (symbolic::SparseMatrix* m : {&eq_.ph->J, &eq_.ph->R, &eq_.ph->G, &eq_.ph->P, &eq_.ph->M, &eq_.ph->S}) mat(*m);
   }
 
   // --- bond variables and the causal assignments ------------------------
@@ -233,13 +240,20 @@ class Deriver {
     if (el.guard >= 0 && !guard_storage(i, *H)) return false;
     bool integral = sets_effort(i, 0) == is_c;  // C imposes effort, I imposes flow
     StructurePort port{el.name, {}, {}, -1};
+    // dH/dx for all components at once: H's terms are differentiated by the
+    // states they hold, not all of H by each of n states (O(n^2)).
+    symbolic::SymbolColumns column_of;
+    for (int k = 0; k < n; ++k) column_of.emplace(s_.state(i, k), unsigned(k));
+    symbolic::SparseMatrix::Row gradient;
+    if (el.robot < 0) gradient = symbolic::sparse_gradient(symbolic::scalar(*H), column_of);
     for (int k = 0; k < n; ++k) {
       StateVar v;
       v.x = s_.state(i, k);
       v.z = realsymbol("dH_" + GiNaC::ex_to<GiNaC::symbol>(v.x).get_name());
       v.xdot = realsymbol("der_" + GiNaC::ex_to<GiNaC::symbol>(v.x).get_name());
       // e = dH/dx (C), f = dH/dp (I); a robot's from its dynamics.
-      v.dH = el.robot < 0 ? symbolic::scalar(*H).diff(v.x) : ex(v.z);
+      auto dH = gradient.find(unsigned(k));
+      v.dH = el.robot >= 0 ? ex(v.z) : dH == gradient.end() ? ex(0) : dH->second;
       v.element = i;
       v.component = k;
       v.unit = el.state->unit;
@@ -531,18 +545,17 @@ class Deriver {
     if (ir::is_controller_mtf(el.controller)) return projection(i, n);
     auto r = lower(*el.law);
     if (!r) return false;
-    matrix rm = *r;
-    if (symbolic::is_scalar(rm) && n > 1) {
-      matrix d(static_cast<unsigned>(n), static_cast<unsigned>(n));
-      for (unsigned k = 0; k < unsigned(n); ++k) d(k, k) = rm(0, 0);
-      rm = d;
-    }
-    if (rm.rows() != unsigned(n) || rm.cols() != unsigned(n)) {
+    const matrix& rm = *r;
+    // A scalar modulus relates the components one by one (r I): applied as
+    // a scalar, not expanded into an n x n matrix (whose inverse is cubic in n).
+    bool scalar = symbolic::is_scalar(rm);
+    if (!scalar && (rm.rows() != unsigned(n) || rm.cols() != unsigned(n))) {
       diags_.error("invalid-law", el.law_range,
                    "the modulus of '" + el.name + "' must be a scalar or a " + std::to_string(n) + "x" +
                        std::to_string(n) + " matrix");
       return false;
     }
+    auto times = [&](const matrix& m, const matrix& v) { return scalar ? v.mul_scalar(m(0, 0)) : m.mul(v); };
     matrix e1 = column(e_of(i, 0)), e2 = column(e_of(i, 1));
     matrix f1 = own_flow(i, 0), f2 = own_flow(i, 1);
     int s1 = orientation(g_, i, 0), s2 = orientation(g_, i, 1);
@@ -560,24 +573,24 @@ class Deriver {
     if (!gyrator) {
       // TF: f2 = r f1, e1 = r^T e2 (power conserving).
       if (effort1) {
-        assign(e_of(i, 0), rm.transpose().mul(e2));
-        assign(f_of(i, 1), rm.mul(f1).mul_scalar(s2));
+        assign(e_of(i, 0), times(rm.transpose(), e2));
+        assign(f_of(i, 1), times(rm, f1).mul_scalar(s2));
       } else {
         auto ri = inverse(rm);
         if (!ri) return false;
-        assign(e_of(i, 1), ri->transpose().mul(e1));
-        assign(f_of(i, 0), ri->mul(f2).mul_scalar(s1));
+        assign(e_of(i, 1), times(ri->transpose(), e1));
+        assign(f_of(i, 0), times(*ri, f2).mul_scalar(s1));
       }
     } else {
       // GY: e2 = r f1, e1 = r^T f2.
       if (effort1) {
-        assign(e_of(i, 0), rm.transpose().mul(f2));
-        assign(e_of(i, 1), rm.mul(f1));
+        assign(e_of(i, 0), times(rm.transpose(), f2));
+        assign(e_of(i, 1), times(rm, f1));
       } else {
         auto ri = inverse(rm);
         if (!ri) return false;
-        assign(f_of(i, 1), ri->transpose().mul(e1).mul_scalar(s2));
-        assign(f_of(i, 0), ri->mul(e2).mul_scalar(s1));
+        assign(f_of(i, 1), times(ri->transpose(), e1).mul_scalar(s2));
+        assign(f_of(i, 0), times(*ri, e2).mul_scalar(s1));
       }
     }
     return true;
@@ -636,7 +649,7 @@ class Deriver {
       collect_symbols(rhs_[std::size_t(v)], deps);
       for (const ex& d : deps)
         if (auto it = unknown_.find(d); it != unknown_.end()) known[d] = resolved_[it->second];
-      resolved_[v] = rhs_[std::size_t(v)].subs(known).expand();
+      resolved_[v] = rhs_[std::size_t(v)].subs(known, kSymbols).expand();
       for (int u : users[std::size_t(v)])
         if (--pending[std::size_t(u)] == 0) ready.push_back(u);
     }
@@ -659,7 +672,7 @@ class Deriver {
     collect_symbols(bond_expr, deps);
     for (const ex& d : deps)
       if (auto it = unknown_.find(d); it != unknown_.end()) m[d] = resolved_.at(it->second);
-    return bond_expr.subs(m).expand();
+    return bond_expr.subs(m, kSymbols).expand();
   }
 
   std::vector<const StructurePort*> all_ports() const {
@@ -671,19 +684,20 @@ class Deriver {
 
   void build_psi() {
     auto ports = all_ports();
-    std::vector<ex> in;
+    symbolic::SymbolColumns column_of;
     std::vector<std::pair<ex, int>> out;
     for (const StructurePort* p : ports) {
       for (std::size_t k = 0; k < p->in.size(); ++k) {
-        in.push_back(p->in[k]);
+        column_of.emplace(p->in[k], unsigned(out.size()));
         out.emplace_back(structure(p->out[k]), p->sign);
         eq_.psi_labels.push_back(p->label + (p->in.size() > 1 ? "[" + std::to_string(k) + "]" : ""));
       }
     }
-    matrix psi(static_cast<unsigned>(in.size()), unsigned(in.size()));
-    for (unsigned r = 0; r < out.size(); ++r)
-      for (unsigned c = 0; c < in.size(); ++c)
-        psi(r, c) = (out[r].second * out[r].first.diff(GiNaC::ex_to<GiNaC::symbol>(in[c]))).expand();
+    auto n = static_cast<unsigned>(out.size());
+    symbolic::SparseMatrix psi(n, n);
+    for (unsigned r = 0; r < n; ++r)
+      for (const auto& [c, d] : symbolic::sparse_gradient(out[r].first, column_of))
+        psi.set(r, c, (out[r].second * d).expand());
     eq_.psi = psi;
   }
 
@@ -718,31 +732,51 @@ class Deriver {
     for (int k = 0; k < n; ++k) bind[own_in[std::size_t(k)]] = input[std::size_t(k)];
     std::vector<ex> out;
     if (law_gives_effort == r.sets_effort) {
-      for (int k = 0; k < n; ++k) out.push_back((*law.value)(unsigned(k), 0).subs(bind));
+      for (int k = 0; k < n; ++k) out.push_back((*law.value)(unsigned(k), 0).subs(bind, kSymbols));
       return out;
     }
-    // Invert: solve law(out) = in for out, which must enter linearly.
-    GiNaC::lst eqs, unknowns;
-    for (int k = 0; k < n; ++k) {
-      eqs.append((*law.value)(unsigned(k), 0) == own_in[std::size_t(k)]);
-      unknowns.append(own_out[std::size_t(k)]);
-    }
-    for (int k = 0; k < n; ++k)
-      for (int j = 0; j < n; ++j)
-        if ((*law.value)(unsigned(k), 0).expand().degree(own_out[std::size_t(j)]) > 1) return std::nullopt;
-    ex sol;
-    try {
-      sol = GiNaC::lsolve(eqs, unknowns);
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-    if (sol.nops() != unsigned(n)) return std::nullopt;
+    // Invert: solve law(out) = in for out, which must enter linearly; block
+    // by block of the components that the law couples (one per component
+    // for a component-wise law), since lsolve is cubic in its unknowns.
     SymbolIndex unknown_out;
-    for (const realsymbol& o : own_out) unknown_out.emplace(o, 0);
+    symbolic::SymbolColumns column_of;
     for (int k = 0; k < n; ++k) {
-      ex value = sol.op(unsigned(k)).rhs().subs(bind);
-      if (depends_on_any(value, unknown_out)) return std::nullopt;
-      out.push_back(value.expand());
+      unknown_out.emplace(own_out[std::size_t(k)], k);
+      column_of.emplace(own_out[std::size_t(k)], unsigned(k));
+    }
+    symbolic::SparseMatrix coupling{static_cast<unsigned>(n), static_cast<unsigned>(n)};
+    std::vector<ex> laws;
+    for (int k = 0; k < n; ++k) {
+      laws.push_back((*law.value)(unsigned(k), 0).expand());
+      coupling.set(unsigned(k), unsigned(k), 1);
+      GiNaC::exset occurring;
+      collect_symbols(laws.back(), occurring);
+      for (const ex& v : occurring)
+        if (auto it = column_of.find(v); it != column_of.end()) {
+          if (laws.back().degree(v) > 1) return std::nullopt;
+          coupling.set(unsigned(k), it->second, 1);
+        }
+    }
+    out.resize(std::size_t(n));
+    for (const std::vector<unsigned>& block : symbolic::coupled_blocks(coupling)) {
+      if (block.size() > kMaxResistiveLoop) return std::nullopt;
+      GiNaC::lst eqs, unknowns;
+      for (unsigned k : block) {
+        eqs.append(laws[k] == own_in[k]);
+        unknowns.append(own_out[k]);
+      }
+      ex sol;
+      try {
+        sol = GiNaC::lsolve(eqs, unknowns);
+      } catch (const std::exception&) {
+        return std::nullopt;
+      }
+      if (sol.nops() != block.size()) return std::nullopt;
+      for (std::size_t j = 0; j < block.size(); ++j) {
+        ex value = sol.op(j).rhs().subs(bind, kSymbols);
+        if (depends_on_any(value, unknown_out)) return std::nullopt;
+        out[block[j]] = value.expand();
+      }
     }
     return out;
   }
@@ -820,14 +854,14 @@ class Deriver {
 
     for (ExternalPort& p : eq_.ports) {
       const StructurePort& sp = external_ports_[std::size_t(&p - eq_.ports.data())];
-      p.power = 0;
+      GiNaC::exvector power;
       for (std::size_t k = 0; k < sp.out.size(); ++k) {
         p.y.push_back(final_value(sp.out[k], closing));
-        p.power += p.value[k] * p.y.back();
+        power.push_back(p.value[k] * p.y.back());
       }
-      p.power = p.power.expand();
+      p.power = symbolic::sum(power).expand();
     }
-    eq_.dissipated_power = 0;
+    GiNaC::exvector dissipated;
     for (ResistorPort& r : eq_.resistors) {
       const StructurePort& sp = resistor_ports_[std::size_t(&r - eq_.resistors.data())];
       for (std::size_t k = 0; k < r.v.size(); ++k) {
@@ -835,10 +869,10 @@ class Deriver {
         ex out = final_value(r.v[k], closing);
         r.e.push_back(r.sets_effort ? out : in);
         r.f.push_back(r.sets_effort ? in : out);
-        eq_.dissipated_power += r.e.back() * r.f.back();
+        dissipated.push_back(r.e.back() * r.f.back());
       }
     }
-    eq_.dissipated_power = eq_.dissipated_power.expand();
+    eq_.dissipated_power = symbolic::sum(dissipated).expand();
     for (RobotTerms& r : eq_.robots) applied_torque(r);
   }
 
@@ -903,13 +937,13 @@ class Deriver {
       for (std::size_t k = 0; k < p.u.size(); ++k) closing[p.u[k]] = p.value[k];
     for (std::size_t r : order) {
       std::vector<ex> in;
-      for (const ex& i : inputs[r]) in.push_back(i.subs(closing).expand());
+      for (const ex& i : inputs[r]) in.push_back(i.subs(closing, kSymbols).expand());
       auto out = resistor_output(eq_.resistors[r], in);
       if (!out) return;
       for (std::size_t k = 0; k < eq_.resistors[r].v.size(); ++k) closing[eq_.resistors[r].v[k]] = (*out)[k];
     }
     for (const StructurePort& p : storage_ports_)
-      for (const ex& o : p.out) eq_.xdot_of_coenergy.push_back(structure(o).subs(closing).expand());
+      for (const ex& o : p.out) eq_.xdot_of_coenergy.push_back(structure(o).subs(closing, kSymbols).expand());
   }
 
   void close_resistor(std::size_t r, const std::vector<ex>& input, bool tear, GiNaC::exmap& closing,
@@ -921,7 +955,7 @@ class Deriver {
     for (const ex& i : input)
       if (depends_on_any(i, own)) tear = true;
     std::vector<ex> in;
-    for (const ex& i : input) in.push_back(i.subs(closing).expand());
+    for (const ex& i : input) in.push_back(i.subs(closing, kSymbols).expand());
     if (!tear) {
       if (auto out = resistor_output(rp, in)) {
         for (std::size_t k = 0; k < rp.v.size(); ++k) {
@@ -958,12 +992,12 @@ class Deriver {
   void resubstitute(const ResistorPort& rp, GiNaC::exmap& closing) {
     GiNaC::exmap m;
     for (const realsymbol& v : rp.v) m[v] = closing[v];
-    for (auto& [sym, value] : closing) value = value.subs(m);
-    for (ex& r : eq_.residuals) r = r.subs(m);
+    for (auto& [sym, value] : closing) value = value.subs(m, kSymbols);
+    for (ex& r : eq_.residuals) r = r.subs(m, kSymbols);
   }
 
   ex final_value(const ex& bond_expr, const GiNaC::exmap& closing) const {
-    return structure(bond_expr).subs(closing).expand();
+    return structure(bond_expr).subs(closing, kSymbols).expand();
   }
 
   void ph_form() {
@@ -987,7 +1021,7 @@ class Deriver {
     for (const auto& p : storage_ports_) nz += p.in.size();
     for (const auto& p : resistor_ports_) nv += p.in.size();
     for (const auto& p : external_ports_) nu += p.in.size();
-    matrix K(static_cast<unsigned>(nv), static_cast<unsigned>(nv));
+    symbolic::SparseMatrix K(static_cast<unsigned>(nv), static_cast<unsigned>(nv));
     std::size_t row = 0;
     for (std::size_t r = 0; r < eq_.resistors.size(); ++r) {
       std::size_t n = eq_.resistors[r].v.size();
@@ -1001,82 +1035,84 @@ class Deriver {
         return;
       }
       SymbolIndex probes;
+      symbolic::SymbolColumns column_of;
       GiNaC::exmap at_origin;
-      for (const realsymbol& p : probe) {
-        probes.emplace(p, 0);
-        at_origin[p] = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        probes.emplace(probe[j], 0);
+        column_of.emplace(probe[j], unsigned(row + j));
+        at_origin[probe[j]] = 0;
       }
       for (std::size_t k = 0; k < n; ++k) {
         ex o = (*out)[k].expand();
-        for (std::size_t j = 0; j < n; ++j) {
-          ex kj = o.diff(probe[j]);
-          // A polynomial of degree 1: sign(f) differentiates to 0 but is not linear.
-          GiNaC::lst vars;
-          for (const realsymbol& p : probe) vars.append(p);
-          if (!o.is_polynomial(vars) || depends_on_any(kj, probes) ||
-              !o.subs(at_origin).is_zero()) {
-            eq_.ph_missing_reason =
-                "the law of '" + g_.elements[std::size_t(rp.element)].name + "' is not linear through the origin";
-            return;
-          }
-          K(unsigned(row + k), unsigned(row + j)) = kj;
+        // A polynomial of degree 1: sign(f) differentiates to 0 but is not
+        // linear. Only the probes that occur in o can make it non-polynomial.
+        GiNaC::exset occurring;
+        collect_symbols(o, occurring);
+        GiNaC::lst vars;
+        for (const ex& v : occurring)
+          if (probes.count(v)) vars.append(v);
+        bool linear = o.is_polynomial(vars) && o.subs(at_origin, kSymbols).is_zero();
+        symbolic::SparseMatrix::Row gradient = symbolic::sparse_gradient(o, column_of);
+        for (const auto& [c, kj] : gradient) linear = linear && !depends_on_any(kj, probes);
+        if (!linear) {
+          eq_.ph_missing_reason =
+              "the law of '" + g_.elements[std::size_t(rp.element)].name + "' is not linear through the origin";
+          return;
         }
+        for (const auto& [c, kj] : gradient) K.set(unsigned(row + k), c, kj);
       }
       row += n;
     }
     // Phi blocks (without the power signs of psi): outputs x', r_in, y.
     auto block = [&](const std::vector<StructurePort>& outs, const std::vector<StructurePort>& ins) {
       std::size_t rows = 0, cols = 0;
+      symbolic::SymbolColumns column_of;
       for (const auto& p : outs) rows += p.out.size();
-      for (const auto& p : ins) cols += p.in.size();
-      matrix m(static_cast<unsigned>(rows), static_cast<unsigned>(cols));
-      std::size_t r = 0;
+      for (const auto& p : ins)
+        for (const realsymbol& in : p.in) column_of.emplace(in, unsigned(cols++));
+      symbolic::SparseMatrix m(static_cast<unsigned>(rows), static_cast<unsigned>(cols));
+      unsigned r = 0;
       for (const auto& po : outs)
         for (const ex& o : po.out) {
-          ex s = structure(o);
-          std::size_t c = 0;
-          for (const auto& pi : ins)
-            for (const realsymbol& in : pi.in) m(unsigned(r), unsigned(c++)) = s.diff(in).expand();
+          for (const auto& [c, d] : symbolic::sparse_gradient(structure(o), column_of)) m.set(r, c, d);
           ++r;
         }
       return m;
     };
-    matrix Axz = block(storage_ports_, storage_ports_), Axv = block(storage_ports_, resistor_ports_),
-           Axu = block(storage_ports_, external_ports_);
-    matrix Avz = block(resistor_ports_, storage_ports_), Avv = block(resistor_ports_, resistor_ports_),
-           Avu = block(resistor_ports_, external_ports_);
-    matrix Ayz = block(external_ports_, storage_ports_), Ayv = block(external_ports_, resistor_ports_),
-           Ayu = block(external_ports_, external_ports_);
-    matrix Q(static_cast<unsigned>(nv), static_cast<unsigned>(nz));
-    matrix T(static_cast<unsigned>(nv), static_cast<unsigned>(nu));
+    using symbolic::SparseMatrix;
+    SparseMatrix Axz = block(storage_ports_, storage_ports_), Axv = block(storage_ports_, resistor_ports_),
+                 Axu = block(storage_ports_, external_ports_);
+    SparseMatrix Avz = block(resistor_ports_, storage_ports_), Avv = block(resistor_ports_, resistor_ports_),
+                 Avu = block(resistor_ports_, external_ports_);
+    SparseMatrix Ayz = block(external_ports_, storage_ports_), Ayv = block(external_ports_, resistor_ports_),
+                 Ayu = block(external_ports_, external_ports_);
+    SparseMatrix Q(static_cast<unsigned>(nv), static_cast<unsigned>(nz));
+    SparseMatrix T(static_cast<unsigned>(nv), static_cast<unsigned>(nu));
     if (nv > 0) {
-      // v = K (Avz z + Avv v + Avu u)  =>  (I - K Avv) v = K Avz z + K Avu u.
-      matrix I(static_cast<unsigned>(nv), static_cast<unsigned>(nv));
-      for (unsigned k = 0; k < nv; ++k) I(k, k) = 1;
-      matrix lhs = I.sub(K.mul(Avv));
-      try {
-        matrix inv = lhs.inverse();
-        Q = inv.mul(K).mul(Avz);
-        T = inv.mul(K).mul(Avu);
-      } catch (const std::exception&) {
-        eq_.ph_missing_reason = "the resistive loop cannot be solved";
+      // v = K (Avz z + Avv v + Avu u)  =>  (I - K Avv) v = K Avz z + K Avu u,
+      // inverted block by block: resistors that no loop couples are
+      // independent 1x1 blocks, however many components they have.
+      SparseMatrix lhs = SparseMatrix::identity(static_cast<unsigned>(nv)).sub(K.mul(Avv)).expanded();
+      std::string why;
+      auto inv = symbolic::inverse(lhs, kMaxResistiveLoop, why);
+      if (!inv) {
+        eq_.ph_missing_reason = "the resistive loop cannot be solved: " + why;
         return;
       }
+      SparseMatrix invK = inv->mul(K);
+      Q = invK.mul(Avz);
+      T = invK.mul(Avu);
     }
-    auto simplify = [](matrix m) {
-      for (unsigned r = 0; r < m.rows(); ++r)
-        for (unsigned c = 0; c < m.cols(); ++c) m(r, c) = m(r, c).expand();
-      return m;
-    };
-    matrix A = nv ? Axz.add(Axv.mul(Q)) : Axz, B = nv ? Axu.add(Axv.mul(T)) : Axu;
-    matrix C = nv ? Ayz.add(Ayv.mul(Q)) : Ayz, D = nv ? Ayu.add(Ayv.mul(T)) : Ayu;
+    SparseMatrix A = nv ? Axz.add(Axv.mul(Q)) : Axz, B = nv ? Axu.add(Axv.mul(T)) : Axu;
+    SparseMatrix C = nv ? Ayz.add(Ayv.mul(Q)) : Ayz, D = nv ? Ayu.add(Ayv.mul(T)) : Ayu;
+    const GiNaC::numeric half(1, 2);
     PhForm ph;
-    ph.J = simplify(A.sub(A.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
-    ph.R = simplify(A.add(A.transpose()).mul_scalar(GiNaC::numeric(-1, 2)));
-    ph.G = simplify(B.add(C.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
-    ph.P = simplify(C.transpose().sub(B).mul_scalar(GiNaC::numeric(1, 2)));
-    ph.M = simplify(D.sub(D.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
-    ph.S = simplify(D.add(D.transpose()).mul_scalar(GiNaC::numeric(1, 2)));
+    ph.J = A.sub(A.transpose()).scaled(half).expanded();
+    ph.R = A.add(A.transpose()).scaled(-half).expanded();
+    ph.G = B.add(C.transpose()).scaled(half).expanded();
+    ph.P = C.transpose().sub(B).scaled(half).expanded();
+    ph.M = D.sub(D.transpose()).scaled(half).expanded();
+    ph.S = D.add(D.transpose()).scaled(half).expanded();
     eq_.ph = ph;
   }
 

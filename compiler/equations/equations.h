@@ -37,6 +37,7 @@
 #include "analysis/causality.h"
 #include "ir/graph.h"
 #include "support/diagnostics.h"
+#include "symbolic/sparse_matrix.h"
 #include "symbolic/symbols.h"
 
 namespace bondc::equations {
@@ -220,8 +221,9 @@ struct Assignment {
 };
 
 /// The port-Hamiltonian form (2) when every resistor law is linear.
+/// Sparse: a multibond's components are related one by one.
 struct PhForm {
-  GiNaC::matrix J, R, G, P, M, S;
+  symbolic::SparseMatrix J, R, G, P, M, S;
 };
 
 struct Equations {
@@ -278,7 +280,8 @@ struct Equations {
 
   /// The Dirac structure (1), sign-adjusted so that power continuity means
   /// Psi + Psi^T = 0: rows and columns are [z ; v_R ; u] in that order.
-  GiNaC::matrix psi;
+  /// Sparse: its nonzeros grow with the bonds, not their square.
+  symbolic::SparseMatrix psi;
   std::vector<std::string> psi_labels;
 
   std::optional<PhForm> ph;  ///< nullopt when a resistor law is nonlinear

@@ -18,8 +18,12 @@ std::vector<Modulation> storage_modulations(const ir::Graph& graph, const symbol
   std::vector<Modulation> out;
   auto H = storage_energy(graph, symbols, element);
   if (!H) return out;
+  // H's symbols once: a test per signal would walk H once per state of the model.
+  GiNaC::exset held;
+  for (auto it = H->preorder_begin(); it != H->preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) held.insert(*it);
   auto add = [&](Modulation::Signal kind, int index, const GiNaC::realsymbol& s) {
-    if (H->has(s)) out.push_back({kind, index, s, H->diff(s)});
+    if (held.count(s)) out.push_back({kind, index, s, H->diff(s)});
   };
   for (std::size_t i = 0; i < graph.inputs.size(); ++i) add(Modulation::Signal::kInput, int(i), symbols.input(int(i)));
   add(Modulation::Signal::kTime, -1, symbols.time());

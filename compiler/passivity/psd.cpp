@@ -1,12 +1,15 @@
 #include "passivity/psd.h"
 
 #include <algorithm>
+#include <map>
 
 namespace bondc::passivity {
 namespace {
 
+using symbolic::SparseMatrix;
+
 // The rows and columns of `m` (symmetric) in `rows`, a principal submatrix.
-GiNaC::matrix principal(const GiNaC::matrix& m, const std::vector<unsigned>& rows) {
+GiNaC::matrix principal(const SparseMatrix& m, const std::vector<unsigned>& rows) {
   auto n = static_cast<unsigned>(rows.size());
   GiNaC::matrix sub(n, n);
   for (unsigned r = 0; r < n; ++r)
@@ -14,46 +17,45 @@ GiNaC::matrix principal(const GiNaC::matrix& m, const std::vector<unsigned>& row
   return sub;
 }
 
-GiNaC::ex minor(const GiNaC::matrix& m, const std::vector<unsigned>& rows) {
-  return principal(m, rows).determinant().normal();
-}
-
-// The blocks of indices connected by nonzero off-diagonal entries.
-std::vector<std::vector<unsigned>> blocks(const GiNaC::matrix& s) {
-  unsigned n = s.rows();
-  std::vector<int> block(n, -1);
-  std::vector<std::vector<unsigned>> out;
-  for (unsigned start = 0; start < n; ++start) {
-    if (block[start] >= 0) continue;
-    block[start] = static_cast<int>(out.size());
-    std::vector<unsigned> members{start};
-    for (std::size_t k = 0; k < members.size(); ++k)
-      for (unsigned j = 0; j < n; ++j)
-        if (block[j] < 0 && !s(members[k], j).is_zero()) {
-          block[j] = block[start];
-          members.push_back(j);
-        }
-    std::sort(members.begin(), members.end());
-    out.push_back(std::move(members));
-  }
-  return out;
+GiNaC::ex minor(const GiNaC::matrix& block, const std::vector<unsigned>& rows) {
+  auto n = static_cast<unsigned>(rows.size());
+  GiNaC::matrix sub(n, n);
+  for (unsigned r = 0; r < n; ++r)
+    for (unsigned c = 0; c < n; ++c) sub(r, c) = block(rows[r], rows[c]);
+  return sub.determinant().normal();
 }
 
 // (m + m^T) / 2 with its entries in normal form.
-GiNaC::matrix symmetric_part(const GiNaC::matrix& m) {
-  GiNaC::matrix s(m.rows(), m.cols());
-  for (unsigned r = 0; r < m.rows(); ++r)
-    for (unsigned c = 0; c < m.cols(); ++c) s(r, c) = ((m(r, c) + m(c, r)) / 2).normal();
+SparseMatrix symmetric_part(const SparseMatrix& m) {
+  SparseMatrix sum = m.add(m.transpose());
+  SparseMatrix s(m.rows(), m.cols());
+  for (unsigned r = 0; r < sum.rows(); ++r)
+    for (const auto& [c, v] : sum.row(r)) s.set(r, c, (v / 2).normal());
   return s;
 }
 
+// Blocks by their entries, so that a repeated one is decided once.
+struct EntriesLess {
+  bool operator()(const GiNaC::matrix& a, const GiNaC::matrix& b) const {
+    if (a.rows() != b.rows()) return a.rows() < b.rows();
+    GiNaC::ex_is_less less;
+    for (unsigned r = 0; r < a.rows(); ++r)
+      for (unsigned c = 0; c < a.cols(); ++c) {
+        if (less(a(r, c), b(r, c))) return true;
+        if (less(b(r, c), a(r, c))) return false;
+      }
+    return false;
+  }
+};
+
 }  // namespace
 
-PsdProof prove_psd(const GiNaC::matrix& m, const Domain& domain) {
-  GiNaC::matrix s = symmetric_part(m);
+PsdProof prove_psd(const SparseMatrix& m, const Domain& domain) {
+  SparseMatrix s = symmetric_part(m);
   PsdProof proof;
   proof.proved = true;
-  for (const std::vector<unsigned>& block : blocks(s)) {
+  std::map<GiNaC::matrix, bool, EntriesLess> decided;
+  for (const std::vector<unsigned>& block : symbolic::coupled_blocks(s)) {
     auto n = static_cast<unsigned>(block.size());
     if (n > kMaxPsdBlock) {
       proof.proved = false;
@@ -61,11 +63,14 @@ PsdProof prove_psd(const GiNaC::matrix& m, const Domain& domain) {
                     std::to_string(kMaxPsdBlock) + " whose principal minors the prover expands";
       continue;
     }
+    GiNaC::matrix entries = principal(s, block);
+    auto [it, first] = decided.emplace(entries, true);
+    if (!first) continue;  // the same entries: the same minors, decided (and reported) once
     for (unsigned subset = 1; subset < (1u << n); ++subset) {
       std::vector<unsigned> rows;
       for (unsigned k = 0; k < n; ++k)
-        if (subset & (1u << k)) rows.push_back(block[k]);
-      GiNaC::ex d = minor(s, rows);
+        if (subset & (1u << k)) rows.push_back(k);
+      GiNaC::ex d = minor(entries, rows);
       if (proves_nonnegative(d, domain)) continue;
       proof.proved = false;
       proof.open_minors.push_back(d);
@@ -74,12 +79,18 @@ PsdProof prove_psd(const GiNaC::matrix& m, const Domain& domain) {
   return proof;
 }
 
-bool proves_positive_definite(const GiNaC::matrix& m, const Domain& domain) {
-  GiNaC::matrix s = symmetric_part(m);
-  std::vector<unsigned> rows;
-  for (unsigned k = 0; k < s.rows(); ++k) {
-    rows.push_back(k);
-    if (!proves_positive(minor(s, rows), domain)) return false;
+bool proves_positive_definite(const SparseMatrix& m, const Domain& domain) {
+  SparseMatrix s = symmetric_part(m);
+  std::map<GiNaC::matrix, bool, EntriesLess> decided;
+  for (const std::vector<unsigned>& block : symbolic::coupled_blocks(s)) {
+    if (block.size() > kMaxPsdBlock) return false;
+    GiNaC::matrix entries = principal(s, block);
+    if (!decided.emplace(entries, true).second) continue;
+    std::vector<unsigned> rows;
+    for (unsigned k = 0; k < entries.rows(); ++k) {
+      rows.push_back(k);
+      if (!proves_positive(minor(entries, rows), domain)) return false;
+    }
   }
   return true;
 }

@@ -18,6 +18,7 @@
 #include <ginac/ginac.h>
 
 #include "passivity/bounds.h"
+#include "symbolic/sparse_matrix.h"
 
 namespace bondc::passivity {
 
@@ -33,9 +34,9 @@ struct PsdProof {
   std::string limit;
 };
 
-PsdProof prove_psd(const GiNaC::matrix& m, const Domain& domain);
-/// Positive definite: every leading principal minor shown positive
-/// (Sylvester's criterion).
-bool proves_positive_definite(const GiNaC::matrix& m, const Domain& domain);
+PsdProof prove_psd(const symbolic::SparseMatrix& m, const Domain& domain);
+/// Positive definite: every leading principal minor of every block shown
+/// positive (Sylvester's criterion).
+bool proves_positive_definite(const symbolic::SparseMatrix& m, const Domain& domain);
 
 }  // namespace bondc::passivity

@@ -1,6 +1,8 @@
 // Resistors: dissipative when e^T f >= 0 for every value of their port
 // variables (and of the states, inputs and parameters their law reads).
 
+#include <map>
+
 #include "passivity/checks.h"
 #include "passivity/psd.h"
 #include "symbolic/lower.h"
@@ -39,32 +41,40 @@ void check_resistor(const Context& cx, int element, Report& out) {
   // Linear through the origin: out = K in, and e^T f = in^T K in. Linear
   // means a polynomial of degree 1 in the port variables, not a zero second
   // derivative: sign(f) has derivative 0 but is no linear law.
-  GiNaC::matrix K(static_cast<unsigned>(n), static_cast<unsigned>(n));
+  symbolic::SparseMatrix K(static_cast<unsigned>(n), static_cast<unsigned>(n));
+  symbolic::SymbolColumns column_of;
   GiNaC::exmap origin;
-  GiNaC::lst vars;
-  for (const auto& s : in) {
-    origin[s] = 0;
-    vars.append(s);
+  for (unsigned k = 0; k < unsigned(n); ++k) {
+    origin[in[k]] = 0;
+    column_of.emplace(in[k], k);
   }
   bool linear = true;
   bool defined = true;  // the law has a value for every port value (e = c/f has none at f = 0)
-  GiNaC::ex power = 0;
+  GiNaC::exvector products;
   std::vector<GiNaC::ex> at_origin;
   for (unsigned r = 0; r < unsigned(n); ++r) {
     auto small = expanded_if_small((*law.value)(r, 0));
     GiNaC::ex o = small.value_or((*law.value)(r, 0));
     defined = defined && bound((*law.value)(r, 0), cx.domain).defined;
-    power += o * in[r];
+    products.push_back(o * in[r]);
+    // Only the port variables that occur in o are differentiated by (K is
+    // sparse for a component-wise law), and only they can make o non-polynomial.
+    symbolic::SparseMatrix::Row row = symbolic::sparse_gradient(o, column_of);
+    GiNaC::lst vars;
+    for (const auto& [c, d] : row) vars.append(in[c]);
     // A law polynomial in its port variable can be evaluated at 0 (no pole).
     bool polynomial = small && o.is_polynomial(vars);
-    at_origin.push_back(polynomial ? o.subs(origin).normal() : GiNaC::ex(0));
+    at_origin.push_back(polynomial ? o.subs(origin, GiNaC::subs_options::no_pattern).normal() : GiNaC::ex(0));
     linear = linear && polynomial && at_origin.back().is_zero();
-    for (unsigned c = 0; c < unsigned(n) && linear; ++c) {
-      K(r, c) = o.diff(in[c]).normal();
-      for (const auto& s : in) linear = linear && !K(r, c).has(s);
+    for (const auto& [c, d] : row) {
+      if (!linear) break;
+      GiNaC::ex entry = d.normal();
+      linear = !symbolic::holds_any(entry, column_of);
+      K.set(r, c, entry);
     }
   }
 
+  const GiNaC::ex power = symbolic::sum(products);  // e^T f
   auto origin_note = [&](Diagnostic& d) {
     for (unsigned r = 0; r < unsigned(n); ++r)
       if (!at_origin[r].is_zero()) {
@@ -73,8 +83,10 @@ void check_resistor(const Context& cx, int element, Report& out) {
         return;
       }
   };
+  std::string limit;  // why the matrix test was not attempted, when it was not
   if (linear) {
     PsdProof psd = prove_psd(K, cx.domain);
+    limit = psd.limit;
     if (psd.proved) {
       out.checks.push_back({Check::Subject::kResistor, element, Status::kProved,
                             n == 1 ? "linear, coefficient >= 0" : "linear, coefficient matrix positive semi-definite"});
@@ -106,6 +118,7 @@ void check_resistor(const Context& cx, int element, Report& out) {
   Diagnostic& d = out.obstacle("passivity-unproved-dissipation", el.law_range,
                                "resistor '" + el.name + "' is not shown to be dissipative (e*f >= 0)");
   add_note(d, "e*f = " + text(expanded_if_small(power).value_or(power)) + ", with " + assumptions(cx, power));
+  if (!limit.empty()) add_note(d, "the coefficient matrix is not shown positive semi-definite: " + limit);
   if (!defined)
     add_note(d, std::string("the law has no value for some ") + in_name +
                     " (a division by a value that may be 0, the root or logarithm of one that may be negative)");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "bondc/robot/robot_model.h"
@@ -25,33 +26,58 @@ std::string signal_name(const Context& cx, const Modulation& m) {
   return "a signal";
 }
 
-/// H = 1/2 x^T Q x + b^T x + c with Q, b, c free of x.
+/// H = 1/2 x^T Q x + b^T x + c with Q, b, c free of x. Q is sparse: the
+/// gradient of H by x_r is taken from the terms that hold x_r, and its
+/// derivatives by the states those terms hold, so that an energy with n
+/// separate terms costs O(n), not O(n^2) differentiations of all of H.
 struct Quadratic {
-  GiNaC::matrix Q;
+  symbolic::SparseMatrix Q;
   std::vector<GiNaC::ex> b;
   GiNaC::ex c;
 };
 
 std::optional<Quadratic> as_quadratic(const GiNaC::ex& H, const std::vector<GiNaC::realsymbol>& x) {
-  GiNaC::lst vars;
-  for (const auto& s : x) vars.append(s);
   auto small = expanded_if_small(H);
-  if (!small || !small->is_polynomial(vars)) return std::nullopt;
+  if (!small) return std::nullopt;
   const GiNaC::ex& expanded = *small;
   auto n = static_cast<unsigned>(x.size());
-  Quadratic q{GiNaC::matrix(n, n), {}, 0};
+  symbolic::SymbolColumns index;
   GiNaC::exmap origin;
-  for (const auto& s : x) origin[s] = 0;
+  for (unsigned k = 0; k < n; ++k) {
+    index.emplace(x[k], k);
+    origin[x[k]] = 0;
+  }
+  // The terms of H by the states they hold.
+  std::vector<GiNaC::ex> terms;
+  if (GiNaC::is_a<GiNaC::add>(expanded))
+    for (std::size_t k = 0; k < expanded.nops(); ++k) terms.push_back(expanded.op(k));
+  else
+    terms.push_back(expanded);
+  std::vector<GiNaC::ex> gradient(n, 0);
+  GiNaC::ex c = 0;
+  for (const GiNaC::ex& term : terms) {
+    symbolic::SparseMatrix::Row holds = symbolic::sparse_gradient(term, index);
+    if (holds.empty()) {
+      // sign(x) differentiates to 0 but is no constant.
+      if (symbolic::holds_any(term, index)) return std::nullopt;
+      c += term;
+    }
+    for (const auto& [r, d] : holds) gradient[r] += d;
+  }
+  Quadratic q{symbolic::SparseMatrix(n, n), {}, c};
   for (unsigned r = 0; r < n; ++r) {
-    GiNaC::ex g = expanded.diff(x[r]);
-    q.b.push_back(g.subs(origin).normal());
-    for (unsigned c = 0; c < n; ++c) {
-      q.Q(r, c) = g.diff(x[c]).normal();
-      for (const auto& s : x)
-        if (q.Q(r, c).has(s)) return std::nullopt;
+    GiNaC::lst vars;
+    symbolic::SparseMatrix::Row row = symbolic::sparse_gradient(gradient[r], index);
+    for (const auto& [k, d] : row) vars.append(x[k]);
+    // dH/dx_r must be affine in x: a polynomial whose second derivatives are free of x.
+    if (!gradient[r].is_polynomial(vars)) return std::nullopt;
+    q.b.push_back(gradient[r].subs(origin, GiNaC::subs_options::no_pattern).normal());
+    for (const auto& [k, d] : row) {
+      GiNaC::ex entry = d.normal();
+      if (symbolic::holds_any(entry, index)) return std::nullopt;
+      q.Q.set(r, k, entry);
     }
   }
-  q.c = expanded.subs(origin);
   return q;
 }
 
@@ -75,9 +101,11 @@ std::optional<std::string> bounded_below(const Context& cx, int element, const G
   if (n == 1 && proves_even_polynomial_bounded_below(H, x[0], cx.domain))
     return "bounded below: even polynomial with a positive leading coefficient";
 
+  std::string limit;  // why the Hessian test was not attempted, when it was not
   if (auto q = as_quadratic(H, x)) {
     bool centred = std::all_of(q->b.begin(), q->b.end(), [](const GiNaC::ex& v) { return v.is_zero(); });
     PsdProof psd = prove_psd(q->Q, cx.domain);
+    limit = psd.limit;
     if (psd.proved && centred && constant_bounded(cx, q->c))
       return "bounded below: quadratic with a positive semi-definite Hessian";
     // With a linear term, Q > 0 gives the minimum c - b^T Q^-1 b / 2, finite
@@ -85,8 +113,8 @@ std::optional<std::string> bounded_below(const Context& cx, int element, const G
     bool parameters_only = cx.domain.depends_on_parameters_only(q->c);
     for (unsigned r = 0; r < unsigned(n); ++r) {
       parameters_only = parameters_only && cx.domain.depends_on_parameters_only(q->b[r]);
-      for (unsigned k = 0; k < unsigned(n); ++k)
-        parameters_only = parameters_only && cx.domain.depends_on_parameters_only(q->Q(r, k));
+      for (const auto& [k, entry] : q->Q.row(r))
+        parameters_only = parameters_only && cx.domain.depends_on_parameters_only(entry);
     }
     if (!centred && parameters_only && constant_bounded(cx, q->c) && proves_positive_definite(q->Q, cx.domain))
       return "bounded below: quadratic with a positive definite Hessian";
@@ -103,6 +131,7 @@ std::optional<std::string> bounded_below(const Context& cx, int element, const G
   Diagnostic& d = out.obstacle("passivity-unbounded-storage", el.law_range,
                                "the energy of '" + el.name + "' is not shown to be bounded below");
   add_note(d, "H = " + text(H) + ", with " + assumptions(cx, H));
+  if (!limit.empty()) add_note(d, "its Hessian is not shown positive semi-definite: " + limit);
   add_note(d, "the prover accepts quadratic forms with a positive semi-definite matrix, even polynomials with a "
               "positive leading coefficient, and sums of terms bounded below (even powers, abs, exp, cos, "
               "x*tanh(x/c), ...)");

@@ -9,10 +9,10 @@ namespace {
 
 constexpr std::size_t kShownEntries = 3;
 
-bool is_zero(const GiNaC::matrix& m) {
+bool is_zero(const symbolic::SparseMatrix& m) {
   for (unsigned r = 0; r < m.rows(); ++r)
-    for (unsigned c = 0; c < m.cols(); ++c)
-      if (!m(r, c).normal().is_zero()) return false;
+    for (const auto& [c, v] : m.row(r))
+      if (!v.normal().is_zero()) return false;
   return true;
 }
 
@@ -31,13 +31,14 @@ bool through_projection(const Context& cx, const GiNaC::ex& v) {
 }  // namespace
 
 void check_power_continuity(const Context& cx, Report& out) {
-  const GiNaC::matrix& psi = cx.equations.psi;
-  GiNaC::matrix sum = psi.add(psi.transpose());
+  const symbolic::SparseMatrix& psi = cx.equations.psi;
+  symbolic::SparseMatrix sum = psi.add(psi.transpose());
   std::vector<std::string> entries;
   std::size_t projected = 0;
   for (unsigned r = 0; r < sum.rows(); ++r)
-    for (unsigned c = r; c < sum.cols(); ++c) {
-      GiNaC::ex v = sum(r, c).normal();
+    for (const auto& [c, entry] : sum.row(r)) {
+      if (c < r) continue;
+      GiNaC::ex v = entry.normal();
       if (v.is_zero()) continue;
       if (through_projection(cx, v))
         ++projected;
@@ -78,20 +79,29 @@ void check_ph_form(const Context& cx, bool rest_proved, Report& out) {
   }
   // W = [R P; P^T S]: the dissipation z^T R z + 2 z^T P u + u^T S u.
   unsigned nz = ph.R.rows(), nu = ph.S.rows();
-  GiNaC::matrix W(nz + nu, nz + nu);
-  for (unsigned r = 0; r < nz + nu; ++r)
-    for (unsigned c = 0; c < nz + nu; ++c)
-      W(r, c) = r < nz ? (c < nz ? ph.R(r, c) : ph.P(r, c - nz)) : (c < nz ? ph.P(c, r - nz) : ph.S(r - nz, c - nz));
+  symbolic::SparseMatrix W(nz + nu, nz + nu);
+  for (unsigned r = 0; r < nz; ++r) {
+    for (const auto& [c, v] : ph.R.row(r)) W.set(r, c, v);
+    for (const auto& [c, v] : ph.P.row(r)) {
+      W.set(r, nz + c, v);
+      W.set(nz + c, r, v);
+    }
+  }
+  for (unsigned r = 0; r < nu; ++r)
+    for (const auto& [c, v] : ph.S.row(r)) W.set(nz + r, nz + c, v);
   const std::string what = nu ? "[R P; P^T S]" : "R";
   // Through a robot frame, W holds J_b(q)^T D J_b(q) with J_b's 6n entries as
   // opaque symbols: its principal minors neither expand in reasonable time
   // nor can be evaluated. What the resistors and power continuity imply is
   // then the whole argument.
-  bool robot_terms = false;
+  symbolic::SymbolColumns jacobians;
   for (const equations::RobotTerms& r : cx.equations.robots)
     for (const auto& f : r.frames)
-      for (unsigned i = 0; i < f.J.rows() && !robot_terms; ++i)
-        for (unsigned j = 0; j < f.J.cols() && !robot_terms; ++j) robot_terms = W.has(f.J(i, j));
+      for (unsigned i = 0; i < f.J.rows(); ++i)
+        for (unsigned j = 0; j < f.J.cols(); ++j) jacobians.emplace(f.J(i, j), 0);
+  bool robot_terms = false;
+  for (unsigned r = 0; r < W.rows() && !robot_terms; ++r)
+    for (const auto& [c, v] : W.row(r)) robot_terms = robot_terms || symbolic::holds_any(v, jacobians);
   if (robot_terms) {
     out.checks.push_back(rest_proved ? Check{Check::Subject::kPhForm, -1, Status::kImplied,
                                              "J = -J^T; " + what + " positive semi-definite, as power continuity "
@@ -109,7 +119,8 @@ void check_ph_form(const Context& cx, bool rest_proved, Report& out) {
   }
   if (!rest_proved) {
     out.checks.push_back({Check::Subject::kPhForm, -1, Status::kNotProved,
-                          "J = -J^T; " + what + " not shown positive semi-definite"});
+                          "J = -J^T; " + what + " not shown positive semi-definite" +
+                              (proof.limit.empty() ? "" : " (" + proof.limit + ")")});
     return;
   }
   // Power continuity and dissipative resistors imply W >= 0 (docs/design.md):

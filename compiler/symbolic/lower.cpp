@@ -162,14 +162,16 @@ class Lowerer {
     if (f == "dot") {
       if (args[0].cols() != 1 || args[1].cols() != 1 || args[0].rows() != args[1].rows())
         return fail(e, "dot takes two vectors of equal length, given " + shape(args[0]) + " and " + shape(args[1]));
-      return scalar_matrix(args[0].transpose().mul(args[1])(0, 0));
+      GiNaC::exvector terms;
+      for (unsigned r = 0; r < args[0].rows(); ++r) terms.push_back(args[0](r, 0) * args[1](r, 0));
+      return scalar_matrix(sum(terms));
     }
     if (f == "norm" || f == "sum") {
-      ex acc = 0;
+      GiNaC::exvector terms;
       for (unsigned r = 0; r < args[0].rows(); ++r)
         for (unsigned c = 0; c < args[0].cols(); ++c)
-          acc += f == "norm" ? GiNaC::pow(args[0](r, c), 2) : args[0](r, c);
-      return scalar_matrix(f == "norm" ? GiNaC::sqrt(acc) : acc);
+          terms.push_back(f == "norm" ? GiNaC::pow(args[0](r, c), 2) : args[0](r, c));
+      return scalar_matrix(f == "norm" ? GiNaC::sqrt(sum(terms)) : sum(terms));
     }
     for (const matrix& a : args)
       if (!is_scalar(a)) return fail(e, "'" + f + "' takes scalars, given a " + shape(a) + " value");

@@ -39,5 +39,8 @@ Lowered lower(const ir::Expr& expr, const LowerContext& cx);
 /// A 1x1 matrix as its scalar.
 inline GiNaC::ex scalar(const GiNaC::matrix& m) { return m(0, 0); }
 inline bool is_scalar(const GiNaC::matrix& m) { return m.rows() == 1 && m.cols() == 1; }
+/// The sum of `terms`, built at once: adding n terms one by one rebuilds the
+/// sum each time, O(n^2) for the dot product or the power of a 4096-multibond.
+inline GiNaC::ex sum(const GiNaC::exvector& terms) { return GiNaC::dynallocate<GiNaC::add>(terms); }
 
 }  // namespace bondc::symbolic

@@ -366,7 +366,7 @@ struct Synthetic {
 
 TEST(PassivityStructure, PowerContinuityFailsOnASymmetricPsi) {
   Synthetic s;
-  s.eq.psi = GiNaC::matrix{{0, 1}, {1, 0}};
+  s.eq.psi = symbolic::SparseMatrix(GiNaC::matrix{{0, 1}, {1, 0}});
   s.eq.psi_labels = {"a", "b"};
   Report r;
   check_power_continuity(make_context(s.graph, s.symbols, s.eq), r);
@@ -377,7 +377,7 @@ TEST(PassivityStructure, PowerContinuityFailsOnASymmetricPsi) {
   EXPECT_EQ(r.findings[0].notes[0].message, "entry (a, b): 2");
 
   Synthetic skew;
-  skew.eq.psi = GiNaC::matrix{{0, 1}, {-1, 0}};
+  skew.eq.psi = symbolic::SparseMatrix(GiNaC::matrix{{0, 1}, {-1, 0}});
   skew.eq.psi_labels = {"a", "b"};
   Report ok;
   check_power_continuity(make_context(skew.graph, skew.symbols, skew.eq), ok);
@@ -385,8 +385,10 @@ TEST(PassivityStructure, PowerContinuityFailsOnASymmetricPsi) {
   EXPECT_EQ(ok.checks[0].status, Status::kProved);
 }
 
-equations::PhForm ph(GiNaC::matrix J, GiNaC::matrix R) {
-  return {J, R, GiNaC::matrix(J.rows(), 0), GiNaC::matrix(J.rows(), 0), GiNaC::matrix(0, 0), GiNaC::matrix(0, 0)};
+equations::PhForm ph(const GiNaC::matrix& J, const GiNaC::matrix& R) {
+  using symbolic::SparseMatrix;
+  return {SparseMatrix(J), SparseMatrix(R), SparseMatrix(J.rows(), 0), SparseMatrix(J.rows(), 0), SparseMatrix(0, 0),
+          SparseMatrix(0, 0)};
 }
 
 TEST(PassivityStructure, PhFormChecksJAndR) {
