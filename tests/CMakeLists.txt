@@ -16,6 +16,7 @@ add_executable(bondc_tests
   diagnostics_test.cpp
   models_test.cpp
   passivity_test.cpp
+  passivity_witness_test.cpp
   cli_test.cpp
 )
 target_link_libraries(bondc_tests PRIVATE bondc_frontend bondc::test_support GTest::gtest_main)
@@ -38,6 +39,9 @@ function(bondc_labelled_tests target label timeout)
                        PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endfunction()
 
+# Soundness of the passivity verdict on 10^4 random graphs of known
+# passivity (property/random_graph.h).
+bondc_labelled_tests(bondc_property_tests property 120 property/random_graph.cpp property/passivity_property_test.cpp)
 # Passivity of multibonds of the documented maximum dimension: bounded by
 # the TIMEOUT, which the entry-by-entry expansion exceeded.
 bondc_labelled_tests(bondc_scale_tests scale 60 scale/passivity_scale_test.cpp)
