@@ -21,6 +21,11 @@ using SymbolIndex = std::map<ex, int, GiNaC::ex_is_less>;
 /// cubic in it).
 constexpr unsigned kMaxResistiveLoop = 64;
 
+/// The most terms the gradient of one energy may have once expanded: a
+/// dense energy of n components has n^2 (10^6 at n = 1000 took 44 s),
+/// one that sums over them n.
+constexpr std::size_t kMaxGradientTerms = 200000;
+
 /// Options of subs() for maps whose keys are symbols: looked up per node,
 /// and no scan of the map for products. Without them GiNaC walks the whole
 /// map at every node, which is quadratic in a multibond's dimension.
@@ -245,7 +250,18 @@ class Deriver {
     symbolic::SymbolColumns column_of;
     for (int k = 0; k < n; ++k) column_of.emplace(s_.state(i, k), unsigned(k));
     symbolic::SparseMatrix::Row gradient;
-    if (el.robot < 0) gradient = symbolic::sparse_gradient(symbolic::scalar(*H), column_of);
+    if (el.robot < 0) {
+      auto g = symbolic::sparse_gradient(symbolic::scalar(*H), column_of, kMaxGradientTerms);
+      if (!g) {
+        diags_.error("invalid-law", el.law_range,
+                     "the energy of '" + el.name + "' couples its " + std::to_string(n) +
+                         " components densely: its gradient has more than " + std::to_string(kMaxGradientTerms) +
+                         " terms, which the equations cannot expand")
+            .note("an energy that is a sum over the components (dot(x, x), sums of squares) has n terms");
+        return false;
+      }
+      gradient = std::move(*g);
+    }
     for (int k = 0; k < n; ++k) {
       StateVar v;
       v.x = s_.state(i, k);

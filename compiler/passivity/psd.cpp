@@ -1,7 +1,7 @@
 #include "passivity/psd.h"
 
 #include <algorithm>
-#include <map>
+#include <set>
 
 namespace bondc::passivity {
 namespace {
@@ -54,7 +54,7 @@ PsdProof prove_psd(const SparseMatrix& m, const Domain& domain) {
   SparseMatrix s = symmetric_part(m);
   PsdProof proof;
   proof.proved = true;
-  std::map<GiNaC::matrix, bool, EntriesLess> decided;
+  std::set<GiNaC::matrix, EntriesLess> decided;
   for (const std::vector<unsigned>& block : symbolic::coupled_blocks(s)) {
     auto n = static_cast<unsigned>(block.size());
     if (n > kMaxPsdBlock) {
@@ -64,8 +64,7 @@ PsdProof prove_psd(const SparseMatrix& m, const Domain& domain) {
       continue;
     }
     GiNaC::matrix entries = principal(s, block);
-    auto [it, first] = decided.emplace(entries, true);
-    if (!first) continue;  // the same entries: the same minors, decided (and reported) once
+    if (!decided.insert(entries).second) continue;  // the same entries: the same minors, decided (and reported) once
     for (unsigned subset = 1; subset < (1u << n); ++subset) {
       std::vector<unsigned> rows;
       for (unsigned k = 0; k < n; ++k)
@@ -81,11 +80,11 @@ PsdProof prove_psd(const SparseMatrix& m, const Domain& domain) {
 
 bool proves_positive_definite(const SparseMatrix& m, const Domain& domain) {
   SparseMatrix s = symmetric_part(m);
-  std::map<GiNaC::matrix, bool, EntriesLess> decided;
+  std::set<GiNaC::matrix, EntriesLess> decided;
   for (const std::vector<unsigned>& block : symbolic::coupled_blocks(s)) {
     if (block.size() > kMaxPsdBlock) return false;
     GiNaC::matrix entries = principal(s, block);
-    if (!decided.emplace(entries, true).second) continue;
+    if (!decided.insert(entries).second) continue;
     std::vector<unsigned> rows;
     for (unsigned k = 0; k < entries.rows(); ++k) {
       rows.push_back(k);

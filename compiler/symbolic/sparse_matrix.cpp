@@ -1,6 +1,7 @@
 #include "symbolic/sparse_matrix.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace bondc::symbolic {
 
@@ -149,9 +150,17 @@ std::optional<SparseMatrix> inverse(const SparseMatrix& m, unsigned max_block, s
 namespace {
 
 void add_scaled(SparseMatrix::Row& out, const SparseMatrix::Row& g, const ex& factor) {
+  // Entries that are one shared expression (every d(x_0 + ... + x_n)/dx_k
+  // is 1) share one product: GiNaC distributes a number over a sum, O(n)
+  // per product, O(n^2) in all for the n entries of a dense energy.
+  ex last_d, last_product;
   for (const auto& [c, d] : g) {
-    auto [it, inserted] = out.emplace(c, factor * d);
-    if (!inserted) it->second += factor * d;
+    if (!GiNaC::are_ex_trivially_equal(d, last_d)) {
+      last_d = d;
+      last_product = factor * d;
+    }
+    auto [it, inserted] = out.emplace(c, last_product);
+    if (!inserted) it->second += last_product;
   }
 }
 
@@ -188,13 +197,20 @@ SparseMatrix::Row gradient(const ex& e, const SymbolColumns& index) {
 
 }  // namespace
 
-SparseMatrix::Row sparse_gradient(const ex& e, const SymbolColumns& index) {
+std::optional<SparseMatrix::Row> sparse_gradient(const ex& e, const SymbolColumns& index, std::size_t max_terms) {
   SparseMatrix::Row out;
+  std::size_t terms = 0;
   for (auto& [c, d] : gradient(e, index)) {
     ex expanded = d.expand();
+    terms += GiNaC::is_a<GiNaC::add>(expanded) ? expanded.nops() : 1;
+    if (terms > max_terms) return std::nullopt;
     if (!expanded.is_zero()) out.emplace(c, expanded);
   }
   return out;
+}
+
+SparseMatrix::Row sparse_gradient(const ex& e, const SymbolColumns& index) {
+  return *sparse_gradient(e, index, std::numeric_limits<std::size_t>::max());
 }
 
 bool holds_any(const ex& e, const SymbolColumns& index) {

@@ -71,6 +71,11 @@ std::optional<SparseMatrix> inverse(const SparseMatrix& m, unsigned max_block, s
 /// instead of differentiating by every variable.
 using SymbolColumns = std::map<GiNaC::ex, unsigned, GiNaC::ex_is_less>;
 SparseMatrix::Row sparse_gradient(const GiNaC::ex& e, const SymbolColumns& index);
+/// The same, or nullopt as soon as its expanded entries hold more than
+/// `max_terms` terms together: a dense gradient (of (x_0 + ... + x_n)^2)
+/// has n^2, which no later stage could handle either.
+std::optional<SparseMatrix::Row> sparse_gradient(const GiNaC::ex& e, const SymbolColumns& index,
+                                                 std::size_t max_terms);
 /// Whether a symbol of `index` occurs in `e` (also where it differentiates to 0, as in sign(x)).
 bool holds_any(const GiNaC::ex& e, const SymbolColumns& index);
 

@@ -22,6 +22,13 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
+/// The 4096 model with `from` replaced by `to` (empty when `from` is missing).
+std::string variant(const std::string& from, const std::string& to) {
+  std::string text = read("tests/scale/multibond_4096.bg");
+  std::size_t at = text.find(from);
+  return at == std::string::npos ? std::string() : text.replace(at, from.size(), to);
+}
+
 /// The codes of the passivity findings, and their messages and notes.
 std::vector<std::string> finding_codes(const Compilation& c) {
   std::vector<std::string> out;
@@ -69,11 +76,8 @@ TEST(PassivityScale, StructuredMultibondOf4096IsProvedPassive) {
 // The same laws on every component are decided once; a negative value must
 // still be found there.
 TEST(PassivityScale, NegativeDamperOn4096ComponentsIsNotProved) {
-  std::string text = read("tests/scale/multibond_4096.bg");
-  const std::string range = "param c: N*s/m = 1   in [0, inf];";
-  ASSERT_NE(text.find(range), std::string::npos);
-  text.replace(text.find(range), range.size(), "param c: N*s/m = 1   in [-1, 5];");
-  auto c = compile(text, Stage::kPassivity, "multibond_4096.bg");
+  auto c = compile(variant("param c: N*s/m = 1   in [0, inf];", "param c: N*s/m = 1   in [-1, 5];"),
+                   Stage::kPassivity, "multibond_4096.bg");
   ASSERT_TRUE(c->ok()) << rendered(*c);
   EXPECT_EQ(c->passivity->verdict, passivity::Verdict::kNotProved);
   EXPECT_EQ(finding_codes(*c), std::vector<std::string>{"passivity-negative-resistance"}) << finding_text(*c);
@@ -96,6 +100,15 @@ TEST(PassivityScale, DenseCouplingBeyondTheLimitIsNotProvedWithTheLimit) {
   ASSERT_TRUE(c->ok()) << rendered(*c);
   EXPECT_EQ(c->passivity->verdict, passivity::Verdict::kNotProved);
   EXPECT_NE(finding_text(*c).find("a coupled block of 12 rows exceeds the 8"), std::string::npos) << finding_text(*c);
+}
+
+// A dense energy (every component coupled to every other) has n^2 terms in
+// its gradient: an error that says so, not minutes and gigabytes.
+TEST(PassivityScale, DenseEnergyOf4096ComponentsIsAnErrorNotAHang) {
+  auto c = compile(variant("H = k * dot(x, x) / 2;", "H = k * sum(x)^2 / 2;"), Stage::kPassivity,
+                   "multibond_4096.bg");
+  EXPECT_EQ(codes(*c), std::vector<std::string>{"invalid-law"});
+  EXPECT_NE(rendered(*c).find("couples its 4096 components densely"), std::string::npos) << rendered(*c);
 }
 
 }  // namespace
