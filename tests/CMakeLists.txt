@@ -18,6 +18,7 @@ add_executable(bondc_tests
   diagnostics_test.cpp
   models_test.cpp
   passivity_test.cpp
+  passivity_witness_test.cpp
   cli_test.cpp
 )
 target_link_libraries(bondc_tests PRIVATE bondc_frontend bondc::test_support GTest::gtest_main)
@@ -28,6 +29,24 @@ target_compile_definitions(bondc_tests PRIVATE
 bondc_target_warnings(bondc_tests)
 add_dependencies(bondc_tests bondc)
 gtest_discover_tests(bondc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# A test binary on the front end with its own ctest label and timeout.
+function(bondc_labelled_tests target label timeout)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE bondc_frontend bondc::test_support GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  bondc_target_warnings(${target})
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
+# Soundness of the passivity verdict on 10^4 random graphs of known
+# passivity (property/random_graph.h).
+bondc_labelled_tests(bondc_property_tests property 120 property/random_graph.cpp property/passivity_property_test.cpp)
+# Passivity of multibonds of the documented maximum dimension: bounded by
+# the TIMEOUT, which the entry-by-entry expansion exceeded.
+bondc_labelled_tests(bondc_scale_tests scale 60 scale/passivity_scale_test.cpp)
 
 # Generated code of the bundled models, simulated with SUNDIALS; one more
 # model (a hand-reduced reference) is generated at build time through
