@@ -20,12 +20,6 @@ namespace {
 /// Graphs analysed (seeds 0, 1, ... until this many reached the verdict).
 constexpr int kGraphs = 10000;
 
-/// A false `passive` on a graph whose active coefficient hides in an
-/// override by an outer parameter with a range (Disguise::kOverrideRange) is
-/// the elaboration bug of issue 22 that is fixed separately: counted and
-/// printed apart until then. Switch on once that fix is merged.
-constexpr bool kOverrideRangesKeepTheirRange = false;
-
 std::string first_obstacle(const passivity::Report& r) {
   for (const Diagnostic& d : r.findings)
     if (d.severity == Severity::Warning) return d.code;
@@ -33,7 +27,7 @@ std::string first_obstacle(const passivity::Report& r) {
 }
 
 TEST(PassivityProperty, NoPlantedActivePieceIsProvedPassive) {
-  int analysed = 0, rejected = 0, passive_graphs = 0, not_proved = 0, planted = 0, override_range_false_passive = 0;
+  int analysed = 0, rejected = 0, passive_graphs = 0, not_proved = 0, planted = 0;
   std::map<std::string, int> rejections, incompleteness, caught;
   for (std::uint64_t seed = 0; analysed < kGraphs; ++seed) {
     RandomGraph g = random_graph(seed);
@@ -61,10 +55,6 @@ TEST(PassivityProperty, NoPlantedActivePieceIsProvedPassive) {
       ++caught[first_obstacle(r)];
       continue;
     }
-    if (g.disguise == Disguise::kOverrideRange && !kOverrideRangesKeepTheirRange) {
-      ++override_range_false_passive;
-      continue;
-    }
     ADD_FAILURE() << "seed " << seed << ": planted " << planted_name(g.planted) << " (" << disguise_name(g.disguise)
                   << ") proved passive:\n"
                   << g.text;
@@ -77,8 +67,6 @@ TEST(PassivityProperty, NoPlantedActivePieceIsProvedPassive) {
   for (const auto& [code, n] : incompleteness) std::printf("  not-proved by %s: %d\n", code.c_str(), n);
   for (const auto& [code, n] : caught) std::printf("  planted, caught as %s: %d\n", code.c_str(), n);
   for (const auto& [code, n] : rejections) std::printf("  rejected with %s: %d\n", code.c_str(), n);
-  std::printf("planted behind an override with a ranged outer parameter, proved passive (known bug, issue 22): %d\n",
-              override_range_false_passive);
 }
 
 }  // namespace
