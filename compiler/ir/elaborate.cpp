@@ -573,7 +573,7 @@ class Elaborator {
     }
     if (param.has_range && definition->kind == ir::Expr::Kind::kParam) {
       const ir::Param& to = graph_.params[static_cast<std::size_t>(definition->index)];
-      if (to.lower < param.lower || to.upper > param.upper)
+      if (to.has_range && (to.lower < param.lower || to.upper > param.upper))
         diags_.error("value-out-of-range", e.range,
                      "'" + to.name + "' may take values outside the range of '" + name + "'")
             .note(to.range, "'" + to.name + "' ranges over " + range_text(to.lower, to.upper))
