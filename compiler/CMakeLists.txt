@@ -54,11 +54,12 @@ bondc_target_warnings(bondc_frontend)
 # analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).
 add_executable(bondc driver/main.cpp driver/analyze_command.cpp driver/simulate_command.cpp)
 target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity bondc::simulate ${CMAKE_DL_LIBS})
-# simulate_command.cpp compiles generated code at run time with these headers.
+# simulate_command.cpp compiles generated code at run time with Eigen's
+# headers and the runtime's, which it finds from its own location
+# (support/install_layout.h).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-target_compile_definitions(bondc PRIVATE BONDC_EIGEN_INCLUDE="${eigen_include}"
-                                         BONDC_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include")
+target_compile_definitions(bondc PRIVATE BONDC_EIGEN_INCLUDE="${eigen_include}")
 bondc_target_warnings(bondc)
 
 # URDF import and robot code generation (bondc-robotgen).

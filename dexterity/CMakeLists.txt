@@ -23,9 +23,13 @@ add_library(bondc::dexterity ALIAS bondc_dexterity)
 target_include_directories(bondc_dexterity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # support/ (source manager, diagnostics, spelling) comes from the front end.
 target_link_libraries(bondc_dexterity PUBLIC bondc_robot bondc_frontend Eigen3::Eigen)
-target_compile_definitions(bondc_dexterity PRIVATE
-  BONDC_PLOT_SCRIPT_PATH="${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py")
 bondc_target_warnings(bondc_dexterity)
+# The plot script of `bondc analyze --trajectory`, which bondc runs from
+# <bin>/../share/bondc (support/install_layout.h), linked there in the
+# build tree as it is installed.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/bondc)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py ${PROJECT_BINARY_DIR}/share/bondc/plot_dexterity.py
+     SYMBOLIC)
 
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)

@@ -22,6 +22,12 @@ add_library(bondc_runtime INTERFACE)
 add_library(bondc::runtime ALIAS bondc_runtime)
 target_link_libraries(bondc_runtime INTERFACE bondc_runtime_kernels)
 
+# The headers under the build tree's include/ as they are under an installed
+# prefix's, so that bondc and bondc-rtcheck find them at <bin>/../include in
+# both (compiler/support/install_layout.h).
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/bondc ${PROJECT_BINARY_DIR}/include/bondc SYMBOLIC)
+
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

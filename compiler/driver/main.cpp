@@ -24,6 +24,7 @@
 #include "codegen/model_codegen.h"
 #include "emit/equations_report.h"
 #include "emit/passivity_report.h"
+#include "support/install_layout.h"
 
 namespace {
 
@@ -432,8 +433,9 @@ int cmd_report(const Args& args) {
 int run_tool(const std::string& command, int argc, char** argv) {
   std::error_code ec;
   const std::string name = "bondc-" + command;
-  const fs::path tool = fs::read_symlink("/proc/self/exe", ec).parent_path() / name;
-  if (ec || !fs::is_regular_file(tool, ec))
+  const fs::path dir = bondc::executable_dir();
+  const fs::path tool = dir / name;
+  if (dir.empty() || !fs::is_regular_file(tool, ec))
     return usage_error("'" + command + "' needs " + name + " next to bondc (" + tool.string() +
                            "); build it with the target " + name,
                        "");

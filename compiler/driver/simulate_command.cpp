@@ -18,6 +18,7 @@
 #include "codegen/cpp_expr_writer.h"
 #include "codegen/model_codegen.h"
 #include "driver/pipeline.h"
+#include "support/install_layout.h"
 #include "symbolic/symbols.h"
 
 extern char** environ;
@@ -218,6 +219,13 @@ int run_simulate(const std::vector<std::string>& args) {
   }
   o.sim.params = params;
 
+  const fs::path runtime_include = runtime_include_dir();
+  std::error_code exists_ec;
+  if (!fs::is_regular_file(runtime_include / "bondc" / "sim" / "model_abi.h", exists_ec)) {
+    std::cerr << "bondc: error: no runtime headers at '" << runtime_include.string()
+              << "' (bondc finds them in ../include from its own directory, as installed)\n";
+    return 1;
+  }
   fs::path dir = fs::temp_directory_path() / ("bondc-simulate-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "model.h") << gm.header;
@@ -226,7 +234,7 @@ int run_simulate(const std::vector<std::string>& args) {
   const char* cxx = std::getenv("CXX");
   std::string so = (dir / "model.so").string();
   int rc = run_compiler({cxx && *cxx ? cxx : "c++", "-std=c++17", "-O2", "-shared", "-fPIC", "-w", "-isystem",
-                         BONDC_EIGEN_INCLUDE, "-I", BONDC_RUNTIME_INCLUDE, "-I", dir.string(),
+                         BONDC_EIGEN_INCLUDE, "-I", runtime_include.string(), "-I", dir.string(),
                          (dir / "model.cpp").string(), (dir / "inputs.cpp").string(), "-o", so});
   if (rc != 0) {
     std::cerr << "bondc: error: compiling the generated code failed (kept in " << dir.string() << ")\n";

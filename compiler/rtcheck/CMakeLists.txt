@@ -29,9 +29,7 @@ target_include_directories(bondc-rtcheck SYSTEM PRIVATE ${CLANG_INCLUDE_DIRS} ${
 target_link_libraries(bondc-rtcheck PRIVATE bondc_rtcheck_core clang-cpp LLVM)
 target_compile_definitions(bondc-rtcheck PRIVATE
   BONDC_RTCHECK_RESOURCE_DIR="${BONDC_RTCHECK_RESOURCE_DIR}"
-  BONDC_RTCHECK_EIGEN_DIR="${eigen_include_dir}"
-  BONDC_RTCHECK_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime/include"
-  BONDC_RTCHECK_GENERATED_DIR="${PROJECT_SOURCE_DIR}/generated")
+  BONDC_RTCHECK_EIGEN_DIR="${eigen_include_dir}")
 # Next to bondc, which runs it for `bondc rtcheck`.
 set_target_properties(bondc-rtcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/compiler)
 bondc_target_warnings(bondc-rtcheck)

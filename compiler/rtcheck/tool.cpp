@@ -21,6 +21,7 @@
 
 #include "rtcheck/entry_pattern.h"
 #include "rtcheck/graph_builder.h"
+#include "support/install_layout.h"
 
 namespace bondc::rtcheck {
 
@@ -147,12 +148,11 @@ class Factory : public tooling::FrontendActionFactory {
   RunStats& stats_;
 };
 
-// Without a compilation database: C++20, the project's runtime and
-// generated headers, and Eigen as a system library (findings inside it are
-// reported at the user's call).
+// Without a compilation database: C++20, bondc's runtime headers (found
+// from this executable's location, support/install_layout.h), and Eigen as
+// a system library (findings inside it are reported at the user's call).
 std::vector<std::string> default_arguments() {
-  return {"-xc++", "-std=c++20", "-isystem", BONDC_RTCHECK_EIGEN_DIR, "-I", BONDC_RTCHECK_RUNTIME_DIR,
-          "-I", BONDC_RTCHECK_GENERATED_DIR};
+  return {"-xc++", "-std=c++20", "-isystem", BONDC_RTCHECK_EIGEN_DIR, "-I", runtime_include_dir().string()};
 }
 
 // One file: its own tool, file system view (so that no thread changes the

@@ -6,6 +6,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include "support/install_layout.h"
+
 extern char** environ;
 
 namespace bondc::dexterity {
@@ -18,9 +20,9 @@ constexpr int kNoMatplotlib = 3;
 }  // namespace
 
 std::string run_plot_script(const std::string& directory) {
-  // BONDC_PLOT_SCRIPT overrides the path compiled in (a relocated checkout).
+  // BONDC_PLOT_SCRIPT overrides the installed script.
   const char* from_env = std::getenv("BONDC_PLOT_SCRIPT");
-  std::string script = from_env != nullptr ? from_env : BONDC_PLOT_SCRIPT_PATH;
+  std::string script = from_env != nullptr ? from_env : (data_dir() / "plot_dexterity.py").string();
   std::string dir = directory;
   // Debian's interpreter first: python3-matplotlib installs there, while a
   // python3 earlier on PATH (pyenv, a virtual environment) may lack it.

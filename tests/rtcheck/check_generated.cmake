@@ -12,7 +12,7 @@ else()
   set(files ${OTHER_FILES})
   list(LENGTH files count)
 endif()
-execute_process(COMMAND ${RTCHECK} ${files} --entry step derivatives outputs "bondc::*"
+execute_process(COMMAND ${RTCHECK} ${files} --entry step derivatives outputs "bondc::*" -- -I generated
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 message("${out}")
 if(NOT rc EQUAL 0)

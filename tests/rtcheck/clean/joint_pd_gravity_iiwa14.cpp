@@ -1,3 +1,4 @@
+// rtcheck-args: -- -I generated
 // The runtime's joint-space PD controller with the generated iiwa14 gravity
 // model, instantiated as an application would. Its step() reports nothing;
 // the call through the gravity function pointer is unverified (the generated
