@@ -18,6 +18,7 @@ option(BONDC_BUILD_TESTS "Build the GoogleTest suites" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BondcWarnings)
 include(BondcGenerate)
+include(BondcRegenerate)
 
 if(BONDC_SANITIZE OR BONDC_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
