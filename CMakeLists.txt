@@ -16,6 +16,7 @@ option(BONDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BONDC_BUILD_TESTS "Build the GoogleTest suites" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(BondcWarnings)
 include(BondcGenerate)
 include(BondcRegenerate)
@@ -47,6 +48,9 @@ foreach(dir runtime simulate generated/models generated/controllers validation d
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# `cmake --install`: the tools, the runtime and find_package(bondc).
+include(BondcPackage)
 
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)

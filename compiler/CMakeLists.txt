@@ -61,6 +61,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 target_compile_definitions(bondc PRIVATE BONDC_EIGEN_INCLUDE="${eigen_include}")
 bondc_target_warnings(bondc)
+install(TARGETS bondc EXPORT bondcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # URDF import and robot code generation (bondc-robotgen).
 add_subdirectory(robot)

@@ -25,11 +25,12 @@ target_include_directories(bondc_dexterity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(bondc_dexterity PUBLIC bondc_robot bondc_frontend Eigen3::Eigen)
 bondc_target_warnings(bondc_dexterity)
 # The plot script of `bondc analyze --trajectory`, which bondc runs from
-# <bin>/../share/bondc (support/install_layout.h), linked there in the
-# build tree as it is installed.
+# <bin>/../share/bondc (support/install_layout.h): installed there, and
+# linked there in the build tree.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/bondc)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py ${PROJECT_BINARY_DIR}/share/bondc/plot_dexterity.py
      SYMBOLIC)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc)
 
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)

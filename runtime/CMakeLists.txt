@@ -3,7 +3,8 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(bondc_runtime_headers INTERFACE)
-target_include_directories(bondc_runtime_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(bondc_runtime_headers INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bondc_runtime_headers INTERFACE Eigen3::Eigen)
 target_compile_features(bondc_runtime_headers INTERFACE cxx_std_17)
 
@@ -16,7 +17,11 @@ target_compile_features(bondc_runtime_headers INTERFACE cxx_std_17)
 add_library(bondc_runtime_kernels STATIC src/control/precompiled_kernels.cpp)
 target_link_libraries(bondc_runtime_kernels PUBLIC bondc_runtime_headers)
 target_compile_definitions(bondc_runtime_kernels PUBLIC BONDC_PRECOMPILED_KERNELS)
+# Position independent, so that a user may link it into a shared library (a
+# controller plugin).
+set_target_properties(bondc_runtime_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 bondc_target_warnings(bondc_runtime_kernels)
+add_library(bondc::kernels ALIAS bondc_runtime_kernels)
 
 add_library(bondc_runtime INTERFACE)
 add_library(bondc::runtime ALIAS bondc_runtime)
@@ -27,6 +32,16 @@ target_link_libraries(bondc_runtime INTERFACE bondc_runtime_kernels)
 # both (compiler/support/install_layout.h).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/bondc ${PROJECT_BINARY_DIR}/include/bondc SYMBOLIC)
+
+# Installed (docs/design.md, "Packaging"): the headers, and the kernels
+# compiled for the compiler's default ISA (the Eigen fixed-size types they
+# pass by reference have the layout of that ISA; see docs/integration.md).
+set_target_properties(bondc_runtime_headers PROPERTIES EXPORT_NAME runtime_headers)
+set_target_properties(bondc_runtime_kernels PROPERTIES EXPORT_NAME kernels)
+set_target_properties(bondc_runtime PROPERTIES EXPORT_NAME runtime)
+install(TARGETS bondc_runtime_headers bondc_runtime_kernels bondc_runtime EXPORT bondcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/bondc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)

@@ -31,7 +31,9 @@ target_compile_definitions(bondc-rtcheck PRIVATE
   BONDC_RTCHECK_RESOURCE_DIR="${BONDC_RTCHECK_RESOURCE_DIR}"
   BONDC_RTCHECK_EIGEN_DIR="${eigen_include_dir}")
 # Next to bondc, which runs it for `bondc rtcheck`.
-set_target_properties(bondc-rtcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/compiler)
+set_target_properties(bondc-rtcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/compiler
+                                               EXPORT_NAME rtcheck)
+install(TARGETS bondc-rtcheck EXPORT bondcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 bondc_target_warnings(bondc-rtcheck)
 # g++ 12 reports a null `this` in LLVM's ExternalASTSource.h once it has
 # inlined it into tool.cpp at -O2 (a false positive in a system header,
