@@ -48,6 +48,8 @@ step "tests under ASan + UBSan"
 # Except rtcheck on the generated headers (the longest tests, about 140 s
 # each here): a static analysis of committed files, which step 1 runs with
 # the same tool; the tool itself runs under the sanitizers on its corpus.
+# The install test (install_find_package) is not registered in this build
+# (tests/CMakeLists.txt): step 1 runs it.
 ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_'
 
 seconds=${FUZZ_SECONDS:-60}

@@ -50,3 +50,25 @@ gtest_discover_tests(bondc_simulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_D
 
 # Real-time safety checker (bondc-rtcheck): corpus, CLI, generated code.
 add_subdirectory(rtcheck)
+
+# The install test (label install, 38 s at g++ -O2): cmake --install into a
+# temporary prefix, tests/install built against it with find_package(bondc)
+# outside the repository, and its output compared with the same program
+# built here with the same compiler and flags. Not in a sanitizer build: the
+# installed kernels would be instrumented and the outside project is not,
+# and the packaging does not depend on how the tree is instrumented.
+if(NOT BONDC_SANITIZE AND NOT BONDC_FUZZ)
+  add_executable(install_probe install/probe.cpp)
+  set_target_properties(install_probe PROPERTIES CXX_STANDARD 17)
+  bondc_generate(install_probe install/oscillator.bg CONTROLLERS install/arm_hold.bg)
+  bondc_target_warnings(install_probe)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+  add_test(NAME install_find_package
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install -DREFERENCE=$<TARGET_FILE:install_probe>
+            -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+            -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_BASE_FLAGS=${CMAKE_CXX_FLAGS}"
+            "-DCXX_FLAGS=${CMAKE_CXX_FLAGS_${build_type}}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+  set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 900)
+endif()
