@@ -27,11 +27,10 @@ add_library(bondc_runtime INTERFACE)
 add_library(bondc::runtime ALIAS bondc_runtime)
 target_link_libraries(bondc_runtime INTERFACE bondc_runtime_kernels)
 
-# The headers under the build tree's include/ as they are under an installed
-# prefix's, so that bondc and bondc-rtcheck find them at <bin>/../include in
-# both (compiler/support/install_layout.h).
-file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)
-file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/bondc ${PROJECT_BINARY_DIR}/include/bondc SYMBOLIC)
+# The build tree's include/ is a link to these headers, as an installed
+# prefix's include/ holds them, so that bondc and bondc-rtcheck find them at
+# <bin>/../include in both (compiler/support/install_layout.h).
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include SYMBOLIC)
 
 # Installed (docs/design.md, "Packaging"): the headers, and the kernels
 # compiled for the compiler's default ISA (the Eigen fixed-size types they

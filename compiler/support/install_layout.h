@@ -4,7 +4,7 @@
 /// their own location, so that an installed prefix can be moved. Installed,
 /// the tools are in <prefix>/bin, the runtime headers in <prefix>/include/bondc
 /// and the data (plot scripts) in <prefix>/share/bondc; the build tree has the
-/// same layout (<build>/compiler, and links <build>/include/bondc and
+/// same layout (<build>/compiler, and links <build>/include and
 /// <build>/share/bondc/* to the sources, made by runtime/CMakeLists.txt and
 /// dexterity/CMakeLists.txt). Header-only: bondc-rtcheck does not link the
 /// compiler's library.
@@ -23,8 +23,14 @@ inline std::filesystem::path executable_dir() {
 }
 
 /// The include directory holding bondc/ (the runtime headers that generated
-/// code includes): <executable dir>/../include.
-inline std::filesystem::path runtime_include_dir() { return (executable_dir() / ".." / "include").lexically_normal(); }
+/// code includes): <executable dir>/../include, with links resolved, so
+/// that diagnostics in the build tree name runtime/include/bondc/...
+inline std::filesystem::path runtime_include_dir() {
+  std::error_code ec;
+  const std::filesystem::path dir = executable_dir() / ".." / "include";
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(dir, ec);
+  return ec ? dir.lexically_normal() : resolved;
+}
 
 /// The directory of bondc's data files: <executable dir>/../share/bondc.
 inline std::filesystem::path data_dir() {
