@@ -51,7 +51,7 @@ gtest_discover_tests(bondc_simulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_D
 # Real-time safety checker (bondc-rtcheck): corpus, CLI, generated code.
 add_subdirectory(rtcheck)
 
-# The install test (label install, 38 s at g++ -O2): cmake --install into a
+# The install test (label install, 30-60 s at g++ -O2): cmake --install into a
 # temporary prefix, tests/install built against it with find_package(bondc)
 # outside the repository, and its output compared with the same program
 # built here with the same compiler and flags. Not in a sanitizer build: the
