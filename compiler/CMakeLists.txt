@@ -59,7 +59,7 @@ target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC bondc::robot bondc_
 bondc_target_warnings(bondc_frontend)
 
 # analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).
-add_executable(bondc driver/main.cpp driver/analyze_command.cpp driver/simulate_command.cpp)
+add_executable(bondc driver/main.cpp driver/analyze_command.cpp driver/simulate_command.cpp driver/model_cache.cpp)
 target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity bondc::simulate ${CMAKE_DL_LIBS})
 # simulate_command.cpp compiles generated code at run time with Eigen's
 # headers and the runtime's, which it finds from its own location

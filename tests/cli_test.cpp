@@ -5,8 +5,10 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -189,6 +191,49 @@ TEST(Cli, SimulateRefusesTimeGridsItCannotIntegrate) {
   CliRun r = bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 1e-300 --out x.csv");
   EXPECT_NE(r.out.find("output rows"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists("x.csv"));
+}
+
+// The compiled model is cached by what goes into it: a second run of an
+// unchanged model does not invoke the compiler, parameter values (read at
+// run time) do not matter, a changed model and --no-cache compile anew.
+TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
+  const fs::path dir = fs::temp_directory_path() / ("bondc_cli_cache_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path log = dir / "compiler-calls", cxx = dir / "cxx";
+  std::ofstream(cxx) << "#!/bin/sh\necho call >> '" << log.string() << "'\nexec c++ \"$@\"\n";
+  fs::permissions(cxx, fs::perms::owner_all);
+  const fs::path model = dir / "msd.bg";
+  fs::copy_file(fs::path(BONDC_SOURCE_DIR) / "models/bondgraphs/mass_spring_damper.bg", model);
+  ::setenv("CXX", cxx.c_str(), 1);
+  ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+  auto calls = [&] {
+    std::ifstream in(log);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) ++n;
+    return n;
+  };
+  const std::string run = "simulate " + model.string() + " --t-end 0.1 --dt-out 0.01 --out " + (dir / "x.csv").string();
+  EXPECT_EQ(bondc(run).status, 0);
+  EXPECT_EQ(calls(), 1);
+  CliRun again = bondc(run);
+  EXPECT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("energy balance"), std::string::npos) << again.out;
+  EXPECT_EQ(bondc(run + " --param c=4").status, 0);
+  EXPECT_EQ(calls(), 1);
+  {
+    std::ifstream in(model);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("800  in"), 3, "900");  // the default of k
+    std::ofstream(model) << text;
+  }
+  EXPECT_EQ(bondc(run).status, 0);
+  EXPECT_EQ(calls(), 2);
+  EXPECT_EQ(bondc(run + " --no-cache").status, 0);
+  EXPECT_EQ(calls(), 3);
+  ::unsetenv("CXX");
+  ::unsetenv("XDG_CACHE_HOME");
+  fs::remove_all(dir);
 }
 
 TEST(Cli, EquationsAndGenerate) {

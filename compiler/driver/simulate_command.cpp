@@ -12,12 +12,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <vector>
 
 #include <ginac/ginac.h>
 
 #include "bondc/simulate/simulator.h"
 #include "codegen/cpp_expr_writer.h"
 #include "codegen/model_codegen.h"
+#include "driver/model_cache.h"
 #include "driver/pipeline.h"
 #include "support/install_layout.h"
 #include "symbolic/symbols.h"
@@ -29,7 +32,7 @@ namespace bondc {
 const char* const kSimulateHelp =
     "usage: bondc simulate FILE --t-end T --dt-out H [--input NAME=EXPR]...\n"
     "                      [--param NAME=VALUE]... [--method bdf|adams]\n"
-    "                      [--rtol R] [--atol A] [--top NAME] --out run.csv\n"
+    "                      [--rtol R] [--atol A] [--top NAME] [--no-cache] --out run.csv\n"
     "\n"
     "Generates the model's C++, compiles it with the system compiler ($CXX or\n"
     "c++) into a shared object and simulates it: CVODE (BDF by default, or\n"
@@ -39,7 +42,11 @@ const char* const kSimulateHelp =
     "H, the supplied power per port, the dissipated power and their integrals.\n"
     "At the end the energy balance H(T) - H(0) - integral(P_in - P_diss) dt is\n"
     "printed. A solver failure names the time and the state that went bad; the\n"
-    "CSV keeps the rows written before it.\n";
+    "CSV keeps the rows written before it.\n"
+    "The compiled model is kept in $XDG_CACHE_HOME/bondc/models (else\n"
+    "~/.cache/bondc/models), keyed by the generated code, the compiler, its\n"
+    "flags and the runtime headers, and reused while they are unchanged;\n"
+    "--no-cache compiles anew.\n";
 
 namespace {
 
@@ -66,6 +73,7 @@ struct Options {
   double t_end = -1.0, dt_out = -1.0;
   std::map<std::string, std::string> inputs;
   std::map<std::string, double> params;
+  bool no_cache = false;
   simulate::SimulationOptions sim;
 };
 
@@ -108,6 +116,8 @@ int parse(const std::vector<std::string>& a, Options& o) {
           return usage("--param " + name + " takes a finite number (SI), not '" + rhs + "'");
         o.params[name] = d;
       }
+    } else if (s == "--no-cache") {
+      o.no_cache = true;
     } else if (s == "--method") {
       const std::string* v = value();
       if (!v || (*v != "bdf" && *v != "adams")) return usage("--method takes bdf or adams");
@@ -230,19 +240,36 @@ int run_simulate(const std::vector<std::string>& args) {
               << "' (bondc finds them in ../include from its own directory, as installed)\n";
     return 1;
   }
-  fs::path dir = fs::temp_directory_path() / ("bondc-simulate-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "model.h") << gm.header;
-  std::ofstream(dir / "model.cpp") << gm.source;
-  std::ofstream(dir / "inputs.cpp") << inputs;
+  // The shared object is reused from the per-user cache while everything
+  // it is built from is unchanged (driver/model_cache.h).
   const char* cxx = std::getenv("CXX");
-  std::string so = (dir / "model.so").string();
-  int rc = run_compiler({cxx && *cxx ? cxx : "c++", "-std=c++17", "-O2", "-shared", "-fPIC", "-w", "-isystem",
-                         BONDC_EIGEN_INCLUDE, "-I", runtime_include.string(), "-I", dir.string(),
-                         (dir / "model.cpp").string(), (dir / "inputs.cpp").string(), "-o", so});
-  if (rc != 0) {
-    std::cerr << "bondc: error: compiling the generated code failed (kept in " << dir.string() << ")\n";
-    return 1;
+  const std::vector<std::string> flags = {cxx && *cxx ? cxx : "c++", "-std=c++17", "-O2", "-shared", "-fPIC", "-w",
+                                          "-isystem", BONDC_EIGEN_INCLUDE, "-I", runtime_include.string()};
+  std::string command;
+  for (const std::string& f : flags) command += f + " ";
+  const ModelCacheKey key = model_cache_key(
+      gm.header + "\n" + gm.source + "\n" + inputs, command,
+      executable_identity(flags[0]) + "\n" + file_identity(runtime_include / "bondc") +
+          file_identity(fs::path(BONDC_EIGEN_INCLUDE) / "Eigen" / "src" / "Core" / "util" / "Macros.h"));
+  const std::optional<fs::path> cache = o.no_cache ? std::nullopt : model_cache_dir();
+  std::optional<fs::path> cached = cache ? find_cached_model(*cache, key) : std::nullopt;
+  const fs::path dir = fs::temp_directory_path() / ("bondc-simulate-" + std::to_string(::getpid()));
+  std::string so;
+  if (cached) {
+    so = cached->string();
+  } else {
+    fs::create_directories(dir);
+    std::ofstream(dir / "model.h") << gm.header;
+    std::ofstream(dir / "model.cpp") << gm.source;
+    std::ofstream(dir / "inputs.cpp") << inputs;
+    std::vector<std::string> argv = flags;
+    argv.insert(argv.end(), {"-I", dir.string(), (dir / "model.cpp").string(), (dir / "inputs.cpp").string(), "-o",
+                             (dir / "model.so").string()});
+    if (run_compiler(argv) != 0) {
+      std::cerr << "bondc: error: compiling the generated code failed (kept in " << dir.string() << ")\n";
+      return 1;
+    }
+    so = (cache ? store_cached_model(*cache, key, dir / "model.so") : dir / "model.so").string();
   }
   void* lib = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
   auto* model = lib ? reinterpret_cast<const bondc_model_abi* (*)()>(
@@ -271,7 +298,8 @@ int run_simulate(const std::vector<std::string>& args) {
       *model(), o.sim, [&](double t, double* u) { input_fn(t, params.data(), u); }, csv);
   if (last != start) std::fprintf(stderr, "\n");
   dlclose(lib);
-  fs::remove_all(dir);
+  std::error_code removed;
+  fs::remove_all(dir, removed);
   if (!r.ok) {
     std::cerr << "bondc: error: " << r.error << " (" << o.out << ")\n";
     return 1;
