@@ -11,6 +11,8 @@
 #include <system_error>
 #include <vector>
 
+#include "support/read_file.h"
+
 namespace bondc {
 namespace {
 
@@ -29,13 +31,6 @@ std::string fnv1a_128(const std::string& text) {
   std::snprintf(out, sizeof out, "%016llx%016llx", static_cast<unsigned long long>(h >> 64),
                 static_cast<unsigned long long>(h));
   return out;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -60,7 +55,9 @@ std::optional<fs::path> find_cached_model(const fs::path& dir, const ModelCacheK
   const fs::path entry = dir / key.hash;
   std::error_code ec;
   if (!fs::is_regular_file(entry / "model.so", ec) || !fs::is_regular_file(entry / "key.txt", ec)) return std::nullopt;
-  if (read_file(entry / "key.txt") != key.text) return std::nullopt;
+  // The key's text is stored whole; a larger file than it is a miss.
+  const FileText stored = read_regular_file((entry / "key.txt").string(), key.text.size());
+  if (stored.text != key.text) return std::nullopt;
   return entry / "model.so";
 }
 
