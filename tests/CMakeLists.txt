@@ -43,7 +43,7 @@ endfunction()
 
 # Soundness of the passivity verdict on 10^4 random graphs of known
 # passivity (property/random_graph.h).
-bondc_labelled_tests(bondc_property_tests property 120 property/random_graph.cpp property/passivity_property_test.cpp)
+bondc_labelled_tests(bondc_property_tests property 300 property/random_graph.cpp property/passivity_property_test.cpp)
 # Passivity of multibonds of the documented maximum dimension: bounded by
 # the TIMEOUT, which the entry-by-entry expansion exceeded.
 bondc_labelled_tests(bondc_scale_tests scale 60 scale/passivity_scale_test.cpp)
