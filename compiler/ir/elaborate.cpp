@@ -1282,7 +1282,7 @@ class Elaborator {
     const auto n = static_cast<std::size_t>(spec.model->dof());
     spec.q0.assign(n, 0.0);
     const ScaledUnit accel{1.0, Unit::base(Unit::kMetre) / Unit::second().pow({2, 1})};
-    static const std::vector<std::string> fields = {"gravity", "damping", "q0"};
+    static const std::vector<std::string> fields = {"gravity", "damping", "q0", "torque_limit", "torque_rate_limit"};
     struct Coordinate {
       const ast::Field* field;
       Unit unit;
@@ -1318,6 +1318,27 @@ class Elaborator {
           else
             spec.damping_scale = *v;
         }
+      } else if (key == "torque_limit") {
+        if (auto v = value_in_unit(*f.value, scope, ScaledUnit{}, "the torque limit factor")) {
+          if (!(*v > 0.0) || !std::isfinite(*v))
+            diags_.error("bad-range", f.value->range, "the torque limit factor must be finite and positive")
+                .note("generated controllers clamp their command to this factor times the URDF's effort limits");
+          else
+            spec.torque_limit = *v;
+          for (const robot::Joint& j : spec.model->joints())
+            if (!(j.effort_limit > 0.0))
+              diags_.error("bad-urdf", f.range, "joint '" + j.name + "' has no effort limit to clamp to")
+                  .note("give the joint a <limit effort=\"...\"> in the URDF");
+        }
+      } else if (key == "torque_rate_limit") {
+        // A number is SI: N*m/s per revolute, N/s per prismatic coordinate.
+        if (auto v = value_in_unit(*f.value, scope, ScaledUnit{}, "the torque rate limit")) {
+          if (!(*v > 0.0) || std::isnan(*v))
+            diags_.error("bad-range", f.value->range, "the torque rate limit must be positive")
+                .note("it bounds how fast a generated controller's command changes, N*m/s (N/s for a prismatic joint)");
+          else
+            spec.torque_rate_limit = *v;
+        }
       } else if (key == "q0") {
         // Joint coordinates in rad or m: a number is SI. The robot starts at rest.
         constant_vector(*f.value, scope, n, ScaledUnit{}, "'q0' of robot '" + r.name.text + "'", spec.q0.data());
@@ -1327,8 +1348,8 @@ class Elaborator {
         auto diag = diags_.error("unknown-field", f.name.range,
                                  "robot '" + r.name.text + "' has no field or joint '" + key + "'");
         if (auto sp = closest_spelling(key, names)) diag.note("did you mean '" + *sp + "'?");
-        diag.note("robot fields are 'gravity', 'damping', 'q0', 'state NAME: UNIT;' and 'JOINT = ...' "
-                  "(a joint coordinate as a function of a declared one)");
+        diag.note("robot fields are 'gravity', 'damping', 'q0', 'torque_limit', 'torque_rate_limit', "
+                  "'state NAME: UNIT;' and 'JOINT = ...' (a joint coordinate as a function of a declared one)");
       }
     }
     // Each reparametrised joint reads exactly one declared coordinate; a

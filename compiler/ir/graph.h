@@ -206,6 +206,10 @@ struct Robot {
   /// declare (a frame with an offset is added under its own name).
   std::shared_ptr<const robot::RobotModel> model;
   std::array<double, 3> gravity{0.0, 0.0, -9.81};  ///< world frame, m/s^2
+  /// The command limits of generated controllers: a factor on the URDF's
+  /// effort limits (0: none) and the largest change per second (inf: none).
+  double torque_limit = 0.0;
+  double torque_rate_limit = std::numeric_limits<double>::infinity();
   int junction = -1;   ///< the 1-junction on q'
   int q_storage = -1;  ///< C element with state q (its port_effort_units: the joint units)
   int p_storage = -1;  ///< I element with state p

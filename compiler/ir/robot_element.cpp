@@ -61,6 +61,8 @@ int add_robot(Graph& g, RobotSpec s) {
   r.joint_coordinate.resize(std::size_t(n));
   r.name = s.name;
   r.gravity = s.gravity;
+  r.torque_limit = s.torque_limit;
+  r.torque_rate_limit = s.torque_rate_limit;
   r.instance = s.instance;
   r.range = s.range;
 

@@ -4,6 +4,7 @@
 /// 1-junction, the (q, p) storage pair, the joint damper and the frame MTFs,
 /// with the units they fix on their ports.
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -20,6 +21,12 @@ struct RobotSpec {
   /// Factor on the URDF's viscous joint damping (0: no damper).
   double damping_scale = 1.0;
   std::vector<double> q0;  ///< initial coordinates (size dof); the robot starts at rest
+  /// `torque_limit = F;`: generated controllers clamp their command to F
+  /// times the URDF's effort limits; 0 when not declared (no clamping).
+  double torque_limit = 0.0;
+  /// `torque_rate_limit = R;` (N*m/s or N/s): the most a generated
+  /// controller's command changes per second; infinite when not declared.
+  double torque_rate_limit = std::numeric_limits<double>::infinity();
   /// Unit of each coordinate (size dof): urdf_coordinate_units() with the
   /// declared unit of each reparametrised joint.
   std::vector<Unit> coordinate_units;

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include <Eigen/Cholesky>
@@ -2008,6 +2010,13 @@ class Ch3CircleShapingUnchecked {
   static constexpr int kDof = 7;
   using Vector = Eigen::Matrix<double, kDof, 1>;
 
+  /// The robot this controller was generated for, and its initial configuration q0 (rad or m).
+  static constexpr std::string_view kRobotName = "iiwa";
+  static constexpr std::array<double, kDof> kQ0 = {-0.27297, 0.92659, 0.42289, -1.55282, -0.1782, -1.20847, 0.76672};
+  /// The torque limit per joint (N*m or N): the URDF's effort limit; step() flags a command beyond it (kTorqueLimit).
+  /// The joint position limits are bondc::controllers::Ch3CircleShapingUnchecked_iiwa::kLowerLimits and kUpperLimits.
+  static constexpr std::array<double, kDof> kTorqueLimits = {320.0, 320.0, 176.0, 176.0, 110.0, 40.0, 40.0};
+
   /// Parameters with the model's defaults (SI).
   struct Params {
     double k_flange = 1500.0;  ///< kg/s^2, in [0.0, inf]
@@ -2414,6 +2423,9 @@ class Ch3CircleShapingUnchecked {
       tau = tau_hold_;
       flags |= control::Flag::kNonFiniteInput;
     }
+    // Beyond the URDF's effort limits (no torque_limit declared: flagged, not clamped).
+    for (int i = 0; i < kDof; ++i)
+      if (std::abs(tau[i]) > kTorqueLimits[std::size_t(i)]) flags |= control::Flag::kTorqueLimit;
     tau_hold_ = tau;
     if (telemetry == nullptr) return;
     Telemetry& tm = *telemetry;

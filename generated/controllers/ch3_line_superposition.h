@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include <Eigen/Cholesky>
@@ -2004,6 +2006,13 @@ class Ch3LineSuperposition {
   static constexpr int kDof = 7;
   using Vector = Eigen::Matrix<double, kDof, 1>;
 
+  /// The robot this controller was generated for, and its initial configuration q0 (rad or m).
+  static constexpr std::string_view kRobotName = "iiwa";
+  static constexpr std::array<double, kDof> kQ0 = {-0.27576, 0.5236, 0.42289, -1.57935, 0.1131, -1.0472, 0.6367};
+  /// The torque limit per joint (N*m or N): the URDF's effort limit; step() flags a command beyond it (kTorqueLimit).
+  /// The joint position limits are bondc::controllers::Ch3LineSuperposition_iiwa::kLowerLimits and kUpperLimits.
+  static constexpr std::array<double, kDof> kTorqueLimits = {320.0, 320.0, 176.0, 176.0, 110.0, 40.0, 40.0};
+
   /// Parameters with the model's defaults (SI).
   struct Params {
     double k_flange = 1500.0;  ///< kg/s^2, in [0.0, inf]
@@ -2298,6 +2307,9 @@ class Ch3LineSuperposition {
       tau = tau_hold_;
       flags |= control::Flag::kNonFiniteInput;
     }
+    // Beyond the URDF's effort limits (no torque_limit declared: flagged, not clamped).
+    for (int i = 0; i < kDof; ++i)
+      if (std::abs(tau[i]) > kTorqueLimits[std::size_t(i)]) flags |= control::Flag::kTorqueLimit;
     tau_hold_ = tau;
     if (telemetry == nullptr) return;
     Telemetry& tm = *telemetry;

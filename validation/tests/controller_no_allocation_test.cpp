@@ -18,6 +18,7 @@
 #include "ch4_energy_budget.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
+#include "joint_impedance_limited.h"
 
 namespace bondc {
 namespace {
@@ -83,6 +84,7 @@ TEST(ControllersDoNotAllocate, EnergyBudget) {
 
 TEST(ControllersDoNotAllocate, JointImpedance) {
   EXPECT_EQ(allocations_in_step<controllers::JointImpedance>(), 0);
+  EXPECT_EQ(allocations_in_step<controllers::JointImpedanceLimited>(), 0);
 }
 
 }  // namespace

@@ -2,9 +2,10 @@
 // hand-written superposition of eqs. (3.57) and (3.62)
 // (bondc/experiments/superposition_standin.h, written from the dissertation
 // on world-aligned Jacobians): the same torque at random states, the
-// telemetry's storage rate against a finite difference of the storage, and
-// the defined output for non-finite inputs.
+// telemetry's storage rate against a finite difference of the storage, the
+// defined output for non-finite inputs, and the torque limits.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -21,6 +22,7 @@
 #include "ch3_circle_superposition.h"
 #include "ch3_line_superposition.h"
 #include "joint_impedance.h"
+#include "joint_impedance_limited.h"
 
 namespace bondc {
 namespace {
@@ -112,6 +114,59 @@ TEST(GeneratedController, JointImpedanceMatchesPdPlusGravity) {
   EXPECT_LT(worst, 1e-13);
   EXPECT_LT(storage_error, 1e-10);
   RecordProperty("worst_relative_torque_difference", scientific(worst));
+}
+
+// The limited joint impedance: within its limits the torque of the
+// unlimited one; beyond them clamped to the URDF's effort limits, its change
+// to torque_rate_limit per second, and flagged either way.
+TEST(GeneratedController, TorqueLimitsClampAndFlag) {
+  using Limited = controllers::JointImpedanceLimited;
+  EXPECT_EQ(Limited::kRobotName, "iiwa");
+  EXPECT_EQ(Limited::kQ0[3], -1.2);
+  EXPECT_EQ(Limited::kTorqueLimits[0], 320.0);
+  EXPECT_EQ(Limited::kTorqueLimits[6], 40.0);
+  const Vector q_rest = (Vector() << 0.0, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0).finished();
+  const Vector far = q_rest + Vector::Constant(1.5);  // 300 N*m of spring torque per joint
+  Limited::Telemetry tm;
+  {
+    controllers::JointImpedance free;
+    Limited limited;
+    Vector tau_free, tau;
+    const Vector q = q_rest + Vector::Constant(0.01);
+    free.step(0.0, q, Vector::Zero(), tau_free);
+    limited.step(0.0, q, Vector::Zero(), tau, &tm);
+    EXPECT_EQ(tau, tau_free);
+    EXPECT_FALSE(flagged(tm.flags, control::Flag::kTorqueLimit));
+  }
+  {
+    controllers::JointImpedance free;
+    Limited limited;  // the first step: no rate limit yet
+    Vector tau_free, tau;
+    free.step(0.0, far, Vector::Zero(), tau_free);
+    limited.step(0.0, far, Vector::Zero(), tau, &tm);
+    EXPECT_TRUE(flagged(tm.flags, control::Flag::kTorqueLimit));
+    int clamped = 0;
+    for (int i = 0; i < 7; ++i) {
+      const double limit = Limited::kTorqueLimits[std::size_t(i)];
+      EXPECT_EQ(tau[i], std::clamp(tau_free[i], -limit, limit)) << i;
+      clamped += std::abs(tau_free[i]) > limit ? 1 : 0;
+    }
+    EXPECT_GE(clamped, 3);  // joints 5 to 7 (110, 40, 40 N*m) at least
+  }
+  {
+    Limited limited;
+    Vector tau0, tau1, tau2;
+    limited.step(0.0, q_rest, Vector::Zero(), tau0, &tm);
+    EXPECT_FALSE(flagged(tm.flags, control::Flag::kTorqueLimit));
+    limited.step(0.001, far, Vector::Zero(), tau1, &tm);  // at most 2000 N*m/s * 1 ms
+    EXPECT_TRUE(flagged(tm.flags, control::Flag::kTorqueLimit));
+    EXPECT_NEAR((tau1 - tau0).cwiseAbs().maxCoeff(), 2.0, 1e-12);
+    // A non-finite input holds the last (limited) command.
+    Vector bad = far;
+    bad[2] = std::numeric_limits<double>::quiet_NaN();
+    limited.step(0.002, bad, Vector::Zero(), tau2, &tm);
+    EXPECT_EQ(tau2, tau1);
+  }
 }
 
 // S' in the telemetry is dS/dt along the motion q(t) = q + qd t: a central

@@ -45,6 +45,11 @@ enum class Flag : std::uint32_t {
   /// The kinetic energy alone exceeds the budget (kappa = 0, joint potential
   /// of eq. 4.12 active).
   kKineticOverBudget = 1u << 9,
+  /// A controller's command exceeded a joint's torque limit (the URDF's
+  /// effort limit, or the robot's torque_limit / torque_rate_limit): it was
+  /// clamped to the limit where the model asks for clamping, else only
+  /// flagged.
+  kTorqueLimit = 1u << 11,
 };
 
 /// A combination of Flag bits.
