@@ -7,7 +7,8 @@
 # DIR/<stem>.cpp, which is added to TARGET's sources; a controller (listed
 # after CONTROLLERS) gives the header DIR/<stem>.h only. The build must know
 # which files a command writes before bondc has read the model, hence the
-# keyword. DIR is added to TARGET's include path and bondc::runtime (the
+# keyword; a file listed as the wrong kind fails with a message that says
+# so (`bondc generate --expect`). DIR is added to TARGET's include path and bondc::runtime (the
 # runtime headers, the precompiled kernels, Eigen) to its usage. DIR defaults
 # to ${CMAKE_CURRENT_BINARY_DIR}/bondc_generated; BONDC defaults to the bondc
 # target of this build, else to the installed bondc::bondc of
@@ -47,7 +48,7 @@ function(bondc_generate target)
       add_custom_command(
         OUTPUT ${outputs}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_OUTPUT_DIR}
-        COMMAND ${ARG_BONDC} generate ${abs} -o ${ARG_OUTPUT_DIR}
+        COMMAND ${ARG_BONDC} generate --expect ${kind} ${abs} -o ${ARG_OUTPUT_DIR}
         DEPENDS ${abs} ${depends}
         COMMENT "bondc: generating the ${kind} ${stem}"
         VERBATIM)

@@ -236,6 +236,25 @@ TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
   fs::remove_all(dir);
 }
 
+// bondc_generate() declares a plant's .h and .cpp, a controller's .h:
+// --expect makes a model listed as the wrong kind an error that says so.
+TEST(Cli, GenerateChecksTheExpectedKind) {
+  const fs::path dir = fs::temp_directory_path() / ("bondc_cli_expect_" + std::to_string(::getpid()));
+  const std::string controller = "models/bondgraphs/controllers/joint_impedance.bg";
+  const std::string plant = "models/bondgraphs/rc_circuit.bg";
+  EXPECT_EQ(bondc("generate --expect controller " + controller + " -o " + dir.string()).status, 0);
+  EXPECT_EQ(bondc("generate --expect model " + plant + " -o " + dir.string()).status, 0);
+  CliRun wrong = bondc("generate --expect model " + controller + " -o " + dir.string());
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_NE(wrong.out.find("is a controller model"), std::string::npos) << wrong.out;
+  EXPECT_NE(wrong.out.find("list controllers after the keyword CONTROLLERS"), std::string::npos) << wrong.out;
+  CliRun other = bondc("generate --expect controller " + plant + " -o " + dir.string());
+  EXPECT_EQ(other.status, 1);
+  EXPECT_NE(other.out.find("is a plant model"), std::string::npos) << other.out;
+  EXPECT_EQ(bondc("generate --expect robot " + plant + " -o " + dir.string()).status, 2);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, EquationsAndGenerate) {
   CliRun eq = bondc("equations models/bondgraphs/rigid_inertias.bg");
   EXPECT_EQ(eq.status, 0) << eq.out;

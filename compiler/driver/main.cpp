@@ -125,7 +125,7 @@ const char* const kEquationsHelp =
     "in compiler/emit/equations_report.h).\n";
 
 const char* const kGenerateHelp =
-    "usage: bondc generate [--top NAME] FILE -o DIR\n"
+    "usage: bondc generate [--top NAME] [--expect model|controller] FILE -o DIR\n"
     "\n"
     "Writes DIR/<stem>.h and DIR/<stem>.cpp, <stem> being FILE's name without\n"
     ".bg: a class named after the model with Params (the model's defaults,\n"
@@ -133,7 +133,10 @@ const char* const kGenerateHelp =
     "for a DAE), outputs(), hamiltonian(), port_powers() and dissipated_power(),\n"
     "all noexcept and free of heap allocation, plus the C table of\n"
     "runtime/include/bondc/sim/model_abi.h. Compile with the runtime's include\n"
-    "directory and Eigen on the include path.\n";
+    "directory and Eigen on the include path. A controller model (one with\n"
+    "controller elements) gives DIR/<stem>.h only. --expect names the kind a\n"
+    "build system declared the outputs for; a model of the other kind is an\n"
+    "error that says so.\n";
 
 const char* const kReportHelp =
     "usage: bondc report [PATH...] [-o DIR]\n"
@@ -152,6 +155,7 @@ struct Args {
   bool json = false;
   bool require_passive = false;
   bool help = false;
+  std::string expect;  ///< generate --expect: "model" or "controller", empty for either
   PipelineOptions pipeline;
 };
 
@@ -185,6 +189,12 @@ int parse_args(int argc, char** argv, Args& args) {
       const std::string* v = need_value("-o");
       if (!v) return kUsage;
       args.output = *v;
+    } else if (s == "--expect") {
+      const std::string* v = need_value("--expect");
+      if (!v) return kUsage;
+      if (*v != "model" && *v != "controller")
+        return usage_error("--expect takes 'model' or 'controller', not '" + *v + "'", args.command);
+      args.expect = *v;
     } else if (s == "--top") {
       const std::string* v = need_value("--top");
       if (!v) return kUsage;
@@ -314,7 +324,19 @@ int cmd_generate(const Args& args) {
   // A model with controller elements is a controller: one header, its class
   // computing the torque of everything but the robot's own storage.
   std::vector<std::pair<std::string, std::string>> files;
-  if (bondc::codegen::is_controller_model(*c.graph)) {
+  const bool controller = bondc::codegen::is_controller_model(*c.graph);
+  // A build system declares the outputs before the model is read
+  // (bondc_generate()): a model of the other kind would leave one missing.
+  if (!args.expect.empty() && (args.expect == "controller") != controller) {
+    std::cerr << "bondc: error: " << input.generic_string() << " is a "
+              << (controller ? "controller model (it has controller elements), which gives a header only"
+                             : "plant model (no controller elements), which gives a header and a source")
+              << ", not a " << args.expect << "\n"
+              << "note: in bondc_generate(), list " << (controller ? "controllers after" : "plant models before")
+              << " the keyword CONTROLLERS\n";
+    return kUserError;
+  }
+  if (controller) {
     bondc::codegen::ControllerCodegenOptions co;
     co.source_label = o.source_label;
     co.command_line = o.command_line;
