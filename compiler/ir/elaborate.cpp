@@ -576,20 +576,10 @@ class Elaborator {
       if (to.has_range && (to.lower < param.lower || to.upper > param.upper))
         diags_.error("value-out-of-range", e.range,
                      "'" + to.name + "' may take values outside the range of '" + name + "'")
-            .note(to.range, "'" + to.name + "' ranges over " + range_text(to.lower, to.upper))
-            .note(param.range, "'" + name + "' is declared in " + range_text(param.lower, param.upper));
+            .note(to.range, "'" + to.name + "' ranges over " + ir::range_text(to))
+            .note(param.range, "'" + name + "' is declared in " + ir::range_text(param));
     }
     return definition;
-  }
-
-  static std::string range_text(double lo, double hi) {
-    auto bound = [](double v) {
-      if (std::isinf(v)) return std::string(v < 0 ? "-inf" : "inf");
-      std::ostringstream os;
-      os << v;
-      return os.str();
-    };
-    return "[" + bound(lo) + ", " + bound(hi) + "]";
   }
 
   // --- guards ------------------------------------------------------------------

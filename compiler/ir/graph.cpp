@@ -1,6 +1,7 @@
 #include "ir/graph.h"
 
 #include <array>
+#include <sstream>
 #include <utility>
 
 namespace bondc::ir {
@@ -12,6 +13,12 @@ constexpr std::array<std::pair<ElementKind, const char*>, 12> kKinds = {{
     {ElementKind::kZero, "0"}, {ElementKind::kOne, "1"}, {ElementKind::kPort, "port"},
 }};
 }  // namespace
+
+std::string range_text(const Param& p) {
+  std::ostringstream s;
+  s << "[" << p.lower << ", " << p.upper << "]";
+  return s.str();
+}
 
 const char* kind_name(ElementKind kind) {
   for (auto [k, name] : kKinds)

@@ -121,6 +121,9 @@ struct Param {
   SourceRange range;
 };
 
+/// A parameter's declared range as diagnostics print it: "[-1, inf]".
+std::string range_text(const Param& p);
+
 struct Input {
   std::string name;
   Unit unit;

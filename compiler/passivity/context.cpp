@@ -39,7 +39,7 @@ std::string assumptions(const Context& cx, const GiNaC::ex& e) {
     for (std::size_t p = 0; p < cx.graph.params.size(); ++p) {
       if (!it->is_equal(cx.symbols.param(int(p)))) continue;
       const ir::Param& param = cx.graph.params[p];
-      item = param.has_range ? name + " in [" + text(param.lower) + ", " + text(param.upper) + "]"
+      item = param.has_range ? name + " in " + ir::range_text(param)
                              : name + " = " + text(param.value) + " (no range declared)";
     }
     for (std::size_t u = 0; u < cx.graph.inputs.size(); ++u)
@@ -60,7 +60,7 @@ void add_witness_notes(const Context& cx, Diagnostic& d, const Witness& w, const
     const ir::Param& param = cx.graph.params[std::size_t(p)];
     add_note(d, param.range,
              "with '" + param.name + "' = " + text(v) + ", the " + (v == param.lower ? "lower" : "upper") +
-                 " end of its declared range [" + text(param.lower) + ", " + text(param.upper) + "]");
+                 " end of its declared range " + ir::range_text(param));
   }
   add_note(d, (w.moved.empty() ? "at the parameters' values, " : std::string("there, ")) + what + " " +
                   text(w.expression) + " = " + text(GiNaC::ex_to<GiNaC::numeric>(w.value).to_double()) + " < 0");
