@@ -1248,6 +1248,19 @@ class Elaborator {
 
 
   // --- robots --------------------------------------------------------------------
+  // A dimensionless scalar field of a robot: stored in `out` when `valid`,
+  // else reported with `rule` and `note`. True when the value was read.
+  bool scalar_field(const ast::Field& f, const Scope& scope, const char* what, bool (*valid)(double),
+                    const std::string& rule, const std::string& note, double& out) {
+    auto v = value_in_unit(*f.value, scope, ScaledUnit{}, what);
+    if (!v) return false;
+    if (valid(*v))
+      out = *v;
+    else
+      diags_.error("bad-range", f.value->range, rule).note(note);
+    return true;
+  }
+
   void declare_robot(Scope& scope, const ast::Robot& r) {
     namespace fs = std::filesystem;
     const std::string& file = diags_.sources().path(r.range.begin.file);
@@ -1301,34 +1314,24 @@ class Elaborator {
       if (key == "gravity") {
         constant_vector(*f.value, scope, 3, accel, "the gravity of robot '" + r.name.text + "'", spec.gravity.data());
       } else if (key == "damping") {
-        if (auto v = value_in_unit(*f.value, scope, ScaledUnit{}, "the damping factor")) {
-          if (*v < 0.0 || !std::isfinite(*v))
-            diags_.error("bad-range", f.value->range, "the damping factor must be finite and at least 0")
-                .note("it scales the URDF's viscous joint damping: 1 keeps it, 0 removes the damper");
-          else
-            spec.damping_scale = *v;
-        }
+        scalar_field(f, scope, "the damping factor", [](double v) { return v >= 0.0 && std::isfinite(v); },
+                     "the damping factor must be finite and at least 0",
+                     "it scales the URDF's viscous joint damping: 1 keeps it, 0 removes the damper", spec.damping_scale);
       } else if (key == "torque_limit") {
-        if (auto v = value_in_unit(*f.value, scope, ScaledUnit{}, "the torque limit factor")) {
-          if (!(*v > 0.0) || !std::isfinite(*v))
-            diags_.error("bad-range", f.value->range, "the torque limit factor must be finite and positive")
-                .note("generated controllers clamp their command to this factor times the URDF's effort limits");
-          else
-            spec.torque_limit = *v;
+        if (scalar_field(f, scope, "the torque limit factor", [](double v) { return v > 0.0 && std::isfinite(v); },
+                         "the torque limit factor must be finite and positive",
+                         "generated controllers clamp their command to this factor times the URDF's effort limits",
+                         spec.torque_limit))
           for (const robot::Joint& j : spec.model->joints())
             if (!(j.effort_limit > 0.0))
               diags_.error("bad-urdf", f.range, "joint '" + j.name + "' has no effort limit to clamp to")
                   .note("give the joint a <limit effort=\"...\"> in the URDF");
-        }
       } else if (key == "torque_rate_limit") {
         // A number is SI: N*m/s per revolute, N/s per prismatic coordinate.
-        if (auto v = value_in_unit(*f.value, scope, ScaledUnit{}, "the torque rate limit")) {
-          if (!(*v > 0.0) || std::isnan(*v))
-            diags_.error("bad-range", f.value->range, "the torque rate limit must be positive")
-                .note("it bounds how fast a generated controller's command changes, N*m/s (N/s for a prismatic joint)");
-          else
-            spec.torque_rate_limit = *v;
-        }
+        scalar_field(f, scope, "the torque rate limit", [](double v) { return v > 0.0; },
+                     "the torque rate limit must be positive",
+                     "it bounds how fast a generated controller's command changes, N*m/s (N/s for a prismatic joint)",
+                     spec.torque_rate_limit);
       } else if (key == "q0") {
         // Joint coordinates in rad or m: a number is SI. The robot starts at rest.
         constant_vector(*f.value, scope, n, ScaledUnit{}, "'q0' of robot '" + r.name.text + "'", spec.q0.data());
