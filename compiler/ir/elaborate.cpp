@@ -399,10 +399,14 @@ class Elaborator {
                                       const std::string& what) {
     auto q = eval_constant(e, scope);
     if (!q) return std::nullopt;
-    if (q->unit.is_dimensionless()) return q->value * unit.scale;
-    if (q->unit == unit.unit) return q->value;
+    return in_unit(*q, e, unit, what);
+  }
+  // The SI value of `q`, the value of `e`, declared in `unit`.
+  std::optional<double> in_unit(const Quantity& q, const ast::Expr& e, const ScaledUnit& unit, const std::string& what) {
+    if (q.unit.is_dimensionless()) return q.value * unit.scale;
+    if (q.unit == unit.unit) return q.value;
     diags_.error("unit-mismatch", e.range,
-                 what + " has unit '" + q->unit.str() + "', but '" + unit.unit.str() + "' is declared");
+                 what + " has unit '" + q.unit.str() + "', but '" + unit.unit.str() + "' is declared");
     return std::nullopt;
   }
 
@@ -477,8 +481,10 @@ class Elaborator {
       const ast::Expr* value_expr = override_field ? override_field->value : p.value;
       const Scope& value_scope = override_field ? *parent : scope;
       std::string what = (override_field ? "the value of '" : "the default of '") + p.name.text + "'";
+      // Evaluated once: for the value and, when it reads parameters, the binding.
+      const std::optional<Quantity> given_value = value_expr ? eval_constant(*value_expr, value_scope) : std::nullopt;
       std::optional<double> value;
-      if (value_expr) value = finite(value_in_unit(*value_expr, value_scope, su, what), *value_expr, what);
+      if (given_value) value = finite(in_unit(*given_value, *value_expr, su, what), *value_expr, what);
       param.value = value.value_or(0.0);
       if (p.lower && p.upper) {
         auto lo = value_in_unit(*p.lower, scope, su, "the lower bound");
@@ -503,7 +509,7 @@ class Elaborator {
       // read the expression, so the ranges and the generated code are those
       // of the parameters it was bound to, not of a copy of their value.
       if (value && mentions_param(*value_expr, value_scope)) {
-        if (auto bound = bind(param, su, *value_expr, value_scope, p.name.text)) {
+        if (auto bound = bind(param, su, *given_value, *value_expr, value_scope, p.name.text)) {
           int index = static_cast<int>(bound_params_.size());
           if (declare(scope, p.name, {Symbol::Kind::kBoundParam, index, p.name.range}))
             bound_params_.push_back({std::move(*bound), {param.value, param.unit}});
@@ -546,24 +552,23 @@ class Elaborator {
     return false;
   }
 
-  // The expression parameter `param` (declared in `unit`) is bound to: `e`
-  // over the parameters of `scope`, in SI. A plain number next to a scaled
-  // unit is in that unit, as value_in_unit reads it. A binding to a single
-  // parameter with a range must stay inside the bound parameter's own range.
-  std::optional<ir::Expr> bind(const ir::Param& param, const ScaledUnit& unit, const ast::Expr& e, const Scope& scope,
-                               const std::string& name) {
-    auto q = eval_constant(e, scope);
-    if (!q) return std::nullopt;
-    if (q->unit.is_dimensionless() && !unit.unit.is_dimensionless()) {
+  // The expression parameter `param` (declared in `unit`) is bound to: `e`,
+  // whose value is `value`, over the parameters of `scope`, in SI. A plain
+  // number next to a scaled unit is in that unit, as in_unit() reads it. A
+  // binding to a single parameter with a range must stay inside the bound
+  // parameter's own range.
+  std::optional<ir::Expr> bind(const ir::Param& param, const ScaledUnit& unit, const Quantity& value, const ast::Expr& e,
+                               const Scope& scope, const std::string& name) {
+    if (value.unit.is_dimensionless() && !unit.unit.is_dimensionless()) {
       diags_.error("unit-mismatch", e.range,
                    "'" + name + "' has unit '" + unit.unit.str() + "', but the parameters its value reads give '" +
-                       q->unit.str() + "'")
+                       value.unit.str() + "'")
           .note("declare the parameters it reads with units, or multiply by the unit");
       return std::nullopt;
     }
     auto definition = resolve(e, ExprContext{&scope});
     if (!definition) return std::nullopt;
-    if (q->unit.is_dimensionless() && unit.scale != 1.0) {
+    if (value.unit.is_dimensionless() && unit.scale != 1.0) {
       ir::Expr scaled;
       scaled.kind = ir::Expr::Kind::kBinary;
       scaled.op = '*';
