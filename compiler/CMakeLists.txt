@@ -4,6 +4,12 @@ add_library(bondc_read_file STATIC support/read_file.cpp)
 target_include_directories(bondc_read_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 bondc_target_warnings(bondc_read_file)
 
+# Running the plot scripts of share/bondc (support/plot_script.h), for
+# bondc analyze, bondc experiment and bondc run.
+add_library(bondc_plot_script STATIC support/plot_script.cpp)
+target_include_directories(bondc_plot_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bondc_target_warnings(bondc_plot_script)
+
 # The bondc compiler: one library with every stage (linked by the driver,
 # the tests, the benchmarks and the fuzzer) and the command-line tool.
 add_library(bondc_frontend STATIC
@@ -40,6 +46,7 @@ add_library(bondc_frontend STATIC
   passivity/verify.cpp
   codegen/cpp_expr_writer.cpp
   codegen/controller_codegen.cpp
+  codegen/controller_abi_wrapper.cpp
   codegen/model_codegen.cpp
   codegen/params_struct.cpp
   codegen/robot_embedding.cpp
@@ -59,14 +66,20 @@ target_link_libraries(bondc_frontend PUBLIC PkgConfig::GINAC bondc::robot bondc_
 bondc_target_warnings(bondc_frontend)
 
 # analyze_command.cpp: `bondc analyze`, on the dexterity library (dexterity/).
-add_executable(bondc driver/main.cpp driver/analyze_command.cpp driver/simulate_command.cpp driver/model_cache.cpp)
-target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity bondc::simulate ${CMAKE_DL_LIBS})
-# simulate_command.cpp compiles generated code at run time with Eigen's
-# headers and the runtime's, which it finds from its own location
-# (support/install_layout.h).
+# Generated code compiled at run time into cached shared objects (bondc
+# simulate, bondc run), with Eigen's headers and the runtime's, which it
+# finds from the executable's location (support/install_layout.h).
+add_library(bondc_shared_object STATIC driver/model_cache.cpp driver/shared_object.cpp)
+target_include_directories(bondc_shared_object PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-target_compile_definitions(bondc PRIVATE BONDC_EIGEN_INCLUDE="${eigen_include}")
+target_compile_definitions(bondc_shared_object PRIVATE BONDC_EIGEN_INCLUDE="${eigen_include}")
+target_link_libraries(bondc_shared_object PUBLIC bondc_read_file ${CMAKE_DL_LIBS})
+bondc_target_warnings(bondc_shared_object)
+
+add_executable(bondc driver/main.cpp driver/analyze_command.cpp driver/simulate_command.cpp)
+target_link_libraries(bondc PRIVATE bondc_frontend bondc_dexterity bondc::simulate bondc_shared_object
+                      bondc_plot_script)
 bondc_target_warnings(bondc)
 install(TARGETS bondc EXPORT bondcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -17,8 +17,7 @@ add_library(bondc_dexterity STATIC
   src/tasks_file.cpp
   src/configuration_analysis.cpp
   src/report.cpp
-  src/trajectory_file.cpp
-  src/plot.cpp)
+  src/trajectory_file.cpp)
 add_library(bondc::dexterity ALIAS bondc_dexterity)
 target_include_directories(bondc_dexterity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # support/ (source manager, diagnostics, spelling) comes from the front end.

@@ -64,21 +64,30 @@ add_executable(bondc-simulate-robot tools/simulate_robot_main.cpp)
 target_link_libraries(bondc-simulate-robot PRIVATE bondc_simbody_plant bondc::generated_robots)
 bondc_target_warnings(bondc-simulate-robot)
 
-# The experiments of chapters 3 and 4 (collision device, classical stop,
-# trajectories, metrics, runner): C++20, no Simbody header (they reach the
-# plant through simbody_plant.h only).
-add_library(bondc_experiments STATIC
+# What the experiments and the closed-loop runner (closedloop/) share: the
+# collision device of sec. 4.2.1, the metrics, the CSV table. C++20, no
+# Simbody header (they reach the plant through simbody_plant.h only).
+add_library(bondc_loop_parts STATIC
   experiments/src/collision_device.cpp
-  experiments/src/experiments.cpp
   experiments/src/metrics.cpp
   experiments/src/table.cpp)
+target_include_directories(bondc_loop_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
+target_link_libraries(bondc_loop_parts PUBLIC bondc_simbody_plant)
+bondc_target_warnings(bondc_loop_parts)
+
+# The experiments of chapters 3 and 4 (classical stop, trajectories,
+# runner) on the bundled iiwa controllers.
+add_library(bondc_experiments STATIC experiments/src/experiments.cpp)
 add_library(bondc::experiments ALIAS bondc_experiments)
-target_include_directories(bondc_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiments/include)
-target_link_libraries(bondc_experiments PUBLIC bondc_simbody_plant bondc::generated_robots
-                      bondc::generated_controllers)
-target_compile_definitions(bondc_experiments PRIVATE
-  BONDC_PLOT_EXPERIMENT_SCRIPT_PATH="${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py")
+target_link_libraries(bondc_experiments PUBLIC bondc_loop_parts bondc::generated_robots
+                      bondc::generated_controllers PRIVATE bondc_plot_script)
 bondc_target_warnings(bondc_experiments)
+# The plot script, run from <bin>/../share/bondc (support/install_layout.h):
+# installed there, and linked there in the build tree.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/bondc)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py
+     ${PROJECT_BINARY_DIR}/share/bondc/plot_experiment.py SYMBOLIC)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc)
 
 # bondc-experiment: ch3-line, ch3-circle, ch4-collision (`bondc experiment`).
 add_executable(bondc-experiment tools/experiment_main.cpp)
@@ -86,6 +95,7 @@ target_link_libraries(bondc-experiment PRIVATE bondc_experiments)
 # Next to bondc, which runs it for `bondc experiment`.
 set_target_properties(bondc-experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/compiler)
 bondc_target_warnings(bondc-experiment)
+install(TARGETS bondc-experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)

@@ -44,6 +44,9 @@ class Generator {
       return out;
     }
     out.class_name = cls_;
+    out.qualified_name = o_.cpp_namespace + "::" + cls_;
+    out.robot_namespace = robot_ns();
+    for (const auto& field : telemetry_fields()) out.telemetry_names.push_back(field.first);
     out.header = header(robot_code, step);
     return out;
   }
@@ -777,8 +780,8 @@ class Generator {
     return embedded.code;
   }
 
-  std::string telemetry() const {
-    std::ostringstream h;
+  // The Telemetry's fields: name and documentation, in order.
+  std::vector<std::pair<std::string, std::string>> telemetry_fields() const {
     std::vector<std::pair<std::string, std::string>> fields;
     for (const ControllerTerms* s : springs_) {
       const std::string& name = g_.elements[std::size_t(s->element)].name;
@@ -837,6 +840,12 @@ class Generator {
     fields.emplace_back("supplied_power", "-(tau - tau_g)^T q', the power the robot supplies to the controller "
                                           "(gravity compensation excluded), W");
     fields.emplace_back("flags", "bits of bondc::control::Flag raised by the kernels");
+    return fields;
+  }
+
+  std::string telemetry() const {
+    std::ostringstream h;
+    const std::vector<std::pair<std::string, std::string>> fields = telemetry_fields();
     h << "  /// One step's telemetry (SI).\n  struct Telemetry {\n";
     for (const auto& [name, doc] : fields) h << "    double " << name << " = 0.0;  ///< " << doc << "\n";
     h << "\n    /// Calls f(name, value) for every field, in a fixed order.\n";

@@ -17,6 +17,7 @@
 /// causal order (Equations::program), one bond variable per line.
 
 #include <string>
+#include <vector>
 
 #include "equations/equations.h"
 #include "ir/graph.h"
@@ -31,6 +32,9 @@ struct ControllerCodegenOptions {
 
 struct GeneratedController {
   std::string class_name;
+  std::string qualified_name;   ///< with the namespace
+  std::string robot_namespace;  ///< of the robot code the class calls (kJointNames, ...)
+  std::vector<std::string> telemetry_names;  ///< the Telemetry's fields, in order
   std::string header;
   std::string error;  ///< non-empty when the model is no controller this version generates
 };

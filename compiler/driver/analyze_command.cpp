@@ -10,11 +10,11 @@
 
 #include "bondc/dexterity/configuration_analysis.h"
 #include "bondc/dexterity/joint_coordinates_file.h"
-#include "bondc/dexterity/plot.h"
 #include "bondc/dexterity/report.h"
 #include "bondc/dexterity/tasks_file.h"
 #include "bondc/dexterity/trajectory_file.h"
 #include "bondc/robot/urdf_loader.h"
+#include "support/plot_script.h"
 #include "support/diagnostics.h"
 #include "support/source_manager.h"
 #include "support/spelling.h"
@@ -226,8 +226,9 @@ int run_trajectory(const Options& o, const dexterity::ReportContext& context, de
   std::cout << "analysed " << samples->size() << " samples from " << samples->front().time << " s to "
             << samples->back().time << " s, " << singular << " singular; wrote " << dir << "/frame.csv"
             << (context.hierarchy != nullptr ? " and " + dir + "/tasks.csv" : std::string()) << "\n";
-  if (const std::string why = dexterity::run_plot_script(dir); !why.empty()) {
-    std::cerr << "bondc: warning: no plots: " << why << "\n";
+  if (const PlotOutcome plot = run_plot_script("plot_dexterity.py", "BONDC_PLOT_SCRIPT", dir);
+      plot.kind != PlotOutcome::Kind::kDrawn) {
+    std::cerr << "bondc: warning: no plots: " << plot.message << "\n";
   } else {
     std::cout << "plots in " << dir << "/*.png\n";
   }

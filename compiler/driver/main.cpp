@@ -64,6 +64,10 @@ const char* const kMainHelp =
     "  experiment [ch3-line|ch3-circle|ch4-collision] [--out DIR] [--duration S]\n"
     "                          closed-loop experiments on the Simbody iiwa: CSV,\n"
     "                          summary and plots (runs bondc-experiment)\n"
+    "  run SCENARIO [--out DIR] [--duration S] [--no-cache] [--no-plots]\n"
+    "                          a controller model in closed loop on the Simbody\n"
+    "                          plant of its URDF, as a scenario file (TOML) says:\n"
+    "                          CSV, summary, plots, pass/fail (runs bondc-run)\n"
     "\n"
     "common options:\n"
     "  --top NAME              analyse model NAME (default: the file's last model)\n"
@@ -450,7 +454,8 @@ int cmd_report(const Args& args) {
 
 // `bondc rtcheck ARGS` runs bondc-rtcheck from bondc's directory with ARGS
 // (git style), so that bondc itself does not link libclang; `bondc
-// experiment ARGS` runs bondc-experiment (Simbody) the same way. They are not
+// experiment ARGS` and `bondc run ARGS` run bondc-experiment and bondc-run
+// (Simbody) the same way. They are not
 // in the command table: parse_args() would reject the tools' own options.
 int run_tool(const std::string& command, int argc, char** argv) {
   std::error_code ec;
@@ -471,7 +476,8 @@ int run_tool(const std::string& command, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && (std::string(argv[1]) == "rtcheck" || std::string(argv[1]) == "experiment"))
+  if (argc > 1 && (std::string(argv[1]) == "rtcheck" || std::string(argv[1]) == "experiment" ||
+                   std::string(argv[1]) == "run"))
     return run_tool(argv[1], argc, argv);
   Args args;
   if (int rc = parse_args(argc, argv, args)) return rc;

@@ -1,18 +1,11 @@
 #include "driver/simulate_command.h"
 
-#include <dlfcn.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <vector>
 
 #include <ginac/ginac.h>
@@ -20,12 +13,9 @@
 #include "bondc/simulate/simulator.h"
 #include "codegen/cpp_expr_writer.h"
 #include "codegen/model_codegen.h"
-#include "driver/model_cache.h"
+#include "driver/shared_object.h"
 #include "driver/pipeline.h"
-#include "support/install_layout.h"
 #include "symbolic/symbols.h"
-
-extern char** environ;
 
 namespace bondc {
 
@@ -50,22 +40,10 @@ const char* const kSimulateHelp =
 
 namespace {
 
-namespace fs = std::filesystem;
 
 int usage(const std::string& message) {
   std::cerr << "bondc: error: " << message << "\nrun 'bondc simulate --help' for usage\n";
   return 2;
-}
-
-int run_compiler(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 struct Options {
@@ -233,51 +211,20 @@ int run_simulate(const std::vector<std::string>& args) {
   }
   o.sim.params = params;
 
-  const fs::path runtime_include = runtime_include_dir();
-  std::error_code exists_ec;
-  if (!fs::is_regular_file(runtime_include / "bondc" / "sim" / "model_abi.h", exists_ec)) {
-    std::cerr << "bondc: error: no runtime headers at '" << runtime_include.string()
-              << "' (bondc finds them in ../include from its own directory, as installed)\n";
-    return 1;
-  }
   // The shared object is reused from the per-user cache while everything
   // it is built from is unchanged (driver/model_cache.h).
-  const char* cxx = std::getenv("CXX");
-  const std::vector<std::string> flags = {cxx && *cxx ? cxx : "c++", "-std=c++17", "-O2", "-shared", "-fPIC", "-w",
-                                          "-isystem", BONDC_EIGEN_INCLUDE, "-I", runtime_include.string()};
-  std::string command;
-  for (const std::string& f : flags) command += f + " ";
-  const ModelCacheKey key = model_cache_key(
-      gm.header + "\n" + gm.source + "\n" + inputs, command,
-      executable_identity(flags[0]) + "\n" + file_identity(runtime_include / "bondc") +
-          file_identity(fs::path(BONDC_EIGEN_INCLUDE) / "Eigen" / "src" / "Core" / "util" / "Macros.h"));
-  const std::optional<fs::path> cache = o.no_cache ? std::nullopt : model_cache_dir();
-  std::optional<fs::path> cached = cache ? find_cached_model(*cache, key) : std::nullopt;
-  const fs::path dir = fs::temp_directory_path() / ("bondc-simulate-" + std::to_string(::getpid()));
-  std::string so;
-  if (cached) {
-    so = cached->string();
-  } else {
-    fs::create_directories(dir);
-    std::ofstream(dir / "model.h") << gm.header;
-    std::ofstream(dir / "model.cpp") << gm.source;
-    std::ofstream(dir / "inputs.cpp") << inputs;
-    std::vector<std::string> argv = flags;
-    argv.insert(argv.end(), {"-I", dir.string(), (dir / "model.cpp").string(), (dir / "inputs.cpp").string(), "-o",
-                             (dir / "model.so").string()});
-    if (run_compiler(argv) != 0) {
-      std::cerr << "bondc: error: compiling the generated code failed (kept in " << dir.string() << ")\n";
-      return 1;
-    }
-    so = (cache ? store_cached_model(*cache, key, dir / "model.so") : dir / "model.so").string();
+  SharedObjectRequest request;
+  request.files = {{"model.h", gm.header}, {"model.cpp", gm.source}, {"inputs.cpp", inputs}};
+  request.no_cache = o.no_cache;
+  std::unique_ptr<SharedLibrary> lib = load_compiled(request, error);
+  if (!lib) {
+    std::cerr << "bondc: error: " << error << "\n";
+    return 1;
   }
-  void* lib = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-  auto* model = lib ? reinterpret_cast<const bondc_model_abi* (*)()>(
-                          dlsym(lib, codegen::abi_function_name(gm.class_name).c_str()))
-                    : nullptr;
-  auto* input_fn = lib ? reinterpret_cast<void (*)(double, const double*, double*)>(dlsym(lib, "bondc_inputs")) : nullptr;
+  auto* model = reinterpret_cast<const bondc_model_abi* (*)()>(lib->symbol(codegen::abi_function_name(gm.class_name)));
+  auto* input_fn = reinterpret_cast<void (*)(double, const double*, double*)>(lib->symbol("bondc_inputs"));
   if (!model || !input_fn) {
-    std::cerr << "bondc: error: cannot load the compiled model: " << (lib ? "missing symbol" : dlerror()) << "\n";
+    std::cerr << "bondc: error: cannot load the compiled model: missing symbol\n";
     return 1;
   }
   std::ofstream csv(o.out);
@@ -297,9 +244,6 @@ int run_simulate(const std::vector<std::string>& args) {
   simulate::SimulationResult r = simulate::simulate(
       *model(), o.sim, [&](double t, double* u) { input_fn(t, params.data(), u); }, csv);
   if (last != start) std::fprintf(stderr, "\n");
-  dlclose(lib);
-  std::error_code removed;
-  fs::remove_all(dir, removed);
   if (!r.ok) {
     std::cerr << "bondc: error: " << r.error << " (" << o.out << ")\n";
     return 1;

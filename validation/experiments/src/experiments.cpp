@@ -11,9 +11,6 @@
 #include <numbers>
 #include <sstream>
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/collision_device.h"
@@ -32,8 +29,7 @@
 #include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
 #include "ch4_energy_budget.h"
-
-extern char** environ;
+#include "support/plot_script.h"
 
 namespace bondc::experiments {
 
@@ -458,30 +454,9 @@ std::string write_experiment(const ExperimentResult& result, const ExperimentOpt
   if (!options.plots) {
     return {};
   }
-  // BONDC_PLOT_EXPERIMENT_SCRIPT overrides the path compiled in.
-  const char* from_env = std::getenv("BONDC_PLOT_EXPERIMENT_SCRIPT");
-  std::string script = from_env != nullptr ? from_env : BONDC_PLOT_EXPERIMENT_SCRIPT_PATH;
-  std::string out = options.out_dir;
-  // Exit status 3: the interpreter has no matplotlib; try the next one.
-  bool ran = false;
-  for (const char* python : {"/usr/bin/python3", "python3"}) {
-    std::vector<char*> argv = {const_cast<char*>(python), script.data(), out.data(), nullptr};
-    pid_t pid = 0;
-    if (posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0) {
-      continue;
-    }
-    ran = true;
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-      return {};
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 3) {
-      return "the plot script " + script + " failed";
-    }
-  }
-  warning = ran ? "python3 has no matplotlib; install python3-matplotlib to get the plots"
-                : "cannot run python3; install python3 and python3-matplotlib to get the plots";
+  const PlotOutcome plot = run_plot_script("plot_experiment.py", "BONDC_PLOT_EXPERIMENT_SCRIPT", options.out_dir);
+  if (plot.kind == PlotOutcome::Kind::kFailed) return plot.message;
+  if (plot.kind == PlotOutcome::Kind::kUnavailable) warning = plot.message;
   return {};
 }
 
