@@ -264,6 +264,20 @@ std::unique_ptr<SimbodyPlant> SimbodyPlant::create(const std::string& path,
   if (!impl->add_children(*urdf, *urdf->getRoot(), base, path, error)) {
     return nullptr;
   }
+  for (const PayloadSpec& payload : options.payloads) {
+    const auto link = impl->links.find(payload.link);
+    if (link == impl->links.end()) {
+      error = path + ": error: the URDF has no link '" + payload.link + "' to carry a payload";
+      return nullptr;
+    }
+    const SimTK::MassProperties mp(
+        payload.mass, SimTK::Vec3(0),
+        SimTK::Inertia(SimTK::Vec3(payload.inertia.x(), payload.inertia.y(), payload.inertia.z())));
+    const SimTK::Vec3 com(payload.com.x(), payload.com.y(), payload.com.z());
+    SimTK::MobilizedBody parent = link->second.body;
+    SimTK::MobilizedBody::Weld(parent, link->second.X_BL * SimTK::Transform(com),
+                               SimTK::Body::Rigid(mp), SimTK::Transform());
+  }
   impl->tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(impl->joints.size()));
   if (options.joint_damping) {
     for (std::size_t i = 0; i < impl->joints.size(); ++i) {

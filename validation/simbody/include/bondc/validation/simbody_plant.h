@@ -50,6 +50,19 @@ class ExternalForceElement {
                      ExternalLoads& loads) const = 0;
 };
 
+/// A rigid body welded to a link (a tool or a carried load).
+struct PayloadSpec {
+  /// URDF link name.
+  std::string link;
+  /// Mass, kg (> 0).
+  double mass = 0.0;
+  /// Centre of mass in the link frame, m.
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  /// Principal moments of inertia about the centre of mass, along the link
+  /// frame's axes, kg m^2.
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
+};
+
 /// Options of SimbodyPlant::create().
 struct PlantOptions {
   /// Gravitational acceleration in the world frame, m/s^2.
@@ -74,6 +87,10 @@ struct PlantOptions {
   Eigen::VectorXd reflected_inertia;
   /// Gear ratio of the rotors.
   double gear_ratio = 100.0;
+  /// Payloads. Unlike the rotors they are part of the rigid-body model, so
+  /// the reference computations (mass_matrix() ... potential_energy())
+  /// include them.
+  std::vector<PayloadSpec> payloads;
 };
 
 /// A named frame on a link: `link` is a URDF link name, `link_H_frame` an

@@ -1,0 +1,133 @@
+#include "bondc/closedloop/engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <random>
+
+namespace bondc::closedloop {
+
+namespace {
+
+const char* const kPlantColumns[] = {"saturated",    "kinetic",       "potential",     "environment_energy",
+                                     "contact_force", "plant_work",   "external_work", "plant_balance",
+                                     "controller_received"};
+
+// Sum over the environment of each element's energy, external power and
+// contact force at one state.
+struct EnvironmentReading {
+  double energy = 0.0, power = 0.0, force = 0.0;
+};
+EnvironmentReading read_environment(const LoopSetup& s, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  EnvironmentReading r;
+  for (const auto& e : s.environment) {
+    r.energy += e->energy(t, q);
+    r.power += e->external_power(t, q, qd);
+    r.force += e->contact_force(q, qd);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& telemetry) {
+  std::vector<std::string> c{"t"};
+  for (const char* prefix : {"q_", "qd_", "tau_"})
+    for (int i = 0; i < dof; ++i) c.push_back(prefix + std::to_string(i + 1));
+  c.insert(c.end(), std::begin(kPlantColumns), std::end(kPlantColumns));
+  for (const std::string& name : telemetry) c.push_back("tm_" + name);
+  if (std::find(telemetry.begin(), telemetry.end(), "storage") != telemetry.end()) c.push_back("controller_balance");
+  return c;
+}
+
+LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPlant& robot,
+                    const bondc_controller_abi& abi, void* controller, const LoopSetup& setup) {
+  const int n = abi.dof;
+  std::vector<std::string> telemetry(abi.telemetry_names, abi.telemetry_names + abi.n_telemetry);
+  auto field = [&](const char* name) {
+    auto it = std::find(telemetry.begin(), telemetry.end(), name);
+    return it == telemetry.end() ? -1 : static_cast<int>(it - telemetry.begin());
+  };
+  const int storage = field("storage"), reference = field("reference_power");
+  LoopResult result;
+  result.table.columns = loop_columns(n, telemetry);
+
+  std::mt19937_64 rng(setup.noise_seed);
+  std::normal_distribution<double> noise_q(0.0, setup.noise_q > 0.0 ? setup.noise_q : 1.0);
+  std::normal_distribution<double> noise_qd(0.0, setup.noise_qd > 0.0 ? setup.noise_qd : 1.0);
+  const double t0 = plant.time();
+  const auto steps = static_cast<long>(std::llround(setup.duration / setup.period));
+  const long progress_every = std::max(1L, steps / 100);
+  Eigen::VectorXd q_m(n), qd_m(n), tau(n), tau_prev = Eigen::VectorXd::Zero(n), q_prev, g_prev = tau_prev;
+  std::vector<double> tm(std::size_t(abi.n_telemetry), 0.0);
+  double work = 0.0, external = 0.0, received = 0.0, supplied = 0.0;
+  double energy0 = 0.0, storage0 = 0.0, power_prev = 0.0, reference_prev = 0.0;
+  for (long k = 0; k <= steps; ++k) {
+    const double t = t0 + static_cast<double>(k) * setup.period;
+    const Eigen::VectorXd q = plant.q(), qd = plant.qd();
+    const EnvironmentReading env = read_environment(setup, t, q, qd);
+    if (k > 0) {
+      work += tau_prev.dot(q - q_prev);
+      received -= (tau_prev - g_prev).dot(q - q_prev);
+      external += 0.5 * setup.period * (env.power + power_prev);
+    }
+    q_m = q;
+    qd_m = qd;
+    for (int i = 0; i < n && setup.noise_q > 0.0; ++i) q_m[i] += noise_q(rng);
+    for (int i = 0; i < n && setup.noise_qd > 0.0; ++i) qd_m[i] += noise_qd(rng);
+    abi.step(controller, t, q_m.data(), qd_m.data(), tau.data(), tm.empty() ? nullptr : tm.data());
+    bool saturated = false;
+    for (int i = 0; i < n; ++i) {
+      // A non-finite command is never applied; the generated controllers
+      // already hold their last finite one, so this only guards the plant.
+      if (!std::isfinite(tau[i])) tau[i] = 0.0;
+      if (setup.torque_limits.size() == n && std::abs(tau[i]) > setup.torque_limits[i]) {
+        tau[i] = std::copysign(setup.torque_limits[i], tau[i]);
+        saturated = true;
+      }
+    }
+    const double kinetic = plant.current_kinetic_energy(), potential = plant.current_potential_energy();
+    const double energy = kinetic + potential + env.energy;
+    if (k == 0) {
+      energy0 = energy;
+      if (storage >= 0) storage0 = tm[std::size_t(storage)];
+    }
+    if (reference >= 0) {
+      const double p = tm[std::size_t(reference)];
+      if (k > 0) supplied += 0.5 * setup.period * (p + reference_prev);
+      reference_prev = p;
+    }
+    std::vector<double> row;
+    row.reserve(result.table.columns.size());
+    row.push_back(t);
+    for (const Eigen::VectorXd* v : std::initializer_list<const Eigen::VectorXd*>{&q, &qd, &tau})
+      row.insert(row.end(), v->data(), v->data() + n);
+    row.insert(row.end(), {saturated ? 1.0 : 0.0, kinetic, potential, env.energy, env.force, work, external,
+                           work + external - (energy - energy0), received});
+    row.insert(row.end(), tm.begin(), tm.end());
+    if (storage >= 0) row.push_back(received + supplied - (tm[std::size_t(storage)] - storage0));
+    result.table.rows.push_back(std::move(row));
+    result.cycles = k + 1;
+
+    plant.set_joint_torques(tau);
+    tau_prev = tau;
+    q_prev = q;
+    g_prev = robot.gravity_torques(q);
+    power_prev = env.power;
+    if (setup.progress && k % progress_every == 0) setup.progress(t);
+    if (k == steps) break;
+    try {
+      plant.advance_to(t0 + static_cast<double>(k + 1) * setup.period);
+    } catch (const std::exception& e) {
+      result.error = "the plant's integration failed after t = " + std::to_string(t) + " s: " + e.what();
+      break;
+    }
+    if (!plant.q().allFinite() || !plant.qd().allFinite()) {
+      result.error = "the plant's state became non-finite after t = " + std::to_string(t) + " s";
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace bondc::closedloop

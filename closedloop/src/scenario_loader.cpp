@@ -1,0 +1,488 @@
+#include "bondc/closedloop/scenario_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <system_error>
+
+#include <toml++/toml.h>
+
+#include "bondc/closedloop/quantity.h"
+#include "support/spelling.h"
+
+namespace bondc::closedloop {
+namespace fs = std::filesystem;
+
+namespace {
+
+Unit unit(std::string_view text) {
+  std::string ignored;
+  return parse_unit_text(text, ignored)->unit;
+}
+
+/// One TOML table being read: every get() names a key this table knows (so
+/// that an unknown key can be reported with the closest known one), and
+/// finish() reports the keys nobody asked for.
+class Reader {
+ public:
+  Reader(const toml::table& table, std::string section, class Loader& loader)
+      : table_(table), section_(std::move(section)), loader_(loader) {}
+  const toml::node* get(const std::string& key) {
+    known_.push_back(key);
+    return table_.get(key);
+  }
+  void finish();
+  const toml::table& table() const { return table_; }
+
+ private:
+  const toml::table& table_;
+  std::string section_;
+  Loader& loader_;
+  std::vector<std::string> known_;
+};
+
+class Loader {
+ public:
+  Loader(FileId file, SourceManager& sources, DiagnosticEngine& diags)
+      : file_(file), sources_(sources), diags_(diags) {
+    const std::string_view text = sources_.text(file_);
+    line_starts_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
+  }
+
+  SourceRange range(const toml::source_region& r) const {
+    auto offset = [&](const toml::source_position& p) -> std::uint32_t {
+      if (p.line == 0 || p.line > line_starts_.size()) return 0;
+      return line_starts_[p.line - 1] + (p.column > 0 ? p.column - 1 : 0);
+    };
+    const std::uint32_t b = offset(r.begin);
+    const std::uint32_t size = static_cast<std::uint32_t>(sources_.text(file_).size());
+    const std::uint32_t e = std::clamp(offset(r.end), b, size);
+    return SourceRange{SourceLocation{file_, std::min(b, size)}, e};
+  }
+  SourceRange range(const toml::node& n) const { return range(n.source()); }
+
+  void error(const std::string& code, SourceRange where, const std::string& message,
+             const std::string& note = {}) {
+    auto b = diags_.error(code, where, message);
+    if (!note.empty()) b.note(note);
+  }
+
+  // Typed reads: each reports a wrong type or value at the value and
+  // leaves `out` alone then.
+  bool number(Reader& r, const std::string& key, const Unit& u, double& out, bool positive = false) {
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return false;
+    return number_node(*n, key, u, out, positive);
+  }
+  bool number_node(const toml::node& n, const std::string& key, const Unit& u, double& out, bool positive = false) {
+    double v = 0.0;
+    if (const auto* s = n.as_string()) {
+      std::string why;
+      std::optional<double> q = parse_quantity(s->get(), u, why);
+      if (!q) {
+        error(why.rfind("wrong unit", 0) == 0 ? "scenario-wrong-unit" : "scenario-bad-value", range(n),
+              "'" + key + "': " + why);
+        return false;
+      }
+      v = *q;
+    } else if (const auto* i = n.as_integer()) {
+      v = static_cast<double>(i->get());
+    } else if (const auto* f = n.as_floating_point()) {
+      v = f->get();
+    } else {
+      error("scenario-wrong-type", range(n), "'" + key + "' must be a number" +
+                                                  (u.is_dimensionless() ? "" : " (SI: " + u.str() + ") or a string such as \"1 " + u.str() + "\""));
+      return false;
+    }
+    if (!std::isfinite(v)) {
+      error("non-finite-value", range(n), "'" + key + "' must be finite");
+      return false;
+    }
+    if (positive && !(v > 0.0)) {
+      error("scenario-bad-value", range(n), "'" + key + "' must be positive");
+      return false;
+    }
+    out = v;
+    return true;
+  }
+  bool boolean(Reader& r, const std::string& key, bool& out) {
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return false;
+    if (const auto* b = n->as_boolean()) {
+      out = b->get();
+      return true;
+    }
+    error("scenario-wrong-type", range(*n), "'" + key + "' must be true or false");
+    return false;
+  }
+  bool string(Reader& r, const std::string& key, Located<std::string>& out) {
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return false;
+    if (const auto* s = n->as_string()) {
+      out = {s->get(), range(*n)};
+      return true;
+    }
+    error("scenario-wrong-type", range(*n), "'" + key + "' must be a string");
+    return false;
+  }
+  // A file relative to the scenario's directory, which must exist.
+  bool file(Reader& r, const std::string& key, Located<fs::path>& out) {
+    Located<std::string> s;
+    if (!string(r, key, s)) return false;
+    const fs::path p = fs::path(s.value).is_absolute() ? fs::path(s.value) : dir() / s.value;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) {
+      error("scenario-missing-file", s.where, "no file '" + s.value + "'",
+            "paths are relative to the scenario's directory '" + (dir().empty() ? "." : dir().string()) + "'");
+      return false;
+    }
+    out = {p.lexically_normal(), s.where};
+    return true;
+  }
+  bool vec3(Reader& r, const std::string& key, const Unit& u, Eigen::Vector3d& out) {
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return false;
+    const toml::array* a = n->as_array();
+    if (a == nullptr || a->size() != 3) {
+      error("scenario-wrong-type", range(*n), "'" + key + "' must be an array of 3 numbers");
+      return false;
+    }
+    Eigen::Vector3d v;
+    for (std::size_t i = 0; i < 3; ++i)
+      if (!number_node(*a->get(i), key, u, v[Eigen::Index(i)])) return false;
+    out = v;
+    return true;
+  }
+  bool joints(Reader& r, const std::string& key, const Unit& u, std::optional<JointValues>& out) {
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return false;
+    JointValues jv;
+    jv.where = range(*n);
+    if (const toml::array* a = n->as_array()) {
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        double v = 0.0;
+        if (!number_node(*a->get(i), key, u, v)) return false;
+        jv.values.push_back(v);
+      }
+      if (jv.values.empty()) {
+        error("scenario-wrong-type", jv.where, "'" + key + "' must be a number or an array of one per joint");
+        return false;
+      }
+    } else {
+      double v = 0.0;
+      if (!number_node(*n, key, u, v)) return false;
+      jv.values.push_back(v);
+    }
+    out = std::move(jv);
+    return true;
+  }
+  // A sub-table or array of tables by key; reports a wrong type.
+  const toml::table* table(Reader& r, const std::string& key) {
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return nullptr;
+    if (const toml::table* t = n->as_table()) return t;
+    error("scenario-wrong-type", range(*n), "'" + key + "' must be a table ([" + key + "])");
+    return nullptr;
+  }
+  std::vector<const toml::table*> tables(Reader& r, const std::string& key) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = r.get(key);
+    if (n == nullptr) return out;
+    const toml::array* a = n->as_array();
+    if (a != nullptr)
+      for (const toml::node& e : *a)
+        if (const toml::table* t = e.as_table()) out.push_back(t);
+    if (a == nullptr || out.size() != a->size())
+      error("scenario-wrong-type", range(*n), "'" + key + "' must be an array of tables ([[" + key + "]])");
+    return out;
+  }
+
+  void unknown_key(const std::string& section, const toml::key& key, const std::vector<std::string>& known) {
+    std::string where = section.empty() ? "at the top level" : "in [" + section + "]";
+    std::string note;
+    if (auto s = closest_spelling(std::string(key.str()), known)) note = "did you mean '" + *s + "'?";
+    else {
+      note = "known keys " + where + ":";
+      for (const std::string& k : known) note += " " + k;
+    }
+    error("scenario-unknown-key", range(key.source()), "unknown key '" + std::string(key.str()) + "' " + where,
+          note);
+  }
+
+  // The scenario's directory as the command line named it (relative paths
+  // stay relative to the working directory, so messages stay short).
+  fs::path dir() const { return fs::path(sources_.path(file_)).parent_path(); }
+
+  Scenario read(const toml::table& root);
+
+ private:
+  void read_controller(Reader& r, Scenario& s);
+  void read_plant(Reader& r, Scenario& s);
+  void read_control(Reader& r, Scenario& s);
+  void read_environment(Reader& r, Scenario& s);
+  void read_criteria(Reader& r, Scenario& s);
+  Located<std::string> link(Reader& r, const toml::table& t) {
+    Located<std::string> l;
+    if (!string(r, "link", l)) error("scenario-missing-key", range(t), "this table needs 'link', a URDF link name");
+    return l;
+  }
+
+  FileId file_;
+  SourceManager& sources_;
+  DiagnosticEngine& diags_;
+  std::vector<std::uint32_t> line_starts_;
+};
+
+void Reader::finish() {
+  for (const auto& [key, value] : table_)
+    if (std::find(known_.begin(), known_.end(), key.str()) == known_.end()) loader_.unknown_key(section_, key, known_);
+}
+
+void Loader::read_controller(Reader& r, Scenario& s) {
+  const toml::table* t = table(r, "controller");
+  if (t == nullptr) {
+    error("scenario-missing-key", range(r.table()), "a scenario needs a [controller] table with 'model'");
+    return;
+  }
+  Reader c(*t, "controller", *this);
+  if (!file(c, "model", s.controller) && c.table().get("model") == nullptr)
+    error("scenario-missing-key", range(*t), "[controller] needs 'model', the controller's .bg file");
+  Located<std::string> top;
+  if (string(c, "top", top)) s.top = top.value;
+  if (const toml::table* p = table(c, "params")) {
+    for (const auto& [key, value] : *p) {
+      Scenario::Param param{{std::string(key.str()), range(key.source())}, 0.0, std::nullopt, range(value)};
+      if (const auto* str = value.as_string()) {
+        // A quantity: its unit is checked against the parameter's once the
+        // model is compiled (closed_loop_run.cpp).
+        std::string why;
+        std::optional<ScaledUnit> u = split_quantity(str->get(), param.value, why);
+        if (!u) {
+          error("scenario-bad-value", param.value_where, "parameter '" + param.name.value + "': " + why);
+          continue;
+        }
+        param.value *= u->scale;
+        param.unit = u->unit;
+      } else if (!number_node(value, param.name.value, Unit::dimensionless(), param.value)) {
+        continue;
+      }
+      s.params.push_back(std::move(param));
+    }
+  }
+  c.finish();
+}
+
+void Loader::read_plant(Reader& r, Scenario& s) {
+  const toml::table* t = table(r, "plant");
+  if (t == nullptr) return;
+  Reader p(*t, "plant", *this);
+  Located<std::string> engine;
+  if (string(p, "engine", engine) && engine.value != "simbody")
+    error("scenario-bad-value", engine.where, "unknown plant engine '" + engine.value + "'",
+          "this version simulates the plant with Simbody from the URDF (engine = \"simbody\")");
+  Located<fs::path> urdf;
+  if (file(p, "urdf", urdf)) s.urdf = urdf;
+  vec3(p, "gravity", unit("m/s^2"), s.gravity);
+  boolean(p, "urdf_damping", s.urdf_damping);
+  joints(p, "armature", unit("kg*m^2"), s.armature);
+  joints(p, "viscous_friction", unit("N*m*s"), s.viscous_friction);
+  joints(p, "coulomb_friction", unit("N*m"), s.coulomb_friction);
+  number(p, "friction_velocity", unit("1/s"), s.friction_velocity, true);
+  boolean(p, "joint_limits", s.joint_limits);
+  number(p, "limit_stiffness", unit("N*m"), s.limit_stiffness, true);
+  number(p, "limit_damping", unit("N*m*s"), s.limit_damping);
+  boolean(p, "torque_limits", s.torque_limits);
+  if (number(p, "accuracy", Unit::dimensionless(), s.accuracy, true) && s.accuracy >= 0.1)
+    error("scenario-bad-value", range(*t->get("accuracy")), "'accuracy' is a relative tolerance below 0.1");
+  p.finish();
+}
+
+void Loader::read_control(Reader& r, Scenario& s) {
+  const toml::table* t = table(r, "control");
+  if (t == nullptr) return;
+  Reader c(*t, "control", *this);
+  number(c, "period", Unit::second(), s.period, true);
+  number(c, "duration", Unit::second(), s.duration, true);
+  if (s.duration / s.period > 1e7)
+    error("scenario-bad-value", range(*t), "more than 10^7 control cycles (duration / period)");
+  joints(c, "q0", Unit::dimensionless(), s.q0);
+  joints(c, "qd0", unit("1/s"), s.qd0);
+  if (const toml::table* n = table(c, "noise")) {
+    Reader nr(*n, "control.noise", *this);
+    number(nr, "q", Unit::dimensionless(), s.noise_q);
+    number(nr, "qd", unit("1/s"), s.noise_qd);
+    double seed = 1;
+    if (number(nr, "seed", Unit::dimensionless(), seed)) s.noise_seed = static_cast<unsigned>(seed);
+    if (s.noise_q < 0.0 || s.noise_qd < 0.0)
+      error("scenario-bad-value", range(*n), "noise standard deviations must not be negative");
+    nr.finish();
+  }
+  c.finish();
+}
+
+void Loader::read_environment(Reader& r, Scenario& s) {
+  const Unit m = unit("m"), newton = unit("N");
+  for (const toml::table* t : tables(r, "wrench")) {
+    Reader w(*t, "wrench", *this);
+    WrenchLoad l;
+    l.link = link(w, *t);
+    vec3(w, "point", m, l.point);
+    vec3(w, "force", newton, l.force);
+    vec3(w, "moment", unit("N*m"), l.moment);
+    number(w, "start", Unit::second(), l.start);
+    number(w, "end", Unit::second(), l.end);
+    number(w, "ramp", Unit::second(), l.ramp, true);
+    if (!(l.end > l.start)) error("scenario-bad-value", range(*t), "a wrench's 'end' must come after its 'start'");
+    w.finish();
+    s.wrenches.push_back(std::move(l));
+  }
+  for (const toml::table* t : tables(r, "plane")) {
+    Reader p(*t, "plane", *this);
+    PlaneContact c;
+    c.link = link(p, *t);
+    vec3(p, "point", m, c.point);
+    vec3(p, "origin", m, c.origin);
+    if (vec3(p, "normal", Unit::dimensionless(), c.normal)) {
+      if (!(c.normal.norm() > 0.0)) error("scenario-bad-value", range(*t->get("normal")), "'normal' must not be zero");
+      else c.normal.normalize();
+    }
+    number(p, "stiffness", unit("N/m"), c.stiffness, true);
+    number(p, "damping", unit("N*s/m"), c.damping);
+    p.finish();
+    s.planes.push_back(std::move(c));
+  }
+  for (const toml::table* t : tables(r, "device")) {
+    Reader d(*t, "device", *this);
+    Device dev;
+    dev.link = link(d, *t);
+    vec3(d, "point", m, dev.point);
+    vec3(d, "surface_point", m, dev.params.surface_point);
+    if (vec3(d, "normal", Unit::dimensionless(), dev.params.normal)) {
+      if (!(dev.params.normal.norm() > 0.0))
+        error("scenario-bad-value", range(*t->get("normal")), "'normal' must not be zero");
+      else dev.params.normal.normalize();
+    }
+    number(d, "spring_stiffness", unit("N/m"), dev.params.spring_stiffness, true);
+    number(d, "pad_thickness", m, dev.params.pad_thickness, true);
+    number(d, "pad_stiffness", unit("N/m"), dev.params.pad_stiffness, true);
+    d.finish();
+    s.devices.push_back(std::move(dev));
+  }
+  for (const toml::table* t : tables(r, "payload")) {
+    Reader p(*t, "payload", *this);
+    Payload pl;
+    pl.link = link(p, *t);
+    number(p, "mass", unit("kg"), pl.mass, true);
+    vec3(p, "com", m, pl.com);
+    vec3(p, "inertia", unit("kg*m^2"), pl.inertia);
+    if ((pl.inertia.array() < 0.0).any())
+      error("scenario-bad-value", range(*t), "a payload's principal moments of inertia must not be negative");
+    p.finish();
+    s.payloads.push_back(std::move(pl));
+  }
+}
+
+void Loader::read_criteria(Reader& r, Scenario& s) {
+  for (const toml::table* t : tables(r, "criterion")) {
+    Reader c(*t, "criterion", *this);
+    Criterion k;
+    k.where = range(*t);
+    if (!string(c, "column", k.column))
+      error("scenario-missing-key", k.where, "a criterion needs 'column', a column of the run's CSV");
+    Located<std::string> stat;
+    if (string(c, "statistic", stat)) {
+      static const std::pair<const char*, Criterion::Statistic> kStats[] = {
+          {"max", Criterion::Statistic::kMax},     {"min", Criterion::Statistic::kMin},
+          {"max_abs", Criterion::Statistic::kMaxAbs}, {"final", Criterion::Statistic::kFinal},
+          {"rms", Criterion::Statistic::kRms}};
+      auto it = std::find_if(std::begin(kStats), std::end(kStats), [&](auto& p) { return stat.value == p.first; });
+      if (it == std::end(kStats))
+        error("scenario-bad-value", stat.where, "unknown statistic '" + stat.value + "'",
+              "one of: max, min, max_abs, final, rms");
+      else k.statistic = it->second;
+    }
+    // A bound in SI, or a quantity in any unit (the columns' units are
+    // those of docs/scenarios.md; the file converts to SI).
+    for (const char* key : {"at_most", "at_least"}) {
+      const toml::node* n = c.get(key);
+      if (n == nullptr) continue;
+      double v = 0.0;
+      if (const auto* str = n->as_string()) {
+        std::string why;
+        std::optional<ScaledUnit> u = split_quantity(str->get(), v, why);
+        if (!u) {
+          error("scenario-bad-value", range(*n), std::string("'") + key + "': " + why);
+          continue;
+        }
+        v *= u->scale;
+      } else if (!number_node(*n, key, Unit::dimensionless(), v)) {
+        continue;
+      }
+      (std::string_view(key) == "at_most" ? k.at_most : k.at_least) = v;
+    }
+    number(c, "after", Unit::second(), k.after);
+    if (t->get("at_most") == nullptr && t->get("at_least") == nullptr)
+      error("scenario-missing-key", k.where, "a criterion needs 'at_most' or 'at_least'");
+    c.finish();
+    s.criteria.push_back(std::move(k));
+  }
+}
+
+Scenario Loader::read(const toml::table& root) {
+  Scenario s;
+  s.file = fs::absolute(sources_.path(file_));
+  s.name = s.file.stem().string();
+  Reader r(root, "", *this);
+  Located<std::string> text;
+  if (string(r, "name", text)) s.name = text.value;
+  if (string(r, "description", text)) s.description = text.value;
+  read_controller(r, s);
+  read_plant(r, s);
+  read_control(r, s);
+  read_environment(r, s);
+  if (const toml::table* t = table(r, "output")) {
+    Reader o(*t, "output", *this);
+    if (string(o, "dir", text)) s.out_dir = text.value;
+    boolean(o, "plots", s.plots);
+    o.finish();
+  }
+  read_criteria(r, s);
+  r.finish();
+  if (s.out_dir.empty()) s.out_dir = s.name;
+  return s;
+}
+
+}  // namespace
+
+bool JointValues::expand(int dof, Eigen::VectorXd& out) const {
+  if (values.size() == 1) {
+    out = Eigen::VectorXd::Constant(dof, values.front());
+    return true;
+  }
+  if (values.size() != std::size_t(dof)) return false;
+  out = Eigen::Map<const Eigen::VectorXd>(values.data(), dof);
+  return true;
+}
+
+std::optional<Scenario> load_scenario(const std::string& path, SourceManager& sources, DiagnosticEngine& diags) {
+  std::string why;
+  std::optional<FileId> file = sources.load(path, why);
+  if (!file) {
+    diags.error("scenario-missing-file", SourceRange{}, why);
+    return std::nullopt;
+  }
+  Loader loader(*file, sources, diags);
+  toml::table root;
+  try {
+    root = toml::parse(sources.text(*file), path);
+  } catch (const toml::parse_error& e) {
+    diags.error("scenario-syntax", loader.range(e.source()), std::string(e.description()));
+    return std::nullopt;
+  }
+  Scenario s = loader.read(root);
+  if (diags.has_errors()) return std::nullopt;
+  return s;
+}
+
+}  // namespace bondc::closedloop

@@ -1,0 +1,25 @@
+# The closed-loop runner: its parts (no controller compiled), the golden
+# diagnostics of bad scenario files, and the Panda scenarios end to end.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(closedloop_tests scenario_test.cpp scenario_golden_test.cpp)
+target_link_libraries(closedloop_tests PRIVATE bondc_closedloop GTest::gtest_main)
+target_compile_definitions(closedloop_tests PRIVATE
+  BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BONDC_RUN_EXE="$<TARGET_FILE:bondc-run>")
+add_dependencies(closedloop_tests bondc-run)
+bondc_target_warnings(closedloop_tests)
+gtest_discover_tests(closedloop_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES LABELS closedloop DISCOVERY_TIMEOUT 60)
+
+# Each run compiles its controller once per user cache (about 30 s at -O2).
+add_executable(closedloop_panda_tests panda_closed_loop_test.cpp)
+target_link_libraries(closedloop_panda_tests PRIVATE bondc_loop_parts GTest::gtest_main)
+target_compile_definitions(closedloop_panda_tests PRIVATE
+  BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BONDC_EXE="$<TARGET_FILE:bondc>")
+add_dependencies(closedloop_panda_tests bondc bondc-run)
+bondc_target_warnings(closedloop_panda_tests)
+gtest_discover_tests(closedloop_panda_tests PROPERTIES LABELS "closedloop;panda" TIMEOUT 600
+                     DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,166 @@
+// `bondc run` on the Franka Panda, the way a user runs it: the bundled
+// scenarios (models/scenarios/panda_*.toml) started from a directory
+// outside the repository, with a CXX that logs its calls. Each run must
+// pass its own criteria (exit 0), write its files and plots, and its log
+// must show what the controllers promise: tracking, energy balances that
+// close, and for the energy budget L_c <= 1.01 L_max (sec. 4.3).
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "bondc/experiments/table.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunOutcome {
+  int status = -1;
+  std::string out;
+  bondc::experiments::Table table;
+  fs::path dir;
+};
+
+// The compilers the runs invoked, one line per call (the CXX wrapper's log).
+fs::path work_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("bondc_panda_runs_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    const fs::path cxx = d / "cxx";
+    std::ofstream(cxx) << "#!/bin/sh\necho call >> '" << (d / "compiler-calls").string() << "'\nexec c++ \"$@\"\n";
+    fs::permissions(cxx, fs::perms::owner_all);
+    return d;
+  }();
+  return dir;
+}
+
+bondc::experiments::Table read_csv(const fs::path& file) {
+  bondc::experiments::Table t;
+  std::ifstream in(file);
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  std::istringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) t.columns.push_back(c);
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::vector<double> values;
+    for (std::string v; std::getline(row, v, ',');) values.push_back(std::strtod(v.c_str(), nullptr));
+    t.rows.push_back(std::move(values));
+  }
+  return t;
+}
+
+RunOutcome run_scenario(const std::string& name, const std::string& options = "") {
+  RunOutcome r;
+  r.dir = work_dir() / name;
+  const fs::path log = work_dir() / (name + ".log");
+  // From outside the repository, by the scenario's absolute path; the CXX
+  // wrapper counts compilations.
+  const std::string command = "cd '" + work_dir().string() + "' && CXX='" + (work_dir() / "cxx").string() + "' '" +
+                              BONDC_EXE + "' run '" + BONDC_SOURCE_DIR + "/models/scenarios/" + name + ".toml' " +
+                              options + " >'" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::ostringstream s;
+  s << in.rdbuf();
+  r.out = s.str();
+  r.table = read_csv(r.dir / "run.csv");
+  return r;
+}
+
+double max_of(const bondc::experiments::Table& t, const char* column) {
+  const std::vector<double> v = t.column(column);
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(v.begin(), v.end());
+}
+double min_of(const bondc::experiments::Table& t, const char* column) {
+  const std::vector<double> v = t.column(column);
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::min_element(v.begin(), v.end());
+}
+
+void expect_outputs(const RunOutcome& r) {
+  for (const char* file : {"run.csv", "summary.md", "manifest.csv", "task_errors.png", "energies.png"})
+    EXPECT_TRUE(fs::exists(r.dir / file)) << file << "\n" << r.out;
+}
+
+TEST(PandaClosedLoop, CartesianImpedanceTracksAndYieldsToAPush) {
+  const RunOutcome r = run_scenario("panda_cartesian_impedance");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_outputs(r);
+  ASSERT_EQ(r.table.rows.size(), 4001u);  // 4 s at 1 ms, both ends
+  // The 10 N push on a k_p = 800 N/m spring: about 12.5 mm of yield while
+  // it acts (t in [2.6, 3.4] s, after the ramp), back within 2 mm after.
+  const std::vector<double> t = r.table.column("t"), e = r.table.column("tm_e_flange");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] > 3.0 && t[k] < 3.4) {
+      EXPECT_NEAR(e[k], 10.0 / 800.0, 2e-3) << "t = " << t[k];
+    }
+    if (t[k] > 3.9) {
+      EXPECT_LT(e[k], 2e-3) << "t = " << t[k];
+    }
+  }
+  // A passive controller: what it received plus what the moving
+  // equilibrium supplied covers the change of its storage.
+  EXPECT_GE(min_of(r.table, "controller_balance"), -1e-9);
+  // The plant: the drives' and the push's work is the change of energy
+  // plus the friction's dissipation (>= 0), to the integrator's accuracy.
+  EXPECT_GE(min_of(r.table, "plant_balance"), -1e-6);
+  EXPECT_GT(r.table.column("plant_balance").back(), 0.0);
+  EXPECT_NE(r.out.find("pass max(tm_e_flange)"), std::string::npos) << r.out;
+}
+
+TEST(PandaClosedLoop, NullspaceHierarchyTracksTheMainTask) {
+  const RunOutcome r = run_scenario("panda_nullspace");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_outputs(r);
+  // The flange returns to its start after the stroke, within 2 mm.
+  EXPECT_LT(r.table.column("tm_e_flange").back(), 2e-3);
+  EXPECT_GE(min_of(r.table, "plant_balance"), -1e-6);
+}
+
+TEST(PandaClosedLoop, EnergyBudgetBoundsTheControlledEnergyAtAWall) {
+  const RunOutcome r = run_scenario("panda_energy_budget");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_outputs(r);
+  const double L_max = 0.3;  // J, panda_energy_budget.bg
+  EXPECT_LE(max_of(r.table, "tm_l_c"), 1.01 * L_max);
+  // It does reach the bound, and the wall is touched.
+  EXPECT_GT(max_of(r.table, "tm_l_c"), 0.9 * L_max);
+  EXPECT_GT(max_of(r.table, "contact_force"), 1.0);
+  EXPECT_GE(min_of(r.table, "plant_balance"), -1e-6);
+}
+
+// A second run of an unchanged scenario reuses the compiled controller; a
+// failed criterion is exit status 1.
+TEST(PandaClosedLoop, ReusesTheCompiledControllerAndFailsOnACriterion) {
+  auto calls = [] {
+    std::ifstream in(work_dir() / "compiler-calls");
+    int n = 0;
+    for (std::string line; std::getline(in, line);) ++n;
+    return n;
+  };
+  // 0.2 s into the stroke the flange is still 1.5 cm behind: the scenario's
+  // final-error criterion (<= 2 mm) fails.
+  const RunOutcome first = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots");
+  EXPECT_EQ(first.status, 1) << first.out;
+  EXPECT_NE(first.out.find("FAIL final(tm_e_flange)"), std::string::npos) << first.out;
+  const int compiled = calls();
+  EXPECT_LE(compiled, 1);  // 0 when an earlier run filled the cache
+  const RunOutcome second = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots");
+  EXPECT_EQ(second.status, 1);
+  EXPECT_EQ(calls(), compiled);
+  EXPECT_NE(second.out.find("(controller from the cache)"), std::string::npos) << second.out;
+  EXPECT_EQ(second.table.rows.size(), 201u);
+}
+
+}  // namespace
