@@ -78,8 +78,12 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
   for (const ir::Param& p : g.params) out.params.push_back(p.value);
   if (!apply_overrides(scenario, g, diags, out.params)) return std::nullopt;
   codegen::ControllerCodegenOptions co;
-  co.source_label = scenario.controller.value.string();
-  co.command_line = "bondc run " + scenario.file.string();
+  // Named by its absolute path only: every scenario of one model shares
+  // the compiled object in the cache.
+  std::error_code ec;
+  const std::filesystem::path file = std::filesystem::weakly_canonical(scenario.controller.value, ec);
+  co.source_label = (ec ? scenario.controller.value : file).string();
+  co.command_line = "bondc generate " + co.source_label + " -o DIR";
   codegen::GeneratedController gc = codegen::generate_controller(g, *c.equations, co);
   if (!gc.error.empty()) {
     diags.error("scenario-not-supported", scenario.controller.where, gc.error);

@@ -541,6 +541,16 @@ class Generator {
     return c.str();
   }
 
+  // The factor on a moving equilibrium's dU/dt: with a budget the
+  // trajectories read the effective time, which advances by the period or
+  // stands still (eq. 4.11), so the reference supplies power only in the
+  // cycles it advances.
+  std::string reference_rate() const {
+    if (!budget_) return "";
+    const std::string e = id(budget_->element);
+    return "(" + e + "_.effective_time() > " + e + ".t_eff ? 1.0 : 0.0) * ";
+  }
+
   ex time() const {
     // The time symbol of the equations (parameters and states have others).
     for (const ControllerTerms& t : eq_.controllers)
@@ -662,7 +672,7 @@ class Generator {
       storage += " + tm.U_" + e;
       // dU/dt = -F^imp . V_b (+ the reference's supply).
       rate += " - " + e + ".wrench.vector().dot(J_" + f + " * qd)";
-      if (s->moving) rate += " + " + e + "_reference_power";
+      if (s->moving) rate += " + " + reference_rate() + e + "_reference_power";
     }
     for (const ControllerTerms* js : joint_springs_) {
       const std::string e = id(js->element);
@@ -703,7 +713,7 @@ class Generator {
     }
     std::string reference;
     for (const ControllerTerms* s : springs_)
-      if (s->moving) reference += " + " + id(s->element) + "_reference_power";
+      if (s->moving) reference += " + " + reference_rate() + id(s->element) + "_reference_power";
     if (!reference.empty()) c << "  tm.reference_power = 0.0" << reference << ";\n";
     c << "  tm.storage = " << storage << ";\n";
     c << "  tm.storage_rate = " << rate << ";\n";

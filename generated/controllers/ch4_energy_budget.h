@@ -2149,9 +2149,9 @@ class Ch4EnergyBudget {
     tm.rho = budget.rho;
     tm.u_star = budget.U_star;
     tm.t_eff = budget.t_eff;
-    tm.reference_power = 0.0 + flange_reference_power;
+    tm.reference_power = 0.0 + (budget_.effective_time() > budget.t_eff ? 1.0 : 0.0) * flange_reference_power;
     tm.storage = 0.0 + tm.U_flange;
-    tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + flange_reference_power;
+    tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + (budget_.effective_time() > budget.t_eff ? 1.0 : 0.0) * flange_reference_power;
     tm.supplied_power = -(tau - gravity_e).dot(qd);
     tm.flags = static_cast<double>(flags.bits());
   }

@@ -2542,9 +2542,9 @@ class PandaEnergyBudget {
     tm.rho = budget.rho;
     tm.u_star = budget.U_star;
     tm.t_eff = budget.t_eff;
-    tm.reference_power = 0.0 + flange_reference_power;
+    tm.reference_power = 0.0 + (budget_.effective_time() > budget.t_eff ? 1.0 : 0.0) * flange_reference_power;
     tm.storage = 0.0 + tm.U_flange;
-    tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_panda_link8 * qd) + flange_reference_power;
+    tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_panda_link8 * qd) + (budget_.effective_time() > budget.t_eff ? 1.0 : 0.0) * flange_reference_power;
     tm.supplied_power = -(tau - gravity_e).dot(qd);
     tm.flags = static_cast<double>(flags.bits());
   }
