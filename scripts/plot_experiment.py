@@ -12,9 +12,9 @@ bondc/experiments/loop.h), and writes what the columns allow:
                         (figs. 3.13, 3.18), one panel per controller;
   DIR/energies.png      kinetic energy, controller storage, L_c with L_max,
                         device energy (fig. 4.11);
-  DIR/contact_force.png device force, the stop instant and the quasi-static
-                        instant (fig. 4.13), external torque estimate against
-                        the 20 N m threshold;
+  DIR/contact_force.png device force (or bondc run's contact_force), the stop
+                        instant and the quasi-static instant (fig. 4.13),
+                        external torque estimate against the 20 N m threshold;
   DIR/ctm_cti.png       CTM, CTI and scaling factors (figs. 3.11, 3.15) when
                         a controller's telemetry has tm_ctm_*, tm_cti_*,
                         tm_gamma_*, tm_mu_*, tm_kappa or tm_rho columns.
@@ -148,7 +148,9 @@ def energies(directory, runs, experiment):
             ("tm_storage", "controller storage U"),
             ("tm_l_c", "L_c = T + U (eq. 4.8)"),
             ("device_energy", "device energy"),
+            ("environment_energy", "environment energy"),
             ("controller_balance", "controller balance"),
+            ("plant_balance", "plant balance (dissipated)"),
         ]:
             if has_signal(run, column):
                 ax.plot(run["t"], run[column], label=name)
@@ -174,26 +176,33 @@ def first_time(run, column, predicate):
 
 
 def contact_force(directory, runs):
-    runs = [(l, r) for l, r in runs if has_signal(r, "device_force")]
+    # bondc experiment logs the device (device_force, the observer's
+    # tau_ext_max); bondc run logs every contact element (contact_force).
+    runs = [(l, r, c) for l, r in runs for c in ("device_force", "contact_force") if has_signal(r, c)]
     if not runs:
         return
-    fig, axes = plt.subplots(2, 1, figsize=(9, 6.4), sharex=True)
-    for i, (label, run) in enumerate(runs):
+    observer = any("tau_ext_max" in r for _, r, _ in runs)
+    fig, axes = plt.subplots(2 if observer else 1, 1, figsize=(9, 6.4 if observer else 3.4), sharex=True,
+                             squeeze=False)
+    axes = axes[:, 0]
+    for i, (label, run, column) in enumerate(runs):
         color = f"C{i}"
-        axes[0].plot(run["t"], run["device_force"], color=color, label=label)
-        contact = first_time(run, "device_force", lambda v: v > 0.0)
-        if contact is not None:
+        axes[0].plot(run["t"], run[column], color=color, label=label)
+        contact = first_time(run, column, lambda v: v > 0.0)
+        if contact is not None and column == "device_force":
             axes[0].axvline(contact + 0.5, color=color, linestyle=":",
                             label="first contact + 0.5 s (quasi-static)")
         stop = first_time(run, "stopped", lambda v: v > 0.0)
         if stop is not None:
             axes[0].axvline(stop, color="r", linestyle="--", label="stop (brakes)")
-        axes[1].plot(run["t"], run["tau_ext_max"], color=color, label=label)
-    axes[1].axhline(STOP_THRESHOLD, color="k", linestyle="--", linewidth=1,
-                    label="threshold 20 N m")
+        if observer and "tau_ext_max" in run:
+            axes[1].plot(run["t"], run["tau_ext_max"], color=color, label=label)
     axes[0].set_ylabel("contact force (N)")
-    axes[1].set_ylabel("max_i |tau_ext,i| estimate (N m)")
-    axes[1].set_xlabel("time (s)")
+    if observer:
+        axes[1].axhline(STOP_THRESHOLD, color="k", linestyle="--", linewidth=1,
+                        label="threshold 20 N m")
+        axes[1].set_ylabel("max_i |tau_ext,i| estimate (N m)")
+    axes[-1].set_xlabel("time (s)")
     for ax in axes:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
