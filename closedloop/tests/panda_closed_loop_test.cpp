@@ -1,6 +1,6 @@
 // `bondc run` on the Franka Panda, the way a user runs it: the bundled
 // scenarios (models/scenarios/panda_*.toml) started from a directory
-// outside the repository, with a CXX that logs its calls. Each run must
+// outside the repository. Each run must
 // pass its own criteria (exit 0), write its files and plots, and its log
 // must show what the controllers promise: tracking, energy balances that
 // close, and for the energy budget L_c <= 1.01 L_max (sec. 4.3).
@@ -31,14 +31,11 @@ struct RunOutcome {
   fs::path dir;
 };
 
-// The compilers the runs invoked, one line per call (the CXX wrapper's log).
+// Where the runs write, outside the repository.
 fs::path work_dir() {
   static const fs::path dir = [] {
     fs::path d = fs::temp_directory_path() / ("bondc_panda_runs_" + std::to_string(::getpid()));
     fs::create_directories(d);
-    const fs::path cxx = d / "cxx";
-    std::ofstream(cxx) << "#!/bin/sh\necho call >> '" << (d / "compiler-calls").string() << "'\nexec c++ \"$@\"\n";
-    fs::permissions(cxx, fs::perms::owner_all);
     return d;
   }();
   return dir;
@@ -60,15 +57,16 @@ bondc::experiments::Table read_csv(const fs::path& file) {
   return t;
 }
 
-RunOutcome run_scenario(const std::string& name, const std::string& options = "") {
+// From outside the repository, by the scenario's absolute path, with the
+// system's c++ (whose compiled controllers the other runs and the next
+// build's tests share through the user's cache) or with `cxx`.
+RunOutcome run_scenario(const std::string& name, const std::string& options = "", const std::string& cxx = "") {
   RunOutcome r;
   r.dir = work_dir() / name;
   const fs::path log = work_dir() / (name + ".log");
-  // From outside the repository, by the scenario's absolute path; the CXX
-  // wrapper counts compilations.
-  const std::string command = "cd '" + work_dir().string() + "' && CXX='" + (work_dir() / "cxx").string() + "' '" +
-                              BONDC_EXE + "' run '" + BONDC_SOURCE_DIR + "/models/scenarios/" + name + ".toml' " +
-                              options + " >'" + log.string() + "' 2>&1";
+  const std::string command = "cd '" + work_dir().string() + "' && " + cxx + " '" + BONDC_EXE + "' run '" +
+                              BONDC_SOURCE_DIR + "/models/scenarios/" + name + ".toml' " + options + " >'" +
+                              log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(log);
@@ -143,20 +141,23 @@ TEST(PandaClosedLoop, EnergyBudgetBoundsTheControlledEnergyAtAWall) {
 // A second run of an unchanged scenario reuses the compiled controller; a
 // failed criterion is exit status 1.
 TEST(PandaClosedLoop, ReusesTheCompiledControllerAndFailsOnACriterion) {
-  auto calls = [] {
-    std::ifstream in(work_dir() / "compiler-calls");
+  const fs::path calls_log = work_dir() / "compiler-calls";
+  const std::string cxx = "CXX='" BONDC_SOURCE_DIR "/closedloop/tests/logging_cxx.sh' BONDC_CXX_LOG='" +
+                          calls_log.string() + "'";
+  auto calls = [&] {
+    std::ifstream in(calls_log);
     int n = 0;
     for (std::string line; std::getline(in, line);) ++n;
     return n;
   };
   // 0.2 s into the stroke the flange is still 1.5 cm behind: the scenario's
   // final-error criterion (<= 2 mm) fails.
-  const RunOutcome first = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots");
+  const RunOutcome first = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots", cxx);
   EXPECT_EQ(first.status, 1) << first.out;
   EXPECT_NE(first.out.find("FAIL final(tm_e_flange)"), std::string::npos) << first.out;
   const int compiled = calls();
   EXPECT_LE(compiled, 1);  // 0 when an earlier run filled the cache
-  const RunOutcome second = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots");
+  const RunOutcome second = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots", cxx);
   EXPECT_EQ(second.status, 1);
   EXPECT_EQ(calls(), compiled);
   EXPECT_NE(second.out.find("(controller from the cache)"), std::string::npos) << second.out;

@@ -249,7 +249,7 @@ class UnitChecker {
   std::optional<Typed> type(const Expr& e, int self) {
     using K = Expr::Kind;
     switch (e.kind) {
-      case K::kNumber: return Typed{{}, {}};
+      case K::kNumber: return e.is_start_position() ? Typed{{Unit::base(Unit::kMetre), {}}, {}} : Typed{{}, {}};
       case K::kParam: return Typed{{g_.params[static_cast<std::size_t>(e.index)].unit, {}}, {}};
       case K::kInput: return Typed{{g_.inputs[static_cast<std::size_t>(e.index)].unit, {}}, {}};
       case K::kTime: return Typed{{Unit::second(), {}}, {}};

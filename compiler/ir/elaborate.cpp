@@ -818,7 +818,11 @@ class Elaborator {
     bool constant_only = false;    // TF and GY moduli
     /// A robot's reparametrised coordinates: name -> component of self's state.
     const std::map<std::string, int, std::less<>>* coordinates = nullptr;
+    /// A CartesianSpring's position: `start.x`, `start.y`, `start.z` name
+    /// its frame's position at the robot's q0 (hold_initial_pose fills them).
+    bool spring_start = false;
   };
+
 
   std::optional<ir::Expr> resolve(const ast::Expr& e, const ExprContext& cx) {
     using K = ast::Expr::Kind;
@@ -950,6 +954,21 @@ class Elaborator {
 
   std::optional<ir::Expr> resolve_member(const ast::Expr& e, const ExprContext& cx) {
     auto it = cx.scope->names.find(e.name);
+    if (it == cx.scope->names.end() && e.name == "start") {
+      if (!cx.spring_start) {
+        diags_.error("undefined-name", e.range, "'start' is defined only in a CartesianSpring's 'position'")
+            .note("there, start.x, start.y and start.z are its frame's position at the robot's q0");
+        return std::nullopt;
+      }
+      if (e.member != "x" && e.member != "y" && e.member != "z") {
+        diags_.error("undefined-name", e.range, "'start' has the components x, y and z, not '" +
+                                                    std::string(e.member) + "'");
+        return std::nullopt;
+      }
+      ir::Expr marker = ir::Expr::constant(0.0, e.range);
+      marker.function = std::string(ir::Expr::kStartPrefix) + std::string(e.member);
+      return marker;
+    }
     if (it == cx.scope->names.end()) {
       undefined(*cx.scope, {std::string(e.name), e.range}, "element", {}, {Symbol::Kind::kElement});
       return std::nullopt;
@@ -1154,6 +1173,7 @@ class Elaborator {
         continue;
       }
       ExprContext cx{&scope, index, ir::LawKind::kNone, false};
+      cx.spring_start = kind == ir::ControllerKind::kCartesianSpring && key == "position";
       auto expr = resolve(value, cx);
       if (!expr) continue;
       if (key != "position" && reads_time(*expr)) {
@@ -2106,15 +2126,23 @@ class Elaborator {
 
   // A spring without `position` or `orientation` holds its frame's pose at
   // the robot's q0 (the robot's initial configuration).
+  // A position written relative to `start` reads the frame's position at q0.
+  static void fill_start(ir::Expr& e, const Eigen::Vector3d& p) {
+    if (e.is_start_position()) e.number = p[e.function.back() - 'x'];
+    for (ir::Expr& a : e.args) fill_start(a, p);
+  }
+
   void hold_initial_pose(ir::Element& spring) {
     const bool has_p = spring.controller_field("position"), has_o = spring.controller_field("orientation");
-    if (has_p && has_o) return;
     const ir::Robot& robot = graph_.robots[std::size_t(spring.robot)];
     const ir::Element& frame = graph_.elements[std::size_t(spring.controller_frame)];
     const robot::Frame* f = robot.model->find_frame(frame.robot_frame);
     if (!f) return;
     const ir::Element& q = graph_.elements[std::size_t(robot.q_storage)];
     const spatial::SE3 pose = robot.model->frame_pose(*f, q.state ? q.state->initial : std::vector<double>{});
+    for (auto& [name, expr] : spring.controller_fields)
+      if (name == "position") fill_start(expr, pose.p);
+    if (has_p && has_o) return;
     auto list = [&](const Eigen::Vector3d& v) {
       ir::Expr e;
       e.kind = ir::Expr::Kind::kList;

@@ -42,6 +42,11 @@ struct Expr {
     e.range = range;
     return e;
   }
+  /// `start.x` (y, z) in a CartesianSpring's position: a number, its
+  /// frame's position at the robot's q0 in metres, marked by `function` =
+  /// "start.x" so that the unit check gives it its unit.
+  static constexpr std::string_view kStartPrefix = "start.";
+  bool is_start_position() const { return kind == Kind::kNumber && function.rfind(kStartPrefix, 0) == 0; }
   /// True when the expression depends on something that varies in time
   /// (a state, an input, t or a port variable): a modulation.
   bool is_signal() const;

@@ -2271,9 +2271,6 @@ class PandaEnergyBudget {
     double L_max = 0.3;  ///< J
     double Omega = 40.0;  ///< 1
     double K_star = 1.0;  ///< J
-    double x0 = 0.306891;  ///< m
-    double y0 = 0.0;  ///< m
-    double z0 = 0.590282;  ///< m
     double A = 0.4;  ///< m
     double T = 2.0;  ///< s
   };
@@ -2358,7 +2355,7 @@ class PandaEnergyBudget {
     // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (robot_controller_no_allocation_test)
     const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(M).solve(robot::Matrix::Identity());
     // CartesianSpring flange on panda_link8: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
-    const Eigen::Vector3d flange_position(p_.x0, -0.5 * p_.A * std::cos(3.141592653589793 * std::fmin(t_eff, p_.T) / p_.T) + 0.5 * p_.A + p_.y0, p_.z0);
+    const Eigen::Vector3d flange_position(0.30689058567481214, -0.5 * p_.A * std::cos(3.141592653589793 * std::fmin(t_eff, p_.T) / p_.T) + 0.5 * p_.A - 5.221966031127642e-12, 0.5902822047705315);
     const Eigen::Vector3d flange_orientation(3.1415926535848966, -4.89679161801371e-12, -0.785398000006925);
     const Eigen::Vector3d flange_K_p(p_.k_p, p_.k_p, p_.k_p);
     const Eigen::Vector3d flange_K_eps(p_.k_eps, p_.k_eps, p_.k_eps);

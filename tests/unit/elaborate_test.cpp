@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -372,6 +374,43 @@ TEST(Elaborate, InstanceDepthLimitIsNotRecursion) {
   auto c = compile(text, Stage::kElaborate);
   ASSERT_FALSE(codes(*c).empty());
   EXPECT_EQ(codes(*c)[0], "instance-depth-limit");
+}
+
+// `start.x` (y, z) in a CartesianSpring's position is its frame's position
+// at q0, in metres; elsewhere it is no name.
+TEST(Elaborate, SpringPositionsMayBeRelativeToTheStartPose) {
+  const std::string robot = "robot arm = urdf(\"models/robots/planar_2link.urdf\") { q0 = [0.3, -0.6]; damping = 0; }\n";
+  auto c = compile("model M {\n  param w: 1/s = 2; param A: m = 0.1;\n" + robot +
+                       "  CartesianSpring s { K_p = [100, 100, 100]; K_eps = [0, 0, 0];\n"
+                       "    position = [start.x + A * sin(w * t), start.y, start.z - A]; }\n"
+                       "  1 j; bond arm.frame(\"tool\") -> j; bond j -> s;\n"
+                       "  GravityCompensation g; bond g -> arm;\n}\n",
+                   Stage::kUnits);
+  ASSERT_TRUE(c->ok()) << testing::rendered(*c);
+  const ir::Graph& g = *c->graph;
+  const ir::Element& s = g.elements[std::size_t(element(g, "s"))];
+  const ir::Expr* position = nullptr;
+  for (const auto& [name, expr] : s.controller_fields)
+    if (name == "position") position = &expr;
+  ASSERT_NE(position, nullptr);
+  const robot::RobotModel& model = *g.robots.front().model;
+  const spatial::SE3 pose = model.frame_pose(*model.find_frame("tool"), {0.3, -0.6});
+  std::vector<double> starts;
+  std::function<void(const ir::Expr&)> collect = [&](const ir::Expr& e) {
+    if (e.is_start_position()) starts.push_back(e.number);
+    for (const ir::Expr& a : e.args) collect(a);
+  };
+  collect(*position);
+  EXPECT_EQ(starts, (std::vector<double>{pose.p.x(), pose.p.y(), pose.p.z()}));
+  EXPECT_GT(pose.p.norm(), 0.1);
+
+  auto outside = compile("model M { port p; R r { e = start.x * f; } bond p -> r; }", Stage::kElaborate);
+  EXPECT_EQ(codes(*outside), (V{"undefined-name"})) << testing::rendered(*outside);
+  auto bad = compile("model M {\n" + robot +
+                         "  CartesianSpring s { K_p = [1, 1, 1]; K_eps = [0, 0, 0]; position = [start.w, 0, 0]; }\n"
+                         "  1 j; bond arm.frame(\"tool\") -> j; bond j -> s;\n}\n",
+                     Stage::kElaborate);
+  EXPECT_EQ(codes(*bad), (V{"undefined-name"})) << testing::rendered(*bad);
 }
 
 class ImportTest : public ::testing::Test {
