@@ -15,6 +15,12 @@ if(TARGET bondc_experiments)
   bondc_target_warnings(bench_experiments)
 endif()
 
+if(TARGET bondc_closedloop)
+  add_executable(bench_closedloop closedloop/closedloop_bench.cpp)
+  target_link_libraries(bench_closedloop PRIVATE bondc_closedloop benchmark::benchmark)
+  bondc_target_warnings(bench_closedloop)
+endif()
+
 if(TARGET bondc_runtime)
   add_subdirectory(control)
 endif()

@@ -11,7 +11,8 @@ add_library(bondc_closedloop STATIC
   src/controller_library.cpp
   src/environment.cpp
   src/engine.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/run_setup.cpp)
 target_include_directories(bondc_closedloop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bondc_closedloop
   PUBLIC bondc_loop_parts bondc_frontend bondc_shared_object

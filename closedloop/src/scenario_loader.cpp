@@ -154,6 +154,13 @@ class Loader {
     out = v;
     return true;
   }
+  // A direction: three numbers, not all zero, normalised.
+  void direction(Reader& r, const std::string& key, Eigen::Vector3d& out) {
+    Eigen::Vector3d v;
+    if (!vec3(r, key, Unit::dimensionless(), v)) return;
+    if (!(v.norm() > 0.0)) error("scenario-bad-value", range(*r.table().get(key)), "'" + key + "' must not be zero");
+    else out = v.normalized();
+  }
   bool joints(Reader& r, const std::string& key, const Unit& u, std::optional<JointValues>& out) {
     const toml::node* n = r.get(key);
     if (n == nullptr) return false;
@@ -343,10 +350,7 @@ void Loader::read_environment(Reader& r, Scenario& s) {
     c.link = link(p, *t);
     vec3(p, "point", m, c.point);
     vec3(p, "origin", m, c.origin);
-    if (vec3(p, "normal", Unit::dimensionless(), c.normal)) {
-      if (!(c.normal.norm() > 0.0)) error("scenario-bad-value", range(*t->get("normal")), "'normal' must not be zero");
-      else c.normal.normalize();
-    }
+    direction(p, "normal", c.normal);
     number(p, "stiffness", unit("N/m"), c.stiffness, true);
     number(p, "damping", unit("N*s/m"), c.damping);
     p.finish();
@@ -358,11 +362,7 @@ void Loader::read_environment(Reader& r, Scenario& s) {
     dev.link = link(d, *t);
     vec3(d, "point", m, dev.point);
     vec3(d, "surface_point", m, dev.params.surface_point);
-    if (vec3(d, "normal", Unit::dimensionless(), dev.params.normal)) {
-      if (!(dev.params.normal.norm() > 0.0))
-        error("scenario-bad-value", range(*t->get("normal")), "'normal' must not be zero");
-      else dev.params.normal.normalize();
-    }
+    direction(d, "normal", dev.params.normal);
     number(d, "spring_stiffness", unit("N/m"), dev.params.spring_stiffness, true);
     number(d, "pad_thickness", m, dev.params.pad_thickness, true);
     number(d, "pad_stiffness", unit("N/m"), dev.params.pad_stiffness, true);

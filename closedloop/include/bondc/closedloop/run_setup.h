@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// Everything between a scenario file and the first control cycle: load and
+/// check the scenario, compile the controller (or take it from the cache),
+/// check it against the plant's URDF, build the plant with the joint
+/// physics and environment. `bondc run` and bench/closedloop share it.
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "bondc/closedloop/controller_library.h"
+#include "bondc/closedloop/engine.h"
+#include "bondc/closedloop/scenario.h"
+#include "bondc/validation/simbody_plant.h"
+
+namespace bondc::closedloop {
+
+/// Command-line settings that override the file's.
+struct RunOverrides {
+  std::string out_dir;
+  double duration = -1.0;  ///< s; <= 0: the file's
+  bool no_cache = false, no_plots = false;
+};
+
+/// A run ready to start. Not copyable (the plants own Simbody systems).
+struct PreparedRun {
+  Scenario scenario;
+  ControllerModel model;
+  ControllerLibrary controller;
+  bool compiled = false;  ///< the C++ compiler ran (a cache miss)
+  Eigen::VectorXd q0, qd0;
+  /// The robot alone (gravity the controller compensates; kinematics for
+  /// the environment) and the simulated plant.
+  std::shared_ptr<const validation::SimbodyPlant> robot;
+  std::unique_ptr<validation::SimbodyPlant> plant;
+  LoopSetup setup;
+};
+
+/// Prepares the scenario at `path`. Diagnostics and errors go to `err`
+/// (clang-style), as does the note that the controller is being compiled.
+/// Nullopt on any error.
+std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err);
+
+/// Creates the controller, resets the plant to (q0, qd0) at t = 0 and runs
+/// the loop; the run can be executed again.
+LoopResult execute(PreparedRun& run);
+
+}  // namespace bondc::closedloop

@@ -1,0 +1,176 @@
+#include "bondc/closedloop/run_setup.h"
+
+#include <algorithm>
+#include <ostream>
+
+#include "bondc/closedloop/environment.h"
+#include "bondc/closedloop/report.h"
+#include "bondc/closedloop/scenario_loader.h"
+#include "support/spelling.h"
+
+namespace bondc::closedloop {
+
+namespace {
+
+using validation::SimbodyPlant;
+
+// The per-joint values of the scenario at the robot's joint count.
+bool joint_vector(const std::optional<JointValues>& v, int dof, const std::string& key,
+                  DiagnosticEngine& diags, Eigen::VectorXd& out) {
+  if (!v) return true;
+  if (v->expand(dof, out)) return true;
+  diags.error("scenario-dimension", v->where,
+              "'" + key + "' has " + std::to_string(v->values.size()) + " values; the robot has " +
+                  std::to_string(dof) + " joints")
+      .note("give one number for every joint or one per joint");
+  return false;
+}
+
+// Every link the environment names is one of the robot's.
+bool check_links(const Scenario& s, const std::vector<std::string>& links, DiagnosticEngine& diags) {
+  std::vector<const Located<std::string>*> named;
+  for (const auto& w : s.wrenches) named.push_back(&w.link);
+  for (const auto& p : s.planes) named.push_back(&p.link);
+  for (const auto& d : s.devices) named.push_back(&d.link);
+  for (const auto& p : s.payloads) named.push_back(&p.link);
+  bool ok = true;
+  for (const auto* link : named) {
+    if (link->value.empty() || std::find(links.begin(), links.end(), link->value) != links.end()) continue;
+    auto b = diags.error("scenario-unknown-link", link->where, "the robot has no link '" + link->value + "'");
+    if (auto near = closest_spelling(link->value, links)) b.note("did you mean '" + *near + "'?");
+    ok = false;
+  }
+  return ok;
+}
+
+// Checks the scenario against the controller model before any C++ is
+// compiled: joint counts, links, criteria columns.
+bool check_scenario(const Scenario& s, const ControllerModel& m, DiagnosticEngine& diags, PreparedRun& run,
+                    Eigen::VectorXd& armature) {
+  const int n = m.dof;
+  Eigen::VectorXd ignored;
+  bool ok = joint_vector(s.q0, n, "q0", diags, run.q0) & joint_vector(s.qd0, n, "qd0", diags, run.qd0) &
+            joint_vector(s.armature, n, "armature", diags, armature) &
+            joint_vector(s.viscous_friction, n, "viscous_friction", diags, ignored) &
+            joint_vector(s.coulomb_friction, n, "coulomb_friction", diags, ignored);
+  ok = check_links(s, m.links, diags) && ok;
+  return check_criterion_columns(s, loop_columns(n, m.telemetry), diags) && ok;
+}
+
+// The plant's joints are the controller's, in the same order.
+bool check_joints(const Scenario& s, const SimbodyPlant& plant, const bondc_controller_abi& abi,
+                  DiagnosticEngine& diags) {
+  const SourceRange where = s.urdf ? s.urdf->where : s.controller.where;
+  if (plant.dof() != abi.dof) {
+    diags.error("scenario-dimension", where,
+                "the plant's URDF has " + std::to_string(plant.dof()) + " joints; the controller has " +
+                    std::to_string(abi.dof));
+    return false;
+  }
+  for (int i = 0; i < abi.dof; ++i)
+    if (plant.joint_names()[std::size_t(i)] != abi.joint_names[i]) {
+      diags.error("scenario-dimension", where,
+                  "joint " + std::to_string(i + 1) + " of the plant is '" + plant.joint_names()[std::size_t(i)] +
+                      "', the controller's is '" + abi.joint_names[i] + "'");
+      return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err) {
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  std::optional<Scenario> loaded = load_scenario(path, sources, diags);
+  if (!loaded) {
+    diags.print(err);
+    return std::nullopt;
+  }
+  PreparedRun run;
+  Scenario& s = run.scenario = std::move(*loaded);
+  if (!overrides.out_dir.empty()) s.out_dir = overrides.out_dir;
+  if (overrides.duration > 0.0) s.duration = overrides.duration;
+  if (overrides.no_plots) s.plots = false;
+
+  // The controller model, checked against the scenario, then compiled
+  // (or found in the cache).
+  Compilation compilation;
+  std::optional<ControllerModel> model = prepare_controller(s, compilation, diags);
+  compilation.diags.print(err);
+  Eigen::VectorXd armature;
+  if (!model || !check_scenario(s, *model, diags, run, armature)) {
+    diags.print(err);
+    return std::nullopt;
+  }
+  run.model = std::move(*model);
+  std::string error;
+  std::optional<ControllerLibrary> controller = load_controller(
+      run.model, overrides.no_cache,
+      [&] {
+        run.compiled = true;
+        err << "run: compiling the controller (once; later runs reuse it from the cache)\n" << std::flush;
+      },
+      error);
+  if (!controller) {
+    err << "bondc run: error: " << error << "\n";
+    return std::nullopt;
+  }
+  run.controller = std::move(*controller);
+  const bondc_controller_abi& abi = *run.controller.abi;
+  const int n = abi.dof;
+  if (run.q0.size() == 0) run.q0 = Eigen::Map<const Eigen::VectorXd>(abi.q0, n);
+  if (run.qd0.size() == 0) run.qd0 = Eigen::VectorXd::Zero(n);
+
+  // The robot alone, then the plant with the joint physics and environment.
+  const std::string urdf = (s.urdf ? s.urdf->value : run.model.urdf).string();
+  validation::PlantOptions robot_options;
+  robot_options.gravity = s.gravity;
+  run.robot = SimbodyPlant::create(urdf, robot_options, error);
+  if (!run.robot) {
+    err << error << "\n";
+    return std::nullopt;
+  }
+  if (!check_joints(s, *run.robot, abi, diags)) {
+    diags.print(err);
+    return std::nullopt;
+  }
+  LoopSetup& setup = run.setup;
+  setup.period = s.period;
+  setup.duration = s.duration;
+  setup.noise_q = s.noise_q;
+  setup.noise_qd = s.noise_qd;
+  setup.noise_seed = s.noise_seed;
+  if (s.torque_limits) setup.torque_limits = Eigen::Map<const Eigen::VectorXd>(abi.torque_limits, n);
+  setup.environment = make_environment(s, run.robot, n, Eigen::Map<const Eigen::VectorXd>(abi.lower_limits, n),
+                                       Eigen::Map<const Eigen::VectorXd>(abi.upper_limits, n));
+  validation::PlantOptions options;
+  options.gravity = s.gravity;
+  options.joint_damping = s.urdf_damping;
+  options.integrator_accuracy = s.accuracy;
+  options.reflected_inertia = armature;
+  for (const auto& p : s.payloads) options.payloads.push_back({p.link.value, p.mass, p.com, p.inertia});
+  for (const auto& e : setup.environment) options.external_forces.push_back(e);
+  run.plant = SimbodyPlant::create(urdf, options, error);
+  if (!run.plant) {
+    err << error << "\n";
+    return std::nullopt;
+  }
+  return run;
+}
+
+LoopResult execute(PreparedRun& run) {
+  const bondc_controller_abi& abi = *run.controller.abi;
+  run.plant->reset(run.q0, run.qd0);
+  void* instance = abi.create(run.model.params.data());
+  if (instance == nullptr) {
+    LoopResult out;
+    out.error = "cannot create the controller (out of memory)";
+    return out;
+  }
+  LoopResult result = run_loop(*run.plant, *run.robot, abi, instance, run.setup);
+  abi.destroy(instance);
+  return result;
+}
+
+}  // namespace bondc::closedloop
