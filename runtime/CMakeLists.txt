@@ -7,6 +7,7 @@ target_include_directories(bondc_runtime_headers INTERFACE $<BUILD_INTERFACE:${C
                                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bondc_runtime_headers INTERFACE Eigen3::Eigen)
 target_compile_features(bondc_runtime_headers INTERFACE cxx_std_17)
+add_library(bondc::runtime_headers ALIAS bondc_runtime_headers)
 
 # The kernels with an eigen-decomposition, instantiated once for the iiwa's
 # sizes. Every target of this tree links them and sees the headers' explicit

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "bondc/control/flags.h"
+#include "bondc/control/precompiled_kernels.h"
 #include "bondc/control/task_inertia.h"
 #include "bondc/control/task_rows.h"
 
@@ -64,32 +65,7 @@ class ConsistentTaskHierarchy {
   /// Adds the next task (lower priority than every task added before) with
   /// frame Jacobian `J`, of which it controls `rows`, and returns it as seen
   /// under the tasks above.
-  [[nodiscard]] ConsistentTask<N> add(const Jacobian& J, TaskRows rows) noexcept {
-    ConsistentTask<N> out;
-    if (flags_.has(Flag::kNonFiniteInput) || !J.allFinite()) {
-      out.flags = Flag::kNonFiniteInput;
-      return out;
-    }
-    apply_pending();
-    const bool first = P_T_is_identity_;
-    out.J_c = first ? J : Jacobian(J * P_T_);                              // eq. (3.44)
-    out.lambda_inv = symmetric(J * M_inv_ * J.transpose());
-    out.lambda_c_inv = first ? out.lambda_inv : symmetric(out.J_c * M_inv_ * out.J_c.transpose());  // eq. (3.45)
-    // The task's own rows, and its projector for the tasks below.
-    const Jacobian Jc_rows = task_rows<N>(out.J_c, rows);
-    const Eigen::Matrix<double, 6, 6> rows_inv = symmetric(Jc_rows * M_inv_ * Jc_rows.transpose());
-    const Eigen::Matrix<double, 6, 6> reference = task_rows_tensor(out.lambda_inv, rows);
-    const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
-    const TaskInertia<6> inertia = task_inertia(rows_inv, reference.diagonal(), rows, expected, tolerance_);
-    out.rank = inertia.rank;
-    out.flags = inertia.flags;
-    // This task's projector is applied when a task below needs it (the last
-    // task's is never computed).
-    pending_J_bar_ = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)
-    pending_Jc_rows_ = Jc_rows;
-    pending_ = true;
-    return out;
-  }
+  [[nodiscard]] ConsistentTask<N> add(const Jacobian& J, TaskRows rows) noexcept;
 
   /// The product P of the torque-side projectors of the tasks added so far
   /// (N^1 N^{2c} ...): tau^{ic} = P J^{iT} F^i for the next task.
@@ -133,10 +109,42 @@ class ConsistentTaskHierarchy {
   Flags flags_;
 };
 
+// Defined outside the class, so that an explicit instantiation declaration
+// (BONDC_PRECOMPILED_KERNELS, or a generated bondc_kernels_<n>.h) keeps a
+// file that adds tasks from instantiating it (in-class member functions are
+// inline and instantiated wherever they are used).
+template <int N>
+ConsistentTask<N> ConsistentTaskHierarchy<N>::add(const Jacobian& J, TaskRows rows) noexcept {
+  ConsistentTask<N> out;
+  if (flags_.has(Flag::kNonFiniteInput) || !J.allFinite()) {
+    out.flags = Flag::kNonFiniteInput;
+    return out;
+  }
+  apply_pending();
+  const bool first = P_T_is_identity_;
+  out.J_c = first ? J : Jacobian(J * P_T_);                              // eq. (3.44)
+  out.lambda_inv = symmetric(J * M_inv_ * J.transpose());
+  out.lambda_c_inv = first ? out.lambda_inv : symmetric(out.J_c * M_inv_ * out.J_c.transpose());  // eq. (3.45)
+  // The task's own rows, and its projector for the tasks below.
+  const Jacobian Jc_rows = task_rows<N>(out.J_c, rows);
+  const Eigen::Matrix<double, 6, 6> rows_inv = symmetric(Jc_rows * M_inv_ * Jc_rows.transpose());
+  const Eigen::Matrix<double, 6, 6> reference = task_rows_tensor(out.lambda_inv, rows);
+  const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
+  const TaskInertia<6> inertia = task_inertia(rows_inv, reference.diagonal(), rows, expected, tolerance_);
+  out.rank = inertia.rank;
+  out.flags = inertia.flags;
+  // This task's projector is applied when a task below needs it (the last
+  // task's is never computed).
+  pending_J_bar_ = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)
+  pending_Jc_rows_ = Jc_rows;
+  pending_ = true;
+  return out;
+}
+
 #ifdef BONDC_PRECOMPILED_KERNELS
-// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// Compiled once in bondc_runtime_kernels for BONDC_PRECOMPILED_KERNELS_DOF joints
 // (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
-extern template class ConsistentTaskHierarchy<7>;
+extern template class ConsistentTaskHierarchy<BONDC_PRECOMPILED_KERNELS_DOF>;
 #endif
 
 }  // namespace bondc::control

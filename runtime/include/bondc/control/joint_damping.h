@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "bondc/control/flags.h"
+#include "bondc/control/precompiled_kernels.h"
 #include "bondc/control/task_inertia.h"
 
 namespace bondc::control {
@@ -101,10 +102,10 @@ template <int N>
 }
 
 #ifdef BONDC_PRECOMPILED_KERNELS
-// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// Compiled once in bondc_runtime_kernels for BONDC_PRECOMPILED_KERNELS_DOF joints
 // (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
-extern template JointDamping<7> complete_nullspace_damping<7>(const Eigen::Matrix<double, 7, 7>&, double,
-                                                              double) noexcept;
+extern template JointDamping<BONDC_PRECOMPILED_KERNELS_DOF> complete_nullspace_damping<BONDC_PRECOMPILED_KERNELS_DOF>(
+    const Eigen::Matrix<double, BONDC_PRECOMPILED_KERNELS_DOF, BONDC_PRECOMPILED_KERNELS_DOF>&, double, double) noexcept;
 #endif
 
 }  // namespace bondc::control

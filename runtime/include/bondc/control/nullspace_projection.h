@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "bondc/control/flags.h"
+#include "bondc/control/precompiled_kernels.h"
 #include "bondc/control/task_inertia.h"
 #include "bondc/control/task_rows.h"
 
@@ -106,11 +107,11 @@ template <int N, std::size_t T>
 }
 
 #ifdef BONDC_PRECOMPILED_KERNELS
-// Compiled once in bondc_runtime_kernels for the iiwa's sizes
+// Compiled once in bondc_runtime_kernels for BONDC_PRECOMPILED_KERNELS_DOF joints
 // (precompiled_kernels.cpp; docs/design.md, "Precompiled kernels").
-extern template NullspaceProjector<7> nullspace_projector<7>(const Eigen::Matrix<double, 6, 7>&,
-                                                             const Eigen::Matrix<double, 7, 7>&, TaskRows,
-                                                             double) noexcept;
+extern template NullspaceProjector<BONDC_PRECOMPILED_KERNELS_DOF> nullspace_projector<BONDC_PRECOMPILED_KERNELS_DOF>(
+    const Eigen::Matrix<double, 6, BONDC_PRECOMPILED_KERNELS_DOF>&,
+    const Eigen::Matrix<double, BONDC_PRECOMPILED_KERNELS_DOF, BONDC_PRECOMPILED_KERNELS_DOF>&, TaskRows, double) noexcept;
 #endif
 
 }  // namespace bondc::control
