@@ -1,5 +1,6 @@
 #include "bondc/robot/codegen.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
@@ -50,7 +51,9 @@ V3 const_vector(const Eigen::Vector3d& v) {
 
 SE3S const_se3(const spatial::SE3& h) { return SE3S{const_rotation(h.R), const_vector(h.p)}; }
 
-std::string identifier(const std::string& name) {
+}  // namespace
+
+std::string cpp_identifier(const std::string& name) {
   std::string out;
   for (const char ch : name) {
     const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
@@ -62,6 +65,10 @@ std::string identifier(const std::string& name) {
   }
   return out;
 }
+
+namespace {
+
+std::string identifier(const std::string& name) { return cpp_identifier(name); }
 
 std::string idx(int i) { return std::to_string(i); }
 
@@ -108,8 +115,8 @@ class Generator {
     for (const std::string& name : options_.frames) {
       const Frame* f = model_.find_frame(name);
       if (f == nullptr) {
-        return CodegenResult{{}, model_.source() + ": error: unknown link or frame '" + name +
-                                     "' in robot '" + model_.name() + "'"};
+        return CodegenResult{{}, {}, model_.source() + ": error: unknown link or frame '" + name +
+                                         "' in robot '" + model_.name() + "'"};
       }
       frames.push_back(f);
     }
@@ -128,7 +135,7 @@ class Generator {
     rnea(out, "gravity_torques",
          "/// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the\n"
          "/// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.\n",
-         "(const Vector& q) noexcept", false, false, true);
+         "(const Vector& q" + gravity_parameter() + ") noexcept", false, false, true);
     rnea(out, "coriolis_torques",
          "/// Centrifugal and Coriolis torques C(q, qd) qd (eq. 3.1), RNEA with qdd = 0\n"
          "/// and no gravity.\n",
@@ -137,16 +144,62 @@ class Generator {
          "/// Inverse dynamics by the recursive Newton-Euler algorithm (Featherstone,\n"
          "/// RBDA table 5.1, in body frames): tau = M(q) qdd + C(q, qd) qd + g(q).\n"
          "/// Joint damping is not included (see kDamping).\n",
-         "(const Vector& q, const Vector& qd, const Vector& qdd) noexcept", true, true, true);
+         "(const Vector& q, const Vector& qd, const Vector& qdd" + gravity_parameter() + ") noexcept", true,
+         true, true);
     kinetic_energy_gradient(out);
     out << "}  // namespace " << ns() << "\n";
-    return CodegenResult{out.str(), {}};
+    if (options_.out_of_line_header_name.empty()) {
+      return CodegenResult{out.str(), {}, {}};
+    }
+    // Guarded, so that a build system may compile it through a file that
+    // includes the sources of several models (bondc_generate()).
+    std::string guard = "BONDC_SOURCE_" + identifier(ns());
+    for (char& ch : guard) {
+      ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    }
+    std::ostringstream src;
+    banner(src, frames);
+    src << "// The definitions of the functions " << options_.out_of_line_header_name
+        << " declares.\n\n#ifndef " << guard << "\n#define " << guard << "\n\n#include \""
+        << options_.out_of_line_header_name << "\"\n\n#include <cmath>\n\n"
+        << "namespace " << ns() << " {\n\n"
+        << source_.str() << "}  // namespace " << ns() << "\n\n#endif  // " << guard << "\n";
+    return CodegenResult{out.str(), src.str(), {}};
   }
 
  private:
   [[nodiscard]] std::string ns() const {
     return options_.cpp_namespace.empty() ? "bondc::robots::" + identifier(model_.name())
                                           : options_.cpp_namespace;
+  }
+
+  // Emits a function: defined inline in the header, or declared there and
+  // defined in the source (CodegenOptions::out_of_line_header_name).
+  void function(std::ostringstream& out, const std::string& doc, const std::string& signature,
+                const std::string& definition) {
+    if (options_.out_of_line_header_name.empty()) {
+      out << doc << "[[nodiscard]] inline " << signature << " {\n" << definition;
+      return;
+    }
+    out << doc << "[[nodiscard]] " << signature << ";\n\n";
+    source_ << signature << " {\n" << definition;
+  }
+
+  // Gravity in the world frame: the argument's entries, or the constants.
+  V3 gravity(Tape& t) const {
+    if (!options_.gravity_argument) {
+      return detail::cv3(options_.gravity.x(), options_.gravity.y(), options_.gravity.z());
+    }
+    return {t.input("gx", "gravity[0]"), t.input("gy", "gravity[1]"), t.input("gz", "gravity[2]")};
+  }
+  [[nodiscard]] std::string gravity_parameter() const {
+    return options_.gravity_argument ? ", const Eigen::Vector3d& gravity" : "";
+  }
+  [[nodiscard]] std::vector<std::string> gravity_used(std::vector<std::string> params) const {
+    if (options_.gravity_argument) {
+      params.emplace_back("gravity");
+    }
+    return params;
   }
 
   [[nodiscard]] std::vector<const Frame*> link_frames() const {
@@ -177,11 +230,13 @@ class Generator {
         << model_.base_link()
         << "'; a_H_b = (a_R_b, a_p_b);\n"
            "// twists (v, w) and wrenches (f, m) as in Murray-Li-Sastry and eq. 3.2-3.4 of\n"
-           "// Lachner (2022). Gravity "
-        << detail::format_double(options_.gravity.x()) << ", "
-        << detail::format_double(options_.gravity.y()) << ", "
-        << detail::format_double(options_.gravity.z())
-        << " m/s^2 in the world frame.\n"
+           "// Lachner (2022). "
+        << (options_.gravity_argument
+                ? std::string("Gravity (world frame) is an argument of the dynamics.\n")
+                : "Gravity " + detail::format_double(options_.gravity.x()) + ", " +
+                      detail::format_double(options_.gravity.y()) + ", " +
+                      detail::format_double(options_.gravity.z()) + " m/s^2 in the world frame.\n")
+        << ""
            "// The code is unrolled with the model's constants folded in; entries of\n"
            "// rotation constants within 1e-12 of -1, 0 or 1 are rounded to them.\n"
            "// Every function is noexcept and allocates nothing.\n"
@@ -239,11 +294,14 @@ class Generator {
         << list([&](const Joint& j) { return num(j.effort_limit); }) << "};\n"
         << "/// Viscous joint damping from the URDF, N m s/rad or N s/m.\n"
            "inline constexpr std::array<double, kDof> kDamping = {"
-        << list([&](const Joint& j) { return num(j.damping); }) << "};\n"
-        << "/// Gravitational acceleration in the world frame, m/s^2.\n"
-           "inline constexpr std::array<double, 3> kGravity = {"
-        << num(options_.gravity.x()) << ", " << num(options_.gravity.y()) << ", "
-        << num(options_.gravity.z()) << "};\n\n";
+        << list([&](const Joint& j) { return num(j.damping); }) << "};\n";
+    if (!options_.gravity_argument) {
+      out << "/// Gravitational acceleration in the world frame, m/s^2.\n"
+             "inline constexpr std::array<double, 3> kGravity = {"
+          << num(options_.gravity.x()) << ", " << num(options_.gravity.y()) << ", "
+          << num(options_.gravity.z()) << "};\n";
+    }
+    out << "\n";
   }
 
   // Declares the joint-position inputs: cos/sin of revolute joints, q of
@@ -355,12 +413,12 @@ class Generator {
       tail += assign_se3(t, "world_H_link[" + std::to_string(k) + "]", poses[k]);
     }
     tail += "  return world_H_link;\n}\n\n";
-    out << "/// Forward kinematics: world_H_link for every URDF link, in the order of\n"
-           "/// kLinkNames (link frames as in the URDF; links merged by fixed joints\n"
-           "/// included).\n"
-           "[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) "
-           "noexcept {\n"
-        << body(t, tail, {"q"});
+    function(out,
+             "/// Forward kinematics: world_H_link for every URDF link, in the order of\n"
+             "/// kLinkNames (link frames as in the URDF; links merged by fixed joints\n"
+             "/// included).\n",
+             "std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept",
+             body(t, tail, {"q"}));
   }
 
   void frame_functions(std::ostringstream& out, const Frame& f) {
@@ -374,9 +432,8 @@ class Generator {
       const std::string tail = "  spatial::SE3 world_H_frame;\n" +
                                assign_se3(t, "world_H_frame", pose) +
                                "  return world_H_frame;\n}\n\n";
-      out << "/// Pose world_H_" << f.name << " of frame '" << f.name << "'.\n"
-          << "[[nodiscard]] inline spatial::SE3 pose_" << id << "(const Vector& q) noexcept {\n"
-          << body(t, tail, {"q"});
+      function(out, "/// Pose world_H_" + f.name + " of frame '" + f.name + "'.\n",
+               "spatial::SE3 pose_" + id + "(const Vector& q) noexcept", body(t, tail, {"q"}));
     }
     for (const bool as_body : {false, true}) {
       Tape t;
@@ -408,19 +465,15 @@ class Generator {
         }
         cols[u] = col;
       }
-      if (as_body) {
-        out << "/// Body Jacobian J_b(q) of frame '" << f.name
-            << "' (eq. 3.2): J_b(q) qd is the body\n"
-               "/// twist (v, w) of the frame relative to the world, expressed in the frame.\n"
-            << "[[nodiscard]] inline Jacobian body_jacobian_" << id
-            << "(const Vector& q) noexcept {\n";
-      } else {
-        out << "/// Hybrid Jacobian of frame '" << f.name
-            << "': rows (v, w) are the velocity of the frame\n"
-               "/// origin and the angular velocity of the frame, both in world axes.\n"
-            << "[[nodiscard]] inline Jacobian hybrid_jacobian_" << id
-            << "(const Vector& q) noexcept {\n";
-      }
+      const std::string doc =
+          as_body ? "/// Body Jacobian J_b(q) of frame '" + f.name +
+                        "' (eq. 3.2): J_b(q) qd is the body\n"
+                        "/// twist (v, w) of the frame relative to the world, expressed in the frame.\n"
+                  : "/// Hybrid Jacobian of frame '" + f.name +
+                        "': rows (v, w) are the velocity of the frame\n"
+                        "/// origin and the angular velocity of the frame, both in world axes.\n";
+      const std::string signature = std::string("Jacobian ") + (as_body ? "body" : "hybrid") +
+                                    "_jacobian_" + id + "(const Vector& q) noexcept";
       std::string tail = "  Jacobian J;\n";
       for (int j = 0; j < n_; ++j) {
         const Six& col = cols[static_cast<std::size_t>(j)];
@@ -429,7 +482,7 @@ class Generator {
                 ", " + t.ref(col.ang[2]) + ";\n";
       }
       tail += "  return J;\n}\n\n";
-      out << body(t, tail, {"q"});
+      function(out, doc, signature, body(t, tail, {"q"}));
     }
   }
 
@@ -582,10 +635,10 @@ class Generator {
       }
     }
     tail += "  return M;\n}\n\n";
-    out << "/// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body\n"
-           "/// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.\n"
-           "[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {\n"
-        << body(t, tail, {"q"});
+    function(out,
+             "/// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body\n"
+             "/// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.\n",
+             "Matrix mass_matrix(const Vector& q) noexcept", body(t, tail, {"q"}));
   }
 
   void potential_energy(std::ostringstream& out) {
@@ -593,6 +646,7 @@ class Generator {
     declare_q(t);
     const std::vector<SE3S> world =
         world_poses(t, std::vector<bool>(static_cast<std::size_t>(n_), true));
+    const V3 g = gravity(t);
     t.comment("U_g = -g . sum_i (R_i h_i + m_i p_i), h_i = m_i c_i (first moment)");
     std::vector<Term> terms;
     for (int i = 0; i < n_; ++i) {
@@ -600,18 +654,18 @@ class Generator {
       const InertiaS in = const_inertia(model_.joints()[u].inertia);
       const V3 rh = detail::m_mul_v(t, world[u].R, in.h);
       for (std::size_t k = 0; k < 3; ++k) {
-        const double gk = options_.gravity[static_cast<Eigen::Index>(k)];
-        terms.push_back(Term{-gk, rh[k]});
-        terms.push_back(Term{-gk, in.m, world[u].p[k]});
+        terms.push_back(Term{-1.0, g[k], rh[k]});
+        terms.push_back(Term{-in.m.value, g[k], world[u].p[k]});
       }
     }
     const Sym u_g = t.lin(0.0, terms);
     const std::string tail = "  return " + t.ref(u_g) + ";\n}\n\n";
-    out << "/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the\n"
-           "/// world position of body i's centre of mass: zero with every centre of mass\n"
-           "/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).\n"
-           "[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {\n"
-        << body(t, tail, {"q"});
+    function(out,
+             "/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the\n"
+             "/// world position of body i's centre of mass: zero with every centre of mass\n"
+             "/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).\n",
+             "double potential_energy(const Vector& q" + gravity_parameter() + ") noexcept",
+             body(t, tail, gravity_used({"q"})));
   }
 
   // dT/dq at fixed qd. Moving q_i turns the subtree of joint i by the screw
@@ -661,13 +715,13 @@ class Generator {
       tail += t.ref(grad[static_cast<std::size_t>(i)]) + (i + 1 == n_ ? ";\n" : ", ");
     }
     tail += "  return dT_dq;\n}\n\n";
-    out << "/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd\n"
-           "/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),\n"
-           "/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so\n"
-           "/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).\n"
-           "[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) "
-           "noexcept {\n"
-        << body(t, tail, {"q", "qd"});
+    function(out,
+             "/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd\n"
+             "/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),\n"
+             "/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so\n"
+             "/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).\n",
+             "Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept",
+             body(t, tail, {"q", "qd"}));
   }
 
   void rnea(std::ostringstream& out, const std::string& name, const std::string& doc,
@@ -691,7 +745,8 @@ class Generator {
     // body (Featherstone's trick); spatial accelerations in body frames.
     Six base_a = zero_six();
     if (use_gravity) {
-      base_a.lin = detail::cv3(-options_.gravity.x(), -options_.gravity.y(), -options_.gravity.z());
+      const V3 g = gravity(t);
+      base_a.lin = detail::v_scale(t, constant(-1.0), g);
     }
     for (int i = 0; i < n_; ++i) {
       const auto u = static_cast<std::size_t>(i);
@@ -744,13 +799,13 @@ class Generator {
     if (use_qdd) {
       used.emplace_back("qdd");
     }
-    out << doc << "[[nodiscard]] inline Vector " << name << params << " {\n"
-        << body(t, tail, used);
+    function(out, doc, "Vector " + name + params, body(t, tail, use_gravity ? gravity_used(used) : used));
   }
 
   const RobotModel& model_;
   const CodegenOptions& options_;
   int n_;
+  std::ostringstream source_;  // the out-of-line definitions
   std::vector<Sym> c_, s_, q_;
 };
 

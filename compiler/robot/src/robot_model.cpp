@@ -119,7 +119,8 @@ std::string RobotModel::add_frame(const std::string& name, const std::string& at
     return where + ": error: unknown link or frame '" + attached_to + "' in robot '" + name_ +
            "'";
   }
-  frames_.push_back(Frame{name, parent->body, parent->placement * attached_H_frame, false});
+  frames_.push_back(Frame{name, parent->body, parent->placement * attached_H_frame, false, parent->link,
+                          parent->link_H_frame * attached_H_frame});
   return {};
 }
 

@@ -107,7 +107,7 @@ class UrdfLoader {
     model_.source_ = file_;
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     model_.base_link_ = root->name;
-    model_.frames_.push_back(Frame{root->name, -1, spatial::SE3{}, true});
+    model_.frames_.push_back(Frame{root->name, -1, spatial::SE3{}, true, root->name, spatial::SE3{}});
     // The base is fixed to the world, so its inertia (and that of links fixed
     // to it) does not enter the dynamics; a URDF that gives it a non-physical
     // one is still wrong.
@@ -138,7 +138,7 @@ class UrdfLoader {
           model_.joints_[static_cast<std::size_t>(body)].inertia.add(
               to_inertia(*child).transformed(body_H_child));
         }
-        model_.frames_.push_back(Frame{child->name, body, body_H_child, true});
+        model_.frames_.push_back(Frame{child->name, body, body_H_child, true, child->name, spatial::SE3{}});
         if (!visit_children(*child, body, body_H_child)) {
           return false;
         }
@@ -184,7 +184,7 @@ class UrdfLoader {
       j.inertia = to_inertia(*child);
       model_.joints_.push_back(std::move(j));
       const int index = static_cast<int>(model_.joints_.size()) - 1;
-      model_.frames_.push_back(Frame{child->name, index, spatial::SE3{}, true});
+      model_.frames_.push_back(Frame{child->name, index, spatial::SE3{}, true, child->name, spatial::SE3{}});
       if (!visit_children(*child, index, spatial::SE3{})) {
         return false;
       }

@@ -25,12 +25,23 @@ struct CodegenOptions {
   std::string source_label;
   /// The command line the banner records, so a reader can regenerate the file.
   std::string command_line;
+  /// Gravity is an argument (`const Eigen::Vector3d& gravity`, world frame,
+  /// m/s^2) of potential_energy(), gravity_torques() and inverse_dynamics()
+  /// instead of `gravity` folded in as a constant, so that one header serves
+  /// models that differ in gravity; kGravity is then not declared.
+  bool gravity_argument = false;
+  /// When non-empty, the header only declares the functions and
+  /// CodegenResult::source defines them, including the header under this
+  /// name: the source is compiled once, the header stays cheap to include.
+  std::string out_of_line_header_name;
 };
 
 /// The outcome of generate_robot_header(): the header text, or an error.
 struct CodegenResult {
   /// The generated header when `error` is empty.
   std::string header;
+  /// The definitions, with CodegenOptions::out_of_line_header_name only.
+  std::string source;
   /// Error message naming the model file and element; empty on success.
   std::string error;
 };
@@ -44,6 +55,11 @@ struct CodegenResult {
 ///    inverse_dynamics(q, qd, qdd) (recursive Newton-Euler);
 ///  - kinetic_energy_gradient(q, qd) = dT/dq, for the (q, p) state of the
 ///    port-Hamiltonian robot element.
+/// The C++ identifier the generated code uses for a robot or frame name
+/// (pose_<identifier>, bondc::robots::<identifier>): characters other than
+/// letters, digits and '_' become '_'.
+[[nodiscard]] std::string cpp_identifier(const std::string& name);
+
 [[nodiscard]] CodegenResult generate_robot_header(const RobotModel& model,
                                                   const CodegenOptions& options);
 

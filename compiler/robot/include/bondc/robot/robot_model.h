@@ -97,6 +97,10 @@ struct Frame {
   spatial::SE3 placement;
   /// True for the frame of a URDF link, false for a frame added by add_frame().
   bool is_link = true;
+  /// The link frame it is fixed to (itself for a link; for a frame added at
+  /// another added frame, that frame's link) and link_H_frame, constant.
+  std::string link;
+  spatial::SE3 link_H_frame;
 };
 
 /// A fixed-base robot: n one-degree-of-freedom joints and named frames.
