@@ -43,6 +43,8 @@ add_library(bondc_frontend STATIC
   codegen/model_codegen.cpp
   codegen/params_struct.cpp
   codegen/robot_embedding.cpp
+  codegen/shared_robot.cpp
+  codegen/kernel_files.cpp
   emit/json.cpp
   emit/causality_report.cpp
   emit/dot_writer.cpp

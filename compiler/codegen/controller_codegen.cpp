@@ -8,10 +8,12 @@
 #include <set>
 #include <sstream>
 
+#include "bondc/robot/codegen.h"
 #include "bondc/robot/robot_model.h"
 #include "codegen/cpp_expr_writer.h"
 #include "codegen/params_struct.h"
-#include "codegen/robot_embedding.h"
+#include "codegen/kernel_files.h"
+#include "codegen/shared_robot.h"
 #include "symbolic/symbols.h"
 
 namespace bondc::codegen {
@@ -36,15 +38,25 @@ class Generator {
     const equations::RobotTerms& r = eq_.robots.front();
     robot_ = &g_.robots[std::size_t(r.robot)];
     n_ = std::size_t(g_.elements[std::size_t(robot_->q_storage)].dim);
+    shared_ = shared_robot(*robot_->model);
+    if (!shared_.error.empty()) {
+      out.error = shared_.error;
+      return out;
+    }
     bind_symbols(r);
     std::string step = step_body(r);
-    std::string robot_code = robot_embedding(r);
     if (!unbound_.empty()) {
       out.error = "internal: no C++ name for '" + unbound_.front() + "'";
       return out;
     }
     out.class_name = cls_;
-    out.header = header(robot_code, step);
+    out.header = header();
+    out.source = source(step);
+    out.shared_files = shared_.files;
+    if (uses_kernels()) {
+      std::vector<GeneratedFile> kernels = kernel_files(n_);
+      out.shared_files.insert(out.shared_files.end(), kernels.begin(), kernels.end());
+    }
     return out;
   }
 
@@ -488,7 +500,7 @@ class Generator {
         }
         case ir::ControllerKind::kGravityCompensation:
           c << "  // GravityCompensation " << el.name << ": g(q) = dU_g/dq, energy -U_g(q).\n";
-          c << "  const robot::Vector " << e << "_e = " << sign << "robot::gravity_torques(q);\n";
+          c << "  const robot::Vector " << e << "_e = " << sign << "robot::gravity_torques(q, gravity);\n";
           gravity_.push_back(t);
           break;
         case ir::ControllerKind::kNone: break;
@@ -619,18 +631,15 @@ class Generator {
          "    return;\n  }\n";
     c << "  namespace robot = " << robot_ns() << ";\n";
     c << "  control::Flags flags;\n";
-    for (const std::string& f : frames_) {
-      c << "  const spatial::SE3 X_" << symbolic::identifier(f) << " = robot::pose_" << symbolic::identifier(f) << "(q);\n";
-      c << "  const robot::Jacobian J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
-        << "(q);\n";
-    }
+    for (const std::string& f : frames_) c << frame_kinematics(f);
+    if (!gravity_.empty())
+      c << "  // The model's gravity (world frame, m/s^2).\n  const Eigen::Vector3d gravity("
+        << double_literal(robot_->gravity[0]) << ", " << double_literal(robot_->gravity[1]) << ", "
+        << double_literal(robot_->gravity[2]) << ");\n";
     std::string mass = needs_mass_ || budget_ ? "  const robot::Matrix M = robot::mass_matrix(q);\n" : "";
     if (needs_mass_)
       mass += "  // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).\n"
-              "  // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size "
-              "matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes "
-              "rule out (robot_controller_no_allocation_test)\n"
-              "  const robot::Matrix M_inv = Eigen::LLT<robot::Matrix>(M).solve(robot::Matrix::Identity());\n";
+              "  const robot::Matrix M_inv = control::spd_inverse<" + std::to_string(n_) + ">(M);\n";
     if (stateful()) c << "  // The time since the last step (0 at the first).\n  const double period = t > t_last_ ? t - t_last_ : 0.0;\n";
     if (!guards_.empty())
       c << "  // The energy the dampers dissipated over the last period (rectangle rule), which pays for\n"
@@ -670,7 +679,7 @@ class Generator {
     }
     for (const ControllerTerms* gc : gravity_) {
       const std::string e = id(gc->element);
-      c << "  tm.U_" << e << " = -robot::potential_energy(q);\n";
+      c << "  tm.U_" << e << " = -robot::potential_energy(q, gravity);\n";
       gravity_torque += " - " + e + "_e";
     }
     for (const ControllerTerms* s : shaped_) {
@@ -768,13 +777,42 @@ class Generator {
     return h.str();
   }
 
-  std::string robot_ns() const { return o_.cpp_namespace + "::" + cls_ + "_" + symbolic::identifier(robot_->name); }
+  const std::string& robot_ns() const { return shared_.cpp_namespace; }
 
-  std::string robot_embedding(const equations::RobotTerms& r) {
-    (void)r;
-    EmbeddedRobot embedded = embed_robot(*robot_, frames_, robot_ns());
-    if (!embedded.error.empty()) unbound_.push_back(embedded.error);
-    return embedded.code;
+  // X_<frame> and J_<frame> (the body Jacobian) at q: the robot header's
+  // functions for a link, those of its link and a constant offset for a
+  // frame the model declares at an offset (J_b = Ad(link_H_frame)^-1 J_b,link).
+  std::string frame_kinematics(const std::string& frame) const {
+    std::ostringstream c;
+    const std::string f = symbolic::identifier(frame);
+    const robot::Frame& fr = *robot_->model->find_frame(frame);
+    const std::string link = robot::cpp_identifier(fr.link);
+    if (fr.is_link) {
+      c << "  const spatial::SE3 X_" << f << " = robot::pose_" << link << "(q);\n";
+      c << "  const robot::Jacobian J_" << f << " = robot::body_jacobian_" << link << "(q);\n";
+      return c.str();
+    }
+    const spatial::SE3& o = fr.link_H_frame;
+    c << "  // Frame " << frame << ": link " << fr.link << " at the offset " << fr.link << "_H_" << frame
+      << ".\n  spatial::SE3 " << f << "_offset;\n  " << f << "_offset.R << ";
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) c << double_literal(o.R(r, k)) << (r == 2 && k == 2 ? ";\n" : ", ");
+    c << "  " << f << "_offset.p << " << double_literal(o.p[0]) << ", " << double_literal(o.p[1]) << ", "
+      << double_literal(o.p[2]) << ";\n";
+    c << "  const spatial::SE3 X_" << f << " = robot::pose_" << link << "(q) * " << f << "_offset;\n";
+    c << "  const robot::Jacobian J_" << f << " = spatial::adjoint_inverse(" << f << "_offset) * robot::body_jacobian_"
+      << link << "(q);\n";
+    return c.str();
+  }
+
+  bool offset_frames() const {
+    return std::any_of(frames_.begin(), frames_.end(),
+                       [this](const std::string& f) { return !robot_->model->find_frame(f)->is_link; });
+  }
+
+  // The kernels compiled once per joint count (kernel_files.h).
+  bool uses_kernels() const {
+    return needs_mass_ || needs_shaping_ || needs_projection_ || needs_decoupling_ || !nullspace_dampers_.empty();
   }
 
   std::string telemetry() const {
@@ -846,29 +884,27 @@ class Generator {
     return h.str();
   }
 
-  std::string header(const std::string& robot_code, const std::string& step) const {
+  // The banner of both files.
+  std::string banner() const {
+    return "// Generated by bondc from " + o_.source_label + " (model " + g_.model + "). Do not edit.\n" +
+           "// Regenerate: " + o_.command_line + "\n";
+  }
+
+  // The class: its constants, Params, Telemetry, step()'s declaration and
+  // the state. Only what these need is included, so that a file using the
+  // controller compiles fast; step() is defined in source().
+  std::string header() const {
     std::ostringstream h;
-    h << "// Generated by bondc from " << o_.source_label << " (model " << g_.model << "). Do not edit.\n"
-      << "// Regenerate: " << o_.command_line << "\n#pragma once\n\n";
-    h << "#include <algorithm>\n#include <array>\n#include <cmath>\n"
-      << "#include <limits>\n#include <string_view>\n\n#include <Eigen/Cholesky>\n#include <Eigen/Core>\n\n";
-    h << "#include \"bondc/control/cartesian_damping.h\"\n#include \"bondc/control/cartesian_impedance.h\"\n"
-         "#include \"bondc/control/flags.h\"\n";
-    if (needs_shaping_)
-      h << "#include \"bondc/control/consistent_task_hierarchy.h\"\n"
-           "#include \"bondc/control/constrained_task_inertia.h\"\n"
-           "#include \"bondc/control/constrained_task_mass.h\"\n";
+    h << banner() << "#pragma once\n\n";
+    h << "#include <array>\n#include <limits>\n#include <string_view>\n\n#include <Eigen/Core>\n\n";
+    // Telemetry::flags holds control::Flag bits.
+    h << "#include \"bondc/control/flags.h\"\n";
     if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return !g.second; }))
       h << "#include \"bondc/control/hierarchical_passivity_check.h\"\n";
-    if (!nullspace_dampers_.empty()) h << "#include \"bondc/control/joint_damping.h\"\n";
     if (budget_) h << "#include \"bondc/control/energy_budget.h\"\n";
-    if (needs_decoupling_) h << "#include \"bondc/control/dynamic_decoupling.h\"\n";
-    if (needs_projection_) h << "#include \"bondc/control/nullspace_projection.h\"\n";
-    h << "#include \"bondc/spatial/se3.h\"\n";
     if (std::any_of(guards_.begin(), guards_.end(), [](const auto& g) { return g.second; }))
       h << "#include \"bondc/control/tank_guarded_stiffness.h\"\n";
-    h << robot_code;
-    h << "namespace " << o_.cpp_namespace << " {\n\n";
+    h << "\nnamespace " << o_.cpp_namespace << " {\n\n";
     h << "/// Controller " << g_.model << " for robot " << robot_->name << " (" << n_ << " joints): the torque its\n"
          "/// elements apply at the joint port, from the measured q and q'.\n";
     h << "class " << cls_ << " {\n public:\n";
@@ -883,11 +919,9 @@ class Generator {
     h << "  /// The joint torque command at time t (s) for the measured joint positions q\n"
          "  /// and velocities qd; telemetry, when given, is filled. A non-finite input\n"
          "  /// holds the last finite command (zero before the first) and sets the\n"
-         "  /// flag kNonFiniteInput. noexcept, no heap allocation.\n";
-    h << "  void step(double t, const Vector& q, const Vector& qd, Vector& tau, Telemetry* telemetry = nullptr) noexcept {\n";
-    std::istringstream lines(step);
-    for (std::string line; std::getline(lines, line);) h << (line.empty() ? "" : "  ") << line << "\n";
-    h << "  }\n\n";
+         "  /// flag kNonFiniteInput. noexcept, no heap allocation. Defined in\n"
+         "  /// " << o_.stem << ".cpp.\n";
+    h << "  void step(double t, const Vector& q, const Vector& qd, Vector& tau, Telemetry* telemetry = nullptr) noexcept;\n\n";
     h << " private:\n  Params p_;\n  Vector tau_hold_ = Vector::Zero();\n";
     if (!guards_.empty())
       h << "  // The guards' state, updated once per step: the stiffnesses of the last cycle K^pre' (sec. 3.4.6),\n"
@@ -903,11 +937,38 @@ class Generator {
     return h.str();
   }
 
+  // step(), with the kernels, the robot's code and the runtime it calls.
+  std::string source(const std::string& step) const {
+    std::ostringstream c;
+    c << banner() << "\n#include \"" << o_.stem << ".h\"\n\n";
+    c << "#include <algorithm>\n#include <cmath>\n\n";
+    c << "#include \"bondc/control/cartesian_damping.h\"\n#include \"bondc/control/cartesian_impedance.h\"\n";
+    if (needs_shaping_)
+      c << "#include \"bondc/control/consistent_task_hierarchy.h\"\n"
+           "#include \"bondc/control/constrained_task_inertia.h\"\n"
+           "#include \"bondc/control/constrained_task_mass.h\"\n";
+    if (!nullspace_dampers_.empty()) c << "#include \"bondc/control/joint_damping.h\"\n";
+    if (needs_decoupling_) c << "#include \"bondc/control/dynamic_decoupling.h\"\n";
+    if (needs_projection_) c << "#include \"bondc/control/nullspace_projection.h\"\n";
+    if (needs_mass_) c << "#include \"bondc/control/spd_inverse.h\"\n";
+    if (offset_frames()) c << "#include \"bondc/spatial/adjoint.h\"\n";
+    c << "#include \"bondc/spatial/se3.h\"\n";
+    c << "\n// The robot's kinematics and dynamics, shared by its controllers.\n#include \"" << shared_.header_name
+      << "\"\n";
+    if (uses_kernels())
+      c << "// The kernels for " << n_ << " joints, compiled once.\n#include \"" << kernel_header_name(n_) << "\"\n";
+    c << "\nnamespace " << o_.cpp_namespace << " {\n\n";
+    c << "void " << cls_ << "::step(double t, const Vector& q, const Vector& qd, Vector& tau, Telemetry* telemetry) "
+      << "noexcept {\n" << step << "}\n\n}  // namespace " << o_.cpp_namespace << "\n";
+    return c.str();
+  }
+
   const ir::Graph& g_;
   const Equations& eq_;
   const ControllerCodegenOptions& o_;
   std::string cls_;
   const ir::Robot* robot_ = nullptr;
+  SharedRobot shared_;
   std::size_t n_ = 0;
   std::map<std::string, std::string> symbol_;
   std::vector<std::string> unbound_;

@@ -7,8 +7,8 @@
 /// the other elements apply at the robot's joint port
 /// (equations::RobotTerms::applied_torque).
 ///
-/// The output is one header with a plain class that depends only on Eigen
-/// and bondc's runtime headers: Params (every parameter, with the model's
+/// The output is a header with a plain class that depends only on Eigen
+/// and bondc's runtime headers, and a source defining its step(): Params (every parameter, with the model's
 /// defaults and units), `step(t, q, qd, tau, telemetry*)` (noexcept, fixed-
 /// size Eigen, no heap allocation, no I/O), and Telemetry (the energy of
 /// every storage element, the storage S and its rate, the supplied power
@@ -17,7 +17,9 @@
 /// causal order (Equations::program), one bond variable per line.
 
 #include <string>
+#include <vector>
 
+#include "codegen/generated_file.h"
 #include "equations/equations.h"
 #include "ir/graph.h"
 
@@ -26,12 +28,19 @@ namespace bondc::codegen {
 struct ControllerCodegenOptions {
   std::string source_label;  ///< how the banner names the model file
   std::string command_line;  ///< the command that regenerates the file
+  std::string stem;          ///< the file names' stem, <stem>.h and <stem>.cpp
   std::string cpp_namespace = "bondc::controllers";
 };
 
 struct GeneratedController {
   std::string class_name;
-  std::string header;
+  std::string header;  ///< <stem>.h: the class, step() declared
+  std::string source;  ///< <stem>.cpp: step() defined
+  /// The files the source includes besides the runtime's: the robot's header
+  /// and source (shared_robot.h) and, when the controller uses them, the
+  /// kernels for its joint count (kernel_files.h). Their text does not
+  /// depend on the controller.
+  std::vector<GeneratedFile> shared_files;
   std::string error;  ///< non-empty when the model is no controller this version generates
 };
 

@@ -125,7 +125,8 @@ const char* const kEquationsHelp =
     "in compiler/emit/equations_report.h).\n";
 
 const char* const kGenerateHelp =
-    "usage: bondc generate [--top NAME] [--expect model|controller] FILE -o DIR\n"
+    "usage: bondc generate [--top NAME] [--expect model|controller]\n"
+    "                      [--shared-sources FILE] FILE -o DIR\n"
     "\n"
     "Writes DIR/<stem>.h and DIR/<stem>.cpp, <stem> being FILE's name without\n"
     ".bg: a class named after the model with Params (the model's defaults,\n"
@@ -134,9 +135,19 @@ const char* const kGenerateHelp =
     "all noexcept and free of heap allocation, plus the C table of\n"
     "runtime/include/bondc/sim/model_abi.h. Compile with the runtime's include\n"
     "directory and Eigen on the include path. A controller model (one with\n"
-    "controller elements) gives DIR/<stem>.h only. --expect names the kind a\n"
-    "build system declared the outputs for; a model of the other kind is an\n"
-    "error that says so.\n";
+    "controller elements) gives DIR/<stem>.h and DIR/<stem>.cpp (its class and\n"
+    "step()) and the files its step() needs besides the runtime: its robot's\n"
+    "kinematics and dynamics (DIR/bondc_robot_<robot>.h and .cpp, the same for\n"
+    "every controller of the robot) and, when it uses them, the kernels for\n"
+    "its joint count (DIR/bondc_kernels_<n>.h and .cpp, DIR/bondc_task_kernels.cpp).\n"
+    "A program is built from every .cpp in DIR, with DIR and the runtime's\n"
+    "headers on the include path. --expect names the kind a build system\n"
+    "declared the outputs for; a model of the other kind is an error that says\n"
+    "so. --shared-sources FILE also writes FILE, an #include line for each\n"
+    "of those shared sources the model needs: they are include-guarded, so a\n"
+    "build system that cannot know their names before reading the models\n"
+    "compiles them once, through one file including the FILEs of all its\n"
+    "controllers (bondc_generate()).\n";
 
 const char* const kReportHelp =
     "usage: bondc report [PATH...] [-o DIR]\n"
@@ -156,6 +167,7 @@ struct Args {
   bool require_passive = false;
   bool help = false;
   std::string expect;  ///< generate --expect: "model" or "controller", empty for either
+  std::string shared_sources;  ///< generate --shared-sources FILE
   PipelineOptions pipeline;
 };
 
@@ -195,6 +207,10 @@ int parse_args(int argc, char** argv, Args& args) {
       if (*v != "model" && *v != "controller")
         return usage_error("--expect takes 'model' or 'controller', not '" + *v + "'", args.command);
       args.expect = *v;
+    } else if (s == "--shared-sources") {
+      const std::string* v = need_value("--shared-sources");
+      if (!v) return kUsage;
+      args.shared_sources = *v;
     } else if (s == "--top") {
       const std::string* v = need_value("--top");
       if (!v) return kUsage;
@@ -323,13 +339,14 @@ int cmd_generate(const Args& args) {
                    (args.pipeline.top.empty() ? "" : " --top " + args.pipeline.top) + " -o DIR";
   // A model with controller elements is a controller: one header, its class
   // computing the torque of everything but the robot's own storage.
-  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::pair<std::string, std::string>> files;  // file name, text
   const bool controller = bondc::codegen::is_controller_model(*c.graph);
   // A build system declares the outputs before the model is read
   // (bondc_generate()): a model of the other kind would leave one missing.
   if (!args.expect.empty() && (args.expect == "controller") != controller) {
     std::cerr << "bondc: error: " << input.generic_string() << " is a "
-              << (controller ? "controller model (it has controller elements), which gives a header only"
+              << (controller ? "controller model (it has controller elements), which gives a header, a source and "
+                               "its robot's shared files"
                              : "plant model (no controller elements), which gives a header and a source")
               << ", not a " << args.expect << "\n"
               << "note: in bondc_generate(), list " << (controller ? "controllers after" : "plant models before")
@@ -340,25 +357,35 @@ int cmd_generate(const Args& args) {
     bondc::codegen::ControllerCodegenOptions co;
     co.source_label = o.source_label;
     co.command_line = o.command_line;
+    co.stem = o.stem;
     bondc::codegen::GeneratedController g = bondc::codegen::generate_controller(*c.graph, *c.equations, co);
     if (!g.error.empty()) {
       std::cerr << "bondc: error: cannot generate controller '" << c.graph->model << "': " << g.error << "\n";
       return kUserError;
     }
-    files.emplace_back(".h", std::move(g.header));
+    files.emplace_back(o.stem + ".h", std::move(g.header));
+    files.emplace_back(o.stem + ".cpp", std::move(g.source));
+    for (bondc::codegen::GeneratedFile& f : g.shared_files) files.emplace_back(f.name, std::move(f.text));
   } else {
     bondc::codegen::GeneratedModel m = bondc::codegen::generate_model(*c.graph, *c.equations, o);
     if (!m.error.empty()) {
       std::cerr << "bondc: error: " << m.error << "\n";
       return kUserError;
     }
-    files.emplace_back(".h", std::move(m.header));
-    files.emplace_back(".cpp", std::move(m.source));
+    files.emplace_back(o.stem + ".h", std::move(m.header));
+    files.emplace_back(o.stem + ".cpp", std::move(m.source));
+  }
+  if (!args.shared_sources.empty()) {
+    std::string includes = "// The shared sources " + input.generic_string() + " needs (bondc generate).\n";
+    for (const auto& [name, text] : files)
+      if (fs::path(name).extension() == ".cpp" && name != o.stem + ".cpp") includes += "#include \"" + name + "\"\n";
+    files.emplace_back(args.shared_sources, std::move(includes));
   }
   std::error_code ec;
   fs::create_directories(args.output, ec);
-  for (const auto& [ext, text] : files) {
-    fs::path out = fs::path(args.output) / (o.stem + ext);
+  for (const auto& [name, text] : files) {
+    // (An absolute --shared-sources path replaces the directory.)
+    fs::path out = fs::path(args.output) / name;
     // Rewrite only on change, so that build systems do not recompile (a
     // larger or unreadable old file differs).
     const bondc::FileText old = bondc::read_regular_file(out.string(), text.size());
