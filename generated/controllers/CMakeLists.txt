@@ -1,10 +1,15 @@
 # The bundled controllers' generated code, as committed (tests/ checks that
-# it is not stale): one header each, depending only on Eigen and the runtime
-# headers. `cmake --build BUILD --target bondc_regenerate_controllers`
-# rewrites it from models/bondgraphs/controllers/.
-add_library(bondc_generated_controllers INTERFACE)
+# it is not stale): a header and a source each, the iiwa's kinematics and
+# dynamics they share (bondc_robot_iiwa14.*) and the kernels for 7 joints,
+# depending only on Eigen and the runtime headers, compiled once into this
+# library (the kernel sources are empty here: bondc::runtime links the
+# precompiled ones). `cmake --build BUILD --target
+# bondc_regenerate_controllers` rewrites it from models/bondgraphs/controllers/.
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(bondc_generated_controllers STATIC ${sources})
 add_library(bondc::generated_controllers ALIAS bondc_generated_controllers)
-target_include_directories(bondc_generated_controllers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bondc_generated_controllers INTERFACE bondc::runtime)
+target_include_directories(bondc_generated_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bondc_generated_controllers PUBLIC bondc::runtime)
+bondc_target_warnings(bondc_generated_controllers)
 
 bondc_regenerate_target(bondc_regenerate_controllers models/bondgraphs/controllers generated/controllers)
