@@ -81,7 +81,8 @@ add_subdirectory(rtcheck)
 if(NOT BONDC_SANITIZE AND NOT BONDC_FUZZ)
   add_executable(install_probe install/probe.cpp)
   set_target_properties(install_probe PROPERTIES CXX_STANDARD 17)
-  bondc_generate(install_probe install/oscillator.bg CONTROLLERS install/arm_hold.bg)
+  bondc_generate(install_probe install/oscillator.bg CONTROLLERS install/arm_hold.bg install/arm_gravity.bg
+                 install/arm6_hold.bg)
   bondc_target_warnings(install_probe)
   string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
   add_test(NAME install_find_package

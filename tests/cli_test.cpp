@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -138,20 +140,72 @@ namespace {
 
 // bondc simulate compiles the generated code with the system compiler,
 // loads it and writes the CSV; bad inputs are user errors, bad flags usage.
-// A controller model generates one header; simulating it is refused with
-// what to do instead (no internal error), exit code 1.
-TEST(Cli, ControllerModelsGenerateAHeaderAndAreNotSimulated) {
+// A controller model generates its header and source and its robot's
+// (no kernels: it uses none); simulating it is refused with what to do
+// instead (no internal error), exit code 1.
+TEST(Cli, ControllerModelsGenerateTheirRobotsCodeAndAreNotSimulated) {
   const fs::path dir = fs::temp_directory_path() / ("bondc_cli_ctl_" + std::to_string(::getpid()));
   CliRun g = bondc("generate models/bondgraphs/controllers/ch3_line_superposition.bg -o " + dir.string());
   ASSERT_EQ(g.status, 0) << g.out;
-  EXPECT_TRUE(fs::exists(dir / "ch3_line_superposition.h"));
-  EXPECT_FALSE(fs::exists(dir / "ch3_line_superposition.cpp"));
+  std::set<std::string> written;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) written.insert(e.path().filename().string());
+  EXPECT_EQ(written, (std::set<std::string>{"bondc_robot_iiwa14.cpp", "bondc_robot_iiwa14.h",
+                                            "ch3_line_superposition.cpp", "ch3_line_superposition.h"}));
   fs::remove_all(dir);
   CliRun s = bondc("simulate models/bondgraphs/controllers/ch3_line_superposition.bg --t-end 0.1 --dt-out 0.01 "
                    "--out " + (dir / "x.csv").string());
   EXPECT_EQ(s.status, 1) << s.out;
   EXPECT_NE(s.out.find("bondc experiment"), std::string::npos) << s.out;
   EXPECT_EQ(s.out.find("internal"), std::string::npos) << s.out;
+}
+
+std::string slurp_file(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+// Controllers of one robot, generated apart, write its header and source
+// byte for byte the same (whatever frames, gravity and kernels they use),
+// so that generated into one directory they share them; the kernels come
+// for the controller's joint count, 6 for a 6-joint arm.
+TEST(Cli, ControllersOfOneRobotShareItsFiles) {
+  const fs::path base = fs::temp_directory_path() / ("bondc_cli_share_" + std::to_string(::getpid()));
+  const std::vector<std::string> controllers = {"models/bondgraphs/controllers/joint_impedance.bg",
+                                                "models/bondgraphs/controllers/ch3_circle_shaping.bg",
+                                                "tests/install/arm_gravity.bg"};
+  for (std::size_t k = 0; k < controllers.size(); ++k)
+    ASSERT_EQ(bondc("generate " + controllers[k] + " -o " + (base / std::to_string(k)).string()).status, 0);
+  for (const char* file : {"bondc_robot_iiwa14.h", "bondc_robot_iiwa14.cpp"}) {
+    const std::string first = slurp_file(base / "0" / file);
+    EXPECT_NE(first.find("bondc::controllers::robots::iiwa14"), std::string::npos) << file;
+    for (std::size_t k = 1; k < controllers.size(); ++k)
+      EXPECT_TRUE(slurp_file(base / std::to_string(k) / file) == first) << controllers[k] << ": " << file;
+  }
+  EXPECT_FALSE(fs::exists(base / "0" / "bondc_kernels_7.h"));  // joint impedance needs none
+  EXPECT_TRUE(fs::exists(base / "1" / "bondc_kernels_7.h"));
+  ASSERT_EQ(bondc("generate tests/install/arm6_hold.bg -o " + (base / "6").string()).status, 0);
+  for (const char* file : {"bondc_kernels_6.h", "bondc_kernels_6.cpp", "bondc_kernels_6_damping.cpp",
+                           "bondc_task_kernels.h", "bondc_task_kernels.cpp", "bondc_robot_arm6.h",
+                           "bondc_robot_arm6.cpp"})
+    EXPECT_TRUE(fs::exists(base / "6" / file)) << file;
+  EXPECT_NE(slurp_file(base / "6" / "arm6_hold.cpp").find("#include \"bondc_kernels_6.h\""), std::string::npos);
+  EXPECT_TRUE(slurp_file(base / "6" / "bondc_task_kernels.cpp") == slurp_file(base / "1" / "bondc_task_kernels.cpp"));
+  fs::remove_all(base);
+}
+
+// --shared-sources lists the shared sources a controller needs, one
+// #include each, for bondc_generate().
+TEST(Cli, GenerateListsTheSharedSources) {
+  const fs::path dir = fs::temp_directory_path() / ("bondc_cli_list_" + std::to_string(::getpid()));
+  const fs::path list = dir / "list.inc";
+  ASSERT_EQ(bondc("generate --shared-sources " + list.string() + " tests/install/arm6_hold.bg -o " + dir.string())
+                .status,
+            0);
+  EXPECT_EQ(slurp_file(list),
+            "// The shared sources tests/install/arm6_hold.bg needs (bondc generate).\n"
+            "#include \"bondc_robot_arm6.cpp\"\n#include \"bondc_kernels_6.cpp\"\n"
+            "#include \"bondc_kernels_6_damping.cpp\"\n#include \"bondc_task_kernels.cpp\"\n");
+  fs::remove_all(dir);
 }
 
 TEST(Cli, SimulateWritesTheCsvAndTheEnergyBalance) {

@@ -11,4 +11,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(bondc 0.1 REQUIRED)
 
 add_executable(probe probe.cpp)
-bondc_generate(probe oscillator.bg CONTROLLERS arm_hold.bg)
+bondc_generate(probe oscillator.bg CONTROLLERS arm_hold.bg arm_gravity.bg arm6_hold.bg)

@@ -2,12 +2,13 @@
 # report nothing. Entry points: the default ones and every function in
 # namespace bondc (generated models, robots, controllers and the runtime
 # they call). -DPART=other checks the models and robots file by file;
-# -DPART=controllers all controllers in one translation unit written to UNIT.
+# -DPART=controllers all controller sources in one translation unit written
+# to UNIT.
 include(${CMAKE_CURRENT_LIST_DIR}/generated_files.cmake)
 if(PART STREQUAL "controllers")
   bondc_controller_unit(${UNIT})
   set(files ${UNIT})
-  list(LENGTH CONTROLLER_HEADERS count)
+  list(LENGTH CONTROLLER_SOURCES count)
 else()
   set(files ${OTHER_FILES})
   list(LENGTH files count)

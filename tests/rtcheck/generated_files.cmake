@@ -17,20 +17,25 @@ list(SORT GENERATED_FILES)
 if(NOT GENERATED_FILES)
   message(FATAL_ERROR "no generated code under generated/ (run from the source root)")
 endif()
-# The controllers apart: each instantiates the same controller kernels, so
-# the checks that need their bodies read all of them in one translation unit
-# (CONTROLLER_UNIT) instead of one each (12 headers: 15 s against 156 s for
-# clang -Weverything). OTHER_FILES: the models and robots.
-set(CONTROLLER_HEADERS ${GENERATED_FILES})
-list(FILTER CONTROLLER_HEADERS INCLUDE REGEX "^generated/controllers/.*\\.h$")
+# The controllers apart: their sources call the robot functions and the
+# kernels that other generated sources define (bondc_robot_<robot>.cpp,
+# bondc_kernels_<n>*.cpp), so the checks that need the bodies read all of
+# generated/controllers/*.cpp in one translation unit (CONTROLLER_UNIT; the
+# shared sources are include-guarded). CONTROLLER_HEADERS: every header there,
+# each checked alone for being self-contained. OTHER_FILES: the models and
+# robots.
+set(CONTROLLER_SOURCES ${GENERATED_FILES})
+list(FILTER CONTROLLER_SOURCES INCLUDE REGEX "^generated/controllers/")
+file(GLOB CONTROLLER_HEADERS LIST_DIRECTORIES false RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} generated/controllers/*.h)
+list(SORT CONTROLLER_HEADERS)
 set(OTHER_FILES ${GENERATED_FILES})
-list(FILTER OTHER_FILES EXCLUDE REGEX "^generated/controllers/.*\\.h$")
+list(FILTER OTHER_FILES EXCLUDE REGEX "^generated/controllers/")
 
-# bondc_controller_unit(PATH): writes a file including every controller header.
+# bondc_controller_unit(PATH): writes a file including every controller source.
 function(bondc_controller_unit path)
-  set(text "// Every generated controller, one translation unit (tests/rtcheck).\n")
-  foreach(header IN LISTS CONTROLLER_HEADERS)
-    string(REGEX REPLACE "^generated/" "" included "${header}")
+  set(text "// Every generated controller source, one translation unit (tests/rtcheck).\n")
+  foreach(source IN LISTS CONTROLLER_SOURCES)
+    string(REGEX REPLACE "^generated/" "" included "${source}")
     string(APPEND text "#include \"${included}\"\n")
   endforeach()
   file(WRITE ${path} "${text}")

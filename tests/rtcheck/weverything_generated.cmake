@@ -3,8 +3,9 @@
 # (section Robots and generated code), each for a stated reason.
 #   -DPART=other        the models and robots, file by file; headers are
 #                       compiled as headers (#pragma once is then in place)
-#   -DPART=controllers  all controllers in one translation unit (UNIT), so
-#                       that the kernels they share are instantiated once
+#   -DPART=controllers  all controller sources in one translation unit
+#                       (UNIT), so that the robot code and kernels they
+#                       share are checked once
 #   -DPART=self-contained -DSHARD=k -DSHARDS=n
 #                       each controller header alone, with the precompiled
 #                       kernels' declarations (BONDC_PRECOMPILED_KERNELS: their

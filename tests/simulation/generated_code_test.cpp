@@ -39,20 +39,21 @@ std::string slurp(const fs::path& p) {
 }
 
 // Regenerates model `stem` of `models` into a scratch directory and compares
-// each file with the extensions `written` against `committed`; files with
-// the extensions `absent` must not be written.
+// every file bondc writes (the model's own <stem>.h and .cpp, and for a
+// controller the robot and kernel files it shares) against `committed`.
 void expect_up_to_date(const fs::path& models, const std::string& stem, const fs::path& committed,
-                       const std::vector<std::string>& written, const std::vector<std::string>& absent,
                        const std::string& target) {
   const fs::path scratch = fs::temp_directory_path() / ("bondc_generated_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const std::string rel = (models / (stem + ".bg")).string();
   const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  for (const std::string& ext : written)
-    EXPECT_TRUE(slurp(scratch / (stem + ext)) == slurp(committed / (stem + ext)))
-        << (committed / (stem + ext)).string() << " is stale: run `cmake --build build --target " << target << "`";
-  for (const std::string& ext : absent) EXPECT_FALSE(fs::exists(scratch / (stem + ext))) << stem + ext;
+  for (const char* ext : {".h", ".cpp"}) EXPECT_TRUE(fs::exists(scratch / (stem + ext))) << stem + ext;
+  for (const fs::directory_entry& e : fs::directory_iterator(scratch)) {
+    const fs::path name = e.path().filename();
+    EXPECT_TRUE(slurp(e.path()) == slurp(committed / name))
+        << (committed / name).string() << " is stale: run `cmake --build build --target " << target << "`";
+  }
   fs::remove_all(scratch);
 }
 
@@ -61,15 +62,15 @@ TEST(GeneratedCode, IsUpToDate) {
   const std::vector<std::string> models = bondc::testing::bg_files_in("models/bondgraphs");
   EXPECT_GE(models.size(), 10u);
   for (const std::string& stem : models)
-    expect_up_to_date("models/bondgraphs", stem, "generated/models", {".h", ".cpp"}, {}, "bondc_regenerate_models");
+    expect_up_to_date("models/bondgraphs", stem, "generated/models", "bondc_regenerate_models");
 }
 
-// The same for the bundled controllers, one header each, one test each (the
-// longest generations: ctest spreads them over the cores).
+// The same for the bundled controllers, one test each (the longest
+// generations: ctest spreads them over the cores).
 class GeneratedController : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GeneratedController, IsUpToDate) {
-  expect_up_to_date("models/bondgraphs/controllers", GetParam(), "generated/controllers", {".h"}, {".cpp"},
+  expect_up_to_date("models/bondgraphs/controllers", GetParam(), "generated/controllers",
                     "bondc_regenerate_controllers");
 }
 

@@ -16,6 +16,10 @@ namespace bondc::test {
 using ControllerVector = experiments::Iiwa14Model::Vector;
 
 // The models' q0 (table F.1 and F.2 in rad, as the .bg files write them).
+/// The bundled controllers' gravity (world frame, m/s^2), the argument of
+/// the shared robot code's gravity_torques().
+inline Eigen::Vector3d model_gravity() { return {0.0, 0.0, -9.81}; }
+
 inline ControllerVector line_q0() {
   return (ControllerVector() << -0.27576, 0.52360, 0.42289, -1.57935, 0.11310, -1.04720, 0.63670).finished();
 }

@@ -23,6 +23,7 @@
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/trajectory_start.h"
+#include "bondc_robot_iiwa14.h"
 #include "controller_samples.h"
 #include "ch3_circle_nullspace.h"
 #include "ch3_circle_nullspace_decoupled.h"
@@ -38,6 +39,7 @@ using Matrix = Eigen::Matrix<double, 7, 7>;
 using Jacobian = Eigen::Matrix<double, 6, 7>;
 using test::circle_q0;
 using test::line_q0;
+using test::model_gravity;
 using test::Sampler;
 using test::scientific;
 using experiments::starting_at;
@@ -104,7 +106,7 @@ struct LineCheck {
 // the translation rows).
 template <class Controller, class TaskTorque>
 LineCheck check_line(TaskTorque task, unsigned seed) {
-  namespace robot = controllers::Ch3LineNullspace_iiwa;
+  namespace robot = controllers::robots::iiwa14;
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
   auto generated = starting_at<Controller>(q0);
@@ -120,7 +122,7 @@ LineCheck check_line(TaskTorque task, unsigned seed) {
     const Vector tau2 = task(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.8);
     const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
     const Vector below = N1 * (tau2 - N2 * (1.2 * qd));
-    const Vector direct = tau1 + below + robot::gravity_torques(q);
+    const Vector direct = tau1 + below + robot::gravity_torques(q, model_gravity());
     Vector tau;
     generated.step(t, q, qd, tau);
     out.worst = std::max(out.worst, (tau - direct).norm() / direct.norm());
@@ -165,7 +167,7 @@ TEST(NullspaceController, DecoupledLineMatchesEq358WithTextbookTaskInertias) {
 // the other tasks' contribution and gravity removed (the flange task alone is
 // the difference of two steps whose subordinate terms are equal).
 TEST(NullspaceController, DecouplingGivesTheFlangeTheTaskMass) {
-  namespace robot = controllers::Ch3LineNullspaceDecoupled_iiwa;
+  namespace robot = controllers::robots::iiwa14;
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
@@ -201,7 +203,7 @@ TEST(NullspaceController, DecouplingGivesTheFlangeTheTaskMass) {
 // `task(X, J, equilibrium, M_inv, qd, k_p, k_eps, zeta)`, over 300 states.
 template <class Controller, class TaskTorque>
 double check_circle(TaskTorque task) {
-  namespace robot = controllers::Ch3CircleNullspace_iiwa;
+  namespace robot = controllers::robots::iiwa14;
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
   auto generated = starting_at<Controller>(q0);
@@ -218,7 +220,7 @@ double check_circle(TaskTorque task) {
     const Vector tau2 = task(robot::pose_iiwa_link_4(q), J2, elbow0, M_inv, qd, 500.0, 0.0, 0.6);
     const Vector tau3 = task(X, J1, X0, M_inv, qd, 0.0, 40.0, 0.6);
     const Matrix N1 = textbook_projector(J1, 0, M_inv), N2 = textbook_projector(J2, 0, M_inv);
-    const Vector direct = tau1 + N1 * (tau2 + N2 * tau3) + robot::gravity_torques(q);
+    const Vector direct = tau1 + N1 * (tau2 + N2 * tau3) + robot::gravity_torques(q, model_gravity());
     Vector tau;
     generated.step(t, q, qd, tau);
     worst = std::max(worst, (tau - direct).norm() / direct.norm());

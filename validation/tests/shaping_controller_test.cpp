@@ -30,6 +30,7 @@
 #include "ch3_circle_shaping.h"
 #include "ch3_circle_shaping_tank.h"
 #include "ch3_line_shaping.h"
+#include "bondc_robot_iiwa14.h"
 #include "controller_samples.h"
 
 namespace bondc {
@@ -41,6 +42,7 @@ using Jacobian = Eigen::Matrix<double, 6, 7>;
 using experiments::starting_at;
 using test::circle_q0;
 using test::line_q0;
+using test::model_gravity;
 using test::Sampler;
 using test::scientific;
 
@@ -74,7 +76,7 @@ Matrix task_damping(const Jacobian& J, const Matrix& M_inv, const Eigen::Matrix3
 
 // Eq. (3.60): tau' = J^{1T} F^1 + J^{2T} F^{2'} - B_q' qd + g.
 TEST(ShapingController, LineMatchesEq360FromTextbookFormulas) {
-  namespace robot = controllers::Ch3LineShaping_iiwa;
+  namespace robot = controllers::robots::iiwa14;
   const Vector q0 = line_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X0.p, X0.R);
@@ -108,7 +110,7 @@ TEST(ShapingController, LineMatchesEq360FromTextbookFormulas) {
       }
     nullspace_dimension = std::min(nullspace_dimension, dimension);
     const Vector direct = J1.transpose() * F1.wrench.vector() + J2.transpose() * F2.wrench.vector() -
-                          (B_su + B_ns) * qd + robot::gravity_torques(q);
+                          (B_su + B_ns) * qd + robot::gravity_torques(q, model_gravity());
     auto generated = starting_at<controllers::Ch3LineShaping>(q0);  // fresh: its first stiffness is admitted
     Vector tau;
     generated.step(t, q, qd, tau);
@@ -123,7 +125,7 @@ TEST(ShapingController, LineMatchesEq360FromTextbookFormulas) {
 // Eq. (3.64): tau' = tau^1 + tau^2' + tau^3' - B_q' qd + g, tasks 2 and 3
 // scaled under the tasks above (eq. 3.44) with b = 1400.
 TEST(ShapingController, CircleMatchesEq364ComposedFromTheKernels) {
-  namespace robot = controllers::Ch3CircleShaping_iiwa;
+  namespace robot = controllers::robots::iiwa14;
   const Vector q0 = circle_q0();
   const spatial::SE3 X0 = robot::pose_iiwa_link_ee(q0), elbow0 = robot::pose_iiwa_link_4(q0);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X0.p, X0.R);
@@ -156,7 +158,7 @@ TEST(ShapingController, CircleMatchesEq364ComposedFromTheKernels) {
                         task_damping(J1, M_inv, Z, K3, 0.6);
     const Matrix B_q = control::complete_nullspace_damping<7>(B_su, 1.2).B_q;
     const Vector direct = J1.transpose() * (F1.wrench.vector() + F3.wrench.vector()) +
-                          J2.transpose() * F2.wrench.vector() - B_q * qd + robot::gravity_torques(q);
+                          J2.transpose() * F2.wrench.vector() - B_q * qd + robot::gravity_torques(q, model_gravity());
     auto generated = starting_at<controllers::Ch3CircleShaping>(q0);
     Vector tau;
     generated.step(t, q, qd, tau);
