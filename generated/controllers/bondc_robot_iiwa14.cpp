@@ -13,8 +13,8 @@
 // ==========================================================================
 // The definitions of the functions bondc_robot_iiwa14.h declares.
 
-#ifndef BONDC_SOURCE_BONDC__CONTROLLERS__ROBOTS__IIWA14
-#define BONDC_SOURCE_BONDC__CONTROLLERS__ROBOTS__IIWA14
+#ifndef BONDC_SOURCE_BONDC_CONTROLLERS_ROBOTS_IIWA14
+#define BONDC_SOURCE_BONDC_CONTROLLERS_ROBOTS_IIWA14
 
 #include "bondc_robot_iiwa14.h"
 
@@ -2974,4 +2974,4 @@ Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
 
 }  // namespace bondc::controllers::robots::iiwa14
 
-#endif  // BONDC_SOURCE_BONDC__CONTROLLERS__ROBOTS__IIWA14
+#endif  // BONDC_SOURCE_BONDC_CONTROLLERS_ROBOTS_IIWA14

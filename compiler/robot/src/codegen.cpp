@@ -153,9 +153,12 @@ class Generator {
     }
     // Guarded, so that a build system may compile it through a file that
     // includes the sources of several models (bondc_generate()).
-    std::string guard = "BONDC_SOURCE_" + identifier(ns());
-    for (char& ch : guard) {
-      ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    std::string guard = "BONDC_SOURCE_";
+    for (const char ch : ns()) {
+      // One '_' for "::" (two would make a reserved identifier).
+      if (ch != ':' || guard.back() != '_') {
+        guard += ch == ':' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      }
     }
     std::ostringstream src;
     banner(src, frames);
