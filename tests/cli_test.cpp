@@ -140,17 +140,20 @@ namespace {
 
 // bondc simulate compiles the generated code with the system compiler,
 // loads it and writes the CSV; bad inputs are user errors, bad flags usage.
-// A controller model generates its header and source and its robot's
-// (no kernels: it uses none); simulating it is refused with what to do
-// instead (no internal error), exit code 1.
+// A controller model generates its header and source, its robot's, and
+// the kernels for its joint count when it uses them (the superposition's
+// dampers do); simulating it is refused with what to do instead (no
+// internal error), exit code 1.
 TEST(Cli, ControllerModelsGenerateTheirRobotsCodeAndAreNotSimulated) {
   const fs::path dir = fs::temp_directory_path() / ("bondc_cli_ctl_" + std::to_string(::getpid()));
   CliRun g = bondc("generate models/bondgraphs/controllers/ch3_line_superposition.bg -o " + dir.string());
   ASSERT_EQ(g.status, 0) << g.out;
   std::set<std::string> written;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) written.insert(e.path().filename().string());
-  EXPECT_EQ(written, (std::set<std::string>{"bondc_robot_iiwa14.cpp", "bondc_robot_iiwa14.h",
-                                            "ch3_line_superposition.cpp", "ch3_line_superposition.h"}));
+  EXPECT_EQ(written, (std::set<std::string>{"bondc_kernels_7.cpp", "bondc_kernels_7.h", "bondc_kernels_7_damping.cpp",
+                                            "bondc_robot_iiwa14.cpp", "bondc_robot_iiwa14.h", "bondc_task_kernels.cpp",
+                                            "bondc_task_kernels.h", "ch3_line_superposition.cpp",
+                                            "ch3_line_superposition.h"}));
   fs::remove_all(dir);
   CliRun s = bondc("simulate models/bondgraphs/controllers/ch3_line_superposition.bg --t-end 0.1 --dt-out 0.01 "
                    "--out " + (dir / "x.csv").string());
