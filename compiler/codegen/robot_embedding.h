@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// A robot's generated kinematics and dynamics (bondc-robotgen's generator)
-/// embedded in a generated model or controller, in a namespace of its own,
-/// with the frames the model's bonds use and the model's gravity.
+/// embedded in a generated plant model, in a namespace of its own, with the
+/// frames the model's bonds use and the model's gravity. (Controllers share
+/// their robot's code instead: shared_robot.h.)
 
 #include <string>
 #include <vector>
