@@ -84,6 +84,7 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
   const std::filesystem::path file = std::filesystem::weakly_canonical(scenario.controller.value, ec);
   co.source_label = (ec ? scenario.controller.value : file).string();
   co.command_line = "bondc generate " + co.source_label + " -o DIR";
+  co.stem = "controller";
   codegen::GeneratedController gc = codegen::generate_controller(g, *c.equations, co);
   if (!gc.error.empty()) {
     diags.error("scenario-not-supported", scenario.controller.where, gc.error);
@@ -94,8 +95,10 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
   for (const auto& f : robot.model->frames()) out.links.push_back(f.name);
   out.telemetry = gc.telemetry_names;
   if (c.passivity) out.passivity = passivity::verdict_name(c.passivity->verdict);
-  out.wrapper = codegen::controller_abi_wrapper(g, gc, "controller.h");
-  out.header = std::move(gc.header);
+  out.files = {{"controller.h", gc.header},
+               {"controller.cpp", gc.source},
+               {"abi.cpp", codegen::controller_abi_wrapper(g, gc, "controller.h")}};
+  for (codegen::GeneratedFile& f : gc.shared_files) out.files.emplace_back(f.name, std::move(f.text));
   return out;
 }
 
@@ -103,7 +106,7 @@ std::optional<ControllerLibrary> load_controller(const ControllerModel& model, b
                                                  const std::function<void()>& on_compile, std::string& error) {
   SharedObjectRequest request;
   request.purpose = "run";
-  request.files = {{"controller.h", model.header}, {"abi.cpp", model.wrapper}};
+  request.files = model.files;
   request.no_cache = no_cache;
   request.on_compile = on_compile;
   ControllerLibrary out;

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bondc/closedloop/scenario.h"
@@ -31,7 +32,9 @@ struct ControllerModel {
   std::vector<std::string> links;          ///< the robot's URDF links
   std::vector<std::string> telemetry;      ///< the Telemetry's fields
   std::vector<double> params;              ///< the defaults with the scenario's overrides
-  std::string header, wrapper;             ///< the generated class and its C interface
+  /// The generated files (the class, its source, the robot's and the
+  /// kernels' shared files) and the C interface, named as written.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 /// Runs the compiler on `scenario.controller` through passivity and
