@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
-#include <Eigen/Eigenvalues>
 
 #include "bondc/control/flags.h"
+#include "bondc/linalg/symmetric_eigen3.h"
 
 namespace bondc::control {
 
@@ -55,8 +55,8 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
   if (A.isDiagonal(0.0) && (A.diagonal().array() >= 0.0).all()) {
     return A.diagonal().cwiseSqrt().asDiagonal();  // K = diag(k), the unshaped springs: exact
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (A + A.transpose()));
-  const Eigen::Vector3d& v = eig.eigenvalues();
+  const linalg::SymmetricEigen3 eig = linalg::symmetric_eigen3(0.5 * (A + A.transpose()));
+  const Eigen::Vector3d& v = eig.values;
   const double scale = v.cwiseAbs().maxCoeff();
   Eigen::Vector3d r;
   for (int i = 0; i < 3; ++i) {
@@ -65,7 +65,7 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
     }
     r[i] = v[i] > 0.0 ? std::sqrt(v[i]) : 0.0;
   }
-  return eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
+  return eig.vectors * r.asDiagonal() * eig.vectors.transpose();
 }
 
 }  // namespace detail
@@ -88,10 +88,10 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
   if (K.isZero(0.0)) {
     return out;  // no spring, no damper (a translational-only task's B_eps)
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (lambda_inv_block + lambda_inv_block.transpose()));
+  const linalg::SymmetricEigen3 eig = linalg::symmetric_eigen3(0.5 * (lambda_inv_block + lambda_inv_block.transpose()));
   Eigen::Vector3d inertia, root;
   for (int i = 0; i < 3; ++i) {
-    const double s = eig.eigenvalues()[i];
+    const double s = eig.values[i];
     if (s * max_value > 1.0) {
       inertia[i] = 1.0 / s;
     } else {
@@ -100,7 +100,7 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
     }
     root[i] = std::sqrt(inertia[i]);
   }
-  const Eigen::Matrix3d& U = eig.eigenvectors();
+  const Eigen::Matrix3d& U = eig.vectors;
   out.lambda = U * inertia.asDiagonal() * U.transpose();
   const Eigen::Matrix3d sqrt_lambda = U * root.asDiagonal() * U.transpose();
   const Eigen::Matrix3d sqrt_K = detail::psd_sqrt(K, out.flags);
@@ -115,11 +115,11 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
     out.B = B;
     return out;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eb(B);
-  const double scale = eb.eigenvalues().cwiseAbs().maxCoeff();
-  if (eb.eigenvalues()[0] < -64.0 * Eigen::NumTraits<double>::epsilon() * scale) {
+  const linalg::SymmetricEigen3 eb = linalg::symmetric_eigen3(B);
+  const double scale = eb.values.cwiseAbs().maxCoeff();
+  if (eb.values[0] < -64.0 * Eigen::NumTraits<double>::epsilon() * scale) {
     out.flags |= Flag::kIndefinite;
-    out.B = eb.eigenvectors() * eb.eigenvalues().cwiseMax(0.0).asDiagonal() * eb.eigenvectors().transpose();
+    out.B = eb.vectors * eb.values.cwiseMax(0.0).asDiagonal() * eb.vectors.transpose();
   } else {
     out.B = B;
   }

@@ -8,11 +8,10 @@
 #include <cmath>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-
 #include "bondc/control/flags.h"
 #include "bondc/control/task_inertia.h"
 #include "bondc/control/task_rows.h"
+#include "bondc/linalg/symmetric_eigen3.h"
 
 namespace bondc::control {
 
@@ -55,13 +54,13 @@ namespace bondc::control {
   } else {
     const int first = rows == TaskRows::kTranslation ? 0 : 3;
     const Eigen::Matrix3d block = lambda_inv.block<3, 3>(first, first);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (block + block.transpose()));
-    const double largest = eig.eigenvalues()[2];
+    const linalg::SymmetricEigen3 eig = linalg::symmetric_eigen3(0.5 * (block + block.transpose()));
+    const double largest = eig.values[2];
     Eigen::Vector3d inverted = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k)
-      if (eig.eigenvalues()[k] > tolerance * largest) inverted[k] = 1.0 / eig.eigenvalues()[k];
+      if (eig.values[k] > tolerance * largest) inverted[k] = 1.0 / eig.values[k];
     if ((inverted.array() == 0.0).any()) flags |= Flag::kSingular;
-    lambda.block<3, 3>(first, first) = eig.eigenvectors() * inverted.asDiagonal() * eig.eigenvectors().transpose();
+    lambda.block<3, 3>(first, first) = eig.vectors * inverted.asDiagonal() * eig.vectors.transpose();
   }
   Eigen::Matrix<double, 6, 1> inverse_inertia;
   inverse_inertia << Eigen::Vector3d::Constant(1.0 / m_d), Eigen::Vector3d::Constant(1.0 / I_d);

@@ -8,9 +8,9 @@
 #include <limits>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "bondc/control/flags.h"
+#include "bondc/linalg/symmetric_eigen3.h"
 
 namespace bondc::control {
 
@@ -67,15 +67,14 @@ PrincipalStiffnessScaling principal_scaling(const Eigen::Matrix3d& mobility_bloc
   }
   PrincipalStiffnessScaling out;
   const Eigen::Matrix3d Ks = 0.5 * (K + K.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (mobility_block + mobility_block.transpose()));
+  const linalg::SymmetricEigen3 eig =
+      linalg::symmetric_eigen3(0.5 * (mobility_block + mobility_block.transpose()));
   const double reference_max =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (reference_block + reference_block.transpose()),
-                                                     Eigen::EigenvaluesOnly)
-          .eigenvalues()[2];
+      linalg::symmetric_eigen3(0.5 * (reference_block + reference_block.transpose())).values[2];
   for (int j = 0; j < 3; ++j) {
     // Ascending eigenvalues: the largest mobility (smallest mass) first.
-    out.directions.col(j) = eig.eigenvectors().col(2 - j);
-    const double m = eig.eigenvalues()[2 - j];
+    out.directions.col(j) = eig.vectors.col(2 - j);
+    const double m = eig.values[2 - j];
     out.mobilities[j] = m;
     out.unbounded[j] = !(reference_max > 0.0) || !(m > tolerance * reference_max);
     out.values[j] = out.unbounded[j] ? std::numeric_limits<double>::infinity() : 1.0 / m;

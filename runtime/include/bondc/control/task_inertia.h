@@ -10,6 +10,7 @@
 
 #include "bondc/control/flags.h"
 #include "bondc/control/task_rows.h"
+#include "bondc/linalg/symmetric_eigen3.h"
 
 namespace bondc::control {
 
@@ -72,17 +73,27 @@ template <int D>
   }
   Eigen::Matrix<double, D, D> C = s.asDiagonal() * lambda_inv * s.asDiagonal();
   C = (0.5 * (C + C.transpose())).eval();
-  // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation for D = 6 allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; fixed D <= 6 never does (runtime_control_no_allocation_test)
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> eig(C);
+  Eigen::Matrix<double, D, 1> values;
+  Eigen::Matrix<double, D, D> vectors;
+  if constexpr (D == 3) {
+    // Fixed cost, as accurate as the iterative solver (bondc/linalg/symmetric_eigen3.h).
+    const linalg::SymmetricEigen3 eig = linalg::symmetric_eigen3(C);
+    values = eig.values;
+    vectors = eig.vectors;
+  } else {
+    // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation for D = 6 allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; fixed D <= 6 never does (runtime_control_no_allocation_test)
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> eig(C);
+    values = eig.eigenvalues();
+    vectors = eig.eigenvectors();
+  }
   Eigen::Matrix<double, D, 1> inverted = Eigen::Matrix<double, D, 1>::Zero();
   for (int k = 0; k < D; ++k) {
-    if (eig.eigenvalues()[k] > tolerance) {
-      inverted[k] = 1.0 / eig.eigenvalues()[k];
+    if (values[k] > tolerance) {
+      inverted[k] = 1.0 / values[k];
       ++out.rank;
     }
   }
-  out.lambda = s.asDiagonal() * (eig.eigenvectors() * inverted.asDiagonal() * eig.eigenvectors().transpose()) *
-               s.asDiagonal();
+  out.lambda = s.asDiagonal() * (vectors * inverted.asDiagonal() * vectors.transpose()) * s.asDiagonal();
   if (out.rank < expected_rank) {
     out.flags = Flag::kSingular;
   }
