@@ -11,27 +11,30 @@
 ///
 /// <h3>Method</h3>
 ///
-/// With q = tr(A)/3 and m the largest |entry| of A - qI, B = (A - qI)/m is
-/// traceless with entries in [-1, 1]. Its eigenvalues are p x with
-/// p = ||B||_F / sqrt(6) and x a root of x^3 - 3x - 2r, r = det(B)/(2p^3) in
-/// [-1, 1] (Smith 1961). The root of largest |x| belongs to the eigenvalue
-/// farthest from the other two, its gap is at least sqrt(3) p. That root
-/// is found by three Newton steps from a quadratic fit (the fit is within
-/// 2e-3 on r in [0, 1], Newton's error squares each step: 3e-6, 7e-12,
-/// 1e-22), instead of Smith's acos and cos, which cost as much and are no
-/// more accurate. Its eigenvector v is the longest cross product of two rows
-/// of B - lambda I (at least 1/sqrt(3) long, Lagrange's identity). The other
-/// two eigenpairs are those of the 2x2 block of B on the plane orthogonal
-/// to v, diagonalised by one Jacobi rotation, and the eigenvalue of v is its
-/// Rayleigh quotient. Unlike the closed form of every eigenvector (Eigen's
-/// computeDirect(), whose eigenvalues of a cluster are only sqrt(eps)
-/// accurate), nothing here solves for a clustered eigenvalue on its own:
-/// a cluster is resolved by the 2x2 rotation, which is backward stable.
+/// With q = tr(A)/3 (shifted again by the rounding of its own trace) and 2^e
+/// the power of two with the largest |entry| of A - qI in [2^e, 2^(e+1)),
+/// B = (A - qI) / 2^e is traceless with entries below 2 in magnitude (the
+/// scaling is exact). Its eigenvalues are p x with p = ||B||_F / sqrt(6) and
+/// x a root of x^3 - 3x - 2r, r = det(B) / (2 p^3) in [-1, 1] (Smith 1961).
+/// The root of largest |x| belongs to the eigenvalue farthest from the other
+/// two; its gap to them is at least sqrt(3) p. That root is found by two
+/// Newton steps from a quartic fit (within 9e-6 on r in [0, 1]; Newton's
+/// error e' <= 0.87 e^2 gives 7e-11, then 4e-21) instead of Smith's acos and
+/// cos, which cost more and are no more accurate. Its eigenvector v is the
+/// longest cross product of two rows of B - lambda I (at least 1/sqrt(3) long
+/// for ||B||_F >= 1, Lagrange's identity). The other two eigenpairs are those
+/// of the 2x2 block of B on the plane orthogonal to v, diagonalised by one
+/// Jacobi rotation, and the eigenvalue of v is its Rayleigh quotient. Unlike
+/// the closed form of every eigenvector (Eigen's computeDirect(), whose
+/// eigenvalues of a cluster are only sqrt(eps) accurate), nothing here
+/// solves for a clustered eigenvalue on its own: a cluster is resolved by the
+/// 2x2 rotation, which is backward stable. The cost is fixed: 5 square roots,
+/// 9 divisions and about 250 other operations, whatever the input.
 ///
 /// <h3>Accuracy</h3>
 ///
-/// With eps = 2^-52 (std::numeric_limits<double>::epsilon()), hats the
-/// computed results and ||.|| the Frobenius norm, for every finite A:
+/// With eps = 2^-52 (std::numeric_limits<double>::epsilon()), V and lambda
+/// the computed results and ||.|| the Frobenius norm, for every finite A:
 ///
 /// - orthogonality: ||V^T V - I|| <= 16 eps;
 /// - residual: ||A V - V diag(lambda)|| <= 64 eps ||A||;
@@ -43,18 +46,18 @@
 ///   holds for the subspace of its eigenvectors with the cluster's gap.
 ///
 /// The residual bound comes from a first-order rounding analysis in units
-/// of eps ||A||: 4 for the shift and the scaling; for v, 31 at most in angle
-/// (the cross product's rounding over its length, |x| >= 6 p^2 / sqrt(3)),
-/// which enters the off-diagonal terms v^T B u and so the residual
-/// (sqrt(2) * 31 = 44); about 11 for the 2x2 block, its rotation and the
-/// Rayleigh quotient. Measured over the 10^6 matrices of
+/// of eps ||A||: 4 for the two shifts (the scaling is exact); for v, 31 at
+/// most in angle (the cross product's rounding over its length,
+/// |x| >= 6 p^2 / sqrt(3)), which enters the off-diagonal terms v^T B u and
+/// so the residual (sqrt(2) * 31 = 44); about 11 for the 2x2 block, its
+/// rotation and the Rayleigh quotient. Measured over the 10^6 matrices of
 /// runtime/tests/linalg/symmetric_eigen3_test.cpp (random, repeated,
 /// 1e-8-split and rank-deficient eigenvalues, scaled 1e-6 to 1e6): residual
-/// below 4 eps ||A||, orthogonality below 8 eps, as accurate as the
-/// iterative solver (whose own residual there reaches 8 eps ||A||).
-/// The error is absolute, relative to ||A||: an eigenvalue much smaller than
-/// ||A|| has no better relative accuracy, as with Eigen's solver or LAPACK's
-/// dsyev.
+/// at most 4.1 eps ||A||, orthogonality 6.8 eps, eigenvalues within 9 eps
+/// ||A|| of the iterative solver, whose own residual there reaches
+/// 8.5 eps ||A||: as accurate as it. The error is absolute, relative to
+/// ||A||: an eigenvalue much smaller than ||A|| has no better relative
+/// accuracy, as with Eigen's solver or LAPACK's dsyev.
 ///
 /// <h3>Input outside the domain</h3>
 ///
@@ -64,11 +67,23 @@
 /// the identity as eigenvectors.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Core>
 
 namespace bondc::linalg {
+
+namespace detail {
+/// 2^e for e in [-1022, 1023], exactly, from its bits.
+[[nodiscard]] inline double power_of_two(int e) noexcept {
+  const std::uint64_t bits = static_cast<std::uint64_t>(1023 + e) << 52;
+  double out = 0.0;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
+}  // namespace detail
 
 /// The result of symmetric_eigen3().
 struct SymmetricEigen3 {
@@ -114,7 +129,13 @@ struct SymmetricEigen3 {
     out.values.setConstant(q * unscale);
     return out;
   }
-  b *= 1.0 / m;
+  // Scaled by the power of two 2^-e with m in [2^e, 2^(e+1)): exact, no
+  // division (m is normal here, e in [-1000, 501]).
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &m, sizeof bits);
+  const int e = static_cast<int>((bits >> 52) & 0x7ffu) - 1023;
+  const double inv_m = detail::power_of_two(-e), m_pow = detail::power_of_two(e);
+  b *= inv_m;
   const double b00 = b[0], b11 = b[1], b22 = b[2], b10 = b[3], b20 = b[4], b21 = b[5];
   // The eigenvalue farthest from the other two: p x, x^3 - 3x - 2r = 0 (Smith).
   const double p2 = (b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b10 * b10 + b20 * b20 + b21 * b21)) / 6.0;
@@ -123,9 +144,11 @@ struct SymmetricEigen3 {
   const double r_signed = det / (2.0 * p2 * p);
   const double r = std::fmin(std::fabs(r_signed), 1.0);
   // x = 2 cos(acos(r) / 3) in [sqrt(3), 2], where x^3 - 3x - 2r is convex
-  // and increasing: Newton converges from either side.
-  double x = 1.7320508075688772 + r * (0.3213884 - 0.0534392 * r);
-  for (int k = 0; k < 3; ++k) {
+  // and increasing: Newton converges from either side, e' <= 0.87 e^2.
+  double x = 1.7320597067184371 +
+             r * (0.33285803676305065 +
+                  r * (-0.092010522725999772 + r * (0.035284729793068605 - 0.0081988109219035092 * r)));
+  for (int k = 0; k < 2; ++k) {
     x -= ((x * x - 3.0) * x - 2.0 * r) / (3.0 * (x * x - 1.0));
   }
   const double lambda = std::copysign(p * x, r_signed);
@@ -139,23 +162,32 @@ struct SymmetricEigen3 {
   const double n12 = x12a * x12a + x12b * x12b + x12c * x12c;
   const bool take01 = n01 >= n02 && n01 >= n12;
   const bool take02 = !take01 && n02 >= n12;
-  const double inv_v = 1.0 / std::sqrt(take01 ? n01 : (take02 ? n02 : n12));
-  const double v0 = (take01 ? x01a : (take02 ? x02a : x12a)) * inv_v;
-  const double v1 = (take01 ? x01b : (take02 ? x02b : x12b)) * inv_v;
-  const double v2 = (take01 ? x01c : (take02 ? x02c : x12c)) * inv_v;
-  // An orthonormal basis (u, w) of the plane orthogonal to v: u = v x e_k for
-  // the axis k of v's smallest component (|v x e_k| >= sqrt(2/3)), w = v x u.
+  const double nv = take01 ? n01 : (take02 ? n02 : n12);
+  double v0 = take01 ? x01a : (take02 ? x02a : x12a);
+  double v1 = take01 ? x01b : (take02 ? x02b : x12b);
+  double v2 = take01 ? x01c : (take02 ? x02c : x12c);
+  // A basis (u, w) of the plane orthogonal to v: u = v x e_k for the axis k
+  // of v's smallest component (|u| >= sqrt(2/3) |v|), w = v x u. The three
+  // are normalised together: one division for both square roots.
   const double f0 = std::fabs(v0), f1 = std::fabs(v1), f2 = std::fabs(v2);
   const bool axis0 = f0 <= f1 && f0 <= f2;
   const bool axis1 = !axis0 && f1 <= f2;
   double u0 = axis0 ? 0.0 : (axis1 ? -v2 : v1);
   double u1 = axis0 ? v2 : (axis1 ? 0.0 : -v0);
   double u2 = axis0 ? -v1 : (axis1 ? v0 : 0.0);
-  const double inv_u = 1.0 / std::sqrt(u0 * u0 + u1 * u1 + u2 * u2);
+  const double length_v = std::sqrt(nv), length_u = std::sqrt(u0 * u0 + u1 * u1 + u2 * u2);
+  const double inv_vu = 1.0 / (length_v * length_u);
+  double w0 = v1 * u2 - v2 * u1, w1 = v2 * u0 - v0 * u2, w2 = v0 * u1 - v1 * u0;
+  w0 *= inv_vu;
+  w1 *= inv_vu;
+  w2 *= inv_vu;
+  const double inv_v = inv_vu * length_u, inv_u = inv_vu * length_v;
+  v0 *= inv_v;
+  v1 *= inv_v;
+  v2 *= inv_v;
   u0 *= inv_u;
   u1 *= inv_u;
   u2 *= inv_u;
-  const double w0 = v1 * u2 - v2 * u1, w1 = v2 * u0 - v0 * u2, w2 = v0 * u1 - v1 * u0;
   // B restricted to the plane, and v's Rayleigh quotient.
   const double Bu0 = b00 * u0 + b10 * u1 + b20 * u2, Bu1 = b10 * u0 + b11 * u1 + b21 * u2,
                Bu2 = b20 * u0 + b21 * u1 + b22 * u2;
@@ -168,15 +200,17 @@ struct SymmetricEigen3 {
   const double muw = 0.5 * ((u0 * Bw0 + u1 * Bw1 + u2 * Bw2) + (w0 * Bu0 + w1 * Bu1 + w2 * Bu2));
   const double mvv = v0 * Bv0 + v1 * Bv1 + v2 * Bv2;
   // One Jacobi rotation diagonalises the 2x2 block (Golub and Van Loan,
-  // sym.schur2): t = tan(phi), the smaller of the two angles.
-  double t = 0.0;
-  if (muw != 0.0) {
-    const double theta = (mww - muu) / (2.0 * muw);
-    const double abs_theta = std::fabs(theta);
-    t = 1.0 / (abs_theta + std::sqrt(abs_theta * abs_theta + 1.0));  // 0 when theta^2 overflows
-    t = theta < 0.0 ? -t : t;
+  // sym.schur2), the smaller of the two angles: with d = mww - muu and
+  // h = sqrt(d^2 + 4 muw^2), t = tan(phi) = sign(d) 2 muw / (|d| + h) and
+  // cos(phi)^2 = (h + |d|) / (2h).
+  const double d = mww - muu, abs_d = std::fabs(d), twice_muw = 2.0 * muw;
+  const double h = std::sqrt(d * d + twice_muw * twice_muw);
+  double t = 0.0, c = 1.0;
+  if (h > 0.0) {
+    t = (d >= 0.0 ? twice_muw : -twice_muw) / (abs_d + h);
+    c = std::sqrt((h + abs_d) / (2.0 * h));
   }
-  const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+  const double s = t * c;
   double mu[3] = {mvv, muu - t * muw, mww + t * muw};
   Eigen::Matrix3d& V = out.vectors;
   V << v0, c * u0 - s * w0, s * u0 + c * w0,  //
@@ -194,7 +228,7 @@ struct SymmetricEigen3 {
   order(0, 2);
   order(1, 2);
   for (int i = 0; i < 3; ++i) {
-    out.values[i] = (q + m * mu[i]) * unscale;
+    out.values[i] = (q + m_pow * mu[i]) * unscale;
   }
   return out;
 }
