@@ -71,21 +71,28 @@ class ConsistentTaskHierarchy {
       return out;
     }
     apply_pending();
+    // The products are small enough for coefficient-wise evaluation, which
+    // costs less than the blocked GEMM path Eigen takes from 20 rows +
+    // columns + depth on (6x7 times 7x7).
     const bool first = P_T_is_identity_;
-    out.J_c = first ? J : Jacobian(J * P_T_);                              // eq. (3.44)
-    out.lambda_inv = symmetric(J * M_inv_ * J.transpose());
-    out.lambda_c_inv = first ? out.lambda_inv : symmetric(out.J_c * M_inv_ * out.J_c.transpose());  // eq. (3.45)
-    // The task's own rows, and its projector for the tasks below.
+    out.J_c = first ? J : Jacobian(J.lazyProduct(P_T_));  // eq. (3.44)
+    out.lambda_inv = symmetric(Jacobian(J.lazyProduct(M_inv_)).lazyProduct(J.transpose()));
+    out.lambda_c_inv =
+        first ? out.lambda_inv
+              : symmetric(Jacobian(out.J_c.lazyProduct(M_inv_)).lazyProduct(out.J_c.transpose()));  // eq. (3.45)
+    // The task's own rows, and its projector for the tasks below. The
+    // tensor of its rows, Jc_rows M^-1 Jc_rows^T, is lambda_c_inv with the
+    // other rows and columns zero, which task_inertia() does not read.
     const Jacobian Jc_rows = task_rows<N>(out.J_c, rows);
-    const Eigen::Matrix<double, 6, 6> rows_inv = symmetric(Jc_rows * M_inv_ * Jc_rows.transpose());
     const Eigen::Matrix<double, 6, 6> reference = task_rows_tensor(out.lambda_inv, rows);
     const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
-    const TaskInertia<6> inertia = task_inertia(rows_inv, reference.diagonal(), rows, expected, tolerance_);
+    const TaskInertia<6> inertia = task_inertia(out.lambda_c_inv, reference.diagonal(), rows, expected, tolerance_);
     out.rank = inertia.rank;
     out.flags = inertia.flags;
     // This task's projector is applied when a task below needs it (the last
     // task's is never computed).
-    pending_J_bar_ = M_inv_ * Jc_rows.transpose() * inertia.lambda;  // eq. (3.13)
+    pending_J_bar_ =
+        Eigen::Matrix<double, N, 6>(M_inv_.lazyProduct(Jc_rows.transpose())).lazyProduct(inertia.lambda);  // eq. (3.13)
     pending_Jc_rows_ = Jc_rows;
     pending_ = true;
     return out;
@@ -117,7 +124,8 @@ class ConsistentTaskHierarchy {
     if (!pending_) {
       return;
     }
-    P_T_ = ((Matrix::Identity() - pending_J_bar_ * pending_Jc_rows_) * P_T_).eval();  // eq. (3.15)^T
+    const Matrix projector = Matrix::Identity() - Matrix(pending_J_bar_.lazyProduct(pending_Jc_rows_));
+    P_T_ = projector.lazyProduct(P_T_).eval();  // eq. (3.15)^T
     P_T_is_identity_ = false;
     pending_ = false;
   }
