@@ -26,6 +26,33 @@ void add_task_damping(Eigen::Matrix<double, N, N>& B_q_su, const Eigen::Matrix<d
   B_q_su.noalias() += J.transpose() * B * J;
 }
 
+namespace detail {
+
+/// trace(B^-1) from B's pivoted factor P B P^T = L D L^T (`ldlt` holds L
+/// below the diagonal and D on it): trace(B^-1) = sum_i ||row i of
+/// L^-1||^2 / D_i, the permutation drops out. L^-1 by forward substitution,
+/// N^3/6 multiply-adds, instead of the N triangular solves of LDLT::solve(I).
+template <int N>
+[[nodiscard]] double ldlt_trace_inverse(const Eigen::Matrix<double, N, N>& ldlt) noexcept {
+  Eigen::Matrix<double, N, N> X = Eigen::Matrix<double, N, N>::Identity();  // L^-1, unit lower triangular
+  double trace = 0.0;
+  for (int i = 0; i < N; ++i) {
+    double row = 1.0;  // X(i, i)^2
+    for (int j = 0; j < i; ++j) {
+      double s = 0.0;
+      for (int k = j; k < i; ++k) {
+        s += ldlt(i, k) * X(k, j);
+      }
+      X(i, j) = -s;
+      row += s * s;
+    }
+    trace += row / ldlt(i, i);
+  }
+  return trace;
+}
+
+}  // namespace detail
+
 /// The completed joint damping.
 template <int N>
 struct JointDamping {
@@ -76,8 +103,7 @@ template <int N>
   // rtcheck: allow(heap, exception) reason: Eigen's LDLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (runtime_control_no_allocation_test)
   const Eigen::LDLT<Eigen::Matrix<double, N, N>> ldlt(B_sym);
   if (ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0.0).all()) {
-    // rtcheck: allow(heap, exception) reason: the triangular solves of a fixed-size LDLT keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (runtime_control_no_allocation_test)
-    const double trace_inverse = ldlt.solve(Eigen::Matrix<double, N, N>::Identity()).trace();
+    const double trace_inverse = detail::ldlt_trace_inverse<N>(ldlt.matrixLDLT());
     if (std::isfinite(trace_inverse) && trace_inverse > 0.0 && 1.0 / trace_inverse > tolerance * B_sym.trace()) {
       out.B_q = B_sym;
       return out;
