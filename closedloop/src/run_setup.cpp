@@ -49,10 +49,12 @@ bool check_scenario(const Scenario& s, const ControllerModel& m, DiagnosticEngin
                     Eigen::VectorXd& armature) {
   const int n = m.dof;
   Eigen::VectorXd ignored;
-  bool ok = joint_vector(s.q0, n, "q0", diags, run.q0) & joint_vector(s.qd0, n, "qd0", diags, run.qd0) &
-            joint_vector(s.armature, n, "armature", diags, armature) &
-            joint_vector(s.viscous_friction, n, "viscous_friction", diags, ignored) &
-            joint_vector(s.coulomb_friction, n, "coulomb_friction", diags, ignored);
+  // Every check runs, so that the file's problems are reported together.
+  bool ok = joint_vector(s.q0, n, "q0", diags, run.q0);
+  ok = joint_vector(s.qd0, n, "qd0", diags, run.qd0) && ok;
+  ok = joint_vector(s.armature, n, "armature", diags, armature) && ok;
+  ok = joint_vector(s.viscous_friction, n, "viscous_friction", diags, ignored) && ok;
+  ok = joint_vector(s.coulomb_friction, n, "coulomb_friction", diags, ignored) && ok;
   ok = check_links(s, m.links, diags) && ok;
   return check_criterion_columns(s, loop_columns(n, m.telemetry), diags) && ok;
 }

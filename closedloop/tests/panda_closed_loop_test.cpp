@@ -58,13 +58,13 @@ bondc::experiments::Table read_csv(const fs::path& file) {
 }
 
 // From outside the repository, by the scenario's absolute path, with the
-// system's c++ (whose compiled controllers the other runs and the next
-// build's tests share through the user's cache) or with `cxx`.
-RunOutcome run_scenario(const std::string& name, const std::string& options = "", const std::string& cxx = "") {
+// system's c++: the runs of one model, and the next build tree's tests,
+// share its compiled controller through the user's cache.
+RunOutcome run_scenario(const std::string& name, const std::string& options = "") {
   RunOutcome r;
   r.dir = work_dir() / name;
   const fs::path log = work_dir() / (name + ".log");
-  const std::string command = "cd '" + work_dir().string() + "' && " + cxx + " '" + BONDC_EXE + "' run '" +
+  const std::string command = "cd '" + work_dir().string() + "' && '" + BONDC_EXE + "' run '" +
                               BONDC_SOURCE_DIR + "/models/scenarios/" + name + ".toml' " + options + " >'" +
                               log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
@@ -138,28 +138,19 @@ TEST(PandaClosedLoop, EnergyBudgetBoundsTheControlledEnergyAtAWall) {
   EXPECT_GE(min_of(r.table, "plant_balance"), -1e-6);
 }
 
-// A second run of an unchanged scenario reuses the compiled controller; a
+// A second run of an unchanged scenario reuses the compiled controller
+// (the cache itself, shared with bondc simulate, is tested by counting
+// compiler calls in Cli.SimulateReusesTheCompiledModelUntilItChanges); a
 // failed criterion is exit status 1.
 TEST(PandaClosedLoop, ReusesTheCompiledControllerAndFailsOnACriterion) {
-  const fs::path calls_log = work_dir() / "compiler-calls";
-  const std::string cxx = "CXX='" BONDC_SOURCE_DIR "/closedloop/tests/logging_cxx.sh' BONDC_CXX_LOG='" +
-                          calls_log.string() + "'";
-  auto calls = [&] {
-    std::ifstream in(calls_log);
-    int n = 0;
-    for (std::string line; std::getline(in, line);) ++n;
-    return n;
-  };
   // 0.2 s into the stroke the flange is still 1.5 cm behind: the scenario's
   // final-error criterion (<= 2 mm) fails.
-  const RunOutcome first = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots", cxx);
+  const RunOutcome first = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots");
   EXPECT_EQ(first.status, 1) << first.out;
   EXPECT_NE(first.out.find("FAIL final(tm_e_flange)"), std::string::npos) << first.out;
-  const int compiled = calls();
-  EXPECT_LE(compiled, 1);  // 0 when an earlier run filled the cache
-  const RunOutcome second = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots", cxx);
+  const RunOutcome second = run_scenario("panda_cartesian_impedance", "--duration 0.2 --no-plots");
   EXPECT_EQ(second.status, 1);
-  EXPECT_EQ(calls(), compiled);
+  EXPECT_EQ(second.out.find("compiling the controller"), std::string::npos) << second.out;
   EXPECT_NE(second.out.find("(controller from the cache)"), std::string::npos) << second.out;
   EXPECT_EQ(second.table.rows.size(), 201u);
 }
