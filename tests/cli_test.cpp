@@ -272,12 +272,14 @@ TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
   };
   const std::string run = "simulate " + model.string() + " --t-end 0.1 --dt-out 0.01 --out " + (dir / "x.csv").string();
   EXPECT_EQ(bondc(run).status, 0);
-  EXPECT_EQ(calls(), 1);
+  // One build: a compiler call per source (model.cpp, inputs.cpp), one link.
+  const int build = calls();
+  EXPECT_EQ(build, 3);
   CliRun again = bondc(run);
   EXPECT_EQ(again.status, 0) << again.out;
   EXPECT_NE(again.out.find("energy balance"), std::string::npos) << again.out;
   EXPECT_EQ(bondc(run + " --param c=4").status, 0);
-  EXPECT_EQ(calls(), 1);
+  EXPECT_EQ(calls(), build);
   {
     std::ifstream in(model);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -285,9 +287,9 @@ TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
     std::ofstream(model) << text;
   }
   EXPECT_EQ(bondc(run).status, 0);
-  EXPECT_EQ(calls(), 2);
+  EXPECT_EQ(calls(), 2 * build);
   EXPECT_EQ(bondc(run + " --no-cache").status, 0);
-  EXPECT_EQ(calls(), 3);
+  EXPECT_EQ(calls(), 3 * build);
   ::unsetenv("CXX");
   ::unsetenv("XDG_CACHE_HOME");
   fs::remove_all(dir);

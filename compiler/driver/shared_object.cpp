@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <thread>
 
 #include "driver/model_cache.h"
 #include "support/install_layout.h"
@@ -18,15 +20,42 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run_compiler(const std::vector<std::string>& argv) {
+// Starts the compiler; the pid, or -1.
+pid_t spawn(const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
+  return posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) == 0 ? pid : -1;
+}
+
+bool succeeded(pid_t pid) {
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// Compiles each source to an object, as many at a time as there are cores
+// (a controller's first build is half a dozen files), then links them.
+bool compile_and_link(const std::vector<std::string>& flags, const std::vector<fs::path>& sources,
+                      const fs::path& so) {
+  const std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<pid_t> running;
+  std::vector<std::string> link = flags;
+  bool ok = true;
+  for (const fs::path& source : sources) {
+    if (running.size() == jobs) {
+      ok = succeeded(running.front()) && ok;
+      running.erase(running.begin());
+    }
+    std::vector<std::string> argv = flags;
+    const fs::path object = fs::path(source).replace_extension(".o");
+    argv.insert(argv.end(), {"-c", source.string(), "-o", object.string()});
+    running.push_back(spawn(argv));
+    link.push_back(object.string());
+  }
+  for (pid_t pid : running) ok = succeeded(pid) && ok;
+  link.insert(link.end(), {"-o", so.string()});
+  return ok && succeeded(spawn(link));
 }
 
 }  // namespace
@@ -75,13 +104,13 @@ std::unique_ptr<SharedLibrary> load_compiled(const SharedObjectRequest& request,
   fs::create_directories(dir, exists_ec);
   std::vector<std::string> argv = flags;
   argv.insert(argv.end(), {"-I", dir.string()});
+  std::vector<fs::path> units;
   for (const auto& [name, text] : request.files) {
     std::ofstream(dir / name) << text;
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".cpp") == 0) argv.push_back((dir / name).string());
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".cpp") == 0) units.push_back(dir / name);
   }
-  argv.insert(argv.end(), {"-o", (dir / "model.so").string()});
   if (request.on_compile) request.on_compile();
-  if (run_compiler(argv) != 0) {
+  if (!compile_and_link(argv, units, dir / "model.so")) {
     error = "compiling the generated code failed (kept in " + dir.string() + ")";
     return nullptr;
   }
