@@ -14,14 +14,9 @@ namespace bondc::closedloop {
 
 namespace {
 
-const char* statistic_name(Criterion::Statistic s) {
-  switch (s) {
-    case Criterion::Statistic::kMax: return "max";
-    case Criterion::Statistic::kMin: return "min";
-    case Criterion::Statistic::kMaxAbs: return "max_abs";
-    case Criterion::Statistic::kFinal: return "final";
-    case Criterion::Statistic::kRms: return "rms";
-  }
+std::string statistic_name(Criterion::Statistic s) {
+  for (const auto& [name, statistic] : kStatistics)
+    if (statistic == s) return std::string(name);
   return "?";
 }
 
@@ -50,7 +45,7 @@ std::vector<CriterionResult> evaluate_criteria(const Scenario& s, const experime
     for (std::size_t i = 0; i < v.size(); ++i)
       if (t[i] >= c.after) window.push_back(v[i]);
     CriterionResult r;
-    r.text = std::string(statistic_name(c.statistic)) + "(" + c.column.value + ")";
+    r.text = statistic_name(c.statistic) + "(" + c.column.value + ")";
     if (c.after > 0.0) r.text += " after " + fmt(c.after) + " s";
     if (c.at_least) r.text += " >= " + fmt(*c.at_least);
     if (c.at_least && c.at_most) r.text += " and";

@@ -106,6 +106,23 @@ class Loader {
     out = v;
     return true;
   }
+  // A number (SI) or a string quantity in any unit, converted to SI, with
+  // the string's unit; `what` names it in a message.
+  bool any_quantity(const toml::node& n, const std::string& key, const std::string& what, double& out,
+                    std::optional<Unit>& unit) {
+    const auto* str = n.as_string();
+    if (str == nullptr) return number_node(n, key, Unit::dimensionless(), out);
+    std::string why;
+    double value = 0.0;
+    std::optional<ScaledUnit> u = split_quantity(str->get(), value, why);
+    if (!u) {
+      error("scenario-bad-value", range(n), what + ": " + why);
+      return false;
+    }
+    out = value * u->scale;
+    unit = u->unit;
+    return true;
+  }
   bool boolean(Reader& r, const std::string& key, bool& out) {
     const toml::node* n = r.get(key);
     if (n == nullptr) return false;
@@ -260,21 +277,10 @@ void Loader::read_controller(Reader& r, Scenario& s) {
   if (const toml::table* p = table(c, "params")) {
     for (const auto& [key, value] : *p) {
       Scenario::Param param{{std::string(key.str()), range(key.source())}, 0.0, std::nullopt, range(value)};
-      if (const auto* str = value.as_string()) {
-        // A quantity: its unit is checked against the parameter's once the
-        // model is compiled (closed_loop_run.cpp).
-        std::string why;
-        std::optional<ScaledUnit> u = split_quantity(str->get(), param.value, why);
-        if (!u) {
-          error("scenario-bad-value", param.value_where, "parameter '" + param.name.value + "': " + why);
-          continue;
-        }
-        param.value *= u->scale;
-        param.unit = u->unit;
-      } else if (!number_node(value, param.name.value, Unit::dimensionless(), param.value)) {
-        continue;
-      }
-      s.params.push_back(std::move(param));
+      // A quantity's unit is checked against the parameter's once the model
+      // is compiled (controller_library.cpp).
+      if (any_quantity(value, param.name.value, "parameter '" + param.name.value + "'", param.value, param.unit))
+        s.params.push_back(std::move(param));
     }
   }
   c.finish();
@@ -392,14 +398,12 @@ void Loader::read_criteria(Reader& r, Scenario& s) {
       error("scenario-missing-key", k.where, "a criterion needs 'column', a column of the run's CSV");
     Located<std::string> stat;
     if (string(c, "statistic", stat)) {
-      static const std::pair<const char*, Criterion::Statistic> kStats[] = {
-          {"max", Criterion::Statistic::kMax},     {"min", Criterion::Statistic::kMin},
-          {"max_abs", Criterion::Statistic::kMaxAbs}, {"final", Criterion::Statistic::kFinal},
-          {"rms", Criterion::Statistic::kRms}};
-      auto it = std::find_if(std::begin(kStats), std::end(kStats), [&](auto& p) { return stat.value == p.first; });
-      if (it == std::end(kStats))
-        error("scenario-bad-value", stat.where, "unknown statistic '" + stat.value + "'",
-              "one of: max, min, max_abs, final, rms");
+      auto it = std::find_if(std::begin(kStatistics), std::end(kStatistics),
+                             [&](const auto& p) { return stat.value == p.first; });
+      std::string names;
+      for (const auto& [name, statistic] : kStatistics) names += (names.empty() ? "" : ", ") + std::string(name);
+      if (it == std::end(kStatistics))
+        error("scenario-bad-value", stat.where, "unknown statistic '" + stat.value + "'", "one of: " + names);
       else k.statistic = it->second;
     }
     // A bound in SI, or a quantity in any unit (the columns' units are
@@ -408,18 +412,9 @@ void Loader::read_criteria(Reader& r, Scenario& s) {
       const toml::node* n = c.get(key);
       if (n == nullptr) continue;
       double v = 0.0;
-      if (const auto* str = n->as_string()) {
-        std::string why;
-        std::optional<ScaledUnit> u = split_quantity(str->get(), v, why);
-        if (!u) {
-          error("scenario-bad-value", range(*n), std::string("'") + key + "': " + why);
-          continue;
-        }
-        v *= u->scale;
-      } else if (!number_node(*n, key, Unit::dimensionless(), v)) {
-        continue;
-      }
-      (std::string_view(key) == "at_most" ? k.at_most : k.at_least) = v;
+      std::optional<Unit> unit;
+      if (any_quantity(*n, key, std::string("'") + key + "'", v, unit))
+        (std::string_view(key) == "at_most" ? k.at_most : k.at_least) = v;
     }
     number(c, "after", Unit::second(), k.after);
     if (t->get("at_most") == nullptr && t->get("at_least") == nullptr)

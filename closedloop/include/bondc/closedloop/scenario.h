@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -83,6 +84,13 @@ struct Criterion {
   double after = 0.0;  ///< s: ignore the samples before (a settling time)
   SourceRange where;   ///< the criterion's table
 };
+
+/// The statistics by their names in a scenario file, in one table for the
+/// loader and the report.
+inline constexpr std::pair<std::string_view, Criterion::Statistic> kStatistics[] = {
+    {"max", Criterion::Statistic::kMax},       {"min", Criterion::Statistic::kMin},
+    {"max_abs", Criterion::Statistic::kMaxAbs}, {"final", Criterion::Statistic::kFinal},
+    {"rms", Criterion::Statistic::kRms}};
 
 struct Scenario {
   std::filesystem::path file;  ///< the scenario file itself
