@@ -13,19 +13,27 @@ const char* const kPlantColumns[] = {"saturated",    "kinetic",       "potential
                                      "contact_force", "plant_work",   "external_work", "plant_balance",
                                      "controller_received"};
 
-// Sum over the environment of each element's energy, external power and
-// contact force at one state.
-struct EnvironmentReading {
-  double energy = 0.0, power = 0.0, force = 0.0;
-};
-EnvironmentReading read_environment(const LoopSetup& s, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  EnvironmentReading r;
-  for (const auto& e : s.environment) {
-    r.energy += e->energy(t, q);
-    r.power += e->external_power(t, q, qd);
-    r.force += e->contact_force(q, qd);
+// The trapezoidal integral of a power sampled once per period.
+struct SampledEnergy {
+  double value = 0.0, last = 0.0;
+  bool started = false;
+  void add(double power, double period) {
+    if (started) value += 0.5 * period * (power + last);
+    last = power;
+    started = true;
   }
-  return r;
+};
+
+// The sum over the environment's elements at one state.
+EnvironmentReading read_environment(const LoopSetup& s, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  EnvironmentReading sum;
+  for (const auto& e : s.environment) {
+    const EnvironmentReading r = e->read(t, q, qd);
+    sum.energy += r.energy;
+    sum.power += r.power;
+    sum.force += r.force;
+  }
+  return sum;
 }
 
 }  // namespace
@@ -60,16 +68,20 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
   const long progress_every = std::max(1L, steps / 100);
   Eigen::VectorXd q_m(n), qd_m(n), tau(n), tau_prev = Eigen::VectorXd::Zero(n), q_prev, g_prev = tau_prev;
   std::vector<double> tm(std::size_t(abi.n_telemetry), 0.0);
-  double work = 0.0, external = 0.0, received = 0.0, supplied = 0.0;
-  double energy0 = 0.0, storage0 = 0.0, power_prev = 0.0, reference_prev = 0.0;
+  double work = 0.0, received = 0.0, energy0 = 0.0, storage0 = 0.0;
+  SampledEnergy external, supplied;  // by the wrenches; by the moving equilibria
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + static_cast<double>(k) * setup.period;
     const Eigen::VectorXd q = plant.q(), qd = plant.qd();
+    if (!q.allFinite() || !qd.allFinite()) {
+      result.error = "the plant's state became non-finite before t = " + std::to_string(t) + " s";
+      break;
+    }
     const EnvironmentReading env = read_environment(setup, t, q, qd);
+    external.add(env.power, setup.period);
     if (k > 0) {
       work += tau_prev.dot(q - q_prev);
       received -= (tau_prev - g_prev).dot(q - q_prev);
-      external += 0.5 * setup.period * (env.power + power_prev);
     }
     q_m = q;
     qd_m = qd;
@@ -92,20 +104,16 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
       energy0 = energy;
       if (storage >= 0) storage0 = tm[std::size_t(storage)];
     }
-    if (reference >= 0) {
-      const double p = tm[std::size_t(reference)];
-      if (k > 0) supplied += 0.5 * setup.period * (p + reference_prev);
-      reference_prev = p;
-    }
+    if (reference >= 0) supplied.add(tm[std::size_t(reference)], setup.period);
     std::vector<double> row;
     row.reserve(result.table.columns.size());
     row.push_back(t);
     for (const Eigen::VectorXd* v : std::initializer_list<const Eigen::VectorXd*>{&q, &qd, &tau})
       row.insert(row.end(), v->data(), v->data() + n);
-    row.insert(row.end(), {saturated ? 1.0 : 0.0, kinetic, potential, env.energy, env.force, work, external,
-                           work + external - (energy - energy0), received});
+    row.insert(row.end(), {saturated ? 1.0 : 0.0, kinetic, potential, env.energy, env.force, work, external.value,
+                           work + external.value - (energy - energy0), received});
     row.insert(row.end(), tm.begin(), tm.end());
-    if (storage >= 0) row.push_back(received + supplied - (tm[std::size_t(storage)] - storage0));
+    if (storage >= 0) row.push_back(received + supplied.value - (tm[std::size_t(storage)] - storage0));
     result.table.rows.push_back(std::move(row));
     result.cycles = k + 1;
 
@@ -113,17 +121,12 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
     tau_prev = tau;
     q_prev = q;
     g_prev = robot.gravity_torques(q);
-    power_prev = env.power;
     if (setup.progress && k % progress_every == 0) setup.progress(t);
     if (k == steps) break;
     try {
       plant.advance_to(t0 + static_cast<double>(k + 1) * setup.period);
     } catch (const std::exception& e) {
       result.error = "the plant's integration failed after t = " + std::to_string(t) + " s: " + e.what();
-      break;
-    }
-    if (!plant.q().allFinite() || !plant.qd().allFinite()) {
-      result.error = "the plant's state became non-finite after t = " + std::to_string(t) + " s";
       break;
     }
   }

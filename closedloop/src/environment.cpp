@@ -64,12 +64,11 @@ class WrenchElement final : public EnvironmentElement {
     const Eigen::Vector3d f = s * load_.force;
     loads.link_wrenches.push_back({at_.link(), spatial::Wrench{f, s * load_.moment + at_.moment_of(p, f)}});
   }
-  double energy(double, const Eigen::VectorXd&) const override { return 0.0; }
-  double external_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const override {
+  EnvironmentReading read(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const override {
     const double s = wrench_envelope(load_, t);
-    if (s == 0.0) return 0.0;
+    if (s == 0.0) return {};
     const PointState p = at_.at(q, &qd);
-    return s * (load_.force.dot(p.v) + load_.moment.dot(p.w));
+    return {0.0, s * (load_.force.dot(p.v) + load_.moment.dot(p.w)), 0.0};
   }
 
  private:
@@ -94,12 +93,9 @@ class PlaneElement final : public EnvironmentElement {
     const Eigen::Vector3d f = force * c_.normal;
     loads.link_wrenches.push_back({at_.link(), spatial::Wrench{f, at_.moment_of(p, f)}});
   }
-  double energy(double, const Eigen::VectorXd& q) const override {
-    const double d = -c_.normal.dot(at_.at(q, nullptr).p - c_.origin);
-    return d > 0.0 ? 0.5 * c_.stiffness * d * d : 0.0;
-  }
-  double contact_force(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const override {
-    return contact(at_.at(q, &qd)).second;
+  EnvironmentReading read(double, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const override {
+    const auto [d, force] = contact(at_.at(q, &qd));
+    return {d > 0.0 ? 0.5 * c_.stiffness * d * d : 0.0, 0.0, force};
   }
 
  private:
@@ -118,9 +114,9 @@ class DeviceElement final : public EnvironmentElement {
   void apply(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, ExternalLoads& loads) const override {
     device_.apply(t, q, qd, loads);
   }
-  double energy(double, const Eigen::VectorXd& q) const override { return device_.read(q).energy; }
-  double contact_force(const Eigen::VectorXd& q, const Eigen::VectorXd&) const override {
-    return device_.read(q).force;
+  EnvironmentReading read(double, const Eigen::VectorXd& q, const Eigen::VectorXd&) const override {
+    const experiments::DeviceReading r = device_.read(q);
+    return {r.energy, 0.0, r.force};
   }
 
  private:
@@ -147,13 +143,13 @@ class JointElement final : public EnvironmentElement {
     }
     loads.joint_torques = tau;
   }
-  double energy(double, const Eigen::VectorXd& q) const override {
-    double e = 0.0;
+  EnvironmentReading read(double, const Eigen::VectorXd& q, const Eigen::VectorXd&) const override {
+    EnvironmentReading r;
     for (Eigen::Index i = 0; p_.k_stop > 0.0 && i < q.size(); ++i) {
       const double pen = std::max({0.0, q[i] - p_.upper[i], p_.lower[i] - q[i]});
-      e += 0.5 * p_.k_stop * pen * pen;
+      r.energy += 0.5 * p_.k_stop * pen * pen;
     }
-    return e;
+    return r;
   }
 
  private:

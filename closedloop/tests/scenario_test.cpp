@@ -254,7 +254,8 @@ TEST(Environment, ForcesAreTheGradientsOfTheStoredEnergies) {
         const double h = 1e-7;
         a[i] += h;
         b[i] -= h;
-        grad[i] = (e->energy(0.0, a) - e->energy(0.0, b)) / (2 * h);
+        const Eigen::VectorXd rest = Eigen::VectorXd::Zero(2);
+        grad[i] = (e->read(0.0, a, rest).energy - e->read(0.0, b, rest).energy) / (2 * h);
       }
       if (tau.norm() > 0.0) ++in_contact;
       EXPECT_LT((tau + grad).norm(), 1e-5 * (1.0 + tau.norm())) << "q = " << q.transpose();

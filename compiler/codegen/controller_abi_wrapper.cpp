@@ -10,13 +10,9 @@ std::string controller_abi_wrapper(const ir::Graph& graph, const GeneratedContro
                                    const std::string& header_name) {
   std::ostringstream s;
   s << "// The C interface of " << c.qualified_name << " (bondc/control/controller_abi.h).\n"
-    << "#include \"" << header_name << "\"\n";
-  // The robot code the descriptor names (the class's header does not
-  // include it).
-  for (const GeneratedFile& f : c.shared_files)
-    if (f.name.rfind("bondc_robot_", 0) == 0 && f.name.size() > 2 && f.name.compare(f.name.size() - 2, 2, ".h") == 0)
-      s << "#include \"" << f.name << "\"\n";
-  s
+    << "#include \"" << header_name << "\"\n"
+    // The robot code the descriptor names (the class's header does not include it).
+    << "#include \"" << c.robot_header << "\"\n"
     << "#include \"bondc/control/controller_abi_export.h\"\n\n"
     << "namespace {\n\n"
     << "struct Descriptor {\n"

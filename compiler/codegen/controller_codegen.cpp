@@ -52,6 +52,7 @@ class Generator {
     out.class_name = cls_;
     out.qualified_name = o_.cpp_namespace + "::" + cls_;
     out.robot_namespace = robot_ns();
+    out.robot_header = shared_.header_name;
     for (const auto& field : telemetry_fields()) out.telemetry_names.push_back(field.first);
     out.header = header();
     out.source = source(step);

@@ -36,6 +36,7 @@ struct GeneratedController {
   std::string class_name;
   std::string qualified_name;   ///< with the namespace
   std::string robot_namespace;  ///< of the robot code the class calls (kJointNames, ...)
+  std::string robot_header;     ///< the shared file that declares it (bondc_robot_<robot>.h)
   std::vector<std::string> telemetry_names;  ///< the Telemetry's fields, in order
   std::string header;  ///< <stem>.h: the class, step() declared
   std::string source;  ///< <stem>.cpp: step() defined

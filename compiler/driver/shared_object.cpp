@@ -94,12 +94,14 @@ std::unique_ptr<SharedLibrary> load_compiled(const SharedObjectRequest& request,
       sources, command,
       executable_identity(flags[0]) + "\n" + file_identity(runtime_include / "bondc") +
           file_identity(fs::path(BONDC_EIGEN_INCLUDE) / "Eigen" / "src" / "Core" / "util" / "Macros.h"));
+  auto load = [&](const fs::path& so) -> std::unique_ptr<SharedLibrary> {
+    auto lib = std::make_unique<SharedLibrary>(so);
+    if (lib->valid()) return lib;
+    error = "cannot load the compiled " + request.purpose + " object: " + lib->error();
+    return nullptr;
+  };
   const std::optional<fs::path> cache = request.no_cache ? std::nullopt : model_cache_dir();
-  if (std::optional<fs::path> cached = cache ? find_cached_model(*cache, key) : std::nullopt) {
-    auto lib = std::make_unique<SharedLibrary>(*cached);
-    if (!lib->valid()) error = "cannot load the compiled " + request.purpose + " object: " + lib->error();
-    return lib->valid() ? std::move(lib) : nullptr;
-  }
+  if (std::optional<fs::path> cached = cache ? find_cached_model(*cache, key) : std::nullopt) return load(*cached);
   const fs::path dir = fs::temp_directory_path() / ("bondc-" + request.purpose + "-" + std::to_string(::getpid()));
   fs::create_directories(dir, exists_ec);
   std::vector<std::string> argv = flags;
@@ -115,11 +117,10 @@ std::unique_ptr<SharedLibrary> load_compiled(const SharedObjectRequest& request,
     return nullptr;
   }
   const fs::path so = cache ? store_cached_model(*cache, key, dir / "model.so") : dir / "model.so";
-  auto lib = std::make_unique<SharedLibrary>(so);
+  std::unique_ptr<SharedLibrary> lib = load(so);
   std::error_code removed;
   fs::remove_all(dir, removed);
-  if (!lib->valid()) error = "cannot load the compiled " + request.purpose + " object: " + lib->error();
-  return lib->valid() ? std::move(lib) : nullptr;
+  return lib;
 }
 
 }  // namespace bondc

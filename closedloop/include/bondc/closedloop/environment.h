@@ -24,22 +24,21 @@
 
 namespace bondc::closedloop {
 
+/// What the runner's log reads of an element at one state.
+struct EnvironmentReading {
+  double energy = 0.0;  ///< elastic energy stored, J
+  /// Power delivered to the robot by the element's part that is neither
+  /// conservative nor dissipation (a prescribed wrench), W.
+  double power = 0.0;
+  double force = 0.0;   ///< contact force magnitude, N (0 without contact)
+};
+
 /// An element with energy bookkeeping.
 class EnvironmentElement : public validation::ExternalForceElement {
  public:
-  /// Elastic energy stored at (t, q), J.
-  [[nodiscard]] virtual double energy(double t, const Eigen::VectorXd& q) const = 0;
-  /// Power delivered to the robot by the element's non-conservative part
-  /// that is not dissipation (a prescribed wrench), W.
-  [[nodiscard]] virtual double external_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-    (void)t, (void)q, (void)qd;
-    return 0.0;
-  }
-  /// Contact force magnitude at (q, qd), N (0 for elements without contact).
-  [[nodiscard]] virtual double contact_force(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
-    (void)q, (void)qd;
-    return 0.0;
-  }
+  /// The element at (t, q, qd), from one evaluation of its kinematics.
+  [[nodiscard]] virtual EnvironmentReading read(double t, const Eigen::VectorXd& q,
+                                                const Eigen::VectorXd& qd) const = 0;
 };
 
 /// The elements of `scenario` for a robot with the given joint position
