@@ -119,6 +119,10 @@ class Loader {
       error("scenario-bad-value", range(n), what + ": " + why);
       return false;
     }
+    if (!std::isfinite(value * u->scale)) {
+      error("non-finite-value", range(n), what + " must be finite");
+      return false;
+    }
     out = value * u->scale;
     unit = u->unit;
     return true;

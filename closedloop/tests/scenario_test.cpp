@@ -152,6 +152,26 @@ armature = []
   EXPECT_EQ(codes, (std::vector<std::string>{"scenario-wrong-type", "scenario-bad-value", "scenario-wrong-unit"}));
 }
 
+// A quantity in a string is checked like a number: "1e400 N/m" is no
+// override and no bound.
+TEST(ScenarioLoader, QuantitiesInStringsMustBeFinite) {
+  const fs::path file = write_scenario("huge", R"(
+[controller]
+model = "c.bg"
+[controller.params]
+k_p = "1e400 N/m"
+[[criterion]]
+column = "x"
+at_most = "1e308 km"
+)");
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  EXPECT_FALSE(load_scenario(file.string(), sources, diags));
+  std::vector<std::string> codes;
+  for (const Diagnostic& d : diags.diagnostics()) codes.push_back(d.code);
+  EXPECT_EQ(codes, (std::vector<std::string>{"non-finite-value", "non-finite-value"}));
+}
+
 TEST(WrenchEnvelope, RampsSmoothlyOnAndOff) {
   WrenchLoad w;
   w.start = 1.0;
