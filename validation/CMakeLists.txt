@@ -59,11 +59,6 @@ target_link_libraries(bondc_simbody_plant
   PRIVATE SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
 bondc_target_warnings(bondc_simbody_plant)
 
-# bondc-simulate-robot: a bundled robot, a controller, the Simbody plant, CSV.
-add_executable(bondc-simulate-robot tools/simulate_robot_main.cpp)
-target_link_libraries(bondc-simulate-robot PRIVATE bondc_simbody_plant bondc::generated_robots)
-bondc_target_warnings(bondc-simulate-robot)
-
 # What the experiments and the closed-loop runner (closedloop/) share: the
 # collision device of sec. 4.2.1, the metrics, the CSV table. C++20, no
 # Simbody header (they reach the plant through simbody_plant.h only).

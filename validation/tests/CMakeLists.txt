@@ -81,14 +81,6 @@ set_tests_properties(robotgen_unknown_frame PROPERTIES LABELS robot
   PASS_REGULAR_EXPRESSION
   "^models/robots/iiwa14\\.urdf: error: unknown link or frame 'no_such_link' in robot 'iiwa14'\n$")
 
-# The simulation tool runs a controller in the loop and writes its CSV log.
-add_test(NAME simulate_robot_iiwa_pd_gravity
-  COMMAND bondc-simulate-robot iiwa14 --controller pd-gravity --duration 0.05
-          --q0 0.3,0.7,-0.4,-1.2,0.5,0.9,-0.2 --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_iiwa.csv
-  WORKING_DIRECTORY ${robot_test_dir})
-set_tests_properties(simulate_robot_iiwa_pd_gravity PROPERTIES LABELS robot
-  PASS_REGULAR_EXPRESSION "^wrote 11 samples to .*simulate_iiwa\\.csv\n$")
-
 # The experiments of issue 6: device, brakes, observer, trajectories,
 # metrics, shortened runs.
 bondc_robot_test(robot_experiments_test SOURCES experiments_test.cpp
