@@ -15,13 +15,14 @@ add_executable(bondc_tests
   unit/emit_test.cpp
   unit/robustness_test.cpp
   unit/passivity_test.cpp
+  unit/shared_object_test.cpp
   diagnostics_test.cpp
   models_test.cpp
   passivity_test.cpp
   passivity_witness_test.cpp
   cli_test.cpp
 )
-target_link_libraries(bondc_tests PRIVATE bondc_frontend bondc::test_support GTest::gtest_main)
+target_link_libraries(bondc_tests PRIVATE bondc_frontend bondc_shared_object bondc::test_support GTest::gtest_main)
 target_include_directories(bondc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bondc_tests PRIVATE
   BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

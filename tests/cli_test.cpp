@@ -252,7 +252,8 @@ TEST(Cli, SimulateRefusesTimeGridsItCannotIntegrate) {
 
 // The compiled model is cached by what goes into it: a second run of an
 // unchanged model does not invoke the compiler, parameter values (read at
-// run time) do not matter, a changed model and --no-cache compile anew.
+// run time) do not matter, a changed model compiles the units that see the
+// change (its objects are cached one by one) and --no-cache all of them.
 TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
   const fs::path dir = fs::temp_directory_path() / ("bondc_cli_cache_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -287,9 +288,11 @@ TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
     std::ofstream(model) << text;
   }
   EXPECT_EQ(bondc(run).status, 0);
-  EXPECT_EQ(calls(), 2 * build);
+  // model.cpp holds the default and is compiled again; inputs.cpp, which
+  // does not include it, comes from the cache; one link.
+  EXPECT_EQ(calls(), build + 2);
   EXPECT_EQ(bondc(run + " --no-cache").status, 0);
-  EXPECT_EQ(calls(), 3 * build);
+  EXPECT_EQ(calls(), 2 * build + 2);
   ::unsetenv("CXX");
   ::unsetenv("XDG_CACHE_HOME");
   fs::remove_all(dir);

@@ -13,7 +13,9 @@ bondc_target_warnings(closedloop_tests)
 gtest_discover_tests(closedloop_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS closedloop DISCOVERY_TIMEOUT 60)
 
-# Each run compiles its controller once per user cache (about 30 s at -O2).
+# Each run compiles its controller once per user cache (about 30 s at -O2;
+# the robot's shared code once for all three). One at a time: a compile
+# already uses every core, and two runs of one model would both compile it.
 add_executable(closedloop_panda_tests panda_closed_loop_test.cpp)
 target_link_libraries(closedloop_panda_tests PRIVATE bondc_loop_parts GTest::gtest_main)
 target_compile_definitions(closedloop_panda_tests PRIVATE
@@ -22,4 +24,4 @@ target_compile_definitions(closedloop_panda_tests PRIVATE
 add_dependencies(closedloop_panda_tests bondc bondc-run)
 bondc_target_warnings(closedloop_panda_tests)
 gtest_discover_tests(closedloop_panda_tests PROPERTIES LABELS "closedloop;panda" TIMEOUT 600
-                     DISCOVERY_TIMEOUT 60)
+                     RESOURCE_LOCK bondc_panda_controllers DISCOVERY_TIMEOUT 60)

@@ -51,37 +51,38 @@ ModelCacheKey model_cache_key(const std::string& sources, const std::string& com
   return k;
 }
 
-std::optional<fs::path> find_cached_model(const fs::path& dir, const ModelCacheKey& key) {
+std::optional<fs::path> find_cached(const fs::path& dir, const ModelCacheKey& key, const std::string& name) {
   const fs::path entry = dir / key.hash;
   std::error_code ec;
-  if (!fs::is_regular_file(entry / "model.so", ec) || !fs::is_regular_file(entry / "key.txt", ec)) return std::nullopt;
+  if (!fs::is_regular_file(entry / name, ec) || !fs::is_regular_file(entry / "key.txt", ec)) return std::nullopt;
   // The key's text is stored whole; a larger file than it is a miss.
   const FileText stored = read_regular_file((entry / "key.txt").string(), key.text.size());
   if (stored.text != key.text) return std::nullopt;
-  return entry / "model.so";
+  return entry / name;
 }
 
-fs::path store_cached_model(const fs::path& dir, const ModelCacheKey& key, const fs::path& so) {
+fs::path store_cached(const fs::path& dir, const ModelCacheKey& key, const fs::path& file) {
+  const fs::path name = file.filename();
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) return so;
+  if (ec) return file;
   // Built beside the entry, then renamed into place: rename() of a
   // directory is atomic, and a concurrent run that got there first wins.
   const fs::path staging = dir / (key.hash + ".tmp" + std::to_string(::getpid()));
   fs::remove_all(staging, ec);
   fs::create_directories(staging, ec);
-  if (ec) return so;
-  fs::copy_file(so, staging / "model.so", ec);
+  if (ec) return file;
+  fs::copy_file(file, staging / name, ec);
   if (!ec) {
     std::ofstream(staging / "key.txt", std::ios::binary) << key.text;
     const fs::path entry = dir / key.hash;
     fs::remove_all(entry, ec);  // a stale entry whose key text differed
     fs::rename(staging, entry, ec);
-    if (!ec) return entry / "model.so";
+    if (!ec) return entry / name;
   }
   fs::remove_all(staging, ec);
-  if (auto hit = find_cached_model(dir, key)) return *hit;
-  return so;
+  if (auto hit = find_cached(dir, key, name.string())) return *hit;
+  return file;
 }
 
 std::string file_identity(const fs::path& path) {

@@ -5,7 +5,9 @@
 /// sources, the compiler and its flags) and reuses it while that is
 /// unchanged, so a repeated run of an unchanged model does not invoke the
 /// compiler. Entries live in $XDG_CACHE_HOME/bondc/models (else
-/// ~/.cache/bondc/models), one directory per key holding `model.so` and
+/// ~/.cache/bondc/models), one directory per key holding the compiled file
+/// (`model.so`, or `NAME.o` for one translation unit of it, so that the
+/// controllers of one robot compile its shared robot code once) and
 /// `key.txt`, the key's full text: a hash collision is caught by comparing
 /// it, never served.
 
@@ -31,16 +33,17 @@ struct ModelCacheKey {
 ModelCacheKey model_cache_key(const std::string& sources, const std::string& command_line,
                               const std::string& identities);
 
-/// The cached shared object for `key` under `dir`, when an entry with
-/// exactly that key text exists.
-std::optional<std::filesystem::path> find_cached_model(const std::filesystem::path& dir, const ModelCacheKey& key);
+/// The cached file `name` for `key` under `dir`, when an entry with exactly
+/// that key text exists.
+std::optional<std::filesystem::path> find_cached(const std::filesystem::path& dir, const ModelCacheKey& key,
+                                                 const std::string& name);
 
-/// Moves the freshly compiled `so` into the cache under `key` (atomically:
-/// a concurrent run sees the entry whole or not at all) and returns its
-/// path there; on any file-system error the entry is skipped and `so` is
-/// returned as it is.
-std::filesystem::path store_cached_model(const std::filesystem::path& dir, const ModelCacheKey& key,
-                                         const std::filesystem::path& so);
+/// Copies the freshly compiled `file` into the cache under `key`, by its
+/// own file name (atomically: a concurrent run sees the entry whole or not
+/// at all) and returns its path there; on any file-system error the entry
+/// is skipped and `file` is returned as it is.
+std::filesystem::path store_cached(const std::filesystem::path& dir, const ModelCacheKey& key,
+                                   const std::filesystem::path& file);
 
 /// "resolved-path size mtime" of a file; of every regular file below it,
 /// one a line in path order, for a directory; `path` alone when it cannot

@@ -45,7 +45,10 @@ class SharedLibrary {
 };
 
 /// Compiles the request (or finds it in the cache) and loads it; nullptr
-/// with `error` set on failure. A failed compilation keeps its sources and
+/// with `error` set on failure. Each translation unit's object is cached
+/// too, keyed by its text and the request's headers it includes: a
+/// request that differs in one file compiles only the units that see it.
+/// A failed compilation keeps its sources and
 /// `error` says where; otherwise the temporary directory is removed once
 /// the object is loaded.
 std::unique_ptr<SharedLibrary> load_compiled(const SharedObjectRequest& request, std::string& error);
