@@ -44,11 +44,4 @@ if(NOT BONDC_SANITIZE AND NOT BONDC_FUZZ)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(generated_weverything_${part} PROPERTIES LABELS rtcheck TIMEOUT 300)
   endforeach()
-  foreach(shard 0 1)
-    add_test(NAME generated_self_contained_${shard}
-      COMMAND ${weverything} -DPART=self-contained -DSHARD=${shard} -DSHARDS=2
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/weverything_generated.cmake
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(generated_self_contained_${shard} PROPERTIES LABELS rtcheck TIMEOUT 300)
-  endforeach()
 endif()

@@ -5,23 +5,18 @@
 #                       compiled as headers (#pragma once is then in place)
 #   -DPART=controllers  all controller sources in one translation unit
 #                       (UNIT), so that the robot code and kernels they
-#                       share are checked once
-#   -DPART=self-contained -DSHARD=k -DSHARDS=n
-#                       each controller header alone, with the precompiled
-#                       kernels' declarations (BONDC_PRECOMPILED_KERNELS: their
-#                       bodies were checked in PART=controllers): it includes
-#                       everything it uses
+#                       share are checked once; and every controller header
+#                       is the first include of a source, so the build of
+#                       generated/controllers compiles each one alone: it
+#                       includes everything it uses
 include(${CMAKE_CURRENT_LIST_DIR}/generated_files.cmake)
 set(disabled -Wno-c++98-compat -Wno-c++98-compat-pedantic -Wno-pre-c++17-compat -Wno-padded)
 set(flags -std=c++20 -fsyntax-only -Weverything -Werror ${disabled} -isystem ${EIGEN_DIR} -I runtime/include
           -I generated)
 if(PART STREQUAL "controllers")
   bondc_controller_unit(${UNIT})
+  bondc_check_headers_come_first()
   set(files ${UNIT})
-elseif(PART STREQUAL "self-contained")
-  set(files ${CONTROLLER_HEADERS})
-  bondc_shard(files)
-  list(APPEND flags -DBONDC_PRECOMPILED_KERNELS)
 else()
   set(files ${OTHER_FILES})
 endif()
