@@ -16,6 +16,9 @@ gtest_discover_tests(closedloop_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 # Each run compiles its controller once per user cache (about 30 s at -O2;
 # the robot's shared code once for all three). One at a time: a compile
 # already uses every core, and two runs of one model would both compile it.
+# One label (gtest_discover_tests flattens a list into the properties):
+# ctest -L matches a regular expression, so -L closedloop and -L panda
+# both select these.
 add_executable(closedloop_panda_tests panda_closed_loop_test.cpp)
 target_link_libraries(closedloop_panda_tests PRIVATE bondc_loop_parts GTest::gtest_main)
 target_compile_definitions(closedloop_panda_tests PRIVATE
@@ -23,5 +26,5 @@ target_compile_definitions(closedloop_panda_tests PRIVATE
   BONDC_EXE="$<TARGET_FILE:bondc>")
 add_dependencies(closedloop_panda_tests bondc bondc-run)
 bondc_target_warnings(closedloop_panda_tests)
-gtest_discover_tests(closedloop_panda_tests PROPERTIES LABELS "closedloop;panda" TIMEOUT 600
+gtest_discover_tests(closedloop_panda_tests PROPERTIES LABELS closedloop-panda TIMEOUT 600
                      RESOURCE_LOCK bondc_panda_controllers DISCOVERY_TIMEOUT 60)
