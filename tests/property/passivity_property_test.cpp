@@ -17,8 +17,11 @@
 namespace bondc::testing {
 namespace {
 
-/// Graphs analysed (seeds 0, 1, ... until this many reached the verdict).
+/// Graphs analysed (seeds 0, 1, ... until this many reached the verdict),
+/// in shards of every kShards-th seed: separate tests that ctest runs on
+/// separate cores, so the longest test of a sanitizer run is a quarter.
 constexpr int kGraphs = 10000;
+constexpr int kShards = 4;
 
 std::string first_obstacle(const passivity::Report& r) {
   for (const Diagnostic& d : r.findings)
@@ -26,16 +29,18 @@ std::string first_obstacle(const passivity::Report& r) {
   return "none";
 }
 
-TEST(PassivityProperty, NoPlantedActivePieceIsProvedPassive) {
+class PassivityProperty : public ::testing::TestWithParam<int> {};
+
+TEST_P(PassivityProperty, NoPlantedActivePieceIsProvedPassive) {
   int analysed = 0, rejected = 0, passive_graphs = 0, not_proved = 0, planted = 0;
   std::map<std::string, int> rejections, incompleteness, caught;
-  for (std::uint64_t seed = 0; analysed < kGraphs; ++seed) {
+  for (auto seed = static_cast<std::uint64_t>(GetParam()); analysed < kGraphs / kShards; seed += kShards) {
     RandomGraph g = random_graph(seed);
     auto c = compile(g.text, Stage::kPassivity, "random.bg");
     if (!c->ok() || !c->passivity) {
       ++rejected;
       ++rejections[codes(*c).empty() ? "no verdict" : codes(*c).front()];
-      ASSERT_LT(rejected, kGraphs / 10) << "the generator writes graphs the compiler rejects, e.g. seed " << seed
+      ASSERT_LT(rejected, kGraphs / kShards / 10) << "the generator writes graphs the compiler rejects, e.g. seed " << seed
                                        << ":\n" << g.text << rendered(*c);
       continue;
     }
@@ -68,6 +73,8 @@ TEST(PassivityProperty, NoPlantedActivePieceIsProvedPassive) {
   for (const auto& [code, n] : caught) std::printf("  planted, caught as %s: %d\n", code.c_str(), n);
   for (const auto& [code, n] : rejections) std::printf("  rejected with %s: %d\n", code.c_str(), n);
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, PassivityProperty, ::testing::Range(0, kShards));
 
 }  // namespace
 }  // namespace bondc::testing
