@@ -1,7 +1,10 @@
 #include "bondc/closedloop/run_setup.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <ostream>
+#include <sstream>
 
 #include "bondc/closedloop/environment.h"
 #include "bondc/closedloop/report.h"
@@ -79,12 +82,24 @@ bool check_joints(const Scenario& s, const SimbodyPlant& plant, const bondc_cont
   return true;
 }
 
+// What a controller is made from: two runs with equal keys share it.
+std::string controller_key(const Scenario& s) {
+  std::ostringstream key;
+  key.precision(17);
+  key << s.controller.value.string() << '\n' << s.top;
+  for (const Scenario::Param& p : s.params) key << '\n' << p.name.value << '=' << p.value << (p.unit ? p.unit->str() : "");
+  return key.str();
+}
+
 }  // namespace
 
-std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err) {
-  SourceManager sources;
+std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err,
+                                       const ScenarioVariation* variation) {
+  SourceManager own_sources;
+  SourceManager& sources = variation && variation->sources ? *variation->sources : own_sources;
   DiagnosticEngine diags(sources);
-  std::optional<Scenario> loaded = load_scenario(path, sources, diags);
+  std::optional<Scenario> loaded =
+      load_scenario(path, sources, diags, variation ? variation->patches : std::vector<ScenarioPatch>{});
   if (!loaded) {
     diags.print(err);
     return std::nullopt;
@@ -96,29 +111,44 @@ std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrid
   if (overrides.no_plots) s.plots = false;
 
   // The controller model, checked against the scenario, then compiled
-  // (or found in the cache).
-  Compilation compilation;
-  std::optional<ControllerModel> model = prepare_controller(s, compilation, diags);
-  compilation.diags.print(err);
+  // (or found in the cache, or among those this process loaded).
+  ControllerMemo* memo = variation ? variation->controllers : nullptr;
+  const std::string memo_key = controller_key(s);
+  const auto hit = memo ? memo->find(memo_key) : ControllerMemo::iterator{};
+  if (memo && hit != memo->end()) {
+    run.model = hit->second.first;
+    run.controller = hit->second.second;
+  } else {
+    Compilation compilation;
+    std::optional<ControllerModel> model = prepare_controller(s, compilation, diags);
+    compilation.diags.print(err);
+    if (!model) {
+      diags.print(err);
+      return std::nullopt;
+    }
+    run.model = std::move(*model);
+  }
   Eigen::VectorXd armature;
-  if (!model || !check_scenario(s, *model, diags, run, armature)) {
+  if (!check_scenario(s, run.model, diags, run, armature)) {
     diags.print(err);
     return std::nullopt;
   }
-  run.model = std::move(*model);
   std::string error;
-  std::optional<ControllerLibrary> controller = load_controller(
-      run.model, overrides.no_cache,
-      [&] {
-        run.compiled = true;
-        err << "run: compiling the controller (once; later runs reuse it from the cache)\n" << std::flush;
-      },
-      error);
-  if (!controller) {
-    err << "bondc run: error: " << error << "\n";
-    return std::nullopt;
+  if (run.controller.abi == nullptr) {
+    std::optional<ControllerLibrary> controller = load_controller(
+        run.model, overrides.no_cache,
+        [&] {
+          run.compiled = true;
+          err << "run: compiling the controller (once; later runs reuse it from the cache)\n" << std::flush;
+        },
+        error);
+    if (!controller) {
+      err << "bondc run: error: " << error << "\n";
+      return std::nullopt;
+    }
+    run.controller = std::move(*controller);
+    if (memo) (*memo)[memo_key] = {run.model, run.controller};
   }
-  run.controller = std::move(*controller);
   const bondc_controller_abi& abi = *run.controller.abi;
   const int n = abi.dof;
   if (run.q0.size() == 0) run.q0 = Eigen::Map<const Eigen::VectorXd>(abi.q0, n);
@@ -173,6 +203,59 @@ LoopResult execute(PreparedRun& run) {
   LoopResult result = run_loop(*run.plant, *run.robot, abi, instance, run.setup);
   abi.destroy(instance);
   return result;
+}
+
+int execute_and_report(PreparedRun& run, std::ostream& out, std::ostream& err) {
+  const Scenario& s = run.scenario;
+  const bondc_controller_abi& abi = *run.controller.abi;
+  out << s.name << ": " << run.model.model << " (" << run.model.passivity << ") on " << abi.robot_name << ", "
+      << abi.dof << " joints, " << s.duration << " s at " << s.period * 1e3 << " ms"
+      << (run.compiled ? "" : " (controller from the cache)") << "\n"
+      << std::flush;
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  bool progress_shown = false;
+  run.setup.progress = [&](double t) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start > std::chrono::seconds(2) && now - last > std::chrono::milliseconds(500)) {
+      char line[96];
+      std::snprintf(line, sizeof line, "\rrun: t = %.3f / %g s (%3.0f%%)", t, s.duration, 100.0 * t / s.duration);
+      err << line << std::flush;
+      last = now;
+      progress_shown = true;
+    }
+  };
+  const LoopResult result = execute(run);
+  run.setup.progress = {};
+  if (progress_shown) err << "\n";
+
+  RunFacts facts;
+  facts.controller = run.model.model;
+  facts.robot = abi.robot_name;
+  facts.dof = abi.dof;
+  facts.passivity = run.model.passivity;
+  facts.plant_error = result.error;
+  facts.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  facts.simulated_seconds = result.table.rows.empty() ? 0.0 : result.table.rows.back().front();
+  const std::vector<CriterionResult> results = evaluate_criteria(s, result.table);
+  std::string warning;
+  if (std::string e = write_run(s, facts, result.table, results, warning); !e.empty()) {
+    err << e << "\n";
+    return 1;
+  }
+  if (!warning.empty()) err << "bondc run: warning: no plots: " << warning << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "simulated %g s in %.2f s wall (real-time factor %.1f); wrote %s/run.csv, summary.md%s\n",
+                facts.simulated_seconds, facts.wall_seconds, facts.simulated_seconds / facts.wall_seconds,
+                s.out_dir.string().c_str(), s.plots && warning.empty() ? " and plots" : "");
+  out << line;
+  bool pass = result.error.empty();
+  if (!result.error.empty()) err << "bondc run: error: " << result.error << "\n";
+  for (const CriterionResult& r : results) {
+    out << "  " << (r.pass ? "pass " : "FAIL ") << r.text << ": " << experiments::format_number(r.value) << "\n";
+    pass = pass && r.pass;
+  }
+  return pass ? 0 : 1;
 }
 
 }  // namespace bondc::closedloop

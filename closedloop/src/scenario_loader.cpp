@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <system_error>
-
-#include <toml++/toml.h>
 
 #include "bondc/closedloop/quantity.h"
 #include "support/spelling.h"
@@ -42,25 +41,36 @@ class Reader {
 
 class Loader {
  public:
-  Loader(FileId file, SourceManager& sources, DiagnosticEngine& diags)
+  Loader(FileId file, SourceManager& sources, DiagnosticEngine& diags, const std::vector<ScenarioPatch>& patches)
       : file_(file), sources_(sources), diags_(diags) {
-    const std::string_view text = sources_.text(file_);
-    line_starts_.push_back(0);
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
+    files_[sources_.path(file_)] = file_;
+    for (const ScenarioPatch& p : patches) files_[sources_.path(p.origin)] = p.origin;
   }
 
-  SourceRange range(const toml::source_region& r) const {
+  // A position of TOML's in the file it names (the scenario, or a patch's
+  // origin, e.g. a campaign file).
+  SourceRange range(const toml::source_region& r) {
+    const auto it = r.path ? files_.find(*r.path) : files_.end();
+    const FileId file = it == files_.end() ? file_ : it->second;
+    const std::vector<std::uint32_t>& starts = line_starts(file);
     auto offset = [&](const toml::source_position& p) -> std::uint32_t {
-      if (p.line == 0 || p.line > line_starts_.size()) return 0;
-      return line_starts_[p.line - 1] + (p.column > 0 ? p.column - 1 : 0);
+      if (p.line == 0 || p.line > starts.size()) return 0;
+      return starts[p.line - 1] + (p.column > 0 ? p.column - 1 : 0);
     };
     const std::uint32_t b = offset(r.begin);
-    const std::uint32_t size = static_cast<std::uint32_t>(sources_.text(file_).size());
+    const std::uint32_t size = static_cast<std::uint32_t>(sources_.text(file).size());
     const std::uint32_t e = std::clamp(offset(r.end), b, size);
-    return SourceRange{SourceLocation{file_, std::min(b, size)}, e};
+    return SourceRange{SourceLocation{file, std::min(b, size)}, e};
   }
-  SourceRange range(const toml::node& n) const { return range(n.source()); }
+  // A node of the scenario, or a patched value at the patch's `where`.
+  SourceRange range(const toml::node& n) {
+    const auto it = patched_.find(&n);
+    return range(it == patched_.end() ? n.source() : it->second->source());
+  }
+
+  // Puts each patch's value in place of the file's (creating tables on the
+  // way), remembering where to report it; false after an error.
+  bool apply(toml::table& root, const std::vector<ScenarioPatch>& patches);
 
   void error(const std::string& code, SourceRange where, const std::string& message,
              const std::string& note = {}) {
@@ -147,15 +157,20 @@ class Loader {
     error("scenario-wrong-type", range(*n), "'" + key + "' must be a string");
     return false;
   }
-  // A file relative to the scenario's directory, which must exist.
+  // A file relative to the directory of the file that names it (the
+  // scenario's, or a patch's origin's), which must exist.
   bool file(Reader& r, const std::string& key, Located<fs::path>& out) {
     Located<std::string> s;
     if (!string(r, key, s)) return false;
-    const fs::path p = fs::path(s.value).is_absolute() ? fs::path(s.value) : dir() / s.value;
+    const FileId from = s.where.begin.file;
+    const fs::path dir = this->dir(from);
+    const fs::path p = fs::path(s.value).is_absolute() ? fs::path(s.value) : dir / s.value;
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
+      const std::string shown = dir.empty() ? "." : dir.string();
       error("scenario-missing-file", s.where, "no file '" + s.value + "'",
-            "paths are relative to the scenario's directory '" + (dir().empty() ? "." : dir().string()) + "'");
+            from == file_ ? "paths are relative to the scenario's directory '" + shown + "'"
+                          : "paths in '" + sources_.path(from) + "' are relative to its directory '" + shown + "'");
       return false;
     }
     out = {p.lexically_normal(), s.where};
@@ -238,9 +253,9 @@ class Loader {
           note);
   }
 
-  // The scenario's directory as the command line named it (relative paths
-  // stay relative to the working directory, so messages stay short).
-  fs::path dir() const { return fs::path(sources_.path(file_)).parent_path(); }
+  // A file's directory as the command line named it (relative paths stay
+  // relative to the working directory, so messages stay short).
+  fs::path dir(FileId file) const { return fs::path(sources_.path(file)).parent_path(); }
 
   Scenario read(const toml::table& root);
 
@@ -256,11 +271,79 @@ class Loader {
     return l;
   }
 
+  const std::vector<std::uint32_t>& line_starts(FileId file) {
+    std::vector<std::uint32_t>& starts = line_starts_[file];
+    if (starts.empty()) {
+      const std::string_view text = sources_.text(file);
+      starts.push_back(0);
+      for (std::size_t i = 0; i < text.size(); ++i)
+        if (text[i] == '\n') starts.push_back(static_cast<std::uint32_t>(i + 1));
+    }
+    return starts;
+  }
+  // Maps `copy` and its descendants to `where` (the value's own nodes when
+  // the shapes agree, else `where` itself).
+  void remember(const toml::node& copy, const toml::node& where) {
+    patched_[&copy] = &where;
+    const toml::array* a = copy.as_array();
+    const toml::array* w = where.as_array();
+    if (a == nullptr) return;
+    for (std::size_t i = 0; i < a->size(); ++i)
+      remember(*a->get(i), w != nullptr && w->size() == a->size() ? *w->get(i) : where);
+  }
+
   FileId file_;
   SourceManager& sources_;
   DiagnosticEngine& diags_;
-  std::vector<std::uint32_t> line_starts_;
+  std::map<std::string, FileId> files_;
+  std::map<FileId, std::vector<std::uint32_t>> line_starts_;
+  std::map<const toml::node*, const toml::node*> patched_;
 };
+
+bool Loader::apply(toml::table& root, const std::vector<ScenarioPatch>& patches) {
+  bool ok = true;
+  for (const ScenarioPatch& p : patches) {
+    // "a.b[2].c": names, each optionally indexing an array of tables.
+    toml::table* table = &root;
+    std::string rest = p.key;
+    while (table != nullptr) {
+      const std::size_t dot = rest.find('.');
+      std::string part = rest.substr(0, dot);
+      std::optional<std::size_t> index;
+      if (const std::size_t open = part.find('['); open != std::string::npos && part.back() == ']') {
+        index = std::stoul(part.substr(open + 1, part.size() - open - 2));
+        part.resize(open);
+      }
+      if (dot == std::string::npos && !index) {
+        table->insert_or_assign(toml::key(part, toml::source_region(p.where->source())), *p.value);
+        remember(*table->get(part), *p.where);
+        break;
+      }
+      toml::node* next = table->get(part);
+      if (index) {
+        toml::array* array = next != nullptr ? next->as_array() : nullptr;
+        toml::node* element = array != nullptr && *index < array->size() ? array->get(*index) : nullptr;
+        if (element == nullptr || !element->is_table() || dot == std::string::npos) {
+          error("scenario-bad-key", range(*p.where),
+                "'" + p.key + "': the scenario has no table " + part + "[" + std::to_string(*index) + "]",
+                "an index counts the scenario's [[" + part + "]] tables from 0");
+          ok = false;
+          break;
+        }
+        table = element->as_table();
+      } else {
+        if (next == nullptr) next = table->insert(part, toml::table{}).first->second.as_table();
+        table = next->as_table();
+        if (table == nullptr) {
+          error("scenario-bad-key", range(*p.where), "'" + p.key + "': '" + part + "' is not a table");
+          ok = false;
+        }
+      }
+      rest = rest.substr(dot + 1);
+    }
+  }
+  return ok;
+}
 
 void Reader::finish() {
   for (const auto& [key, value] : table_)
@@ -464,14 +547,15 @@ bool JointValues::expand(int dof, Eigen::VectorXd& out) const {
   return true;
 }
 
-std::optional<Scenario> load_scenario(const std::string& path, SourceManager& sources, DiagnosticEngine& diags) {
+std::optional<Scenario> load_scenario(const std::string& path, SourceManager& sources, DiagnosticEngine& diags,
+                                      const std::vector<ScenarioPatch>& patches) {
   std::string why;
   std::optional<FileId> file = sources.load(path, why);
   if (!file) {
     diags.error("scenario-missing-file", SourceRange{}, why);
     return std::nullopt;
   }
-  Loader loader(*file, sources, diags);
+  Loader loader(*file, sources, diags, patches);
   toml::table root;
   try {
     root = toml::parse(sources.text(*file), path);
@@ -479,6 +563,7 @@ std::optional<Scenario> load_scenario(const std::string& path, SourceManager& so
     diags.error("scenario-syntax", loader.range(e.source()), std::string(e.description()));
     return std::nullopt;
   }
+  if (!loader.apply(root, patches)) return std::nullopt;
   Scenario s = loader.read(root);
   if (diags.has_errors()) return std::nullopt;
   return s;

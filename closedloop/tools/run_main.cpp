@@ -1,16 +1,11 @@
 // bondc-run (`bondc run SCENARIO`): a controller model in closed loop on the
 // Simbody plant of its URDF, as a scenario file says (closedloop/).
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <string>
-#include <vector>
 
-#include "bondc/closedloop/report.h"
 #include "bondc/closedloop/run_setup.h"
 
 namespace {
@@ -89,53 +84,5 @@ int main(int argc, char** argv) {
   cl::RunOverrides overrides{args.out, args.duration, args.no_cache, args.no_plots};
   std::optional<cl::PreparedRun> prepared = cl::prepare_run(args.scenario, overrides, std::cerr);
   if (!prepared) return kFailed;
-  cl::PreparedRun& run = *prepared;
-  const cl::Scenario& s = run.scenario;
-  const bondc_controller_abi& abi = *run.controller.abi;
-  const int n = abi.dof;
-
-  std::printf("%s: %s (%s) on %s, %d joints, %g s at %g ms%s\n", s.name.c_str(), run.model.model.c_str(),
-              run.model.passivity.c_str(), abi.robot_name, n, s.duration, s.period * 1e3,
-              run.compiled ? "" : " (controller from the cache)");
-  std::fflush(stdout);
-  const auto start = std::chrono::steady_clock::now();
-  auto last = start;
-  bool progress_shown = false;
-  run.setup.progress = [&](double t) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - start > std::chrono::seconds(2) && now - last > std::chrono::milliseconds(500)) {
-      std::fprintf(stderr, "\rrun: t = %.3f / %g s (%3.0f%%)", t, s.duration, 100.0 * t / s.duration);
-      last = now;
-      progress_shown = true;
-    }
-  };
-  const cl::LoopResult result = cl::execute(run);
-  if (progress_shown) std::fprintf(stderr, "\n");
-
-  cl::RunFacts facts;
-  facts.controller = run.model.model;
-  facts.robot = abi.robot_name;
-  facts.dof = n;
-  facts.passivity = run.model.passivity;
-  facts.plant_error = result.error;
-  facts.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  facts.simulated_seconds = result.table.rows.empty() ? 0.0 : result.table.rows.back().front();
-  const std::vector<cl::CriterionResult> results = cl::evaluate_criteria(s, result.table);
-  std::string warning;
-  if (std::string err = cl::write_run(s, facts, result.table, results, warning); !err.empty()) {
-    std::cerr << err << "\n";
-    return kFailed;
-  }
-  if (!warning.empty()) std::cerr << "bondc run: warning: no plots: " << warning << "\n";
-  std::printf("simulated %g s in %.2f s wall (real-time factor %.1f); wrote %s/run.csv, summary.md%s\n",
-              facts.simulated_seconds, facts.wall_seconds, facts.simulated_seconds / facts.wall_seconds,
-              s.out_dir.string().c_str(), s.plots && warning.empty() ? " and plots" : "");
-  bool pass = result.error.empty();
-  if (!result.error.empty()) std::cerr << "bondc run: error: " << result.error << "\n";
-  for (const cl::CriterionResult& r : results) {
-    std::printf("  %s %s: %s\n", r.pass ? "pass" : "FAIL", r.text.c_str(),
-                bondc::experiments::format_number(r.value).c_str());
-    pass = pass && r.pass;
-  }
-  return pass ? kOk : kFailed;
+  return cl::execute_and_report(*prepared, std::cout, std::cerr);
 }

@@ -45,8 +45,9 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
                                                   DiagnosticEngine& diags);
 
 /// The controller compiled and loaded. Not real-time: create() allocates.
+/// Copies share the loaded object (a campaign's runs of one model).
 struct ControllerLibrary {
-  std::unique_ptr<SharedLibrary> library;
+  std::shared_ptr<SharedLibrary> library;
   const bondc_controller_abi* abi = nullptr;
 };
 

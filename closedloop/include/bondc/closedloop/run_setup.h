@@ -6,15 +6,19 @@
 /// physics and environment. `bondc run` and bench/closedloop share it.
 
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "bondc/closedloop/controller_library.h"
 #include "bondc/closedloop/engine.h"
 #include "bondc/closedloop/scenario.h"
+#include "bondc/closedloop/scenario_loader.h"
 #include "bondc/validation/simbody_plant.h"
 
 namespace bondc::closedloop {
@@ -40,13 +44,34 @@ struct PreparedRun {
   LoopSetup setup;
 };
 
-/// Prepares the scenario at `path`. Diagnostics and errors go to `err`
-/// (clang-style), as does the note that the controller is being compiled.
-/// Nullopt on any error.
-std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err);
+/// The controllers a process has compiled and loaded, by what they were
+/// made from (model file, top model, parameter overrides): the runs of a
+/// campaign that share a controller run the compiler once.
+using ControllerMemo = std::map<std::string, std::pair<ControllerModel, ControllerLibrary>>;
+
+/// What a campaign changes in a scenario (campaign/): values put in place
+/// of the file's, whose origin is a file of `sources`, and the memo of
+/// loaded controllers.
+struct ScenarioVariation {
+  SourceManager* sources = nullptr;
+  std::vector<ScenarioPatch> patches;
+  ControllerMemo* controllers = nullptr;
+};
+
+/// Prepares the scenario at `path` (with `variation`'s values, if any).
+/// Diagnostics and errors go to `err` (clang-style), as does the note that
+/// the controller is being compiled. Nullopt on any error.
+std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err,
+                                       const ScenarioVariation* variation = nullptr);
 
 /// Creates the controller, resets the plant to (q0, qd0) at t = 0 and runs
 /// the loop; the run can be executed again.
 LoopResult execute(PreparedRun& run);
+
+/// What `bondc run` does with a prepared run: says what runs, executes it
+/// with progress on `err`, writes the output folder (report.h), prints the
+/// criteria; the exit status (0 all criteria hold, 1 otherwise or when the
+/// plant failed or the output cannot be written).
+int execute_and_report(PreparedRun& run, std::ostream& out, std::ostream& err);
 
 }  // namespace bondc::closedloop
