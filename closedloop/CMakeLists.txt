@@ -7,6 +7,7 @@
 find_package(tomlplusplus 3 REQUIRED)
 add_library(bondc_closedloop STATIC
   src/quantity.cpp
+  src/toml_reader.cpp
   src/scenario_loader.cpp
   src/controller_library.cpp
   src/environment.cpp
@@ -15,8 +16,8 @@ add_library(bondc_closedloop STATIC
   src/run_setup.cpp)
 target_include_directories(bondc_closedloop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bondc_closedloop
-  PUBLIC bondc_loop_parts bondc_frontend bondc_shared_object
-  PRIVATE bondc_plot_script tomlplusplus::tomlplusplus)
+  PUBLIC bondc_loop_parts bondc_frontend bondc_shared_object tomlplusplus::tomlplusplus
+  PRIVATE bondc_plot_script)
 bondc_target_warnings(bondc_closedloop)
 
 add_executable(bondc-run tools/run_main.cpp)

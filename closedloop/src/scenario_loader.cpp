@@ -1,11 +1,13 @@
 #include "bondc/closedloop/scenario_loader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <system_error>
 
 #include "bondc/closedloop/quantity.h"
+#include "bondc/closedloop/toml_reader.h"
 #include "support/spelling.h"
 
 namespace bondc::closedloop {
@@ -18,185 +20,23 @@ Unit unit(std::string_view text) {
   return parse_unit_text(text, ignored)->unit;
 }
 
-/// One TOML table being read: every get() names a key this table knows (so
-/// that an unknown key can be reported with the closest known one), and
-/// finish() reports the keys nobody asked for.
-class Reader {
- public:
-  Reader(const toml::table& table, std::string section, class Loader& loader)
-      : table_(table), section_(std::move(section)), loader_(loader) {}
-  const toml::node* get(const std::string& key) {
-    known_.push_back(key);
-    return table_.get(key);
-  }
-  void finish();
-  const toml::table& table() const { return table_; }
+using Reader = TomlTable;
 
- private:
-  const toml::table& table_;
-  std::string section_;
-  Loader& loader_;
-  std::vector<std::string> known_;
-};
+std::vector<FileId> origins(const std::vector<ScenarioPatch>& patches) {
+  std::vector<FileId> files;
+  for (const ScenarioPatch& p : patches) files.push_back(p.origin);
+  return files;
+}
 
-class Loader {
+class Loader : public TomlReader {
  public:
   Loader(FileId file, SourceManager& sources, DiagnosticEngine& diags, const std::vector<ScenarioPatch>& patches)
-      : file_(file), sources_(sources), diags_(diags) {
-    files_[sources_.path(file_)] = file_;
-    for (const ScenarioPatch& p : patches) files_[sources_.path(p.origin)] = p.origin;
-  }
-
-  // A position of TOML's in the file it names (the scenario, or a patch's
-  // origin, e.g. a campaign file).
-  SourceRange range(const toml::source_region& r) {
-    const auto it = r.path ? files_.find(*r.path) : files_.end();
-    const FileId file = it == files_.end() ? file_ : it->second;
-    const std::vector<std::uint32_t>& starts = line_starts(file);
-    auto offset = [&](const toml::source_position& p) -> std::uint32_t {
-      if (p.line == 0 || p.line > starts.size()) return 0;
-      return starts[p.line - 1] + (p.column > 0 ? p.column - 1 : 0);
-    };
-    const std::uint32_t b = offset(r.begin);
-    const std::uint32_t size = static_cast<std::uint32_t>(sources_.text(file).size());
-    const std::uint32_t e = std::clamp(offset(r.end), b, size);
-    return SourceRange{SourceLocation{file, std::min(b, size)}, e};
-  }
-  // A node of the scenario, or a patched value at the patch's `where`.
-  SourceRange range(const toml::node& n) {
-    const auto it = patched_.find(&n);
-    return range(it == patched_.end() ? n.source() : it->second->source());
-  }
+      : TomlReader(file, sources, diags, "scenario", origins(patches)) {}
 
   // Puts each patch's value in place of the file's (creating tables on the
   // way), remembering where to report it; false after an error.
   bool apply(toml::table& root, const std::vector<ScenarioPatch>& patches);
 
-  void error(const std::string& code, SourceRange where, const std::string& message,
-             const std::string& note = {}) {
-    auto b = diags_.error(code, where, message);
-    if (!note.empty()) b.note(note);
-  }
-
-  // Typed reads: each reports a wrong type or value at the value and
-  // leaves `out` alone then.
-  bool number(Reader& r, const std::string& key, const Unit& u, double& out, bool positive = false) {
-    const toml::node* n = r.get(key);
-    if (n == nullptr) return false;
-    return number_node(*n, key, u, out, positive);
-  }
-  bool number_node(const toml::node& n, const std::string& key, const Unit& u, double& out, bool positive = false) {
-    double v = 0.0;
-    if (const auto* s = n.as_string()) {
-      std::string why;
-      std::optional<double> q = parse_quantity(s->get(), u, why);
-      if (!q) {
-        error(why.rfind("wrong unit", 0) == 0 ? "scenario-wrong-unit" : "scenario-bad-value", range(n),
-              "'" + key + "': " + why);
-        return false;
-      }
-      v = *q;
-    } else if (const auto* i = n.as_integer()) {
-      v = static_cast<double>(i->get());
-    } else if (const auto* f = n.as_floating_point()) {
-      v = f->get();
-    } else {
-      error("scenario-wrong-type", range(n), "'" + key + "' must be a number" +
-                                                  (u.is_dimensionless() ? "" : " (SI: " + u.str() + ") or a string such as \"1 " + u.str() + "\""));
-      return false;
-    }
-    if (!std::isfinite(v)) {
-      error("non-finite-value", range(n), "'" + key + "' must be finite");
-      return false;
-    }
-    if (positive && !(v > 0.0)) {
-      error("scenario-bad-value", range(n), "'" + key + "' must be positive");
-      return false;
-    }
-    out = v;
-    return true;
-  }
-  // A number (SI) or a string quantity in any unit, converted to SI, with
-  // the string's unit; `what` names it in a message.
-  bool any_quantity(const toml::node& n, const std::string& key, const std::string& what, double& out,
-                    std::optional<Unit>& unit) {
-    const auto* str = n.as_string();
-    if (str == nullptr) return number_node(n, key, Unit::dimensionless(), out);
-    std::string why;
-    double value = 0.0;
-    std::optional<ScaledUnit> u = split_quantity(str->get(), value, why);
-    if (!u) {
-      error("scenario-bad-value", range(n), what + ": " + why);
-      return false;
-    }
-    if (!std::isfinite(value * u->scale)) {
-      error("non-finite-value", range(n), what + " must be finite");
-      return false;
-    }
-    out = value * u->scale;
-    unit = u->unit;
-    return true;
-  }
-  bool boolean(Reader& r, const std::string& key, bool& out) {
-    const toml::node* n = r.get(key);
-    if (n == nullptr) return false;
-    if (const auto* b = n->as_boolean()) {
-      out = b->get();
-      return true;
-    }
-    error("scenario-wrong-type", range(*n), "'" + key + "' must be true or false");
-    return false;
-  }
-  bool string(Reader& r, const std::string& key, Located<std::string>& out) {
-    const toml::node* n = r.get(key);
-    if (n == nullptr) return false;
-    if (const auto* s = n->as_string()) {
-      out = {s->get(), range(*n)};
-      return true;
-    }
-    error("scenario-wrong-type", range(*n), "'" + key + "' must be a string");
-    return false;
-  }
-  // A file relative to the directory of the file that names it (the
-  // scenario's, or a patch's origin's), which must exist.
-  bool file(Reader& r, const std::string& key, Located<fs::path>& out) {
-    Located<std::string> s;
-    if (!string(r, key, s)) return false;
-    const FileId from = s.where.begin.file;
-    const fs::path dir = this->dir(from);
-    const fs::path p = fs::path(s.value).is_absolute() ? fs::path(s.value) : dir / s.value;
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) {
-      const std::string shown = dir.empty() ? "." : dir.string();
-      error("scenario-missing-file", s.where, "no file '" + s.value + "'",
-            from == file_ ? "paths are relative to the scenario's directory '" + shown + "'"
-                          : "paths in '" + sources_.path(from) + "' are relative to its directory '" + shown + "'");
-      return false;
-    }
-    out = {p.lexically_normal(), s.where};
-    return true;
-  }
-  bool vec3(Reader& r, const std::string& key, const Unit& u, Eigen::Vector3d& out) {
-    const toml::node* n = r.get(key);
-    if (n == nullptr) return false;
-    const toml::array* a = n->as_array();
-    if (a == nullptr || a->size() != 3) {
-      error("scenario-wrong-type", range(*n), "'" + key + "' must be an array of 3 numbers");
-      return false;
-    }
-    Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i)
-      if (!number_node(*a->get(i), key, u, v[Eigen::Index(i)])) return false;
-    out = v;
-    return true;
-  }
-  // A direction: three numbers, not all zero, normalised.
-  void direction(Reader& r, const std::string& key, Eigen::Vector3d& out) {
-    Eigen::Vector3d v;
-    if (!vec3(r, key, Unit::dimensionless(), v)) return;
-    if (!(v.norm() > 0.0)) error("scenario-bad-value", range(*r.table().get(key)), "'" + key + "' must not be zero");
-    else out = v.normalized();
-  }
   bool joints(Reader& r, const std::string& key, const Unit& u, std::optional<JointValues>& out) {
     const toml::node* n = r.get(key);
     if (n == nullptr) return false;
@@ -220,43 +60,6 @@ class Loader {
     out = std::move(jv);
     return true;
   }
-  // A sub-table or array of tables by key; reports a wrong type.
-  const toml::table* table(Reader& r, const std::string& key) {
-    const toml::node* n = r.get(key);
-    if (n == nullptr) return nullptr;
-    if (const toml::table* t = n->as_table()) return t;
-    error("scenario-wrong-type", range(*n), "'" + key + "' must be a table ([" + key + "])");
-    return nullptr;
-  }
-  std::vector<const toml::table*> tables(Reader& r, const std::string& key) {
-    std::vector<const toml::table*> out;
-    const toml::node* n = r.get(key);
-    if (n == nullptr) return out;
-    const toml::array* a = n->as_array();
-    if (a != nullptr)
-      for (const toml::node& e : *a)
-        if (const toml::table* t = e.as_table()) out.push_back(t);
-    if (a == nullptr || out.size() != a->size())
-      error("scenario-wrong-type", range(*n), "'" + key + "' must be an array of tables ([[" + key + "]])");
-    return out;
-  }
-
-  void unknown_key(const std::string& section, const toml::key& key, const std::vector<std::string>& known) {
-    std::string where = section.empty() ? "at the top level" : "in [" + section + "]";
-    std::string note;
-    if (auto s = closest_spelling(std::string(key.str()), known)) note = "did you mean '" + *s + "'?";
-    else {
-      note = "known keys " + where + ":";
-      for (const std::string& k : known) note += " " + k;
-    }
-    error("scenario-unknown-key", range(key.source()), "unknown key '" + std::string(key.str()) + "' " + where,
-          note);
-  }
-
-  // A file's directory as the command line named it (relative paths stay
-  // relative to the working directory, so messages stay short).
-  fs::path dir(FileId file) const { return fs::path(sources_.path(file)).parent_path(); }
-
   Scenario read(const toml::table& root);
 
  private:
@@ -270,34 +73,6 @@ class Loader {
     if (!string(r, "link", l)) error("scenario-missing-key", range(t), "this table needs 'link', a URDF link name");
     return l;
   }
-
-  const std::vector<std::uint32_t>& line_starts(FileId file) {
-    std::vector<std::uint32_t>& starts = line_starts_[file];
-    if (starts.empty()) {
-      const std::string_view text = sources_.text(file);
-      starts.push_back(0);
-      for (std::size_t i = 0; i < text.size(); ++i)
-        if (text[i] == '\n') starts.push_back(static_cast<std::uint32_t>(i + 1));
-    }
-    return starts;
-  }
-  // Maps `copy` and its descendants to `where` (the value's own nodes when
-  // the shapes agree, else `where` itself).
-  void remember(const toml::node& copy, const toml::node& where) {
-    patched_[&copy] = &where;
-    const toml::array* a = copy.as_array();
-    const toml::array* w = where.as_array();
-    if (a == nullptr) return;
-    for (std::size_t i = 0; i < a->size(); ++i)
-      remember(*a->get(i), w != nullptr && w->size() == a->size() ? *w->get(i) : where);
-  }
-
-  FileId file_;
-  SourceManager& sources_;
-  DiagnosticEngine& diags_;
-  std::map<std::string, FileId> files_;
-  std::map<FileId, std::vector<std::uint32_t>> line_starts_;
-  std::map<const toml::node*, const toml::node*> patched_;
 };
 
 bool Loader::apply(toml::table& root, const std::vector<ScenarioPatch>& patches) {
@@ -310,8 +85,16 @@ bool Loader::apply(toml::table& root, const std::vector<ScenarioPatch>& patches)
       const std::size_t dot = rest.find('.');
       std::string part = rest.substr(0, dot);
       std::optional<std::size_t> index;
-      if (const std::size_t open = part.find('['); open != std::string::npos && part.back() == ']') {
-        index = std::stoul(part.substr(open + 1, part.size() - open - 2));
+      if (const std::size_t open = part.find('['); open != std::string::npos) {
+        std::size_t i = 0;
+        const char* end = part.data() + part.size() - 1;
+        const auto [stop, ec] = std::from_chars(part.data() + open + 1, end, i);
+        if (ec != std::errc{} || stop != end || *end != ']') {
+          error("scenario-bad-key", range(*p.where), "'" + p.key + "': an index is a number in brackets, as in plane[0]");
+          ok = false;
+          break;
+        }
+        index = i;
         part.resize(open);
       }
       if (dot == std::string::npos && !index) {
@@ -343,11 +126,6 @@ bool Loader::apply(toml::table& root, const std::vector<ScenarioPatch>& patches)
     }
   }
   return ok;
-}
-
-void Reader::finish() {
-  for (const auto& [key, value] : table_)
-    if (std::find(known_.begin(), known_.end(), key.str()) == known_.end()) loader_.unknown_key(section_, key, known_);
 }
 
 void Loader::read_controller(Reader& r, Scenario& s) {
@@ -513,7 +291,7 @@ void Loader::read_criteria(Reader& r, Scenario& s) {
 
 Scenario Loader::read(const toml::table& root) {
   Scenario s;
-  s.file = fs::absolute(sources_.path(file_));
+  s.file = fs::absolute(sources().path(file()));
   s.name = s.file.stem().string();
   Reader r(root, "", *this);
   Located<std::string> text;
@@ -556,15 +334,9 @@ std::optional<Scenario> load_scenario(const std::string& path, SourceManager& so
     return std::nullopt;
   }
   Loader loader(*file, sources, diags, patches);
-  toml::table root;
-  try {
-    root = toml::parse(sources.text(*file), path);
-  } catch (const toml::parse_error& e) {
-    diags.error("scenario-syntax", loader.range(e.source()), std::string(e.description()));
-    return std::nullopt;
-  }
-  if (!loader.apply(root, patches)) return std::nullopt;
-  Scenario s = loader.read(root);
+  std::optional<toml::table> root = loader.parse();
+  if (!root || !loader.apply(*root, patches)) return std::nullopt;
+  Scenario s = loader.read(*root);
   if (diags.has_errors()) return std::nullopt;
   return s;
 }
