@@ -43,7 +43,7 @@ endif()
 add_subdirectory(compiler)
 # Robot runtime, Simbody validation (issue 4) and dexterity analysis (issue 7)
 # plug in when present.
-foreach(dir runtime simulate generated/models generated/controllers validation closedloop dexterity)
+foreach(dir runtime simulate generated/models generated/controllers validation closedloop campaign dexterity)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

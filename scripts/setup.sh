@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libfmt-dev libsundials-dev libsimbody-dev liburdfdom-dev
   libginac-dev liborocos-kdl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtomlplusplus-dev graphviz python3 python3-matplotlib
+  libtomlplusplus-dev libopenmpi-dev openmpi-bin graphviz python3 python3-matplotlib
 )
 
 missing=()

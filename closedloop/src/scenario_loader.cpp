@@ -327,8 +327,12 @@ bool JointValues::expand(int dof, Eigen::VectorXd& out) const {
 
 std::optional<Scenario> load_scenario(const std::string& path, SourceManager& sources, DiagnosticEngine& diags,
                                       const std::vector<ScenarioPatch>& patches) {
+  // Read once per SourceManager: a campaign loads it for every run.
+  std::optional<FileId> file;
+  for (FileId f = 0; f < sources.file_count() && !file; ++f)
+    if (sources.path(f) == path) file = f;
   std::string why;
-  std::optional<FileId> file = sources.load(path, why);
+  if (!file) file = sources.load(path, why);
   if (!file) {
     diags.error("scenario-missing-file", SourceRange{}, why);
     return std::nullopt;

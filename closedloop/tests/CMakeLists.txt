@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(closedloop_tests scenario_test.cpp scenario_golden_test.cpp)
-target_link_libraries(closedloop_tests PRIVATE bondc_closedloop GTest::gtest_main)
+target_link_libraries(closedloop_tests PRIVATE bondc_closedloop bondc::test_support GTest::gtest_main)
 target_compile_definitions(closedloop_tests PRIVATE
   BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BONDC_RUN_EXE="$<TARGET_FILE:bondc-run>")

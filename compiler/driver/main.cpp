@@ -68,6 +68,10 @@ const char* const kMainHelp =
     "                          a controller model in closed loop on the Simbody\n"
     "                          plant of its URDF, as a scenario file (TOML) says:\n"
     "                          CSV, summary, plots, pass/fail (runs bondc-run)\n"
+    "  campaign CAMPAIGN [--out DIR] [--resume|--restart] [--run K] [--no-plots]\n"
+    "                          a scenario at many points (lists, grids, draws) on\n"
+    "                          the MPI ranks of mpirun/srun: results, limits,\n"
+    "                          summary, safety maps (runs bondc-campaign)\n"
     "\n"
     "common options:\n"
     "  --top NAME              analyse model NAME (default: the file's last model)\n"
@@ -481,8 +485,9 @@ int cmd_report(const Args& args) {
 
 // `bondc rtcheck ARGS` runs bondc-rtcheck from bondc's directory with ARGS
 // (git style), so that bondc itself does not link libclang; `bondc
-// experiment ARGS` and `bondc run ARGS` run bondc-experiment and bondc-run
-// (Simbody) the same way. They are not
+// experiment ARGS`, `bondc run ARGS` and `bondc campaign ARGS` run
+// bondc-experiment, bondc-run (Simbody) and bondc-campaign (MPI) the same
+// way: execv keeps the process, so an MPI launcher's rank is the tool's. They are not
 // in the command table: parse_args() would reject the tools' own options.
 int run_tool(const std::string& command, int argc, char** argv) {
   std::error_code ec;
@@ -504,7 +509,7 @@ int run_tool(const std::string& command, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string(argv[1]) == "rtcheck" || std::string(argv[1]) == "experiment" ||
-                   std::string(argv[1]) == "run"))
+                   std::string(argv[1]) == "run" || std::string(argv[1]) == "campaign"))
     return run_tool(argv[1], argc, argv);
   Args args;
   if (int rc = parse_args(argc, argv, args)) return rc;

@@ -33,8 +33,9 @@ struct Dimension {
   const toml::node* where = nullptr;
   /// kList: one tuple per value, one node per key.
   std::vector<std::vector<const toml::node*>> values;
-  /// kGrid and kUniform: the bounds in SI, per component (one for a scalar),
-  /// and the unit the values are given to the scenario in ("" for numbers).
+  /// kGrid and kUniform: the bounds per component (one for a scalar) in
+  /// `unit`, the unit as written, in which the values are given to the
+  /// scenario ("" for plain numbers, which are SI): the scenario checks it.
   std::vector<double> low, high;
   int steps = 0;
   std::string unit;
@@ -71,8 +72,8 @@ struct Campaign {
   [[nodiscard]] std::size_t run_count() const;
 };
 
-/// Loads `path` into `diags.sources()` and reads it; every problem is a
+/// Loads `path` into `sources` (that of `diags`) and reads it; every problem is a
 /// diagnostic at its file:line:col. Nullopt on any error.
-std::optional<Campaign> load_campaign(const std::string& path, DiagnosticEngine& diags);
+std::optional<Campaign> load_campaign(const std::string& path, SourceManager& sources, DiagnosticEngine& diags);
 
 }  // namespace bondc::campaign

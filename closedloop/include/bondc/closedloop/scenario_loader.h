@@ -32,8 +32,9 @@ struct ScenarioPatch {
   FileId origin = 0;
 };
 
-/// Loads `path` into `diags.sources()` (which must be `sources`), applies
-/// the patches in order and reads it. Returns nullopt when any error was
+/// Loads `path` into `diags.sources()` (which must be `sources`; a file of
+/// that path already there is read as it is), applies the patches in
+/// order and reads it. Returns nullopt when any error was
 /// reported.
 std::optional<Scenario> load_scenario(const std::string& path, SourceManager& sources, DiagnosticEngine& diags,
                                       const std::vector<ScenarioPatch>& patches = {});

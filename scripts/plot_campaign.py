@@ -1,0 +1,107 @@
+#!/usr/bin/env python3
+"""Plots of `bondc campaign CAMPAIGN` (python3 and matplotlib only).
+
+Usage: plot_campaign.py DIR
+
+Reads DIR/results.csv (one row per run: run, status, the dimension columns,
+the metrics of campaign/include/bondc/campaign/run_metrics.h, reason) and
+writes what the columns allow:
+  DIR/histograms.png  the distribution of every metric over the runs that
+                      finished;
+  DIR/safety_map.png  for each dimension swept over points (columns NAME_x,
+                      NAME_y, NAME_z): the points seen from above (x, y) and
+                      from the side (x, z), coloured by the largest contact
+                      force of the runs at each point (or L_c when nothing
+                      was touched), failed runs as crosses.
+Exits with status 3 when matplotlib cannot be imported.
+"""
+
+import csv
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as error:
+    print(f"plot_campaign.py: {error}; install python3-matplotlib", file=sys.stderr)
+    sys.exit(3)
+
+METRICS = ["max_contact_force", "quasi_static_force", "max_l_c", "min_controller_balance",
+           "min_plant_balance", "contact_time", "saturated_fraction"]
+UNITS = {"max_contact_force": "N", "quasi_static_force": "N", "max_l_c": "J",
+         "min_controller_balance": "J", "min_plant_balance": "J", "contact_time": "s"}
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
+def main(directory):
+    with open(os.path.join(directory, "results.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return
+    finished = [r for r in rows if r["status"] == "ok"]
+
+    shown = [m for m in METRICS if any(math.isfinite(number(r[m])) for r in finished)]
+    if shown:
+        cols = min(3, len(shown))
+        lines = (len(shown) + cols - 1) // cols
+        fig, axes = plt.subplots(lines, cols, figsize=(4.2 * cols, 3.2 * lines), squeeze=False)
+        for ax, m in zip(axes.flat, shown):
+            values = [number(r[m]) for r in finished if math.isfinite(number(r[m]))]
+            ax.hist(values, bins=min(40, max(5, len(values) // 4)), color="tab:blue")
+            ax.set_xlabel(f"{m} ({UNITS[m]})" if m in UNITS else m)
+            ax.set_ylabel("runs")
+        for ax in list(axes.flat)[len(shown):]:
+            ax.axis("off")
+        fig.suptitle(f"{len(finished)} of {len(rows)} runs finished")
+        fig.tight_layout()
+        fig.savefig(os.path.join(directory, "histograms.png"), dpi=120)
+        plt.close(fig)
+
+    points = [c[:-2] for c in rows[0] if c.endswith("_x") and c[:-2] + "_y" in rows[0] and c[:-2] + "_z" in rows[0]]
+    if not points:
+        return
+    touched = any(number(r["max_contact_force"]) > 0 for r in finished)
+    metric = "max_contact_force" if touched else "max_l_c"
+    fig, axes = plt.subplots(len(points), 2, figsize=(10, 4.2 * len(points)), squeeze=False)
+    for (top, side), name in zip(axes, points):
+        # The worst run at each point: a map of the largest value there.
+        worst = {}
+        for r in finished:
+            v = number(r[metric])
+            if math.isfinite(v):
+                p = tuple(number(r[f"{name}_{a}"]) for a in "xyz")
+                worst[p] = max(v, worst.get(p, -math.inf))
+        for ax, (a, b) in ((top, (0, 1)), (side, (0, 2))):
+            scatter = ax.scatter([p[a] for p in worst], [p[b] for p in worst], c=list(worst.values()),
+                                 cmap="viridis", s=18)
+            failed = [r for r in rows if r["status"] != "ok"]
+            if failed:
+                ax.scatter([number(r[f"{name}_{'xyz'[a]}"]) for r in failed],
+                           [number(r[f"{name}_{'xyz'[b]}"]) for r in failed], marker="x", color="tab:red",
+                           label="failed")
+                ax.legend()
+            ax.set_xlabel(f"{name} {'xyz'[a]} (m)")
+            ax.set_ylabel(f"{name} {'xyz'[b]} (m)")
+            ax.set_aspect("equal", adjustable="datalim")
+            fig.colorbar(scatter, ax=ax, label=f"{metric} ({UNITS[metric]})")
+    fig.suptitle(f"safety map: the largest {metric} of the runs at each swept point")
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "safety_map.png"), dpi=120)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        print("usage: plot_campaign.py DIR", file=sys.stderr)
+        sys.exit(2)
+    main(sys.argv[1])
