@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "bondc/campaign/run_metrics.h"
@@ -20,6 +21,8 @@ namespace fs = std::filesystem;
 using experiments::format_number;
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Six significant digits: what a reader compares (results.csv keeps all).
 std::string shown(double v) {
@@ -105,10 +108,10 @@ double excess(const Limit& l, std::size_t param, const RunRow& r) {
   const double v = r.metrics[m];
   if (std::isnan(v)) return std::string(kMetrics[m].name) == "quasi_static_force" ||
                                     std::string(kMetrics[m].name) == "contact_time"
-                                ? -INFINITY
-                                : INFINITY;
+                                ? -kInf
+                                : kInf;
   const double scale = l.scale_by.empty() ? 1.0 : r.params[param];
-  double past = -INFINITY;
+  double past = -kInf;
   if (l.at_most) past = std::max(past, v - *l.at_most * scale);
   if (l.at_least) past = std::max(past, *l.at_least * scale - v);
   return past;
@@ -225,7 +228,7 @@ int write_results(const Campaign& c, const fs::path& dir, const std::map<std::si
 
   md << "## Metrics (runs that finished)\n\n| metric | unit | min | max | run of the max |\n| --- | --- | ---: | ---: | ---: |\n";
   for (std::size_t m = 0; m < kMetricCount; ++m) {
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = kInf, hi = -kInf;
     std::size_t at = 0;
     for (const auto& [index, r] : rows) {
       const double v = r.metrics[m];
@@ -244,7 +247,7 @@ int write_results(const Campaign& c, const fs::path& dir, const std::map<std::si
     std::size_t param = 0;
     for (const Limit& l : c.limits) {
       std::vector<std::pair<double, std::size_t>> bad;  // by how far past the bound
-      double worst = -INFINITY;
+      double worst = -kInf;
       std::size_t worst_run = 0;
       for (const auto& [index, r] : rows) {
         if (r.status != "ok") continue;

@@ -25,18 +25,18 @@ TEST(CampaignPlan, RunsAreTheGridTimesTheSamples) {
   SourceManager sources;
   DiagnosticEngine diags(sources);
   const Campaign c = small(sources, diags);
-  EXPECT_EQ(c.run_count(), 20u);  // 1 duration x 2 walls x 2 budgets x 5 draws
+  EXPECT_EQ(c.run_count(), 12u);  // 1 duration x 2 walls x 2 budgets x 3 draws
   EXPECT_EQ(dimension_columns(c),
             (std::vector<std::string>{"control.duration", "wall_x", "wall_y", "wall_z", "controller.params.L_max",
                                       "plant.viscous_friction"}));
   // The last grid dimension varies fastest; the draws within a point.
-  const RunPoint r0 = run_point(c, 0), r5 = run_point(c, 5), r10 = run_point(c, 10);
+  const RunPoint r0 = run_point(c, 0), r3 = run_point(c, 3), r6 = run_point(c, 6);
   EXPECT_EQ(r0.columns[2], "0.3");
   EXPECT_EQ(r0.columns[4], "0.25");
-  EXPECT_EQ(r5.columns[4], "0.3");
-  EXPECT_EQ(r5.columns[2], "0.3");
-  EXPECT_EQ(r10.columns[2], "0.35");
-  EXPECT_EQ(r10.columns[4], "0.25");
+  EXPECT_EQ(r3.columns[4], "0.3");
+  EXPECT_EQ(r3.columns[2], "0.3");
+  EXPECT_EQ(r6.columns[2], "0.35");
+  EXPECT_EQ(r6.columns[4], "0.25");
   ASSERT_EQ(r0.patches.size(), 4u);
   EXPECT_EQ(r0.patches[1].key, "plane[0].origin");
   EXPECT_EQ(r0.patches[2].value->as_string()->get(), "0.25 J");  // in the unit as written
