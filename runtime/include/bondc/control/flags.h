@@ -67,6 +67,13 @@ class Flags {
   [[nodiscard]] constexpr bool none() const noexcept { return bits_ == 0u; }
   /// The raw bits (for telemetry).
   [[nodiscard]] constexpr std::uint32_t bits() const noexcept { return bits_; }
+  /// The flags a generated controller's Telemetry::flags holds (bits() as a
+  /// double).
+  [[nodiscard]] static constexpr Flags from_telemetry(double telemetry_flags) noexcept {
+    Flags f;
+    f.bits_ = static_cast<std::uint32_t>(telemetry_flags);
+    return f;
+  }
 
   constexpr Flags& operator|=(Flags other) noexcept {
     bits_ |= other.bits_;
