@@ -5,8 +5,9 @@
 # (which compiles it with the installed runtime headers); configures PROJECT_DIR (this directory) outside
 # the repository with CMAKE_PREFIX_PATH=<prefix>, builds it and runs its
 # program, whose output must equal REFERENCE's: the same probe.cpp built in
-# the tree with the same compiler and flags. The temporary directory is
-# removed on success and kept on failure.
+# the tree with the same compiler and flags, and the integration examples
+# (examples/integration/), which check themselves. The temporary directory
+# is removed on success and kept on failure.
 foreach(var BUILD_DIR SOURCE_DIR PROJECT_DIR REFERENCE GENERATOR CXX BUILD_TYPE)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_install_test.cmake needs -D${var}=...")
@@ -75,4 +76,8 @@ if(NOT installed_output STREQUAL run_output)
                       "files kept in ${tmp}")
 endif()
 message("${installed_output}same as the in-tree build")
+foreach(example IN ITEMS franka_torque_callback fri_client_command ros2_control_update)
+  run("the example ${example}" ${tmp}/build/${example})
+  message("${run_output}")
+endforeach()
 file(REMOVE_RECURSE ${tmp})
