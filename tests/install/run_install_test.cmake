@@ -2,7 +2,11 @@
 # temporary prefix (stripped, as a package would be) and moves the prefix
 # (the package must be relocatable); checks that no installed file names
 # the source or build tree; simulates the plant with the installed bondc
-# (which compiles it with the installed runtime headers); configures PROJECT_DIR (this directory) outside
+# (which compiles it with the installed runtime headers); runs the
+# installed `bondc run` on arm6_joint_hold.toml, copied with its model and URDF
+# into a directory outside the repository, with a fresh per-user cache
+# (XDG_CACHE_HOME), and checks its outputs and that neither they nor the
+# cache name the trees; configures PROJECT_DIR (this directory) outside
 # the repository with CMAKE_PREFIX_PATH=<prefix>, builds it and runs its
 # program, whose output must equal REFERENCE's: the same probe.cpp built in
 # the tree with the same compiler and flags, and the integration examples
@@ -34,19 +38,25 @@ endfunction()
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${staged} --strip)
 file(RENAME ${staged} ${prefix})
 
+# Fails when one of the files under `dir` names the source or build tree.
+function(expect_no_tree_paths dir what)
+  file(GLOB_RECURSE files LIST_DIRECTORIES false ${dir}/*)
+  foreach(tree IN ITEMS ${SOURCE_DIR} ${BUILD_DIR})
+    string(REGEX REPLACE "([][+.*?()^$|\\\\])" "\\\\\\1" pattern "${tree}")
+    foreach(file IN LISTS files)
+      file(STRINGS ${file} hits REGEX "${pattern}")
+      if(hits)
+        list(GET hits 0 hit)
+        message(FATAL_ERROR "${what} ${file} refers to ${tree}: '${hit}'; files kept in ${tmp}")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
 # No installed file may refer to the trees it came from.
+expect_no_tree_paths(${prefix} "installed")
 file(GLOB_RECURSE installed LIST_DIRECTORIES false ${prefix}/*)
 set(size 0)
-foreach(tree IN ITEMS ${SOURCE_DIR} ${BUILD_DIR})
-  string(REGEX REPLACE "([][+.*?()^$|\\\\])" "\\\\\\1" pattern "${tree}")
-  foreach(file IN LISTS installed)
-    file(STRINGS ${file} hits REGEX "${pattern}")
-    if(hits)
-      list(GET hits 0 hit)
-      message(FATAL_ERROR "installed ${file} refers to ${tree}: '${hit}'; files kept in ${tmp}")
-    endif()
-  endforeach()
-endforeach()
 foreach(file IN LISTS installed)
   file(SIZE ${file} bytes)
   math(EXPR size "${size} + ${bytes}")
@@ -57,6 +67,29 @@ message("installed ${count} files, ${kib} KiB, none naming ${SOURCE_DIR} or ${BU
 
 run("the installed bondc simulate" ${prefix}/bin/bondc simulate ${PROJECT_DIR}/oscillator.bg --input F=1.5
     --t-end 0.1 --dt-out 0.05 --out ${tmp}/oscillator.csv)
+
+# A closed-loop run as a user starts it: a scenario, its model and URDF in
+# a directory of their own, the installed bondc called by its path, a
+# cache of its own (the compiled controller lands there), plots on (the
+# installed plot script must be found; without matplotlib it only warns).
+set(scenario_dir ${tmp}/scenario)
+file(COPY ${PROJECT_DIR}/arm6_joint_hold.toml ${PROJECT_DIR}/arm6_joint_hold.bg ${PROJECT_DIR}/arm6.urdf
+     DESTINATION ${scenario_dir})
+run("the installed bondc run" ${CMAKE_COMMAND} -E chdir ${scenario_dir}
+    ${CMAKE_COMMAND} -E env --unset=BONDC_PLOT_EXPERIMENT_SCRIPT XDG_CACHE_HOME=${tmp}/cache
+    ${prefix}/bin/bondc run arm6_joint_hold.toml --out ${tmp}/run)
+foreach(output IN ITEMS run.csv summary.md)
+  if(NOT EXISTS ${tmp}/run/${output})
+    message(FATAL_ERROR "the installed bondc run wrote no ${output}; files kept in ${tmp}\n${run_output}")
+  endif()
+endforeach()
+file(GLOB_RECURSE cached LIST_DIRECTORIES false ${tmp}/cache/bondc/models/*)
+if(NOT cached)
+  message(FATAL_ERROR "the installed bondc run left nothing in the cache ${tmp}/cache; files kept in ${tmp}\n${run_output}")
+endif()
+expect_no_tree_paths(${tmp}/run "bondc run's output")
+expect_no_tree_paths(${tmp}/cache "bondc run's cache")
+message("the installed bondc run: exit 0, run.csv and summary.md written\n${run_output}")
 
 string(TOUPPER "${BUILD_TYPE}" type)
 set(configure ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${tmp}/build -G ${GENERATOR}
