@@ -70,7 +70,7 @@ class TorqueCallback {
     franka_shape::Torques command;
     Eigen::Map<Controller::Vector>(command.tau_J.data()) = tau;
     // A non-finite measurement: step() held its last command; send it once
-    // more and end the motion, as libfranka's examples do on an error.
+    // more and end the motion (robot.control() returns).
     if (faulted()) return franka_shape::MotionFinished(command);
     return command;
   }
