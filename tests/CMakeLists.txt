@@ -73,12 +73,15 @@ gtest_discover_tests(bondc_simulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_D
 # Real-time safety checker (bondc-rtcheck): corpus, CLI, generated code.
 add_subdirectory(rtcheck)
 
-# The install test (label install, 30-60 s at g++ -O2): cmake --install into a
-# temporary prefix, tests/install built against it with find_package(bondc)
-# outside the repository, and its output compared with the same program
-# built here with the same compiler and flags. Not in a sanitizer build: the
-# installed kernels would be instrumented and the outside project is not,
-# and the packaging does not depend on how the tree is instrumented.
+# The install test (label install, about 2 min at g++ -O2 on two shared
+# cores): cmake --install into a temporary prefix, the installed bondc run on
+# a scenario outside the repository, tests/install built against the prefix
+# with find_package(bondc) outside the repository, its output compared with
+# the same program built here with the same compiler and flags, and the
+# integration examples (examples/integration/) run. Not in a sanitizer
+# build: the installed kernels would be instrumented and the outside
+# project is not, and the packaging does not depend on how the tree is
+# instrumented.
 if(NOT BONDC_SANITIZE AND NOT BONDC_FUZZ)
   add_executable(install_probe install/probe.cpp)
   set_target_properties(install_probe PROPERTIES CXX_STANDARD 17)
