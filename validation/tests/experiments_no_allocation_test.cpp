@@ -26,8 +26,9 @@ TEST(NoAllocation, TrajectoriesObserverAndStandin) {
   const spatial::SE3 X = ex::Iiwa14Model::flange_pose(q);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X.p, X.R);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X.p, X.R);
-  control::MomentumObserver<7> observer(&ex::Iiwa14RotorModel::mass, &ex::Iiwa14Model::gravity,
-                                        &ex::Iiwa14Model::coriolis_transpose, 100.0, 0.005);
+  control::MomentumObserver<7> observer(100.0, 0.005);
+  const auto momentum = [&] { return Vector(ex::Iiwa14RotorModel::mass(q) * qd); };
+  const auto beta = [&] { return Vector(ex::Iiwa14Model::coriolis_transpose(q, qd) - ex::Iiwa14Model::gravity(q)); };
   const ex::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
                                      .zeta_elbow = 0.6, .k_rotation = 60.0,
                                      .zeta_rotation = 0.6, .beta = 1.2};
@@ -35,13 +36,13 @@ TEST(NoAllocation, TrajectoriesObserverAndStandin) {
   ex::SuperpositionTelemetry telemetry;
   Vector tau;
   const long before = testing::allocation_count();
-  observer.reset(q, qd);
+  observer.reset(momentum(), beta());
   double s = 0.0;
   for (int k = 0; k < 10; ++k) {
     const double t = 0.37 * k;
     s += line.at(t).p.sum() + circle.at(t).v.sum();
     standin.step(t, q, qd, tau, &telemetry);
-    s += tau.sum() + telemetry.l_c + observer.update(q, qd, tau).sum();
+    s += tau.sum() + telemetry.l_c + observer.update(momentum(), beta(), tau).sum();
   }
   g_sink = g_sink + s;
   EXPECT_EQ(testing::allocation_count() - before, 0);

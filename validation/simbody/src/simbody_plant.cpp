@@ -398,6 +398,16 @@ Eigen::VectorXd SimbodyPlant::gravity_torques(const Eigen::VectorXd& q) const {
   return inverse_dynamics(q, zero, zero);
 }
 
+Eigen::VectorXd SimbodyPlant::coriolis_transpose(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  const double speed = qd.lpNorm<Eigen::Infinity>();
+  if (!(speed > 0.0)) return Eigen::VectorXd::Zero(dof());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dof());
+  const Eigen::VectorXd c_qd = inverse_dynamics(q, qd, zero) - gravity_torques(q);
+  const double s = 1e-5 / speed;
+  const Eigen::MatrixXd m_dot = (mass_matrix(q + s * qd) - mass_matrix(q - s * qd)) / (2.0 * s);
+  return m_dot * qd - c_qd;
+}
+
 bool SimbodyPlant::frame_pose(const Eigen::VectorXd& q, const FrameSpec& frame,
                               spatial::SE3& out) const {
   const auto it = impl_->links.find(frame.link);

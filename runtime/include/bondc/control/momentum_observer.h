@@ -22,44 +22,43 @@ namespace bondc::control {
 /// trapezoidal rule and r at the previous sample (explicit), which is stable
 /// for K_O T < 2 (a pole at 1 - K_O T). noexcept, no allocation.
 ///
-/// `N` is the number of joints; the model functions are generated ones
-/// (mass_matrix, gravity_torques, kinetic_energy_gradient = C^T qd).
+/// `N` is the number of joints (Eigen::Dynamic: given at construction). The
+/// observer takes the model's values, not the model: at each sample the
+/// caller evaluates the momentum p = M(q) qd and beta = C(q, qd)^T qd - g(q)
+/// with whatever model the robot has (generated code: mass_matrix,
+/// kinetic_energy_gradient = C^T qd, gravity_torques; or a reference plant).
 template <int N>
 class MomentumObserver {
  public:
   /// Joint-space vector (rad, rad/s, N m).
   using Vector = Eigen::Matrix<double, N, 1>;
-  /// Joint-space matrix.
-  using Matrix = Eigen::Matrix<double, N, N>;
-  /// A generated M(q).
-  using MassFn = Matrix (*)(const Vector&) noexcept;
-  /// A generated g(q).
-  using GravityFn = Vector (*)(const Vector&) noexcept;
-  /// A generated C(q, qd)^T qd.
-  using CoriolisTransposeFn = Vector (*)(const Vector&, const Vector&) noexcept;
 
   /// Observer gain `gain` (1/s, the same for every joint) at sample period
-  /// `period` (s).
-  MomentumObserver(MassFn mass, GravityFn gravity, CoriolisTransposeFn coriolis_transpose,
-                   double gain, double period) noexcept
-      : mass_(mass), gravity_(gravity), ct_(coriolis_transpose), gain_(gain), period_(period) {}
+  /// `period` (s), for `dof` joints.
+  MomentumObserver(double gain, double period, Eigen::Index dof = N)
+      : gain_(gain),
+        period_(period),
+        p0_(Vector::Zero(dof)),
+        integral_(Vector::Zero(dof)),
+        r_(Vector::Zero(dof)),
+        beta_prev_(Vector::Zero(dof)) {}
 
-  /// Starts the observer at the state (q, qd): r = 0.
-  void reset(const Vector& q, const Vector& qd) noexcept {
-    p0_ = mass_(q) * qd;
+  /// Starts the observer at a state with momentum `momentum` and
+  /// `beta` = C^T qd - g there: r = 0.
+  void reset(const Vector& momentum, const Vector& beta) noexcept {
+    p0_ = momentum;
     integral_.setZero();
     r_.setZero();
-    beta_prev_ = ct_(q, qd) - gravity_(q);
+    beta_prev_ = beta;
   }
 
-  /// Advances one period: (q, qd) is the state now, `tau_held` the joint
-  /// torque applied since the previous sample. Returns the estimate of the
-  /// external joint torque, N m.
-  const Vector& update(const Vector& q, const Vector& qd, const Vector& tau_held) noexcept {
-    const Vector beta = ct_(q, qd) - gravity_(q);
+  /// Advances one period: `momentum` and `beta` at the state now,
+  /// `tau_held` the joint torque applied since the previous sample. Returns
+  /// the estimate of the external joint torque, N m.
+  const Vector& update(const Vector& momentum, const Vector& beta, const Vector& tau_held) noexcept {
     integral_ += period_ * (tau_held + 0.5 * (beta + beta_prev_) + r_);
     beta_prev_ = beta;
-    r_ = gain_ * (mass_(q) * qd - p0_ - integral_);
+    r_ = gain_ * (momentum - p0_ - integral_);
     return r_;
   }
 
@@ -67,15 +66,12 @@ class MomentumObserver {
   [[nodiscard]] const Vector& estimate() const noexcept { return r_; }
 
  private:
-  MassFn mass_;
-  GravityFn gravity_;
-  CoriolisTransposeFn ct_;
   double gain_;
   double period_;
-  Vector p0_ = Vector::Zero();
-  Vector integral_ = Vector::Zero();
-  Vector r_ = Vector::Zero();
-  Vector beta_prev_ = Vector::Zero();
+  Vector p0_;
+  Vector integral_;
+  Vector r_;
+  Vector beta_prev_;
 };
 
 }  // namespace bondc::control
