@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <map>
@@ -1017,6 +1018,14 @@ bool is_controller_model(const ir::Graph& graph) {
 GeneratedController generate_controller(const ir::Graph& graph, const Equations& eq,
                                         const ControllerCodegenOptions& options) {
   return Generator(graph, eq, options).run();
+}
+
+ControllerCodegenOptions generate_command_options(const std::string& input, const std::string& top) {
+  ControllerCodegenOptions o;
+  o.stem = std::filesystem::path(input).stem().string();
+  o.source_label = input;
+  o.command_line = "bondc generate " + input + (top.empty() ? "" : " --top " + top) + " -o DIR";
+  return o;
 }
 
 }  // namespace bondc::codegen

@@ -48,6 +48,12 @@ struct GeneratedController {
   std::string error;  ///< non-empty when the model is no controller this version generates
 };
 
+/// The options `bondc generate INPUT [--top TOP] -o DIR` generates with
+/// (without the output directory, so that a copy generated elsewhere is
+/// byte-identical): the staleness test and the controller registry's check
+/// regenerate with them.
+ControllerCodegenOptions generate_command_options(const std::string& input, const std::string& top);
+
 /// True when the model has controller elements (ir::ControllerKind).
 bool is_controller_model(const ir::Graph& graph);
 

@@ -20,7 +20,9 @@
 #include "driver/pipeline.h"
 #include "emit/causality_report.h"
 #include "emit/dot_writer.h"
+#include "codegen/controller_abi_wrapper.h"
 #include "codegen/controller_codegen.h"
+#include "driver/model_cache.h"
 #include "codegen/model_codegen.h"
 #include "emit/equations_report.h"
 #include "emit/passivity_report.h"
@@ -130,7 +132,7 @@ const char* const kEquationsHelp =
 
 const char* const kGenerateHelp =
     "usage: bondc generate [--top NAME] [--expect model|controller]\n"
-    "                      [--shared-sources FILE] FILE -o DIR\n"
+    "                      [--shared-sources FILE] [--registry-entry] FILE -o DIR\n"
     "\n"
     "Writes DIR/<stem>.h and DIR/<stem>.cpp, <stem> being FILE's name without\n"
     ".bg: a class named after the model with Params (the model's defaults,\n"
@@ -151,7 +153,11 @@ const char* const kGenerateHelp =
     "of those shared sources the model needs: they are include-guarded, so a\n"
     "build system that cannot know their names before reading the models\n"
     "compiles them once, through one file including the FILEs of all its\n"
-    "controllers (bondc_generate()).\n";
+    "controllers (bondc_generate()). --registry-entry also writes, for a\n"
+    "controller, DIR/<stem>_registry.cpp: its C interface as an entry of a\n"
+    "program's registry (bondc/control/controller_abi_export.h), with the hash\n"
+    "of the code generated, so that a program linking it uses it only for a\n"
+    "model that still generates that code.\n";
 
 const char* const kReportHelp =
     "usage: bondc report [PATH...] [-o DIR]\n"
@@ -172,6 +178,7 @@ struct Args {
   bool help = false;
   std::string expect;  ///< generate --expect: "model" or "controller", empty for either
   std::string shared_sources;  ///< generate --shared-sources FILE
+  bool registry_entry = false;  ///< generate --registry-entry
   PipelineOptions pipeline;
 };
 
@@ -211,6 +218,8 @@ int parse_args(int argc, char** argv, Args& args) {
       if (*v != "model" && *v != "controller")
         return usage_error("--expect takes 'model' or 'controller', not '" + *v + "'", args.command);
       args.expect = *v;
+    } else if (s == "--registry-entry") {
+      args.registry_entry = true;
     } else if (s == "--shared-sources") {
       const std::string* v = need_value("--shared-sources");
       if (!v) return kUsage;
@@ -333,14 +342,13 @@ int cmd_generate(const Args& args) {
   bondc::run_pipeline(c, args.positional[0], options);
   print_diagnostics(c);
   if (!c.ok() || !c.equations) return kUserError;
-  bondc::codegen::ModelCodegenOptions o;
   fs::path input(args.positional[0]);
-  o.stem = input.stem().string();
-  o.source_label = input.generic_string();
-  // Without the output directory, so that a copy generated elsewhere (the
-  // staleness test) is byte-identical.
-  o.command_line = "bondc generate " + input.generic_string() +
-                   (args.pipeline.top.empty() ? "" : " --top " + args.pipeline.top) + " -o DIR";
+  const bondc::codegen::ControllerCodegenOptions co =
+      bondc::codegen::generate_command_options(input.generic_string(), args.pipeline.top);
+  bondc::codegen::ModelCodegenOptions o;
+  o.stem = co.stem;
+  o.source_label = co.source_label;
+  o.command_line = co.command_line;
   // A model with controller elements is a controller: one header, its class
   // computing the torque of everything but the robot's own storage.
   std::vector<std::pair<std::string, std::string>> files;  // file name, text
@@ -358,10 +366,6 @@ int cmd_generate(const Args& args) {
     return kUserError;
   }
   if (controller) {
-    bondc::codegen::ControllerCodegenOptions co;
-    co.source_label = o.source_label;
-    co.command_line = o.command_line;
-    co.stem = o.stem;
     bondc::codegen::GeneratedController g = bondc::codegen::generate_controller(*c.graph, *c.equations, co);
     if (!g.error.empty()) {
       std::cerr << "bondc: error: cannot generate controller '" << c.graph->model << "': " << g.error << "\n";
@@ -370,6 +374,12 @@ int cmd_generate(const Args& args) {
     files.emplace_back(o.stem + ".h", std::move(g.header));
     files.emplace_back(o.stem + ".cpp", std::move(g.source));
     for (bondc::codegen::GeneratedFile& f : g.shared_files) files.emplace_back(f.name, std::move(f.text));
+    if (args.registry_entry) {
+      const bondc::codegen::RegistryEntry entry{"bondc_registered_" + o.stem, o.source_label, args.pipeline.top,
+                                                bondc::code_hash(files)};
+      files.emplace_back(o.stem + "_registry.cpp",
+                         bondc::codegen::controller_abi_wrapper(*c.graph, g, o.stem + ".h", &entry));
+    }
   } else {
     bondc::codegen::GeneratedModel m = bondc::codegen::generate_model(*c.graph, *c.equations, o);
     if (!m.error.empty()) {

@@ -43,6 +43,12 @@ std::optional<fs::path> model_cache_dir() {
   return std::nullopt;
 }
 
+std::string code_hash(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::string text;
+  for (const auto& [name, body] : files) text += name + '\n' + std::to_string(body.size()) + '\n' + body;
+  return fnv1a_128(text);
+}
+
 ModelCacheKey model_cache_key(const std::string& sources, const std::string& command_line,
                               const std::string& identities) {
   ModelCacheKey k;

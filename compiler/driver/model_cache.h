@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace bondc {
 
@@ -30,6 +32,12 @@ struct ModelCacheKey {
 };
 ModelCacheKey model_cache_key(const std::string& sources, const std::string& command_line,
                               const std::string& identities);
+
+/// The identity of generated code, files as (name, text) in order: 32 hex
+/// digits of the 128-bit FNV-1a of each name, size and text. What a
+/// controller registry entry records of the code compiled into it
+/// (bondc/control/controller_abi_export.h).
+std::string code_hash(const std::vector<std::pair<std::string, std::string>>& files);
 
 /// The cached shared object for `key` under `dir`, when an entry with
 /// exactly that key text exists.

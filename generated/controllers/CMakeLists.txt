@@ -12,4 +12,6 @@ target_include_directories(bondc_generated_controllers PUBLIC ${CMAKE_CURRENT_SO
 target_link_libraries(bondc_generated_controllers PUBLIC bondc::runtime)
 bondc_target_warnings(bondc_generated_controllers)
 
-bondc_regenerate_target(bondc_regenerate_controllers models/bondgraphs/controllers generated/controllers)
+bondc_regenerate_target(bondc_regenerate_controllers models/bondgraphs/controllers generated/controllers
+                        --registry-entry)
+

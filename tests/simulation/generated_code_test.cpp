@@ -40,13 +40,14 @@ std::string slurp(const fs::path& p) {
 
 // Regenerates model `stem` of `models` into a scratch directory and compares
 // every file bondc writes (the model's own <stem>.h and .cpp, and for a
-// controller the robot and kernel files it shares) against `committed`.
+// controller the robot and kernel files it shares and its registry entry)
+// against `committed`.
 void expect_up_to_date(const fs::path& models, const std::string& stem, const fs::path& committed,
-                       const std::string& target) {
+                       const std::string& target, const std::string& flags = "") {
   const fs::path scratch = fs::temp_directory_path() / ("bondc_generated_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const std::string rel = (models / (stem + ".bg")).string();
-  const std::string cmd = std::string(BONDC_EXE) + " generate " + rel + " -o " + scratch.string() + " 2>/dev/null";
+  const std::string cmd = std::string(BONDC_EXE) + " generate " + flags + rel + " -o " + scratch.string() + " 2>/dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   for (const char* ext : {".h", ".cpp"}) EXPECT_TRUE(fs::exists(scratch / (stem + ext))) << stem + ext;
   for (const fs::directory_entry& e : fs::directory_iterator(scratch)) {
@@ -71,7 +72,7 @@ class GeneratedController : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GeneratedController, IsUpToDate) {
   expect_up_to_date("models/bondgraphs/controllers", GetParam(), "generated/controllers",
-                    "bondc_regenerate_controllers");
+                    "bondc_regenerate_controllers", "--registry-entry ");
 }
 
 // The glob above is not empty by accident.

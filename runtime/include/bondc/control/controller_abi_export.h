@@ -14,7 +14,8 @@
 ///
 /// with write() and read() in the order of kParams. The runner generates it
 /// from the model (codegen/controller_abi_wrapper.h). One such macro per
-/// shared object: the symbol is unmangled.
+/// shared object: the symbol is unmangled. BONDC_REGISTER_CONTROLLER
+/// instead defines a registry entry, any number per program.
 
 #include <array>
 #include <cstddef>
@@ -102,7 +103,32 @@ struct Exporter {
 
 }  // namespace bondc::control::abi_detail
 
+namespace bondc::control {
+
+/// A controller linked into a program (a registry of them: `bondc
+/// experiment`'s in-tree controllers), found by the name of its model and
+/// valid for a model only while the code generated from it now is the code
+/// compiled in: `code_hash` identifies that code (driver/model_cache.h's
+/// code_hash() of the files `bondc generate SOURCE_LABEL [--top TOP]`
+/// writes). A built-in controller, written by hand, has no source label.
+struct RegisteredController {
+  const char* model;         ///< the model's name, or the built-in's
+  const char* source_label;  ///< the .bg as `bondc generate` named it; "" for a built-in
+  const char* top;           ///< its --top, or ""
+  const char* code_hash;     ///< "" for a built-in
+  const bondc_controller_abi* (*entry)();
+};
+
+}  // namespace bondc::control
+
 #define BONDC_EXPORT_CONTROLLER(Controller, Descriptor)                                            \
   extern "C" __attribute__((visibility("default"))) const bondc_controller_abi* bondc_controller_entry() { \
     return ::bondc::control::abi_detail::Exporter<Controller, Descriptor>::table();                   \
   }
+
+/// Defines `const bondc::control::RegisteredController Variable` for
+/// `Controller` (a registry entry instead of the shared object's symbol).
+#define BONDC_REGISTER_CONTROLLER(Variable, Controller, Descriptor, Model, SourceLabel, Top, CodeHash) \
+  extern const ::bondc::control::RegisteredController Variable;                                     \
+  const ::bondc::control::RegisteredController Variable = {                                         \
+      Model, SourceLabel, Top, CodeHash, &::bondc::control::abi_detail::Exporter<Controller, Descriptor>::table}
