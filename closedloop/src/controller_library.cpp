@@ -1,9 +1,12 @@
 #include "bondc/closedloop/controller_library.h"
 
+#include <cmath>
 #include <functional>
+#include <limits>
 
 #include "codegen/controller_abi_wrapper.h"
 #include "codegen/controller_codegen.h"
+#include "driver/model_cache.h"
 #include "ir/graph.h"
 #include "bondc/experiments/table.h"
 #include "bondc/robot/robot_model.h"
@@ -15,45 +18,109 @@ namespace bondc::closedloop {
 
 namespace {
 
-// The overrides, checked against the model's parameters.
-bool apply_overrides(const Scenario& s, const ir::Graph& g, DiagnosticEngine& diags, std::vector<double>& values) {
+// A parameter as the overrides are checked against it.
+struct ParamInfo {
+  std::string name;
+  std::optional<Unit> unit;  // none: a built-in's (SI)
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+  std::string range;
+};
+
+// The overrides, checked against the model's parameters; those given as a
+// link's coordinate at q0 are recorded in `m.start_params` (the runner
+// fills them in once it has the plant's kinematics).
+bool apply_overrides(const Scenario& s, const std::string& model, const std::vector<ParamInfo>& params,
+                     DiagnosticEngine& diags, ControllerModel& m) {
   std::vector<std::string> names;
-  for (const ir::Param& p : g.params) names.push_back(symbolic::identifier(p.name));
+  for (const ParamInfo& p : params) names.push_back(p.name);
   bool ok = true;
   for (const Scenario::Param& o : s.params) {
     std::size_t i = 0;
     while (i < names.size() && names[i] != o.name.value) ++i;
     if (i == names.size()) {
       auto b = diags.error("scenario-unknown-param", o.name.where,
-                           "the controller model '" + g.model + "' has no parameter '" + o.name.value + "'");
+                           "the controller model '" + model + "' has no parameter '" + o.name.value + "'");
       if (auto near = closest_spelling(o.name.value, names)) b.note("did you mean '" + *near + "'?");
       ok = false;
       continue;
     }
-    const ir::Param& p = g.params[i];
-    if (o.unit && !(*o.unit == p.unit)) {
+    const ParamInfo& p = params[i];
+    if (o.unit && p.unit && !(*o.unit == *p.unit)) {
       diags.error("scenario-wrong-unit", o.value_where,
-                  "wrong unit: parameter '" + o.name.value + "' is in " + p.unit.str() + ", not " + o.unit->str());
+                  "wrong unit: parameter '" + o.name.value + "' is in " + p.unit->str() + ", not " + o.unit->str());
       ok = false;
+      continue;
+    }
+    if (o.start) {
+      m.start_params.emplace_back(i, *o.start);
       continue;
     }
     if (o.value < p.lower || o.value > p.upper) {
       diags.error("value-out-of-range", o.value_where,
-                  "parameter '" + o.name.value + "' = " + experiments::format_number(o.value) + " is outside its declared range " +
-                      ir::range_text(p))
+                  "parameter '" + o.name.value + "' = " + experiments::format_number(o.value) +
+                      " is outside its declared range " + p.range)
           .note("the passivity verdict holds for the declared range only");
       ok = false;
       continue;
     }
-    values[i] = o.value;
+    m.params[i] = o.value;
   }
   return ok;
+}
+
+const control::RegisteredController* find_entry(const ControllerRegistry* registry, const std::string& model,
+                                                bool builtin) {
+  if (registry == nullptr) return nullptr;
+  for (const control::RegisteredController* e : *registry)
+    if (e->model == model && (*e->source_label == '\0') == builtin) return e;
+  return nullptr;
+}
+
+// A built-in controller of the registry, described by its C interface.
+std::optional<ControllerModel> prepare_builtin(const Scenario& s, DiagnosticEngine& diags,
+                                               const ControllerRegistry* registry) {
+  const control::RegisteredController* entry = find_entry(registry, s.builtin.value, true);
+  if (entry == nullptr) {
+    std::string names;
+    for (const control::RegisteredController* e : registry ? *registry : ControllerRegistry{})
+      if (*e->source_label == '\0') names += std::string(names.empty() ? "" : ", ") + e->model;
+    diags.error("scenario-unknown-controller", s.builtin.where, "no built-in controller '" + s.builtin.value + "' here")
+        .note(names.empty() ? "bondc run compiles controller models only; bondc experiment has the built-ins"
+                            : "the built-ins: " + names);
+    return std::nullopt;
+  }
+  if (!s.urdf) {
+    diags.error("scenario-missing-key", s.builtin.where, "a built-in controller needs the plant's [plant] urdf");
+    return std::nullopt;
+  }
+  const bondc_controller_abi& abi = *entry->entry();
+  ControllerModel out;
+  out.model = abi.name;
+  out.passivity = "not analysed (built-in)";
+  out.urdf = s.urdf->value;
+  out.dof = abi.dof;
+  out.telemetry.assign(abi.telemetry_names, abi.telemetry_names + abi.n_telemetry);
+  out.params.assign(abi.param_defaults, abi.param_defaults + abi.n_params);
+  out.registered = entry;
+  std::vector<ParamInfo> params;
+  for (int i = 0; i < abi.n_params; ++i) params.push_back({abi.param_names[i], std::nullopt, -HUGE_VAL, HUGE_VAL, ""});
+  if (!apply_overrides(s, out.model, params, diags, out)) return std::nullopt;
+  return out;
+}
+
+// The generated files, named as `bondc generate` or the runner writes them.
+std::vector<std::pair<std::string, std::string>> generated_files(codegen::GeneratedController& gc,
+                                                                 const std::string& stem) {
+  std::vector<std::pair<std::string, std::string>> files{{stem + ".h", gc.header}, {stem + ".cpp", gc.source}};
+  for (codegen::GeneratedFile& f : gc.shared_files) files.emplace_back(f.name, std::move(f.text));
+  return files;
 }
 
 }  // namespace
 
 std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Compilation& c,
-                                                  DiagnosticEngine& diags) {
+                                                  DiagnosticEngine& diags, const ControllerRegistry* registry) {
+  if (!scenario.builtin.value.empty()) return prepare_builtin(scenario, diags, registry);
   PipelineOptions po;
   po.top = scenario.top;
   po.last = Stage::kPassivity;
@@ -76,7 +143,26 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
   ControllerModel out;
   out.model = g.model;
   for (const ir::Param& p : g.params) out.params.push_back(p.value);
-  if (!apply_overrides(scenario, g, diags, out.params)) return std::nullopt;
+  std::vector<ParamInfo> params;
+  for (const ir::Param& p : g.params)
+    params.push_back({symbolic::identifier(p.name), p.unit, p.lower, p.upper, ir::range_text(p)});
+  if (!apply_overrides(scenario, g.model, params, diags, out)) return std::nullopt;
+  out.urdf = std::filesystem::absolute(robot.model->source()).lexically_normal();
+  out.dof = robot.model->dof();
+  for (const auto& f : robot.model->frames()) out.links.push_back(f.name);
+  if (c.passivity) out.passivity = passivity::verdict_name(c.passivity->verdict);
+
+  // A registry entry of this model is used while `bondc generate` with the
+  // entry's own options writes the code it was compiled from.
+  if (const control::RegisteredController* entry = find_entry(registry, g.model, false)) {
+    const codegen::ControllerCodegenOptions co = codegen::generate_command_options(entry->source_label, entry->top);
+    codegen::GeneratedController gc = codegen::generate_controller(g, *c.equations, co);
+    if (gc.error.empty() && code_hash(generated_files(gc, co.stem)) == entry->code_hash) {
+      out.telemetry = gc.telemetry_names;
+      out.registered = entry;
+      return out;
+    }
+  }
   codegen::ControllerCodegenOptions co;
   // Named by its absolute path only: every scenario of one model shares
   // the compiled object in the cache.
@@ -90,20 +176,20 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
     diags.error("scenario-not-supported", scenario.controller.where, gc.error);
     return std::nullopt;
   }
-  out.urdf = std::filesystem::absolute(robot.model->source()).lexically_normal();
-  out.dof = robot.model->dof();
-  for (const auto& f : robot.model->frames()) out.links.push_back(f.name);
   out.telemetry = gc.telemetry_names;
-  if (c.passivity) out.passivity = passivity::verdict_name(c.passivity->verdict);
-  out.files = {{"controller.h", gc.header},
-               {"controller.cpp", gc.source},
-               {"abi.cpp", codegen::controller_abi_wrapper(g, gc, "controller.h")}};
-  for (codegen::GeneratedFile& f : gc.shared_files) out.files.emplace_back(f.name, std::move(f.text));
+  const std::string wrapper = codegen::controller_abi_wrapper(g, gc, "controller.h");
+  out.files = generated_files(gc, co.stem);
+  out.files.insert(out.files.begin() + 2, {"abi.cpp", wrapper});
   return out;
 }
 
 std::optional<ControllerLibrary> load_controller(const ControllerModel& model, bool no_cache,
                                                  const std::function<void()>& on_compile, std::string& error) {
+  if (model.registered != nullptr) {
+    ControllerLibrary out;
+    out.abi = model.registered->entry();
+    return out;
+  }
   SharedObjectRequest request;
   request.purpose = "run";
   request.files = model.files;

@@ -5,6 +5,8 @@
 #include <exception>
 #include <random>
 
+#include "bondc/control/momentum_observer.h"
+
 namespace bondc::closedloop {
 
 namespace {
@@ -36,13 +38,56 @@ EnvironmentReading read_environment(const LoopSetup& s, double t, const Eigen::V
   return sum;
 }
 
+// The collision stop's observer on the robot alone, with the rotors.
+class StopMonitor {
+ public:
+  StopMonitor(const LoopSetup& setup, const validation::SimbodyPlant& robot, int n)
+      : stop_(*setup.collision_stop),
+        robot_(robot),
+        armature_(setup.armature.size() == n ? setup.armature : Eigen::VectorXd::Zero(n)),
+        observer_(stop_.observer_gain, setup.period, n) {}
+  // beta = C^T qd - g at (q, qd), g given.
+  Eigen::VectorXd beta(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& g) const {
+    return robot_.coriolis_transpose(q, qd) - g;
+  }
+  Eigen::VectorXd momentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+    return robot_.mass_matrix(q) * qd + armature_.cwiseProduct(qd);
+  }
+  void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    observer_.reset(momentum(q, qd), beta(q, qd, robot_.gravity_torques(q)));
+  }
+  void update(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau_held) {
+    observer_.update(momentum(q, qd), beta(q, qd, robot_.gravity_torques(q)), tau_held);
+  }
+  const Eigen::VectorXd& estimate() const { return observer_.estimate(); }
+  // Stops (and engages the brakes) the first time the estimate exceeds the
+  // threshold.
+  void check(validation::SimbodyPlant& plant) {
+    if (stopped_ || !(estimate().cwiseAbs().maxCoeff() > stop_.threshold)) return;
+    stopped_ = true;
+    if (stop_.brake_torque.size() == estimate().size()) plant.engage_brakes(stop_.brake_torque, stop_.slip_velocity);
+  }
+  bool stopped() const { return stopped_; }
+
+ private:
+  const CollisionStop& stop_;
+  const validation::SimbodyPlant& robot_;
+  Eigen::VectorXd armature_;
+  control::MomentumObserver<Eigen::Dynamic> observer_;
+  bool stopped_ = false;
+};
+
 }  // namespace
 
-std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& telemetry) {
+std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& telemetry, bool collision_stop) {
   std::vector<std::string> c{"t"};
   for (const char* prefix : {"q_", "qd_", "tau_"})
     for (int i = 0; i < dof; ++i) c.push_back(prefix + std::to_string(i + 1));
   c.insert(c.end(), std::begin(kPlantColumns), std::end(kPlantColumns));
+  if (collision_stop) {
+    for (int i = 0; i < dof; ++i) c.push_back("tau_ext_" + std::to_string(i + 1));
+    c.insert(c.end(), {"tau_ext_max", "stopped", "locked_joints", "brake_lock_energy"});
+  }
   for (const std::string& name : telemetry) c.push_back("tm_" + name);
   if (std::find(telemetry.begin(), telemetry.end(), "storage") != telemetry.end()) c.push_back("controller_balance");
   return c;
@@ -58,7 +103,9 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
   };
   const int storage = field("storage"), reference = field("reference_power");
   LoopResult result;
-  result.table.columns = loop_columns(n, telemetry);
+  result.table.columns = loop_columns(n, telemetry, setup.collision_stop.has_value());
+  std::optional<StopMonitor> stop;
+  if (setup.collision_stop) stop.emplace(setup, robot, n);
 
   std::mt19937_64 rng(setup.noise_seed);
   std::normal_distribution<double> noise_q(0.0, setup.noise_q > 0.0 ? setup.noise_q : 1.0);
@@ -87,6 +134,11 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
     qd_m = qd;
     for (int i = 0; i < n && setup.noise_q > 0.0; ++i) q_m[i] += noise_q(rng);
     for (int i = 0; i < n && setup.noise_qd > 0.0; ++i) qd_m[i] += noise_qd(rng);
+    // The observer reads what the controller reads, and the held torque.
+    if (stop && k == 0) stop->reset(q_m, qd_m);
+    else if (stop) stop->update(q_m, qd_m, tau_prev);
+    if (stop) stop->check(plant);
+    const bool drives_off = stop && stop->stopped();
     abi.step(controller, t, q_m.data(), qd_m.data(), tau.data(), tm.empty() ? nullptr : tm.data());
     bool saturated = false;
     for (int i = 0; i < n; ++i) {
@@ -97,6 +149,10 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
         tau[i] = std::copysign(setup.torque_limits[i], tau[i]);
         saturated = true;
       }
+    }
+    if (drives_off) {
+      tau.setZero();
+      saturated = false;
     }
     const double kinetic = plant.current_kinetic_energy(), potential = plant.current_potential_energy();
     const double energy = kinetic + potential + env.energy;
@@ -112,6 +168,11 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
       row.insert(row.end(), v->data(), v->data() + n);
     row.insert(row.end(), {saturated ? 1.0 : 0.0, kinetic, potential, env.energy, env.force, work, external.value,
                            work + external.value - (energy - energy0), received});
+    if (stop) {
+      row.insert(row.end(), stop->estimate().data(), stop->estimate().data() + n);
+      row.insert(row.end(), {stop->estimate().cwiseAbs().maxCoeff(), drives_off ? 1.0 : 0.0,
+                             static_cast<double>(plant.locked_joints()), plant.brake_lock_energy()});
+    }
     row.insert(row.end(), tm.begin(), tm.end());
     if (storage >= 0) row.push_back(received + supplied.value - (tm[std::size_t(storage)] - storage0));
     result.table.rows.push_back(std::move(row));
@@ -120,7 +181,8 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
     plant.set_joint_torques(tau);
     tau_prev = tau;
     q_prev = q;
-    g_prev = robot.gravity_torques(q);
+    // Drives off: the controller's port is disconnected.
+    g_prev = drives_off ? Eigen::VectorXd::Zero(n) : robot.gravity_torques(q);
     if (setup.progress && k % progress_every == 0) setup.progress(t);
     if (k == steps) break;
     try {

@@ -28,11 +28,16 @@ bool joint_vector(const std::optional<JointValues>& v, int dof, const std::strin
 
 // Every link the environment names is one of the robot's.
 bool check_links(const Scenario& s, const std::vector<std::string>& links, DiagnosticEngine& diags) {
+  // A built-in controller has no robot model: its URDF's links are checked
+  // when the plant is built.
+  if (links.empty()) return true;
   std::vector<const Located<std::string>*> named;
   for (const auto& w : s.wrenches) named.push_back(&w.link);
   for (const auto& p : s.planes) named.push_back(&p.link);
   for (const auto& d : s.devices) named.push_back(&d.link);
   for (const auto& p : s.payloads) named.push_back(&p.link);
+  for (const auto& p : s.params)
+    if (p.start) named.push_back(&p.start->link);
   bool ok = true;
   for (const auto* link : named) {
     if (link->value.empty() || std::find(links.begin(), links.end(), link->value) != links.end()) continue;
@@ -55,8 +60,9 @@ bool check_scenario(const Scenario& s, const ControllerModel& m, DiagnosticEngin
   ok = joint_vector(s.armature, n, "armature", diags, armature) && ok;
   ok = joint_vector(s.viscous_friction, n, "viscous_friction", diags, ignored) && ok;
   ok = joint_vector(s.coulomb_friction, n, "coulomb_friction", diags, ignored) && ok;
+  if (s.collision_stop) ok = joint_vector(s.collision_stop->brake_torque, n, "brake_torque", diags, ignored) && ok;
   ok = check_links(s, m.links, diags) && ok;
-  return check_criterion_columns(s, loop_columns(n, m.telemetry), diags) && ok;
+  return check_criterion_columns(s, loop_columns(n, m.telemetry, s.collision_stop.has_value()), diags) && ok;
 }
 
 // The plant's joints are the controller's, in the same order.
@@ -79,26 +85,51 @@ bool check_joints(const Scenario& s, const SimbodyPlant& plant, const bondc_cont
   return true;
 }
 
-}  // namespace
-
-std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err) {
-  SourceManager sources;
-  DiagnosticEngine diags(sources);
-  std::optional<Scenario> loaded = load_scenario(path, sources, diags);
-  if (!loaded) {
-    diags.print(err);
-    return std::nullopt;
+// What the plant's kinematics at q0 gives the scenario: the parameters
+// written as a link's coordinate, the devices' surfaces written as offsets.
+// False (with the error) for a link the URDF lacks.
+bool resolve_start(PreparedRun& run, std::string& error) {
+  spatial::SE3 pose;
+  for (const auto& [index, start] : run.model.start_params) {
+    if (!run.robot->frame_pose(run.q0, validation::FrameSpec{start.link.value, {}}, pose)) {
+      error = "the plant's URDF has no link '" + start.link.value + "'";
+      return false;
+    }
+    run.model.params[index] = pose.p[start.axis];
   }
+  for (Device& d : run.scenario.devices) {
+    if (!d.surface_offset) continue;
+    const spatial::SE3 at{Eigen::Matrix3d::Identity(), d.point};
+    if (!run.robot->frame_pose(run.q0, validation::FrameSpec{d.link.value, at}, pose)) {
+      error = "the plant's URDF has no link '" + d.link.value + "'";
+      return false;
+    }
+    d.params.surface_point = pose.p + *d.surface_offset;
+  }
+  return true;
+}
+
+// The collision stop at the robot's joint count, the brakes' torque the
+// drives' limits unless the file gives it.
+std::optional<CollisionStop> collision_stop(const Scenario& s, const bondc_controller_abi& abi) {
+  if (!s.collision_stop) return std::nullopt;
+  const CollisionStopSpec& spec = *s.collision_stop;
+  CollisionStop stop{spec.observer_gain, spec.threshold, {}, spec.slip_velocity};
+  if (!spec.brakes) return stop;
+  stop.brake_torque = Eigen::Map<const Eigen::VectorXd>(abi.torque_limits, abi.dof);
+  if (spec.brake_torque) spec.brake_torque->expand(abi.dof, stop.brake_torque);
+  return stop;
+}
+
+std::optional<PreparedRun> prepare_one(const Scenario& scenario, const RunOverrides& overrides,
+                                       DiagnosticEngine& diags, std::ostream& err) {
   PreparedRun run;
-  Scenario& s = run.scenario = std::move(*loaded);
-  if (!overrides.out_dir.empty()) s.out_dir = overrides.out_dir;
-  if (overrides.duration > 0.0) s.duration = overrides.duration;
-  if (overrides.no_plots) s.plots = false;
+  Scenario& s = run.scenario = scenario;
 
   // The controller model, checked against the scenario, then compiled
-  // (or found in the cache).
+  // (or found in the cache or the registry).
   Compilation compilation;
-  std::optional<ControllerModel> model = prepare_controller(s, compilation, diags);
+  std::optional<ControllerModel> model = prepare_controller(s, compilation, diags, overrides.registry);
   compilation.diags.print(err);
   Eigen::VectorXd armature;
   if (!model || !check_scenario(s, *model, diags, run, armature)) {
@@ -137,12 +168,18 @@ std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrid
     diags.print(err);
     return std::nullopt;
   }
+  if (!resolve_start(run, error)) {
+    err << s.file.string() << ": error: " << error << "\n";
+    return std::nullopt;
+  }
   LoopSetup& setup = run.setup;
   setup.period = s.period;
   setup.duration = s.duration;
   setup.noise_q = s.noise_q;
   setup.noise_qd = s.noise_qd;
   setup.noise_seed = s.noise_seed;
+  setup.collision_stop = collision_stop(s, abi);
+  setup.armature = armature;
   if (s.torque_limits) setup.torque_limits = Eigen::Map<const Eigen::VectorXd>(abi.torque_limits, n);
   setup.environment = make_environment(s, run.robot, n, Eigen::Map<const Eigen::VectorXd>(abi.lower_limits, n),
                                        Eigen::Map<const Eigen::VectorXd>(abi.upper_limits, n));
@@ -159,6 +196,45 @@ std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrid
     return std::nullopt;
   }
   return run;
+}
+
+}  // namespace
+
+std::optional<std::vector<PreparedRun>> prepare_runs(const std::string& path, const RunOverrides& overrides,
+                                                     std::ostream& err, const std::function<void(Scenario&)>& edit) {
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  std::optional<Scenario> loaded = load_scenario(path, sources, diags);
+  if (!loaded) {
+    diags.print(err);
+    return std::nullopt;
+  }
+  Scenario& file = *loaded;
+  // An experiment's runs write to DIR/<run>; a single run to DIR.
+  const bool experiment = !file.runs.empty();
+  if (!experiment) file.runs.push_back(file);
+  std::vector<PreparedRun> runs;
+  for (Scenario& s : file.runs) {
+    if (!overrides.out_dir.empty())
+      s.out_dir = experiment ? std::filesystem::path(overrides.out_dir) / s.name : std::filesystem::path(overrides.out_dir);
+    if (overrides.duration > 0.0) s.duration = overrides.duration;
+    if (overrides.no_plots) s.plots = false;
+    if (edit) edit(s);
+    std::optional<PreparedRun> run = prepare_one(s, overrides, diags, err);
+    if (!run) return std::nullopt;
+    runs.push_back(std::move(*run));
+  }
+  return runs;
+}
+
+std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err) {
+  std::optional<std::vector<PreparedRun>> runs = prepare_runs(path, overrides, err);
+  if (!runs) return std::nullopt;
+  if (runs->size() != 1) {
+    err << path << ": error: the file has " << runs->size() << " runs ([[run]]), not one\n";
+    return std::nullopt;
+  }
+  return std::move(runs->front());
 }
 
 LoopResult execute(PreparedRun& run) {

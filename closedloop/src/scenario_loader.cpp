@@ -245,7 +245,10 @@ class Loader {
   Scenario read(const toml::table& root);
 
  private:
-  void read_controller(Reader& r, Scenario& s);
+  void read_controller(Reader& r, Scenario& s, bool required);
+  bool start_coordinate(const toml::table& t, Scenario::Param& param);
+  void read_collision_stop(Reader& r, Scenario& s);
+  void read_runs(Reader& r, Scenario& s);
   void read_plant(Reader& r, Scenario& s);
   void read_control(Reader& r, Scenario& s);
   void read_environment(Reader& r, Scenario& s);
@@ -267,20 +270,30 @@ void Reader::finish() {
     if (std::find(known_.begin(), known_.end(), key.str()) == known_.end()) loader_.unknown_key(section_, key, known_);
 }
 
-void Loader::read_controller(Reader& r, Scenario& s) {
+void Loader::read_controller(Reader& r, Scenario& s, bool required) {
   const toml::table* t = table(r, "controller");
   if (t == nullptr) {
-    error("scenario-missing-key", range(r.table()), "a scenario needs a [controller] table with 'model'");
+    if (required)
+      error("scenario-missing-key", range(r.table()),
+            "a scenario needs a [controller] table with 'model' (or runs, [[run]], each with one)");
     return;
   }
   Reader c(*t, "controller", *this);
-  if (!file(c, "model", s.controller) && c.table().get("model") == nullptr)
-    error("scenario-missing-key", range(*t), "[controller] needs 'model', the controller's .bg file");
+  const bool has_model = file(c, "model", s.controller) || c.table().get("model") != nullptr;
+  const bool has_builtin = string(c, "builtin", s.builtin);
+  // An experiment's own [controller] may give only the parameters its runs share.
+  if (has_model == has_builtin && (required || has_model))
+    error(has_model ? "scenario-bad-value" : "scenario-missing-key", range(*t),
+          "[controller] needs either 'model', the controller's .bg file, or 'builtin', a built-in controller");
   Located<std::string> top;
   if (string(c, "top", top)) s.top = top.value;
   if (const toml::table* p = table(c, "params")) {
     for (const auto& [key, value] : *p) {
-      Scenario::Param param{{std::string(key.str()), range(key.source())}, 0.0, std::nullopt, range(value)};
+      Scenario::Param param{{std::string(key.str()), range(key.source())}, 0.0, std::nullopt, range(value), {}};
+      if (const toml::table* start = value.as_table()) {
+        if (start_coordinate(*start, param)) s.params.push_back(std::move(param));
+        continue;
+      }
       // A quantity's unit is checked against the parameter's once the model
       // is compiled (controller_library.cpp).
       if (any_quantity(value, param.name.value, "parameter '" + param.name.value + "'", param.value, param.unit))
@@ -288,6 +301,28 @@ void Loader::read_controller(Reader& r, Scenario& s) {
     }
   }
   c.finish();
+}
+
+// { start = "LINK", axis = "x" }: the coordinate of LINK's origin at q0.
+bool Loader::start_coordinate(const toml::table& t, Scenario::Param& param) {
+  Reader r(t, "controller.params." + param.name.value, *this);
+  Scenario::Param::Start start;
+  Located<std::string> axis;
+  const bool ok = string(r, "start", start.link) && string(r, "axis", axis);
+  r.finish();
+  if (!ok) {
+    error("scenario-missing-key", range(t), "a parameter written as a table needs 'start', a link, and 'axis'",
+          "{ start = \"LINK\", axis = \"x\" } is the x coordinate of LINK's origin at q0 (world, m)");
+    return false;
+  }
+  if (axis.value.size() != 1 || axis.value[0] < 'x' || axis.value[0] > 'z') {
+    error("scenario-bad-value", axis.where, "'axis' is \"x\", \"y\" or \"z\", not '" + axis.value + "'");
+    return false;
+  }
+  start.axis = axis.value[0] - 'x';
+  param.unit = Unit::base(Unit::kMetre);
+  param.start = std::move(start);
+  return true;
 }
 
 void Loader::read_plant(Reader& r, Scenario& s) {
@@ -372,6 +407,10 @@ void Loader::read_environment(Reader& r, Scenario& s) {
     dev.link = link(d, *t);
     vec3(d, "point", m, dev.point);
     vec3(d, "surface_point", m, dev.params.surface_point);
+    Eigen::Vector3d offset;
+    if (vec3(d, "surface_offset", m, offset)) dev.surface_offset = offset;
+    if (dev.surface_offset && t->get("surface_point") != nullptr)
+      error("scenario-bad-value", range(*t), "a device has either 'surface_point' or 'surface_offset', not both");
     direction(d, "normal", dev.params.normal);
     number(d, "spring_stiffness", unit("N/m"), dev.params.spring_stiffness, true);
     number(d, "pad_thickness", m, dev.params.pad_thickness, true);
@@ -428,6 +467,41 @@ void Loader::read_criteria(Reader& r, Scenario& s) {
   }
 }
 
+void Loader::read_collision_stop(Reader& r, Scenario& s) {
+  const toml::table* t = table(r, "collision_stop");
+  if (t == nullptr) return;
+  Reader c(*t, "collision_stop", *this);
+  CollisionStopSpec stop;
+  number(c, "observer_gain", unit("1/s"), stop.observer_gain, true);
+  number(c, "threshold", unit("N*m"), stop.threshold, true);
+  boolean(c, "brakes", stop.brakes);
+  joints(c, "brake_torque", unit("N*m"), stop.brake_torque);
+  number(c, "slip_velocity", unit("1/s"), stop.slip_velocity, true);
+  if (stop.observer_gain * s.period >= 2.0)
+    error("scenario-bad-value", range(*t), "'observer_gain' times the period must stay below 2 (the sampled observer's stability)");
+  c.finish();
+  s.collision_stop = std::move(stop);
+}
+
+void Loader::read_runs(Reader& r, Scenario& s) {
+  for (const toml::table* t : tables(r, "run")) {
+    Scenario run = s;
+    Reader rr(*t, "run", *this);
+    Located<std::string> text;
+    if (string(rr, "name", text)) run.name = text.value;
+    else error("scenario-missing-key", range(*t), "a run needs 'name' (its files' stem)");
+    run.label = string(rr, "label", text) ? text.value : run.name;
+    run.controller = {};
+    run.builtin = {};
+    run.top.clear();
+    read_controller(rr, run, true);
+    read_collision_stop(rr, run);
+    rr.finish();
+    run.out_dir = s.out_dir / run.name;
+    s.runs.push_back(std::move(run));
+  }
+}
+
 Scenario Loader::read(const toml::table& root) {
   Scenario s;
   s.file = fs::absolute(sources_.path(file_));
@@ -436,10 +510,12 @@ Scenario Loader::read(const toml::table& root) {
   Located<std::string> text;
   if (string(r, "name", text)) s.name = text.value;
   if (string(r, "description", text)) s.description = text.value;
-  read_controller(r, s);
+  if (string(r, "label", text)) s.label = text.value;
+  read_controller(r, s, root.get("run") == nullptr);
   read_plant(r, s);
   read_control(r, s);
   read_environment(r, s);
+  read_collision_stop(r, s);
   if (const toml::table* t = table(r, "output")) {
     Reader o(*t, "output", *this);
     if (string(o, "dir", text)) s.out_dir = text.value;
@@ -447,8 +523,10 @@ Scenario Loader::read(const toml::table& root) {
     o.finish();
   }
   read_criteria(r, s);
-  r.finish();
   if (s.out_dir.empty()) s.out_dir = s.name;
+  if (s.label.empty()) s.label = s.name;
+  read_runs(r, s);
+  r.finish();
   return s;
 }
 

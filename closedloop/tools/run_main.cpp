@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,15 +82,9 @@ int parse(int argc, char** argv, Args& a) {
   return a.scenario.empty() ? usage("no scenario file") : kOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Args args;
-  if (int rc = parse(argc, argv, args)) return rc;
-  cl::RunOverrides overrides{args.out, args.duration, args.no_cache, args.no_plots};
-  std::optional<cl::PreparedRun> prepared = cl::prepare_run(args.scenario, overrides, std::cerr);
-  if (!prepared) return kFailed;
-  cl::PreparedRun& run = *prepared;
+// Runs one prepared run, writes its files and reports its criteria; true
+// when the run reached its end and every criterion holds.
+bool run_one(cl::PreparedRun& run) {
   const cl::Scenario& s = run.scenario;
   const bondc_controller_abi& abi = *run.controller.abi;
   const int n = abi.dof;
@@ -124,7 +119,7 @@ int main(int argc, char** argv) {
   std::string warning;
   if (std::string err = cl::write_run(s, facts, result.table, results, warning); !err.empty()) {
     std::cerr << err << "\n";
-    return kFailed;
+    return false;
   }
   if (!warning.empty()) std::cerr << "bondc run: warning: no plots: " << warning << "\n";
   std::printf("simulated %g s in %.2f s wall (real-time factor %.1f); wrote %s/run.csv, summary.md%s\n",
@@ -137,5 +132,18 @@ int main(int argc, char** argv) {
                 bondc::experiments::format_number(r.value).c_str());
     pass = pass && r.pass;
   }
+  return pass;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  if (int rc = parse(argc, argv, args)) return rc;
+  cl::RunOverrides overrides{args.out, args.duration, args.no_cache, args.no_plots, nullptr};
+  std::optional<std::vector<cl::PreparedRun>> prepared = cl::prepare_runs(args.scenario, overrides, std::cerr);
+  if (!prepared) return kFailed;
+  bool pass = true;
+  for (cl::PreparedRun& run : *prepared) pass = run_one(run) && pass;
   return pass ? kOk : kFailed;
 }

@@ -17,10 +17,16 @@
 
 #include "bondc/closedloop/scenario.h"
 #include "bondc/control/controller_abi.h"
+#include "bondc/control/controller_abi_export.h"
 #include "driver/pipeline.h"
 #include "driver/shared_object.h"
 
 namespace bondc::closedloop {
+
+/// Controllers linked into the program (bondc/control/controller_abi_export.h):
+/// generated ones, each used for a model only while the front end still
+/// generates the code compiled in, and built-ins, named by `builtin`.
+using ControllerRegistry = std::vector<const control::RegisteredController*>;
 
 /// The controller model, compiled to C++ (not yet to machine code): what
 /// the scenario is checked against before the C++ compiler runs.
@@ -35,14 +41,21 @@ struct ControllerModel {
   /// The generated files (the class, its source, the robot's and the
   /// kernels' shared files) and the C interface, named as written.
   std::vector<std::pair<std::string, std::string>> files;
+  /// The registry's entry for this code (then nothing is compiled), or null.
+  const control::RegisteredController* registered = nullptr;
+  /// The parameters given as a link's coordinate at q0 (index into params).
+  std::vector<std::pair<std::size_t, Scenario::Param::Start>> start_params;
 };
 
 /// Runs the compiler on `scenario.controller` through passivity and
-/// generates its C++. The model's diagnostics go to `model` (its own
-/// source manager); the scenario's (unknown parameter, wrong unit, out of
-/// range, no controller) to `diags`. Nullopt on any error.
+/// generates its C++, or takes the built-in `scenario.builtin` from
+/// `registry`. A registry entry of the same model whose code hash equals
+/// that of what `bondc generate` writes for the model now replaces the
+/// compilation. The model's diagnostics go to `model` (its own source
+/// manager); the scenario's (unknown parameter, wrong unit, out of range,
+/// no controller) to `diags`. Nullopt on any error.
 std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Compilation& model,
-                                                  DiagnosticEngine& diags);
+                                                  DiagnosticEngine& diags, const ControllerRegistry* registry);
 
 /// The controller compiled and loaded. Not real-time: create() allocates.
 struct ControllerLibrary {
@@ -50,8 +63,8 @@ struct ControllerLibrary {
   const bondc_controller_abi* abi = nullptr;
 };
 
-/// Compiles the generated C++ into a shared object through the per-user
-/// cache and loads it; `on_compile` is called before the C++ compiler runs.
+/// The registered controller, or: compiles the generated C++ into a shared
+/// object through the per-user cache and loads it; `on_compile` is called before the C++ compiler runs.
 /// Nullopt with `error` set on failure.
 std::optional<ControllerLibrary> load_controller(const ControllerModel& model, bool no_cache,
                                                  const std::function<void()>& on_compile, std::string& error);

@@ -24,9 +24,22 @@
 /// when the telemetry has `storage`, controller_balance = received plus
 /// the integral of tm_reference_power (when present) minus the change of
 /// the storage: >= 0 for a passive controller.
+///
+/// With a collision stop (the classical reaction of sec. 4.2.1) the loop
+/// also runs a momentum observer on the measured state and the held torque
+/// (control/momentum_observer.h; M(q) + diag(armature), C^T qd and g(q) of
+/// the robot alone) and, once any joint's estimate exceeds the threshold,
+/// switches the drives off (STOP 0: no torque from that cycle on, the
+/// controller's port disconnected, so controller_received stops changing)
+/// and engages the brakes. Its columns follow controller_received:
+/// tau_ext_i (N m, the estimate), tau_ext_max (max_i |tau_ext_i|), stopped
+/// (1 from the cycle the stop triggered), locked_joints, brake_lock_energy
+/// (J, the kinetic energy locking the joints removed, which plant_balance
+/// counts among the dissipated).
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +52,14 @@
 
 namespace bondc::closedloop {
 
+/// The classical collision reaction: observer, threshold, brakes.
+struct CollisionStop {
+  double observer_gain = 100.0;  ///< K_O, 1/s (K_O T < 2)
+  double threshold = 20.0;       ///< on max_i |tau_ext_i|, N m
+  Eigen::VectorXd brake_torque;  ///< holding torque per joint, N m; empty: no brakes
+  double slip_velocity = 0.01;   ///< of the brakes' regularised friction, rad/s
+};
+
 struct LoopSetup {
   double period = 0.001;    ///< s
   double duration = 1.0;    ///< s
@@ -46,6 +67,10 @@ struct LoopSetup {
   double noise_q = 0.0, noise_qd = 0.0;
   unsigned noise_seed = 1;
   std::vector<std::shared_ptr<const EnvironmentElement>> environment;
+  std::optional<CollisionStop> collision_stop;
+  /// The rotors' reflected inertia (the observer's M(q) + diag(armature));
+  /// empty: none.
+  Eigen::VectorXd armature;
   /// Called about every 1 % of the run with the time reached.
   std::function<void(double)> progress;
 };
@@ -58,8 +83,9 @@ struct LoopResult {
   long cycles = 0;
 };
 
-/// The log's column names for a controller with these telemetry fields.
-std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& telemetry);
+/// The log's column names for a controller with these telemetry fields,
+/// with the collision stop's columns when `collision_stop`.
+std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& telemetry, bool collision_stop);
 
 /// Runs `abi`'s instance `controller` on `plant` from its current state.
 /// `robot` is a plant of the robot alone (no payload, no rotors): its

@@ -5,10 +5,12 @@
 /// check it against the plant's URDF, build the plant with the joint
 /// physics and environment. `bondc run` and bench/closedloop share it.
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -24,6 +26,8 @@ struct RunOverrides {
   std::string out_dir;
   double duration = -1.0;  ///< s; <= 0: the file's
   bool no_cache = false, no_plots = false;
+  /// Controllers linked into the program (in-tree and built-in); null: none.
+  const ControllerRegistry* registry = nullptr;
 };
 
 /// A run ready to start. Not copyable (the plants own Simbody systems).
@@ -40,9 +44,17 @@ struct PreparedRun {
   LoopSetup setup;
 };
 
-/// Prepares the scenario at `path`. Diagnostics and errors go to `err`
-/// (clang-style), as does the note that the controller is being compiled.
+/// Prepares the scenario at `path`: one run, or one per [[run]] of the file
+/// (an experiment), in the file's order, every one checked and compiled
+/// before any runs. Diagnostics and errors go to `err` (clang-style), as
+/// does the note that a controller is being compiled. `edit`, when given,
+/// may change each run's scenario first (bondc experiment's options).
 /// Nullopt on any error.
+std::optional<std::vector<PreparedRun>> prepare_runs(const std::string& path, const RunOverrides& overrides,
+                                                     std::ostream& err,
+                                                     const std::function<void(Scenario&)>& edit = {});
+
+/// prepare_runs() of a file with a single run.
 std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrides& overrides, std::ostream& err);
 
 /// Creates the controller, resets the plant to (q0, qd0) at t = 0 and runs

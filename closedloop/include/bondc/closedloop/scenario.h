@@ -64,6 +64,18 @@ struct Device {
   Located<std::string> link;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< contact point, link frame, m
   experiments::CollisionDeviceParams params;
+  /// When set, the surface point is the contact point's position at q0
+  /// plus this offset (world axes, m) instead of params.surface_point.
+  std::optional<Eigen::Vector3d> surface_offset;
+};
+
+/// The classical collision reaction (engine.h's CollisionStop) as written.
+struct CollisionStopSpec {
+  double observer_gain = 100.0;  ///< 1/s
+  double threshold = 20.0;       ///< N m
+  bool brakes = true;
+  std::optional<JointValues> brake_torque;  ///< default: the URDF's effort limits
+  double slip_velocity = 0.01;   ///< rad/s
 };
 
 /// A rigid payload welded to a link.
@@ -96,17 +108,26 @@ struct Scenario {
   std::filesystem::path file;  ///< the scenario file itself
   std::string name;            ///< `name`, else the file's stem
   std::string description;
+  std::string label;           ///< in tables and plots; default: the name
 
   // [controller]
   Located<std::filesystem::path> controller;  ///< the controller model (.bg), resolved
   std::string top;                            ///< model to take from the file (empty: the last)
+  /// A built-in controller's name ([controller] builtin), instead of a model.
+  Located<std::string> builtin;
   /// A parameter override: SI, or a quantity whose unit is checked against
-  /// the model's once it is compiled.
+  /// the model's once it is compiled, or (`start`) a coordinate of a link's
+  /// origin at the scenario's q0, in m.
   struct Param {
     Located<std::string> name;
     double value = 0.0;
     std::optional<Unit> unit;
     SourceRange value_where;
+    struct Start {
+      Located<std::string> link;
+      int axis = 0;  ///< 0, 1, 2: world x, y, z
+    };
+    std::optional<Start> start;
   };
   std::vector<Param> params;
 
@@ -138,12 +159,20 @@ struct Scenario {
   std::vector<Device> devices;
   std::vector<Payload> payloads;
 
+  // [collision_stop]
+  std::optional<CollisionStopSpec> collision_stop;
+
   // [output]
   std::filesystem::path out_dir;  ///< default: <name>-run in the working directory
   bool plots = true;
 
   // [[criterion]]
   std::vector<Criterion> criteria;
+
+  /// [[run]]: an experiment's runs, each this scenario with its own name,
+  /// label and [controller] (and no runs), its parameters after the file's
+  /// [controller.params] (which all runs share); out_dir is this out_dir/name.
+  std::vector<Scenario> runs;
 };
 
 }  // namespace bondc::closedloop
