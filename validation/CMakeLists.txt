@@ -75,12 +75,33 @@ target_include_directories(bondc_loop_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/e
 target_link_libraries(bondc_loop_parts PUBLIC bondc_simbody_plant)
 bondc_target_warnings(bondc_loop_parts)
 
-# The experiments of chapters 3 and 4 (classical stop, trajectories,
-# runner) on the bundled iiwa controllers.
+# The registry of the controllers linked into bondc experiment: the in-tree
+# generated ones (generated/controllers/<stem>_registry.cpp, listed here)
+# and the built-in hand-written ones.
+file(GLOB registry_entries CONFIGURE_DEPENDS ${BONDC_SOURCE_ROOT}/generated/controllers/*_registry.cpp)
+set(BONDC_REGISTRY_DECLARATIONS "")
+set(BONDC_REGISTRY_ENTRIES "")
+foreach(entry IN LISTS registry_entries)
+  get_filename_component(stem ${entry} NAME_WE)
+  string(REGEX REPLACE "_registry$" "" stem ${stem})
+  string(APPEND BONDC_REGISTRY_DECLARATIONS
+         "extern const bondc::control::RegisteredController bondc_registered_${stem};\n")
+  string(APPEND BONDC_REGISTRY_ENTRIES "      &bondc_registered_${stem},\n")
+endforeach()
+configure_file(experiments/src/in_tree_controllers.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp @ONLY)
+add_library(bondc_controller_registry STATIC ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp
+            experiments/src/builtin_controllers.cpp)
+target_link_libraries(bondc_controller_registry PUBLIC bondc_closedloop bondc::generated_robots
+                      bondc::generated_controllers)
+bondc_target_warnings(bondc_controller_registry)
+
+# The experiments of chapters 3 and 4: their scenario files
+# (models/scenarios/ch*.toml) on the closed-loop engine, and their tables.
 add_library(bondc_experiments STATIC experiments/src/experiments.cpp)
 add_library(bondc::experiments ALIAS bondc_experiments)
-target_link_libraries(bondc_experiments PUBLIC bondc_loop_parts bondc::generated_robots
-                      bondc::generated_controllers PRIVATE bondc_plot_script)
+target_compile_definitions(bondc_experiments PRIVATE
+                           BONDC_SCENARIO_DIR="${BONDC_SOURCE_ROOT}/models/scenarios")
+target_link_libraries(bondc_experiments PUBLIC bondc_controller_registry PRIVATE bondc_plot_script)
 bondc_target_warnings(bondc_experiments)
 # The plot script, run from <bin>/../share/bondc (support/install_layout.h):
 # installed there, and linked there in the build tree.

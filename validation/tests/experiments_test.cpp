@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -24,7 +26,8 @@
 #include "bondc/experiments/collision_device.h"
 #include "bondc/experiments/experiments.h"
 #include "bondc/experiments/iiwa14_model.h"
-#include "bondc/experiments/loop.h"
+#include "bondc/closedloop/engine.h"
+#include "bondc/closedloop/environment.h"
 #include "bondc/experiments/metrics.h"
 
 namespace bondc::test {
@@ -141,16 +144,55 @@ TEST(CollisionDevice, EnergyIsTheWorkOfTheForce) {
 }
 
 // ---------------------------------------------------------------------------
-// The device in closed loop.
+// The device in closed loop, on the engine of bondc run.
 
 struct ZeroTorque {
   using Vector = iiwa::Vector;
   void step(double, const Vector&, const Vector&, Vector& tau) noexcept { tau.setZero(); }
 };
 
+// The robot alone: the gravity and observer model of the engine.
+std::shared_ptr<const validation::SimbodyPlant> robot_model() {
+  std::string error;
+  return validation::SimbodyPlant::create(kUrdf, {}, error);
+}
+
+// `Controller` (step(t, q, qd, tau)) behind the C interface, run by the
+// engine on `plant` from its state.
+template <class Controller>
+ex::Table run_engine(validation::SimbodyPlant& plant, Controller& controller, closedloop::LoopSetup setup) {
+  bondc_controller_abi abi{};
+  abi.abi_version = BONDC_CONTROLLER_ABI_VERSION;
+  abi.dof = iiwa::kDof;
+  abi.step = [](void* self, double t, const double* q, const double* qd, double* tau, double*) {
+    Vector out;
+    static_cast<Controller*>(self)->step(t, Eigen::Map<const Vector>(q), Eigen::Map<const Vector>(qd), out);
+    Eigen::Map<Vector>(tau) = out;
+  };
+  setup.period = kPeriod;
+  return closedloop::run_loop(plant, *robot_model(), abi, &controller, setup).table;
+}
+
+// The observer's columns without a stop (and without brakes).
+std::optional<closedloop::CollisionStop> observer_only() {
+  return closedloop::CollisionStop{100.0, std::numeric_limits<double>::infinity(), {}, 0.01};
+}
+
+// The engine's device element: surface through `surface`, pushed along `normal`.
+std::shared_ptr<const closedloop::EnvironmentElement> device_element(double spring, const Eigen::Vector3d& surface,
+                                                                     const Eigen::Vector3d& normal) {
+  closedloop::Scenario s;
+  s.joint_limits = false;
+  closedloop::Device d;
+  d.link.value = "iiwa_link_ee";
+  d.params = make_device(spring, surface, normal).params();
+  s.devices.push_back(d);
+  return closedloop::make_environment(s, robot_model(), iiwa::kDof, {}, {}).front();
+}
+
 // A plant with `device`, tight integrator accuracy (1e-10), at rest at q0.
 std::unique_ptr<validation::SimbodyPlant> plant_with_device(
-    const std::shared_ptr<ex::CollisionDevice>& device, const Vector& q0) {
+    const std::shared_ptr<const closedloop::EnvironmentElement>& device, const Vector& q0) {
   validation::PlantOptions options;
   options.integrator_accuracy = 1e-10;
   options.external_forces = {device};
@@ -168,17 +210,16 @@ std::unique_ptr<validation::SimbodyPlant> plant_with_device(
 TEST(CollisionDevice, FreeFallOntoTheDeviceConservesEnergy) {
   const Vector q0 = f1_configuration();
   const Eigen::Vector3d p0 = iiwa::pose_iiwa_link_ee(q0).p;
-  auto device = std::make_shared<ex::CollisionDevice>(
-      make_device(ex::CollisionDeviceParams::kArmSpring, p0 - Eigen::Vector3d(0, 0, 0.02),
-                  -Eigen::Vector3d::UnitZ()));
+  const auto device =
+      device_element(ex::CollisionDeviceParams::kArmSpring, p0 - Eigen::Vector3d(0, 0, 0.02), -Eigen::Vector3d::UnitZ());
   const auto plant = plant_with_device(device, q0);
   ASSERT_NE(plant, nullptr);
   ZeroTorque controller;
-  ex::LoopOptions loop;
+  closedloop::LoopSetup loop;
   loop.duration = 1.0;
-  loop.device = device.get();
-  const ex::Table t = ex::run_loop<ex::Iiwa14Model>(*plant, controller, loop);
-  const std::vector<double> energy = t.column("device_energy");
+  loop.environment = {device};
+  const ex::Table t = run_engine(*plant, controller, loop);
+  const std::vector<double> energy = t.column("environment_energy");
   const double e_max = *std::max_element(energy.begin(), energy.end());
   double drift = 0.0;
   for (const double b : t.column("plant_balance")) {
@@ -204,15 +245,15 @@ TEST(CollisionDevice, DeviceEnergyIsAccountedInAPassiveClosedLoop) {
   const Eigen::Matrix<double, 3, 7> Jv = J.topRows<3>();
   const Vector target = q0 + Jv.transpose() * (Jv * Jv.transpose()).inverse() *
                                  Eigen::Vector3d(-0.05, 0.0, 0.0);
-  auto device = std::make_shared<ex::CollisionDevice>(make_device(
-      ex::CollisionDeviceParams::kHandSpring, X0.p - Eigen::Vector3d(0.01, 0, 0), -Eigen::Vector3d::UnitX()));
+  const auto device =
+      device_element(ex::CollisionDeviceParams::kHandSpring, X0.p - Eigen::Vector3d(0.01, 0, 0), -Eigen::Vector3d::UnitX());
   const auto plant = plant_with_device(device, q0);
   ASSERT_NE(plant, nullptr);
   auto controller = pd_controller(target, q0, Vector::Zero());
-  ex::LoopOptions loop;
+  closedloop::LoopSetup loop;
   loop.duration = 3.0;
-  loop.device = device.get();
-  const ex::Table t = ex::run_loop<ex::Iiwa14Model>(*plant, controller, loop);
+  loop.environment = {device};
+  const ex::Table t = run_engine(*plant, controller, loop);
   double drift = 0.0;
   for (const double b : t.column("plant_balance")) {
     drift = std::max(drift, std::fabs(b));
@@ -220,7 +261,7 @@ TEST(CollisionDevice, DeviceEnergyIsAccountedInAPassiveClosedLoop) {
   const std::vector<double> work = t.column("plant_work");
   const double work_scale = std::fabs(*std::max_element(work.begin(), work.end(),
                                                         [](double a, double b) { return std::fabs(a) < std::fabs(b); }));
-  const double e_end = t.column("device_energy").back();
+  const double e_end = t.column("environment_energy").back();
   std::printf("device energy at the end %.4f J, max |work| %.4f J, balance drift %.3e J\n",
               e_end, work_scale, drift);
   EXPECT_GT(e_end, 0.0);  // the robot rests pressed into the device
@@ -229,7 +270,7 @@ TEST(CollisionDevice, DeviceEnergyIsAccountedInAPassiveClosedLoop) {
   const Vector q = Eigen::Map<const Vector>(&t.rows.back()[1]);
   const Vector qd = Eigen::Map<const Vector>(&t.rows.back()[8]);
   EXPECT_LT(qd.norm(), 1e-3);
-  const double force = t.column("device_force").back();
+  const double force = t.column("contact_force").back();
   const Vector tau_pd = Eigen::Map<const Vector>(&t.rows.back()[15]) - iiwa::gravity_torques(q);
   const Vector tau_device =
       iiwa::hybrid_jacobian_iiwa_link_ee(q).topRows<3>().transpose() * Eigen::Vector3d(force, 0, 0);
@@ -253,9 +294,10 @@ TEST(Brakes, DissipateAndLockEveryJoint) {
   plant->reset(Eigen::VectorXd(f1_configuration()), Eigen::VectorXd(qd));
   plant->engage_brakes(Eigen::Map<const Eigen::VectorXd>(iiwa::kEffortLimits.data(), 7), 0.01);
   ZeroTorque controller;
-  ex::LoopOptions loop;
+  closedloop::LoopSetup loop;
   loop.duration = 0.5;
-  const ex::Table t = ex::run_loop<ex::Iiwa14RotorModel>(*plant, controller, loop);
+  loop.collision_stop = observer_only();  // for the brake columns
+  const ex::Table t = run_engine(*plant, controller, loop);
   const std::vector<double> balance = t.column("plant_balance");
   const double e0 = t.rows.front()[static_cast<std::size_t>(t.index("kinetic"))];
   for (std::size_t k = 1; k < balance.size(); ++k) {
@@ -313,9 +355,10 @@ TEST(MomentumObserver, EstimatesAConstantExternalTorque) {
   const Vector q0 = f1_configuration();
   plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(7));
   auto controller = pd_controller(q0, q0, Vector::Zero());
-  ex::LoopOptions loop;
+  closedloop::LoopSetup loop;
   loop.duration = 4.0;
-  const ex::Table t = ex::run_loop<ex::Iiwa14Model>(*plant, controller, loop);
+  loop.collision_stop = observer_only();
+  const ex::Table t = run_engine(*plant, controller, loop);
   Vector r_end;
   for (int i = 0; i < 7; ++i) {
     r_end[i] = t.rows.back()[static_cast<std::size_t>(t.index("tau_ext_" + std::to_string(i + 1)))];
@@ -467,7 +510,7 @@ TEST(Experiments, Ch4CollisionClassicalStop) {
   ASSERT_EQ(r.runs.size(), 2u);
   ASSERT_EQ(r.runs[0].name, "classical_stop");
   const ex::Table& t = r.runs[0].table;
-  const std::vector<double> force = t.column("device_force");
+  const std::vector<double> force = t.column("contact_force");
   const std::vector<double> stopped = t.column("stopped");
   const std::vector<double> tau_ext = t.column("tau_ext_max");
   const std::vector<double> locked = t.column("locked_joints");
@@ -537,7 +580,7 @@ TEST(Experiments, Ch4EnergyBudgetBoundsTheEnergyAndTheForce) {
   ASSERT_FALSE(l_c.empty());
   const double l_c_max = *std::max_element(l_c.begin(), l_c.end());
   auto quasi_static = [](const ex::Table& t) {
-    const std::vector<double> time = t.column("t"), force = t.column("device_force");
+    const std::vector<double> time = t.column("t"), force = t.column("contact_force");
     const auto contact = std::size_t(std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) -
                                      force.begin());
     if (contact >= force.size()) return std::nan("");

@@ -8,27 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <numbers>
 #include <sstream>
 
-#include "bondc/control/trajectory_circle.h"
-#include "bondc/control/trajectory_line.h"
+#include "bondc/closedloop/run_setup.h"
 #include "bondc/experiments/collision_device.h"
 #include "bondc/experiments/iiwa14_model.h"
-#include "bondc/experiments/loop.h"
+#include "bondc/experiments/in_tree_controllers.h"
 #include "bondc/experiments/metrics.h"
-#include "bondc/experiments/superposition_standin.h"
-#include "bondc/experiments/trajectory_start.h"
-#include "ch3_circle_nullspace.h"
-#include "ch3_circle_nullspace_decoupled.h"
-#include "ch3_circle_shaping.h"
-#include "ch3_circle_shaping_unchecked.h"
-#include "ch3_circle_superposition.h"
-#include "ch3_line_nullspace.h"
-#include "ch3_line_nullspace_decoupled.h"
-#include "ch3_line_shaping.h"
-#include "ch3_line_superposition.h"
-#include "ch4_energy_budget.h"
 #include "support/plot_script.h"
 
 namespace bondc::experiments {
@@ -37,44 +23,7 @@ namespace {
 
 using Robot = Iiwa14Model;
 using Vector = Robot::Vector;
-namespace iiwa = robots::iiwa14;
 
-Vector degrees(std::initializer_list<double> values) {
-  Vector q;
-  int i = 0;
-  for (const double v : values) {
-    q[i++] = v * std::numbers::pi / 180.0;
-  }
-  return q;
-}
-
-// Initial configurations of tables F.1 and F.2.
-Vector table_f1_configuration() { return degrees({-15.80, 30.00, 24.23, -90.49, 6.48, -60.00, 36.48}); }
-Vector table_f2_configuration() { return degrees({-15.64, 53.09, 24.23, -88.97, -10.21, -69.24, 43.93}); }
-
-constexpr const char* kStandinLabel = "superposition (hand-written stand-in)";
-constexpr const char* kSuperpositionLine =
-    "superposition (generated from models/bondgraphs/controllers/ch3_line_superposition.bg)";
-constexpr const char* kSuperpositionCircle =
-    "superposition (generated from models/bondgraphs/controllers/ch3_circle_superposition.bg)";
-constexpr const char* kNullspaceLine =
-    "nullspace projection (generated from models/bondgraphs/controllers/ch3_line_nullspace.bg)";
-constexpr const char* kNullspaceCircle =
-    "nullspace projection (generated from models/bondgraphs/controllers/ch3_circle_nullspace.bg)";
-constexpr const char* kDecoupledLine =
-    "nullspace projection, decoupled (generated from models/bondgraphs/controllers/ch3_line_nullspace_decoupled.bg)";
-constexpr const char* kDecoupledCircle =
-    "nullspace projection, decoupled (generated from models/bondgraphs/controllers/"
-    "ch3_circle_nullspace_decoupled.bg)";
-constexpr const char* kShapingLine =
-    "impedance shaping (generated from models/bondgraphs/controllers/ch3_line_shaping.bg)";
-constexpr const char* kShapingCircle =
-    "impedance shaping (generated from models/bondgraphs/controllers/ch3_circle_shaping.bg)";
-constexpr const char* kShapingUncheckedCircle =
-    "impedance shaping without the passivity check (generated from "
-    "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg)";
-constexpr const char* kEnergyBudget =
-    "energy budget (generated from models/bondgraphs/controllers/ch4_energy_budget.bg)";
 // L_max of sec. 4.3.4 (the hand's transient threshold, table 4.2), J.
 constexpr double kLMax = 0.52;
 
@@ -88,44 +37,56 @@ std::string fmt(const char* format, double v) {
 }
 #pragma GCC diagnostic pop
 
-std::unique_ptr<validation::SimbodyPlant> make_plant(
-    const ExperimentOptions& options,
-    std::vector<std::shared_ptr<const validation::ExternalForceElement>> externals,
-    std::string& error) {
-  validation::PlantOptions plant_options;
-  plant_options.external_forces = std::move(externals);
-  if (options.rotors) {
-    plant_options.reflected_inertia =
-        Eigen::Map<const Eigen::VectorXd>(kAssumedReflectedInertia.data(), Robot::kDof);
+// Runs every run of the experiment's scenario file (models/scenarios/) on
+// the closed-loop engine, the in-tree controllers from the registry; false
+// (and r.error set) when a run cannot be prepared or fails.
+bool run_scenarios(ExperimentResult& r, const ExperimentOptions& options, const std::string& file,
+                   Eigen::VectorXd& q0) {
+  closedloop::RunOverrides overrides;
+  overrides.duration = options.duration;
+  overrides.no_plots = true;
+  overrides.registry = &in_tree_controllers();
+  const bool hand = options.device == "hand";
+  if (!hand && options.device != "arm") {
+    r.error = "unknown device '" + options.device + "' (arm or hand)";
+    return false;
   }
-  return validation::SimbodyPlant::create(options.urdf, plant_options, error);
-}
-
-std::function<void(double)> progress_for(const ExperimentOptions& options,
-                                         const std::string& what, double duration) {
-  if (!options.progress) {
-    return {};
+  std::ostringstream err;
+  std::optional<std::vector<closedloop::PreparedRun>> runs = closedloop::prepare_runs(
+      (options.scenario_dir.empty() ? std::string(BONDC_SCENARIO_DIR) : options.scenario_dir) + "/" + file, overrides, err, [&](closedloop::Scenario& s) {
+        if (!options.rotors) s.armature.reset();
+        for (closedloop::Device& d : s.devices)
+          d.params.spring_stiffness = hand ? CollisionDeviceParams::kHandSpring : CollisionDeviceParams::kArmSpring;
+      });
+  if (!runs) {
+    r.error = err.str();
+    return false;
   }
-  return [&options, what, duration](double t) {
-    options.progress(what + ": " + fmt("%.1f", t) + " / " + fmt("%.1f", duration) + " s");
-  };
-}
-
-template <class Controller>
-ControllerRun timed_run(validation::SimbodyPlant& plant, Controller& controller,
-                        const LoopOptions& loop, bool rotors, std::string name,
-                        std::string label) {
-  ControllerRun run;
-  run.name = std::move(name);
-  run.label = std::move(label);
-  const auto start = std::chrono::steady_clock::now();
-  // The observer (the robot's own model) knows the rotors when the plant
-  // has them.
-  run.table = rotors ? run_loop<Iiwa14RotorModel>(plant, controller, loop)
-                     : run_loop<Robot>(plant, controller, loop);
-  run.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
+  for (closedloop::PreparedRun& run : *runs) {
+    const std::string what = r.name + ": " + run.scenario.name;
+    if (options.progress) {
+      run.setup.progress = [&options, what, next = 1.0, d = run.setup.duration](double t) mutable {
+        if (t < next) return;
+        options.progress(what + ": " + fmt("%.1f", t) + " / " + fmt("%.1f", d) + " s");
+        next += 1.0;
+      };
+    }
+    ControllerRun out;
+    out.name = run.scenario.name;
+    out.label = run.scenario.label;
+    const auto start = std::chrono::steady_clock::now();
+    closedloop::LoopResult result = closedloop::execute(run);
+    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!result.error.empty()) {
+      r.error = out.name + ": " + result.error;
+      return false;
+    }
+    out.table = std::move(result.table);
+    r.duration = run.setup.duration;
+    q0 = run.q0;
+    r.runs.push_back(std::move(out));
+  }
+  return true;
 }
 
 double column_min(const Table& t, const char* name) {
@@ -139,6 +100,14 @@ double column_max_abs(const Table& t, const char* name) {
     m = std::max(m, std::fabs(v));
   }
   return m;
+}
+
+// The runs' labels as the summary lists them.
+std::string labels(const ExperimentResult& r, const std::vector<std::string>& notes) {
+  std::string out;
+  for (std::size_t i = 0; i < r.runs.size(); ++i)
+    out += (i ? "; " : "") + r.runs[i].label + (i < notes.size() && !notes[i].empty() ? " (" + notes[i] + ")" : "");
+  return out;
 }
 
 // A task's error column: the first of `columns` the run logged (the
@@ -190,42 +159,12 @@ void rmse_tables(ExperimentResult& r, const std::vector<TaskColumn>& tasks) {
   r.console += console.str();
 }
 
-// Runs `controller` from rest at q0 on a fresh plant with `externals`;
-// false (and r.error set) when the plant cannot be built.
-template <class Controller>
-bool run_controller(ExperimentResult& r, const ExperimentOptions& options, const Vector& q0, Controller& controller,
-                    LoopOptions loop, std::vector<std::shared_ptr<const validation::ExternalForceElement>> externals,
-                    const std::string& name, const std::string& label) {
-  std::string error;
-  const auto plant = make_plant(options, std::move(externals), error);
-  if (!plant) {
-    r.error = error;
-    return false;
-  }
-  plant->reset(Eigen::VectorXd(q0), Eigen::VectorXd::Zero(Robot::kDof));
-  loop.duration = r.duration;
-  loop.progress = progress_for(options, r.name + ": " + name, r.duration);
-  r.runs.push_back(timed_run(*plant, controller, loop, options.rotors, name, label));
-  return true;
-}
-
 ExperimentResult ch3_line(const ExperimentOptions& options) {
   ExperimentResult r;
   r.name = "ch3-line";
-  const control::LineTrajectory probe = control::LineTrajectory::experiment1(
-      Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
-  r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
-  const Vector q0 = table_f1_configuration();
-  const spatial::SE3 X0 = Robot::flange_pose(q0);
-  auto superposition = starting_at<controllers::Ch3LineSuperposition>(q0);
-  if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionLine)) return r;
-  auto nullspace = starting_at<controllers::Ch3LineNullspace>(q0);
-  if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceLine)) return r;
-  auto shaping = starting_at<controllers::Ch3LineShaping>(q0);
-  if (!run_controller(r, options, q0, shaping, {}, {}, "impedance_shaping", kShapingLine)) return r;
-  auto decoupled = starting_at<controllers::Ch3LineNullspaceDecoupled>(q0);
-  if (!run_controller(r, options, q0, decoupled, {}, {}, "nullspace_projection_decoupled", kDecoupledLine)) return r;
-
+  Eigen::VectorXd q0;
+  if (!run_scenarios(r, options, "ch3_line.toml", q0)) return r;
+  const spatial::SE3 X0 = Robot::flange_pose(Vector(q0));
   std::ostringstream md;
   md << "# ch3-line: end-effector on a line, elbow held (sec. 3.5.1)\n\n"
      << "Initial configuration and gains of table F.1; the flange moves "
@@ -234,10 +173,11 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
      << "5 ms control period, zero-order hold. Simulated " << fmt("%.3f", r.duration)
      << " s.\n\nFlange start " << fmt("(%.4f", X0.p.x()) << fmt(", %.4f", X0.p.y())
      << fmt(", %.4f) m.", X0.p.z()) << "\n\n"
-     << "Controllers: " << kSuperpositionLine << " (eq. 3.57); " << kNullspaceLine
-     << " (eq. 3.58, plain task torques J^T F); " << kShapingLine
-     << " (eq. 3.60, a = 0.3, m_rob = 26.334 kg, the hierarchical passivity check); " << kDecoupledLine
-     << " (eq. 3.58 with the hats: task torques J^T Lambda F, task mass 1 kg).\n\n"
+     << "Controllers: "
+     << labels(r, {"eq. 3.57", "eq. 3.58, plain task torques J^T F",
+                   "eq. 3.60, a = 0.3, m_rob = 26.334 kg, the hierarchical passivity check",
+                   "eq. 3.58 with the hats: task torques J^T Lambda F, task mass 1 kg"})
+     << ".\n\n"
      << "The controller balance is the energy the controller received from the robot, -(tau - g)^T dq "
      << "summed over the cycles, plus what the trajectory supplied (telemetry reference_power, "
      << "trapezoidal rule), minus the change of its springs' energy: >= 0 for a passive controller.\n\n";
@@ -249,23 +189,8 @@ ExperimentResult ch3_line(const ExperimentOptions& options) {
 ExperimentResult ch3_circle(const ExperimentOptions& options) {
   ExperimentResult r;
   r.name = "ch3-circle";
-  const control::CircleTrajectory probe = control::CircleTrajectory::experiment2(
-      Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
-  r.duration = options.duration > 0.0 ? options.duration : probe.duration() + 1.0;
-  const Vector q0 = table_f2_configuration();
-  auto superposition = starting_at<controllers::Ch3CircleSuperposition>(q0);
-  if (!run_controller(r, options, q0, superposition, {}, {}, "superposition", kSuperpositionCircle)) return r;
-  auto nullspace = starting_at<controllers::Ch3CircleNullspace>(q0);
-  if (!run_controller(r, options, q0, nullspace, {}, {}, "nullspace_projection", kNullspaceCircle)) return r;
-  auto shaping = starting_at<controllers::Ch3CircleShaping>(q0);
-  if (!run_controller(r, options, q0, shaping, {}, {}, "impedance_shaping", kShapingCircle)) return r;
-  auto unchecked = starting_at<controllers::Ch3CircleShapingUnchecked>(q0);
-  if (!run_controller(r, options, q0, unchecked, {}, {}, "impedance_shaping_unchecked", kShapingUncheckedCircle))
-    return r;
-  auto decoupled = starting_at<controllers::Ch3CircleNullspaceDecoupled>(q0);
-  if (!run_controller(r, options, q0, decoupled, {}, {}, "nullspace_projection_decoupled", kDecoupledCircle))
-    return r;
-
+  Eigen::VectorXd q0;
+  if (!run_scenarios(r, options, "ch3_circle.toml", q0)) return r;
   std::ostringstream md;
   md << "# ch3-circle: circle, elbow and orientation held (sec. 3.5.2)\n\n"
      << "Initial configuration and gains of table F.2; the flange runs a circle of "
@@ -273,10 +198,11 @@ ExperimentResult ch3_circle(const ExperimentOptions& options) {
      << "turn at constant speed, four turns, then holds; the elbow point and the flange "
      << "orientation are held. 5 ms control period, zero-order hold. Simulated "
      << fmt("%.3f", r.duration) << " s.\n\n"
-     << "Controllers: " << kSuperpositionCircle << " (eq. 3.62); " << kNullspaceCircle
-     << " (eq. 3.63, the reduced gains of table F.2, plain task torques J^T F); " << kShapingCircle
-     << " and " << kShapingUncheckedCircle << " (eq. 3.64, a = 0.3, b = 1400); " << kDecoupledCircle
-     << " (eq. 3.63 with the hats: task torques J^T Lambda F, task mass 1 kg and inertia 1 kg m^2).\n\n"
+     << "Controllers: "
+     << labels(r, {"eq. 3.62", "eq. 3.63, the reduced gains of table F.2, plain task torques J^T F",
+                   "eq. 3.64, a = 0.3, b = 1400", "eq. 3.64, a = 0.3, b = 1400",
+                   "eq. 3.63 with the hats: task torques J^T Lambda F, task mass 1 kg and inertia 1 kg m^2"})
+     << ".\n\n"
      << "The controller balance is the energy the controller received from the robot, -(tau - g)^T dq "
      << "summed over the cycles, plus what the trajectory supplied (telemetry reference_power, "
      << "trapezoidal rule), minus the change of its springs' energy: >= 0 for a passive controller.\n\n";
@@ -300,12 +226,14 @@ struct CollisionMetrics {
 CollisionMetrics collision_metrics(const Table& t) {
   CollisionMetrics m;
   const std::vector<double> time = t.column("t");
-  const std::vector<double> force = t.column("device_force");
+  const std::vector<double> force = t.column("contact_force");
   const std::vector<double> stopped = t.column("stopped");
   const std::vector<double> l_c = t.column("tm_l_c");
   const auto contact = static_cast<std::size_t>(
       std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) - force.begin());
-  const auto stop = static_cast<std::size_t>(std::find(stopped.begin(), stopped.end(), 1.0) - stopped.begin());
+  // A run without the collision stop logs no `stopped`: it never stops.
+  const auto stop = stopped.empty() ? time.size()
+                                    : static_cast<std::size_t>(std::find(stopped.begin(), stopped.end(), 1.0) - stopped.begin());
   if (contact < force.size()) {
     m.contact_time = time[contact];
     const Vector q = Eigen::Map<const Vector>(&t.rows[contact][1]);
@@ -315,7 +243,7 @@ CollisionMetrics collision_metrics(const Table& t) {
     const std::size_t qs = first_sample_at(time, time[contact] + 0.5);
     if (qs < force.size()) m.quasi_static_force = force[qs];
   }
-  if (stop < stopped.size()) m.stop_time = time[stop];
+  if (stop < time.size()) m.stop_time = time[stop];
   // While the controller drives the robot (after a stop its torque is not applied).
   if (!l_c.empty()) m.max_l_c = *std::max_element(l_c.begin(), l_c.begin() + static_cast<long>(std::min(stop, l_c.size() - 1) + 1));
   return m;
@@ -324,47 +252,9 @@ CollisionMetrics collision_metrics(const Table& t) {
 ExperimentResult ch4_collision(const ExperimentOptions& options) {
   ExperimentResult r;
   r.name = "ch4-collision";
-  r.duration = options.duration > 0.0 ? options.duration : 3.5;
   const bool hand = options.device == "hand";
-  if (!hand && options.device != "arm") {
-    r.error = "unknown device '" + options.device + "' (arm or hand)";
-    return r;
-  }
-  const Vector q0 = table_f1_configuration();
-  const spatial::SE3 X0 = Robot::flange_pose(q0);
-  // Transfer motion of table G.2: along -x, A_x = 0.7 m in t_x = 4 s
-  // (cosine profile). The device's pad surface is met half-way, where the
-  // desired speed peaks (pi A_x / (2 t_x) = 0.27 m/s).
-  const Eigen::Vector3d direction = -Eigen::Vector3d::UnitX();
-  const control::LineTrajectory transfer(X0.p, X0.R, direction, 0.7, 4.0, 1);
-  CollisionDeviceParams device_params;
-  device_params.spring_stiffness =
-      hand ? CollisionDeviceParams::kHandSpring : CollisionDeviceParams::kArmSpring;
-  device_params.normal = direction;
-  device_params.surface_point = X0.p + 0.35 * direction;
-  auto device = std::make_shared<CollisionDevice>(
-      device_params, Robot::kFlangeLinkName, Eigen::Vector3d::Zero(),
-      [](const Eigen::VectorXd& q) { return Robot::flange_pose(Vector(q)); });
-  // Appendix G.2: K_p = 1500 N/m, K_eps = 150 N m/rad, zeta = 0.8,
-  // beta_ns = 0.5; K_q = 0.
-  const SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.8, .k_rotation = 150.0,
-                                 .zeta_rotation = 0.8, .beta = 0.5};
-  LoopOptions loop;
-  loop.device = device.get();
-  loop.classical_stop = true;
-  loop.stop.brake_torque = Eigen::Map<const Eigen::VectorXd>(iiwa::kEffortLimits.data(),
-                                                              Robot::kDof);
-  SuperpositionStandin<Robot, control::LineTrajectory> standin(gains, transfer, q0);
-  if (!run_controller(r, options, q0, standin, loop, {device}, "classical_stop",
-                      std::string("classical stop with brakes, ") + kStandinLabel)) {
-    return r;
-  }
-
-  auto budget = starting_at<controllers::Ch4EnergyBudget>(q0);
-  LoopOptions budget_loop;
-  budget_loop.device = device.get();
-  if (!run_controller(r, options, q0, budget, budget_loop, {device}, "energy_budget", kEnergyBudget)) return r;
-
+  Eigen::VectorXd q0;
+  if (!run_scenarios(r, options, "ch4_collision.toml", q0)) return r;
   const double k_push = 1500.0;  // the controller's translational stiffness along the push, N/m
   const double bound = std::sqrt(2.0 * k_push * kLMax);
   std::ostringstream md;
@@ -375,7 +265,7 @@ ExperimentResult ch4_collision(const ExperimentOptions& options) {
      << ", in series with a 10 mm pad) whose surface is 0.35 m ahead. Classical reaction: stop when any "
      << "joint's external torque estimate (momentum observer, 100 1/s) exceeds 20 N m, "
      << "drives off, brakes on (holding torques = the joint torque limits), controller "
-     << kStandinLabel << ". Energy budget: " << kEnergyBudget << ", L_max = 0.52 J, no stop. Simulated "
+     << r.runs[0].label << ". Energy budget: " << r.runs[1].label << ", L_max = 0.52 J, no stop. Simulated "
      << fmt("%.3f", r.duration) << " s.\n\n"
      << "The energy budget bounds the quasi-static force by sqrt(2 k L_max) = " << fmt("%.2f N", bound)
      << " for the controller stiffness k = 1500 N/m along the push.\n\n";

@@ -2,10 +2,12 @@
 /// @file
 /// The closed-loop experiments of the dissertation's chapters 3 and 4 on the
 /// Simbody iiwa 14: ch3-line (sec. 3.5.1), ch3-circle (sec. 3.5.2),
-/// ch4-collision (sec. 4.2.1 and 4.3.4). Each runs a list of controllers
-/// (until the generated controllers of issue 5 exist, the hand-written
-/// superposition stand-in) and writes, per controller, a CSV of the loop
-/// (see loop.h), plus manifest.csv, summary.md and the plots.
+/// ch4-collision (sec. 4.2.1 and 4.3.4). Each is a scenario file with one
+/// run per controller (models/scenarios/ch3_line.toml, ch3_circle.toml,
+/// ch4_collision.toml) on the closed-loop engine of `bondc run`, the
+/// in-tree controllers taken from the registry (in_tree_controllers.h);
+/// what is written per controller is the engine's log (closedloop/engine.h),
+/// plus manifest.csv, summary.md with the experiment's tables and the plots.
 
 #include <functional>
 #include <string>
@@ -23,11 +25,12 @@ struct ExperimentOptions {
   double duration = 0.0;
   /// ch4-collision: the device's spring, "arm" (25 N/mm) or "hand" (75 N/mm).
   std::string device = "arm";
-  /// Give the simulated robot reflected rotor inertias
-  /// (kAssumedReflectedInertia of iiwa14_model.h).
+  /// Keep the scenario's reflected rotor inertias ([plant] armature, the
+  /// kAssumedReflectedInertia of iiwa14_model.h); false: none.
   bool rotors = true;
-  /// The robot's URDF (for the Simbody plant).
-  std::string urdf = "models/robots/iiwa14.urdf";
+  /// The folder of the scenario files; empty: the source tree's
+  /// models/scenarios.
+  std::string scenario_dir;
   /// Draw the plots (python3 with matplotlib) after writing the CSVs.
   bool plots = true;
   /// Progress lines on stderr, about once per simulated second.
