@@ -167,7 +167,7 @@ ex::Table run_engine(validation::SimbodyPlant& plant, Controller& controller, cl
   abi.step = [](void* self, double t, const double* q, const double* qd, double* tau, double*) {
     Vector out;
     static_cast<Controller*>(self)->step(t, Eigen::Map<const Vector>(q), Eigen::Map<const Vector>(qd), out);
-    Eigen::Map<Vector>(tau) = out;
+    Eigen::Map<Vector>{tau} = out;
   };
   setup.period = kPeriod;
   return closedloop::run_loop(plant, *robot_model(), abi, &controller, setup).table;
