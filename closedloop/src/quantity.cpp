@@ -13,6 +13,12 @@ std::optional<ScaledUnit> parse_unit_text(std::string_view text, std::string& er
   auto skip_space = [&] {
     while (i < text.size() && text[i] == ' ') ++i;
   };
+  // "1/s": a reciprocal unit's numerator is the number 1.
+  if (const std::size_t next = text.find_first_not_of(' ', 1);
+      text.starts_with('1') && next != std::string_view::npos && text[next] == '/') {
+    i = 1;
+    expect_symbol = false;
+  }
   while (true) {
     skip_space();
     if (expect_symbol) {

@@ -31,6 +31,8 @@ TEST(Quantity, ConvertsPrefixedAndCompoundUnitsToSi) {
   EXPECT_DOUBLE_EQ(*parse_quantity("0.5 kg*m^2", unit_of("kg*m^2"), error), 0.5);
   EXPECT_DOUBLE_EQ(*parse_quantity("20 N*s/m", unit_of("kg/s"), error), 20.0);
   EXPECT_NEAR(*parse_quantity("30 deg", Unit::dimensionless(), error), std::numbers::pi / 6, 1e-15);
+  EXPECT_DOUBLE_EQ(*parse_quantity("100 1/s", unit_of("rad/s"), error), 100.0);
+  EXPECT_DOUBLE_EQ(*parse_quantity("2 1 / ms", unit_of("1/s"), error), 2e3);
 }
 
 TEST(Quantity, SaysWhatIsWrong) {
