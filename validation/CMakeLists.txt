@@ -99,8 +99,6 @@ bondc_target_warnings(bondc_controller_registry)
 # (models/scenarios/ch*.toml) on the closed-loop engine, and their tables.
 add_library(bondc_experiments STATIC experiments/src/experiments.cpp)
 add_library(bondc::experiments ALIAS bondc_experiments)
-target_compile_definitions(bondc_experiments PRIVATE
-                           BONDC_SCENARIO_DIR="${BONDC_SOURCE_ROOT}/models/scenarios")
 target_link_libraries(bondc_experiments PUBLIC bondc_controller_registry PRIVATE bondc_plot_script)
 bondc_target_warnings(bondc_experiments)
 # The plot script, run from <bin>/../share/bondc (support/install_layout.h):
@@ -109,6 +107,15 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/bondc)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py
      ${PROJECT_BINARY_DIR}/share/bondc/plot_experiment.py SYMBOLIC)
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc)
+# The experiments' scenario files, the URDF and the controller models they
+# name, at the same relative paths under <bin>/../share/bondc/models: the
+# source tree's models/ linked there in the build tree.
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models ${PROJECT_BINARY_DIR}/share/bondc/models SYMBOLIC)
+file(GLOB experiment_scenarios ${PROJECT_SOURCE_DIR}/models/scenarios/ch*.toml)
+file(GLOB experiment_controllers ${PROJECT_SOURCE_DIR}/models/bondgraphs/controllers/ch[34]_*.bg)
+install(FILES ${experiment_scenarios} DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/scenarios)
+install(FILES ${experiment_controllers} DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/bondgraphs/controllers)
+install(FILES ${PROJECT_SOURCE_DIR}/models/robots/iiwa14.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/robots)
 
 # bondc-experiment: ch3-line, ch3-circle, ch4-collision (`bondc experiment`).
 add_executable(bondc-experiment tools/experiment_main.cpp)

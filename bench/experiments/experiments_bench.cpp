@@ -1,6 +1,6 @@
 // Wall time and real-time factor of each experiment of issue 6 (the full
-// runs of bondc-experiment, simulation only: no files, no plots). Run from
-// the source root (the plant loads models/robots/iiwa14.urdf).
+// runs of bondc-experiment, simulation only: no files, no plots), on the
+// scenario files of <bin>/../share/bondc/models/scenarios.
 
 #include <string>
 

@@ -493,12 +493,19 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A shortened run of experiment `name` without plots.
-ex::ExperimentResult shortened(const char* name, double duration) {
+// Runs of `duration` s (<= 0: the file's) without plots, on the scenario
+// files of the source tree (the tests run in its root).
+ex::ExperimentOptions options_for(double duration) {
   ex::ExperimentOptions options;
   options.duration = duration;
   options.plots = false;
-  return ex::run_experiment(name, options);
+  options.scenario_dir = "models/scenarios";
+  return options;
+}
+
+// A shortened run of experiment `name` without plots.
+ex::ExperimentResult shortened(const char* name, double duration) {
+  return ex::run_experiment(name, options_for(duration));
 }
 
 // ch4-collision up to 0.6 s after contact (2.7 s): no stop in free motion,
@@ -548,9 +555,7 @@ TEST(Experiments, Ch4CollisionClassicalStop) {
   EXPECT_LE(force.back(), peak);
 
   // Determinism: two runs write byte-identical CSVs.
-  ex::ExperimentOptions options;
-  options.duration = 2.7;
-  options.plots = false;
+  ex::ExperimentOptions options = options_for(2.7);
   const auto dir = std::filesystem::temp_directory_path() / "bondc_experiments_test";
   std::filesystem::remove_all(dir);
   std::string warning;

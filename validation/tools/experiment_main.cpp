@@ -4,7 +4,9 @@
 //   bondc-experiment [ch3-line|ch3-circle|ch4-collision] [--out DIR]
 //       [--duration S] [--device arm|hand] [--no-rotors] [--no-plots] [--quiet]
 //
-// Run from the repository root (the URDF is models/robots/iiwa14.urdf).
+// Each experiment is a scenario file of <bin>/../share/bondc/models/scenarios
+// (in the build tree: the source tree's models/scenarios), so it runs from
+// any directory.
 
 #include <cstdlib>
 #include <iostream>
@@ -23,7 +25,9 @@ constexpr const char* kUsage =
     "(default out/experiments/NAME). --duration shortens (or lengthens) the simulated time;\n"
     "--device picks ch4-collision's spring (arm 25 N/mm, hand 75 N/mm); --no-rotors\n"
     "simulates the URDF's rigid bodies only, without the assumed reflected rotor inertias.\n"
-    "Run from the repository root.\n"
+    "Each experiment is a scenario file (models/scenarios/ch3_line.toml, ch3_circle.toml,\n"
+    "ch4_collision.toml; installed in share/bondc/models/scenarios) run by the engine of\n"
+    "bondc run.\n"
     "\n"
     "exit status: 0 success, 1 failure, 2 wrong usage\n";
 

@@ -15,6 +15,7 @@
 #include "bondc/experiments/iiwa14_model.h"
 #include "bondc/experiments/in_tree_controllers.h"
 #include "bondc/experiments/metrics.h"
+#include "support/install_layout.h"
 #include "support/plot_script.h"
 
 namespace bondc::experiments {
@@ -51,9 +52,11 @@ bool run_scenarios(ExperimentResult& r, const ExperimentOptions& options, const 
     r.error = "unknown device '" + options.device + "' (arm or hand)";
     return false;
   }
+  const std::filesystem::path dir =
+      options.scenario_dir.empty() ? data_dir() / "models" / "scenarios" : std::filesystem::path(options.scenario_dir);
   std::ostringstream err;
-  std::optional<std::vector<closedloop::PreparedRun>> runs = closedloop::prepare_runs(
-      (options.scenario_dir.empty() ? std::string(BONDC_SCENARIO_DIR) : options.scenario_dir) + "/" + file, overrides, err, [&](closedloop::Scenario& s) {
+  std::optional<std::vector<closedloop::PreparedRun>> runs =
+      closedloop::prepare_runs((dir / file).string(), overrides, err, [&](closedloop::Scenario& s) {
         if (!options.rotors) s.armature.reset();
         for (closedloop::Device& d : s.devices)
           d.params.spring_stiffness = hand ? CollisionDeviceParams::kHandSpring : CollisionDeviceParams::kArmSpring;

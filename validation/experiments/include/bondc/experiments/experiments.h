@@ -28,8 +28,9 @@ struct ExperimentOptions {
   /// Keep the scenario's reflected rotor inertias ([plant] armature, the
   /// kAssumedReflectedInertia of iiwa14_model.h); false: none.
   bool rotors = true;
-  /// The folder of the scenario files; empty: the source tree's
-  /// models/scenarios.
+  /// The folder of the scenario files; empty: <bin>/../share/bondc/models/scenarios
+  /// (support/install_layout.h: installed there, the source tree's
+  /// models/scenarios in the build tree).
   std::string scenario_dir;
   /// Draw the plots (python3 with matplotlib) after writing the CSVs.
   bool plots = true;
