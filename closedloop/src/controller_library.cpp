@@ -80,13 +80,21 @@ const control::RegisteredController* find_entry(const ControllerRegistry* regist
 std::optional<ControllerModel> prepare_builtin(const Scenario& s, DiagnosticEngine& diags,
                                                const ControllerRegistry* registry) {
   const control::RegisteredController* entry = find_entry(registry, s.builtin.value, true);
+  // Without a registry this is bondc run (docs/scenarios.md).
+  if (registry == nullptr) {
+    diags.error("scenario-unknown-controller", s.builtin.where,
+                "no built-in controller '" + s.builtin.value + "' in bondc run")
+        .note("bondc run compiles controller models only; the built-ins are linked into bondc experiment, "
+              "which runs the dissertation's scenario files by name: `bondc experiment ch4-collision` runs "
+              "models/scenarios/ch4_collision.toml");
+    return std::nullopt;
+  }
   if (entry == nullptr) {
     std::string names;
-    for (const control::RegisteredController* e : registry ? *registry : ControllerRegistry{})
+    for (const control::RegisteredController* e : *registry)
       if (*e->source_label == '\0') names += std::string(names.empty() ? "" : ", ") + e->model;
-    diags.error("scenario-unknown-controller", s.builtin.where, "no built-in controller '" + s.builtin.value + "' here")
-        .note(names.empty() ? "bondc run compiles controller models only; bondc experiment has the built-ins"
-                            : "the built-ins: " + names);
+    diags.error("scenario-unknown-controller", s.builtin.where, "no built-in controller '" + s.builtin.value + "'")
+        .note("the built-ins: " + names);
     return std::nullopt;
   }
   if (!s.urdf) {
