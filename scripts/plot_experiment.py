@@ -4,16 +4,16 @@
 Usage: plot_experiment.py DIR
 
 Reads DIR/manifest.csv (experiment, name, label, file per controller run)
-and each run's CSV (columns described in validation/experiments/include/
-bondc/experiments/loop.h), and writes what the columns allow:
+and each run's CSV (the closed-loop engine's columns, docs/scenarios.md),
+and writes what the columns allow:
   DIR/task_errors.png   Cartesian errors of every task over time (sec. 3.5);
   DIR/rmse.png          RMSE (eq. 3.53) per controller and task, bars;
   DIR/power.png         supplied power -tau^T q' against the storage rate S'
                         (figs. 3.13, 3.18), one panel per controller;
   DIR/energies.png      kinetic energy, controller storage, L_c with L_max,
-                        device energy (fig. 4.11);
-  DIR/contact_force.png device force (or bondc run's contact_force), the stop
-                        instant and the quasi-static instant (fig. 4.13),
+                        environment (device) energy (fig. 4.11);
+  DIR/contact_force.png contact (device) force, the stop instant and, for
+                        ch4-collision, the quasi-static instant (fig. 4.13),
                         external torque estimate against the 20 N m threshold;
   DIR/ctm_cti.png       CTM, CTI and scaling factors (figs. 3.11, 3.15) when
                         a controller's telemetry has tm_ctm_*, tm_cti_*,
@@ -147,7 +147,6 @@ def energies(directory, runs, experiment):
             ("kinetic", "kinetic energy T"),
             ("tm_storage", "controller storage U"),
             ("tm_l_c", "L_c = T + U (eq. 4.8)"),
-            ("device_energy", "device energy"),
             ("environment_energy", "environment energy"),
             ("controller_balance", "controller balance"),
             ("plant_balance", "plant balance (dissipated)"),
@@ -175,10 +174,10 @@ def first_time(run, column, predicate):
     return None
 
 
-def contact_force(directory, runs):
-    # bondc experiment logs the device (device_force, the observer's
-    # tau_ext_max); bondc run logs every contact element (contact_force).
-    runs = [(l, r, c) for l, r in runs for c in ("device_force", "contact_force") if has_signal(r, c)]
+def contact_force(directory, runs, experiment):
+    # contact_force sums every contact element; with a collision stop the
+    # run also logs the observer's tau_ext_max.
+    runs = [(l, r, "contact_force") for l, r in runs if has_signal(r, "contact_force")]
     if not runs:
         return
     observer = any("tau_ext_max" in r for _, r, _ in runs)
@@ -189,7 +188,7 @@ def contact_force(directory, runs):
         color = f"C{i}"
         axes[0].plot(run["t"], run[column], color=color, label=label)
         contact = first_time(run, column, lambda v: v > 0.0)
-        if contact is not None and column == "device_force":
+        if contact is not None and experiment == "ch4-collision":
             axes[0].axvline(contact + 0.5, color=color, linestyle=":",
                             label="first contact + 0.5 s (quasi-static)")
         stop = first_time(run, "stopped", lambda v: v > 0.0)
@@ -250,7 +249,7 @@ def main():
     rmse_bars(directory, runs)
     power(directory, runs)
     energies(directory, runs, experiment)
-    contact_force(directory, runs)
+    contact_force(directory, runs, experiment)
     ctm_cti(directory, runs)
     return 0
 

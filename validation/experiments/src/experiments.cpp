@@ -267,8 +267,8 @@ ExperimentResult ch4_collision(const ExperimentOptions& options) {
      << "(" << (hand ? "hand spring, 75 N/mm" : "arm spring, 25 N/mm")
      << ", in series with a 10 mm pad) whose surface is 0.35 m ahead. Classical reaction: stop when any "
      << "joint's external torque estimate (momentum observer, 100 1/s) exceeds 20 N m, "
-     << "drives off, brakes on (holding torques = the joint torque limits), controller "
-     << r.runs[0].label << ". Energy budget: " << r.runs[1].label << ", L_max = 0.52 J, no stop. Simulated "
+     << "drives off, brakes on (holding torques = the joint torque limits): run " << r.runs[0].label
+     << ". Energy budget: " << r.runs[1].label << ", L_max = 0.52 J, no stop. Simulated "
      << fmt("%.3f", r.duration) << " s.\n\n"
      << "The energy budget bounds the quasi-static force by sqrt(2 k L_max) = " << fmt("%.2f N", bound)
      << " for the controller stiffness k = 1500 N/m along the push.\n\n";
