@@ -94,6 +94,15 @@ set_tests_properties(simulate_robot_iiwa_pd_gravity PROPERTIES LABELS robot
 bondc_robot_test(robot_experiments_test SOURCES experiments_test.cpp
                  LIBS bondc_experiments)
 
+# The experiments at full length give docs/experiments.md's tables (about
+# 35 s at -O2, several times that under the sanitizers), and the registry
+# is used only for the code it holds.
+add_executable(robot_experiment_tables_test experiment_tables_test.cpp)
+target_link_libraries(robot_experiment_tables_test PRIVATE bondc_experiments GTest::gtest GTest::gtest_main)
+bondc_target_warnings(robot_experiment_tables_test)
+gtest_discover_tests(robot_experiment_tables_test WORKING_DIRECTORY ${robot_test_dir}
+                     PROPERTIES LABELS robot TIMEOUT 900)
+
 # bondc-experiment: a shortened run writes its files; unknown names are
 # usage errors.
 add_test(NAME experiment_cli_short_run
