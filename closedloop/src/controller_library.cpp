@@ -1,5 +1,6 @@
 #include "bondc/closedloop/controller_library.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -68,18 +69,12 @@ bool apply_overrides(const Scenario& s, const std::string& model, const std::vec
   return ok;
 }
 
-const control::RegisteredController* find_entry(const ControllerRegistry* registry, const std::string& model,
-                                                bool builtin) {
-  if (registry == nullptr) return nullptr;
-  for (const control::RegisteredController* e : *registry)
-    if (e->model == model && (*e->source_label == '\0') == builtin) return e;
-  return nullptr;
-}
+// A registry entry is a built-in when it has no source label.
+bool is_builtin(const control::RegisteredController& e) { return *e.source_label == '\0'; }
 
 // A built-in controller of the registry, described by its C interface.
 std::optional<ControllerModel> prepare_builtin(const Scenario& s, DiagnosticEngine& diags,
                                                const ControllerRegistry* registry) {
-  const control::RegisteredController* entry = find_entry(registry, s.builtin.value, true);
   // Without a registry this is bondc run (docs/scenarios.md).
   if (registry == nullptr) {
     diags.error("scenario-unknown-controller", s.builtin.where,
@@ -89,10 +84,13 @@ std::optional<ControllerModel> prepare_builtin(const Scenario& s, DiagnosticEngi
               "models/scenarios/ch4_collision.toml");
     return std::nullopt;
   }
-  if (entry == nullptr) {
+  const auto found = std::find_if(registry->begin(), registry->end(), [&](const control::RegisteredController* e) {
+    return is_builtin(*e) && e->model == s.builtin.value;
+  });
+  if (found == registry->end()) {
     std::string names;
     for (const control::RegisteredController* e : *registry)
-      if (*e->source_label == '\0') names += std::string(names.empty() ? "" : ", ") + e->model;
+      if (is_builtin(*e)) names += std::string(names.empty() ? "" : ", ") + e->model;
     diags.error("scenario-unknown-controller", s.builtin.where, "no built-in controller '" + s.builtin.value + "'")
         .note("the built-ins: " + names);
     return std::nullopt;
@@ -101,6 +99,7 @@ std::optional<ControllerModel> prepare_builtin(const Scenario& s, DiagnosticEngi
     diags.error("scenario-missing-key", s.builtin.where, "a built-in controller needs the plant's [plant] urdf");
     return std::nullopt;
   }
+  const control::RegisteredController* entry = *found;
   const bondc_controller_abi& abi = *entry->entry();
   ControllerModel out;
   out.model = abi.name;
@@ -161,8 +160,10 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
   if (c.passivity) out.passivity = passivity::verdict_name(c.passivity->verdict);
 
   // A registry entry of this model is used while `bondc generate` with the
-  // entry's own options writes the code it was compiled from.
-  if (const control::RegisteredController* entry = find_entry(registry, g.model, false)) {
+  // entry's own options writes the code it was compiled from (any of the
+  // model's entries: two files may name their models alike).
+  for (const control::RegisteredController* entry : registry ? *registry : ControllerRegistry{}) {
+    if (is_builtin(*entry) || g.model != entry->model) continue;
     const codegen::ControllerCodegenOptions co = codegen::generate_command_options(entry->source_label, entry->top);
     codegen::GeneratedController gc = codegen::generate_controller(g, *c.equations, co);
     if (gc.error.empty() && code_hash(generated_files(gc, co.stem)) == entry->code_hash) {
