@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -329,6 +330,25 @@ TEST(Brakes, DissipateAndLockEveryJoint) {
     bound += 0.02 * std::sqrt(2.0 * mjj * e0) + 0.5 * mjj * 0.02 * 0.02;
   }
   EXPECT_LT(std::fabs(plant->brake_lock_energy()), bound);
+}
+
+// The observer's C(q, qd)^T qd from the engine's reference model (Simbody,
+// M' by a central difference) against the generated iiwa code's exact one,
+// on random states: 1e-11 relative, as simbody_plant.h states, with margin.
+TEST(MomentumObserver, SimbodyCoriolisTransposeIsTheGeneratedOne) {
+  const auto robot = robot_model();
+  ASSERT_NE(robot, nullptr);
+  std::srand(7);
+  double worst = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const Vector q = Vector::Random() * 2.0, qd = Vector::Random() * 1.5;
+    const Vector exact = ex::Iiwa14Model::coriolis_transpose(q, qd);
+    const Vector simbody = robot->coriolis_transpose(Eigen::VectorXd(q), Eigen::VectorXd(qd));
+    worst = std::max(worst, (simbody - exact).norm() / exact.norm());
+  }
+  std::printf("C^T qd, Simbody against the generated code: %.2e relative at worst\n", worst);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_EQ(robot->coriolis_transpose(Eigen::VectorXd(f1_configuration()), Eigen::VectorXd::Zero(7)).norm(), 0.0);
 }
 
 // A constant external torque on joint 2 while a PD holds the robot: at rest

@@ -140,8 +140,8 @@ class SimbodyPlant {
                                                  const Eigen::VectorXd& qdd) const;
   /// C(q, qd)^T qd, the term of the momentum observer (= dT/dq at fixed
   /// qd): M'(q, qd) qd - C(q, qd) qd, with C qd from inverse_dynamics() and
-  /// M' = dM(q + s qd)/ds at s = 0 by a central difference (a step of
-  /// 1e-5 rad along qd: truncation and rounding about 1e-11 relative).
+  /// M' = dM(q + s qd)/ds at s = 0 by a central difference (a step of 1e-5 rad
+  /// along qd: 4e-10 relative at worst on random iiwa states, experiments_test).
   [[nodiscard]] Eigen::VectorXd coriolis_transpose(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
   /// world_H_frame. Returns false (and leaves `out` alone) for an unknown link.
   [[nodiscard]] bool frame_pose(const Eigen::VectorXd& q, const FrameSpec& frame,
