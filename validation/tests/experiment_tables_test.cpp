@@ -149,8 +149,10 @@ TEST(ControllerRegistry, TheSameCodeWhereverTheModelIsUsesTheEntry) {
   ASSERT_NE(in_tree->registered, nullptr);
   EXPECT_STREQ(in_tree->registered->model, "Ch3LineSuperposition");
   EXPECT_TRUE(in_tree->files.empty());
-  const auto moved = prepare(copied_model("moved", "model Ch3LineSuperposition {",
-                                          "// a copy\nmodel Ch3LineSuperposition {"));
+  const fs::path copy =
+      copied_model("moved", "model Ch3LineSuperposition {", "// a copy\nmodel Ch3LineSuperposition {");
+  const auto moved = prepare(copy);
+  fs::remove_all(copy.parent_path());
   ASSERT_TRUE(moved);
   EXPECT_EQ(moved->registered, in_tree->registered);
 }
@@ -160,7 +162,9 @@ TEST(ControllerRegistry, TheSameCodeWhereverTheModelIsUsesTheEntry) {
 TEST(ControllerRegistry, AChangedModelDoesNotUseTheStaleEntry) {
   const std::string gain = "param k_flange: N/m = 1500 in [0, inf];";
   ASSERT_NE(slurp("models/bondgraphs/controllers/ch3_line_superposition.bg").find(gain), std::string::npos);
-  const auto changed = prepare(copied_model("changed", gain, "param k_flange: N/m = 1400 in [0, inf];"));
+  const fs::path copy = copied_model("changed", gain, "param k_flange: N/m = 1400 in [0, inf];");
+  const auto changed = prepare(copy);
+  fs::remove_all(copy.parent_path());
   ASSERT_TRUE(changed);
   EXPECT_EQ(changed->model, "Ch3LineSuperposition");
   EXPECT_EQ(changed->registered, nullptr);
