@@ -70,12 +70,31 @@ target_include_directories(bondc_loop_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/e
 target_link_libraries(bondc_loop_parts PUBLIC bondc_simbody_plant)
 bondc_target_warnings(bondc_loop_parts)
 
-# The experiments of chapters 3 and 4 (classical stop, trajectories,
-# runner) on the bundled iiwa controllers.
+# The registry of the controllers linked into bondc experiment: the in-tree
+# generated ones (generated/controllers/<stem>_registry.cpp, listed here)
+# and the built-in hand-written ones.
+file(GLOB registry_entries CONFIGURE_DEPENDS ${BONDC_SOURCE_ROOT}/generated/controllers/*_registry.cpp)
+set(BONDC_REGISTRY_DECLARATIONS "")
+set(BONDC_REGISTRY_ENTRIES "")
+foreach(entry IN LISTS registry_entries)
+  get_filename_component(stem ${entry} NAME_WE)
+  string(REGEX REPLACE "_registry$" "" stem ${stem})
+  string(APPEND BONDC_REGISTRY_DECLARATIONS
+         "extern const bondc::control::RegisteredController bondc_registered_${stem};\n")
+  string(APPEND BONDC_REGISTRY_ENTRIES "      &bondc_registered_${stem},\n")
+endforeach()
+configure_file(experiments/src/in_tree_controllers.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp @ONLY)
+add_library(bondc_controller_registry STATIC ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp
+            experiments/src/builtin_controllers.cpp)
+target_link_libraries(bondc_controller_registry PUBLIC bondc_closedloop bondc::generated_robots
+                      bondc::generated_controllers)
+bondc_target_warnings(bondc_controller_registry)
+
+# The experiments of chapters 3 and 4: their scenario files
+# (models/scenarios/ch*.toml) on the closed-loop engine, and their tables.
 add_library(bondc_experiments STATIC experiments/src/experiments.cpp)
 add_library(bondc::experiments ALIAS bondc_experiments)
-target_link_libraries(bondc_experiments PUBLIC bondc_loop_parts bondc::generated_robots
-                      bondc::generated_controllers PRIVATE bondc_plot_script)
+target_link_libraries(bondc_experiments PUBLIC bondc_controller_registry PRIVATE bondc_plot_script)
 bondc_target_warnings(bondc_experiments)
 # The plot script, run from <bin>/../share/bondc (support/install_layout.h):
 # installed there, and linked there in the build tree.
@@ -83,6 +102,15 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/bondc)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py
      ${PROJECT_BINARY_DIR}/share/bondc/plot_experiment.py SYMBOLIC)
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc)
+# The experiments' scenario files, the URDF and the controller models they
+# name, at the same relative paths under <bin>/../share/bondc/models: the
+# source tree's models/ linked there in the build tree.
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models ${PROJECT_BINARY_DIR}/share/bondc/models SYMBOLIC)
+file(GLOB experiment_scenarios ${PROJECT_SOURCE_DIR}/models/scenarios/ch*.toml)
+file(GLOB experiment_controllers ${PROJECT_SOURCE_DIR}/models/bondgraphs/controllers/ch[34]_*.bg)
+install(FILES ${experiment_scenarios} DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/scenarios)
+install(FILES ${experiment_controllers} DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/bondgraphs/controllers)
+install(FILES ${PROJECT_SOURCE_DIR}/models/robots/iiwa14.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/robots)
 
 # bondc-experiment: ch3-line, ch3-circle, ch4-collision (`bondc experiment`).
 add_executable(bondc-experiment tools/experiment_main.cpp)

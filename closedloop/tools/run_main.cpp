@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "bondc/closedloop/run_setup.h"
 
@@ -22,7 +24,8 @@ const char* const kHelp =
     "simulate), samples it every period with zero-order hold, applies the\n"
     "scenario's environment (wrenches, planes, the chapter-4 device, payloads,\n"
     "joint friction and stops), and writes DIR/run.csv, DIR/summary.md and the\n"
-    "plots (python3-matplotlib). The scenario's keys: docs/scenarios.md.\n"
+    "plots (python3-matplotlib); a file of several runs ([[run]]) runs each into\n"
+    "DIR/<name>/. The scenario's keys: docs/scenarios.md.\n"
     "\n"
     "  --out DIR      output folder (default: the scenario's [output] dir, else\n"
     "                 its name, in the current directory)\n"
@@ -81,8 +84,10 @@ int parse(int argc, char** argv, Args& a) {
 int main(int argc, char** argv) {
   Args args;
   if (int rc = parse(argc, argv, args)) return rc;
-  cl::RunOverrides overrides{args.out, args.duration, args.no_cache, args.no_plots};
-  std::optional<cl::PreparedRun> prepared = cl::prepare_run(args.scenario, overrides, std::cerr);
+  cl::RunOverrides overrides{args.out, args.duration, args.no_cache, args.no_plots, nullptr};
+  std::optional<std::vector<cl::PreparedRun>> prepared = cl::prepare_runs(args.scenario, overrides, std::cerr);
   if (!prepared) return kFailed;
-  return cl::execute_and_report(*prepared, std::cout, std::cerr);
+  bool pass = true;
+  for (cl::PreparedRun& run : *prepared) pass = cl::execute_and_report(run, std::cout, std::cerr) == kOk && pass;
+  return pass ? kOk : kFailed;
 }

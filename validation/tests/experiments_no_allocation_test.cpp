@@ -1,6 +1,11 @@
 // The experiments' real-time pieces never allocate: the trajectories of
-// sec. 3.5, the momentum observer and the superposition stand-in's step()
-// (the allocation counter of tests/support counts operator new calls).
+// sec. 3.5, the momentum observer and the superposition stand-in's step(),
+// also as the registry's built-in (the allocation counter of tests/support
+// counts operator new calls).
+
+#include <algorithm>
+#include <string_view>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +14,7 @@
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/iiwa14_model.h"
+#include "bondc/experiments/in_tree_controllers.h"
 #include "bondc/experiments/superposition_standin.h"
 
 namespace bondc::test {
@@ -26,8 +32,9 @@ TEST(NoAllocation, TrajectoriesObserverAndStandin) {
   const spatial::SE3 X = ex::Iiwa14Model::flange_pose(q);
   const control::LineTrajectory line = control::LineTrajectory::experiment1(X.p, X.R);
   const control::CircleTrajectory circle = control::CircleTrajectory::experiment2(X.p, X.R);
-  control::MomentumObserver<7> observer(&ex::Iiwa14RotorModel::mass, &ex::Iiwa14Model::gravity,
-                                        &ex::Iiwa14Model::coriolis_transpose, 100.0, 0.005);
+  control::MomentumObserver<7> observer(100.0, 0.005);
+  const auto momentum = [&] { return Vector(ex::Iiwa14RotorModel::mass(q) * qd); };
+  const auto beta = [&] { return Vector(ex::Iiwa14Model::coriolis_transpose(q, qd) - ex::Iiwa14Model::gravity(q)); };
   const ex::SuperpositionGains gains{.k_flange = 1500.0, .zeta_flange = 0.6, .k_elbow = 800.0,
                                      .zeta_elbow = 0.6, .k_rotation = 60.0,
                                      .zeta_rotation = 0.6, .beta = 1.2};
@@ -35,16 +42,41 @@ TEST(NoAllocation, TrajectoriesObserverAndStandin) {
   ex::SuperpositionTelemetry telemetry;
   Vector tau;
   const long before = testing::allocation_count();
-  observer.reset(q, qd);
+  observer.reset(momentum(), beta());
   double s = 0.0;
   for (int k = 0; k < 10; ++k) {
     const double t = 0.37 * k;
     s += line.at(t).p.sum() + circle.at(t).v.sum();
     standin.step(t, q, qd, tau, &telemetry);
-    s += tau.sum() + telemetry.l_c + observer.update(q, qd, tau).sum();
+    s += tau.sum() + telemetry.l_c + observer.update(momentum(), beta(), tau).sum();
   }
   g_sink = g_sink + s;
   EXPECT_EQ(testing::allocation_count() - before, 0);
+}
+
+// The registry's built-in stand-in (bondc experiment's ch4 classical stop)
+// through its C interface: its first step() builds the line from where the
+// robot is, and neither that nor any later step allocates.
+TEST(NoAllocation, BuiltinStandinStepsThroughTheRegistry) {
+  const closedloop::ControllerRegistry& registry = ex::in_tree_controllers();
+  const auto builtin = std::find_if(registry.begin(), registry.end(), [](const control::RegisteredController* e) {
+    return std::string_view(e->model) == "superposition_standin";
+  });
+  ASSERT_NE(builtin, registry.end());
+  const bondc_controller_abi& abi = *(*builtin)->entry();
+  ASSERT_EQ(abi.dof, 7);
+  void* controller = abi.create(abi.param_defaults);
+  ASSERT_NE(controller, nullptr);
+  Vector q;
+  q << 0.3, 0.7, -0.4, -1.2, 0.5, 0.9, -0.2;
+  const Vector qd = Vector::Constant(0.1);
+  Vector tau;
+  std::vector<double> telemetry(static_cast<std::size_t>(abi.n_telemetry));
+  const long before = testing::allocation_count();
+  for (int k = 0; k < 10; ++k) abi.step(controller, 0.37 * k, q.data(), qd.data(), tau.data(), telemetry.data());
+  EXPECT_EQ(testing::allocation_count() - before, 0);
+  g_sink = g_sink + tau.sum();
+  abi.destroy(controller);
 }
 
 }  // namespace
