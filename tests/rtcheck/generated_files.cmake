@@ -26,6 +26,11 @@ endif()
 # robots.
 set(CONTROLLER_SOURCES ${GENERATED_FILES})
 list(FILTER CONTROLLER_SOURCES INCLUDE REGEX "^generated/controllers/")
+# The registry entries (<stem>_registry.cpp) are the controllers' C
+# interface for bondc experiment: create() and destroy() allocate by
+# design, outside the real-time path, and the project's own warnings
+# build them; they are not real-time code.
+list(FILTER CONTROLLER_SOURCES EXCLUDE REGEX "_registry\\.cpp$")
 file(GLOB CONTROLLER_HEADERS LIST_DIRECTORIES false RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} generated/controllers/*.h)
 list(SORT CONTROLLER_HEADERS)
 set(OTHER_FILES ${GENERATED_FILES})
