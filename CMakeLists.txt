@@ -26,6 +26,20 @@ if(BONDC_SANITIZE OR BONDC_FUZZ)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The sanitizer build (scripts/test.sh, step 2) runs the tests of code that
+# handles memory and input: the compiler and its tools, the loaders, the
+# simulators, the closed loop, campaigns, the generated controllers through
+# validation/tests. The numeric unit tests of the header-only kernels
+# (runtime/tests) and of the dexterity analysis (dexterity/tests) compare
+# fixed-size Eigen arithmetic with reference formulas; the same templates
+# run under the sanitizers inside the generated controllers, and those two
+# folders were a sixth of the sanitizer build's compile time, so they build
+# in the g++ build only.
+if(BONDC_SANITIZE OR BONDC_FUZZ)
+  set(BONDC_NUMERIC_UNIT_TESTS OFF)
+else()
+  set(BONDC_NUMERIC_UNIT_TESTS ON)
+endif()
 if(BONDC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "BONDC_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")

@@ -31,6 +31,6 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py ${PROJECT_BINAR
      SYMBOLIC)
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_dexterity.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc)
 
-if(BONDC_BUILD_TESTS)
+if(BONDC_BUILD_TESTS AND BONDC_NUMERIC_UNIT_TESTS)  # see the top CMakeLists.txt
   add_subdirectory(tests)
 endif()

@@ -43,6 +43,6 @@ install(TARGETS bondc_runtime_headers bondc_runtime_kernels bondc_runtime EXPORT
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/bondc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-if(BONDC_BUILD_TESTS)
+if(BONDC_BUILD_TESTS AND BONDC_NUMERIC_UNIT_TESTS)  # see the top CMakeLists.txt
   add_subdirectory(tests)
 endif()

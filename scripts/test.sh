@@ -2,8 +2,9 @@
 # Builds bondc and runs every test:
 #   1. the GoogleTest suites through CTest (g++, -O2 without debug info,
 #      build/);
-#   2. the same suites (but rtcheck on the generated headers, see below)
-#      under AddressSanitizer + UBSan with clang++-14
+#   2. the same suites (but rtcheck on the generated headers, see below,
+#      and the kernels' and dexterity's numeric unit tests, see
+#      CMakeLists.txt) under AddressSanitizer + UBSan with clang++-14
 #      (build-asan/, -O1 as the sanitizers' documentation advises, with line
 #      tables only: enough for their stack traces), which also builds the
 #      libFuzzer target;
@@ -51,7 +52,10 @@ step "tests under ASan + UBSan"
 # the same tool; the tool itself runs under the sanitizers on its corpus.
 # The install test (install_find_package) is not registered in this build
 # (tests/CMakeLists.txt): step 1 runs it.
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_'
+# And except the full-length experiment tables (ExperimentTables: the
+# dissertation's runs, 110 s under the sanitizers, numbers that step 1
+# checks to the digit); the shortened experiments run here.
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_|^ExperimentTables\.'
 
 # The fuzzers share the 60 s: the parser fuzzer on raw bytes, the pipeline
 # fuzzer on the models its bytes choose. The seed corpus is every bundled

@@ -6,7 +6,18 @@
 # precompiled ones). `cmake --build BUILD --target
 # bondc_regenerate_controllers` rewrites it from models/bondgraphs/controllers/.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(bondc_generated_controllers STATIC ${sources})
+# The registry entries (<stem>_registry.cpp, bondc experiment's C
+# interfaces) are a few lines each over the same headers: one translation
+# unit for all of them (about 5 s each apart).
+list(FILTER sources EXCLUDE REGEX "_registry\\.cpp$")
+file(GLOB registry_entries CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_registry.cpp)
+set(registry_unit "// Every registry entry of generated/controllers, one translation unit.\n")
+foreach(entry IN LISTS registry_entries)
+  get_filename_component(name ${entry} NAME)
+  string(APPEND registry_unit "#include \"${name}\"\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/registry_entries.cpp CONTENT "${registry_unit}")
+add_library(bondc_generated_controllers STATIC ${sources} ${CMAKE_CURRENT_BINARY_DIR}/registry_entries.cpp)
 add_library(bondc::generated_controllers ALIAS bondc_generated_controllers)
 target_include_directories(bondc_generated_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bondc_generated_controllers PUBLIC bondc::runtime)

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "driver/shared_object.h"
@@ -33,12 +34,15 @@ class SharedObjectCache : public ::testing::Test {
     ::unsetenv("XDG_CACHE_HOME");
     fs::remove_all(dir_);
   }
-  // The file names of the units compiled since the last call.
+  // The file names of the units compiled since the last call, sorted
+  // (they compile in parallel, in either order).
   std::string compiled() {
     std::ifstream in(dir_ / "calls");
-    std::string names;
-    for (std::string line; std::getline(in, line);) names += fs::path(line).filename().string() + " ";
+    std::set<std::string> units;
+    for (std::string line; std::getline(in, line);) units.insert(fs::path(line).filename().string());
     fs::remove(dir_ / "calls");
+    std::string names;
+    for (const std::string& u : units) names += u + " ";
     return names;
   }
   // `value` of the function `name` in the compiled request.
@@ -68,7 +72,7 @@ bondc::SharedObjectRequest request(const std::string& own, int robot_size) {
 
 TEST_F(SharedObjectCache, SharedUnitsCompileOnceAndRecompileWhenAnIncludedHeaderChanges) {
   EXPECT_EQ(call(request("a", 7), "robot"), 7);
-  EXPECT_EQ(compiled(), "shared.cpp a.cpp ");
+  EXPECT_EQ(compiled(), "a.cpp shared.cpp ");
   EXPECT_EQ(call(request("b", 7), "robot"), 7);
   EXPECT_EQ(compiled(), "b.cpp ");  // shared.cpp's object from the cache
   EXPECT_EQ(call(request("a", 7), "a"), 1);
