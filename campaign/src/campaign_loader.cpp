@@ -47,7 +47,7 @@ class Loader : public closedloop::TomlReader {
   void read_limit(const toml::table& t, Campaign& c);
   // A bound (number or quantity) of a range, every component of `n`: its
   // values in the unit as written and that unit's text ("" for numbers).
-  bool bound(const toml::node& n, const std::string& key, std::vector<double>& si, std::string& unit);
+  bool bound(const toml::node& n, const std::string& key, std::vector<double>& values, std::string& unit);
   bool integer(TomlTable& r, const std::string& key, std::int64_t low, std::int64_t& out) {
     const toml::node* n = r.get(key);
     if (n == nullptr) return false;
@@ -70,7 +70,7 @@ std::string unit_text(const std::string& quantity) {
   return quantity.substr(i);
 }
 
-bool Loader::bound(const toml::node& n, const std::string& key, std::vector<double>& si, std::string& unit) {
+bool Loader::bound(const toml::node& n, const std::string& key, std::vector<double>& values, std::string& unit) {
   std::vector<const toml::node*> parts;
   if (const toml::array* a = n.as_array()) {
     for (const toml::node& e : *a) parts.push_back(&e);
@@ -93,7 +93,7 @@ bool Loader::bound(const toml::node& n, const std::string& key, std::vector<doub
     unit = text;
     // The value in the unit as written: the scenario checks the unit.
     std::string why;
-    si.push_back(text.empty() ? value : value / closedloop::parse_unit_text(text, why)->scale);
+    values.push_back(text.empty() ? value : value / closedloop::parse_unit_text(text, why)->scale);
   }
   return true;
 }

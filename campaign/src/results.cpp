@@ -106,10 +106,7 @@ double value(const std::string& field) {
 double excess(const Limit& l, std::size_t param, const RunRow& r) {
   const std::size_t m = *find_metric(l.metric);
   const double v = r.metrics[m];
-  if (std::isnan(v)) return std::string(kMetrics[m].name) == "quasi_static_force" ||
-                                    std::string(kMetrics[m].name) == "contact_time"
-                                ? -kInf
-                                : kInf;
+  if (std::isnan(v)) return kMetrics[m].nan_is_no_contact ? -kInf : kInf;
   const double scale = l.scale_by.empty() ? 1.0 : r.params[param];
   double past = -kInf;
   if (l.at_most) past = std::max(past, v - *l.at_most * scale);
@@ -272,7 +269,12 @@ int write_results(const Campaign& c, const fs::path& dir, const std::map<std::si
   // Per value of each list or grid dimension: the worst of the runs there.
   std::vector<std::size_t> widths;
   dimension_columns(c, &widths);
-  const char* per_value[] = {"max_contact_force", "quasi_static_force", "max_l_c", "min_controller_balance"};
+  struct Worst {
+    const char* metric;
+    bool largest;
+  };
+  const Worst per_value[] = {
+      {"max_contact_force", true}, {"quasi_static_force", true}, {"max_l_c", true}, {"min_controller_balance", false}};
   std::size_t column = 0;
   for (std::size_t i = 0; i < c.dimensions.size(); ++i) {
     const Dimension& d = c.dimensions[i];
@@ -282,7 +284,7 @@ int write_results(const Campaign& c, const fs::path& dir, const std::map<std::si
       continue;
     }
     md << "\n## Per value of " << d.name << "\n\n| " << d.name << " | runs | failed |";
-    for (const char* m : per_value) md << " " << (m[1] == 'i' ? "min " : "max ") << m << " |";
+    for (const Worst& w : per_value) md << " " << (w.largest ? "max " : "min ") << w.metric << " |";
     md << "\n| --- | ---: | ---: |";
     for (std::size_t k = 0; k < std::size(per_value); ++k) md << " ---: |";
     md << "\n";
@@ -299,9 +301,8 @@ int write_results(const Campaign& c, const fs::path& dir, const std::map<std::si
       const auto& g = groups[key];
       const auto fails = std::count_if(g.begin(), g.end(), [](const RunRow* r) { return r->status != "ok"; });
       md << "| " << key << " | " << g.size() << " | " << fails << " |";
-      for (const char* name : per_value) {
+      for (const auto& [name, largest] : per_value) {
         const std::size_t m = *find_metric(name);
-        const bool largest = name[1] == 'a';
         double best = std::nan("");
         for (const RunRow* r : g)
           if (r->status == "ok" && std::isfinite(r->metrics[m]))

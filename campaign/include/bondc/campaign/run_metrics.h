@@ -17,6 +17,8 @@ struct MetricSpec {
   const char* name;
   const char* unit;
   const char* what;
+  /// nan means nothing was touched (a limit then holds), not "not logged".
+  bool nan_is_no_contact = false;
 };
 
 /// The metrics, in the order of results.csv.
@@ -24,10 +26,11 @@ inline constexpr MetricSpec kMetrics[] = {
     {"t_end", "s", "the simulated time reached (the scenario's duration unless the plant failed)"},
     {"failed_criteria", "", "how many of the scenario's criteria failed"},
     {"max_contact_force", "N", "the largest contact force (planes and devices), 0 without contact"},
-    {"contact_time", "s", "the first time of a contact force above 0 (nan: none)"},
+    {"contact_time", "s", "the first time of a contact force above 0 (nan: none)", true},
     {"quasi_static_force", "N",
      "the largest contact force from 0.5 s after the first contact on (ISO/TS 15066's quasi-static contact; "
-     "nan: no contact, or the run ended before)"},
+     "nan: no contact, or the run ended before)",
+     true},
     {"max_l_c", "J", "the largest controlled energy T + kappa U of an energy budget (telemetry l_c; nan: none)"},
     {"min_controller_balance", "J", "the smallest controller energy balance (nan: the controller logs no storage)"},
     {"min_plant_balance", "J", "the smallest plant energy balance"},
