@@ -28,17 +28,22 @@ if(BONDC_SANITIZE OR BONDC_FUZZ)
 endif()
 # The sanitizer build (scripts/test.sh, step 2) runs the tests of code that
 # handles memory and input: the compiler and its tools, the loaders, the
-# simulators, the closed loop, campaigns, the generated controllers through
-# validation/tests. The numeric unit tests of the header-only kernels
-# (runtime/tests) and of the dexterity analysis (dexterity/tests) compare
-# fixed-size Eigen arithmetic with reference formulas; the same templates
-# run under the sanitizers inside the generated controllers, and those two
-# folders were a sixth of the sanitizer build's compile time, so they build
-# in the g++ build only.
+# simulators, the closed loop, campaigns, the generated controllers in the
+# shortened experiments. The numeric tests compare fixed-size Eigen
+# arithmetic with reference formulas or with Simbody: the header-only
+# kernels (runtime/tests), the dexterity analysis (dexterity/tests), and
+# validation/tests' cross-checks of the generated robot and controllers
+# and its allocation counts. The same templates run under the sanitizers
+# inside the generated controllers, and those tests were a third of the
+# sanitizer build's compile time, so they build in the g++ build only.
+# The test drivers themselves compile at -O0 there (half the compile time
+# of -O1 with UBSan); the code under test keeps -O1.
 if(BONDC_SANITIZE OR BONDC_FUZZ)
   set(BONDC_NUMERIC_UNIT_TESTS OFF)
+  set(BONDC_TEST_DRIVER_OPTIONS -O0)
 else()
   set(BONDC_NUMERIC_UNIT_TESTS ON)
+  set(BONDC_TEST_DRIVER_OPTIONS "")
 endif()
 if(BONDC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

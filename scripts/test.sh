@@ -2,15 +2,17 @@
 # Builds bondc and runs every test:
 #   1. the GoogleTest suites through CTest (g++, -O2 without debug info,
 #      build/);
-#   2. the same suites (but rtcheck on the generated headers, see below,
-#      and the kernels' and dexterity's numeric unit tests, see
-#      CMakeLists.txt) under AddressSanitizer + UBSan with clang++-14
-#      (build-asan/, -O1 as the sanitizers' documentation advises, with line
-#      tables only: enough for their stack traces), which also builds the
-#      libFuzzer target;
-#   3. the parser and pipeline fuzzers for FUZZ_SECONDS (default 60) in
-#      all, on a seed corpus of every bundled model and the diagnostics and
-#      passivity tests; any crash fails.
+#   2. the same suites but the numeric ones (the kernels', dexterity's,
+#      validation's cross-checks and allocation counts, the full-length
+#      experiment tables; see BONDC_NUMERIC_UNIT_TESTS in CMakeLists.txt)
+#      and rtcheck on the generated headers (below) under AddressSanitizer
+#      + UBSan with clang++-14 (build-asan/, -O1 as the sanitizers'
+#      documentation advises, test drivers at -O0, with line tables only:
+#      enough for their stack traces), which also builds the libFuzzer
+#      targets;
+#   3. the parser and pipeline fuzzers side by side, FUZZ_SECONDS
+#      (default 30) each, on a seed corpus of every bundled model and the
+#      diagnostics and passivity tests; any crash fails.
 # Debug information is most of the build time of the Eigen-heavy files
 # (docs/benchmarks.md, "Build time"), and a test run does not need it.
 # BONDC_QUICK=1 runs step 1 only (for a fast edit-test loop).
@@ -50,34 +52,40 @@ step "tests under ASan + UBSan"
 # Except rtcheck on the generated headers (the longest tests, about 140 s
 # each here): a static analysis of committed files, which step 1 runs with
 # the same tool; the tool itself runs under the sanitizers on its corpus.
-# The install test (install_find_package) is not registered in this build
-# (tests/CMakeLists.txt): step 1 runs it.
-# And except the full-length experiment tables (ExperimentTables: the
-# dissertation's runs, 110 s under the sanitizers, numbers that step 1
-# checks to the digit); the shortened experiments run here.
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_|^ExperimentTables\.'
+# Neither the install test nor the numeric tests (the full-length
+# experiment tables among them) are registered in this build (see
+# BONDC_NUMERIC_UNIT_TESTS in CMakeLists.txt): step 1 runs them.
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_'
 
-# The fuzzers share the 60 s: the parser fuzzer on raw bytes, the pipeline
-# fuzzer on the models its bytes choose. The seed corpus is every bundled
-# model (controllers and robots too) and the diagnostics and passivity tests.
-seconds=${FUZZ_SECONDS:-60}
+# The fuzzers run side by side for FUZZ_SECONDS each (a core each): the
+# parser fuzzer on raw bytes, the pipeline fuzzer on the models its bytes
+# choose. The seed corpus is every bundled model (controllers and robots
+# too) and the diagnostics and passivity tests.
+seconds=${FUZZ_SECONDS:-30}
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
 find models/bondgraphs tests/diagnostics tests/passivity -name '*.bg' -exec cp {} "$corpus"/ \;
 # libFuzzer writes the inputs it finds to the first directory; crashes go
 # to build-asan/fuzz-artifacts/ and fail this step.
 mkdir -p build-asan/fuzz-artifacts
+step "parser and pipeline fuzzers, ${seconds} s each"
+fuzz() {
+  mkdir -p "$corpus/$1"
+  ASAN_OPTIONS=detect_leaks=1 build-asan/tests/fuzz/bondc_$1_fuzzer "$corpus/$1" "$corpus" \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    -artifact_prefix=build-asan/fuzz-artifacts/ -print_final_stats=1 2>build-asan/fuzz-$1.log
+}
+fuzz parser & parser=$!
+fuzz pipeline & pipeline=$!
+failed=0
 for fuzzer in parser pipeline; do
-  share=$((seconds / 2))
-  step "$fuzzer fuzzer, ${share} s"
-  mkdir -p "$corpus/$fuzzer"
-  ASAN_OPTIONS=detect_leaks=1 build-asan/tests/fuzz/bondc_${fuzzer}_fuzzer "$corpus/$fuzzer" "$corpus" \
-    -max_total_time="$share" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-    -artifact_prefix=build-asan/fuzz-artifacts/ -print_final_stats=1 2>build-asan/fuzz-$fuzzer.log || {
+  if wait "${!fuzzer}"; then
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" build-asan/fuzz-$fuzzer.log || true
+    echo "$fuzzer fuzzer: no crash in ${seconds} s"
+  else
     tail -50 build-asan/fuzz-$fuzzer.log
     echo "the $fuzzer fuzzer found a failure; the input is in build-asan/fuzz-artifacts/" >&2
-    exit 1
-  }
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" build-asan/fuzz-$fuzzer.log || true
-  echo "$fuzzer fuzzer: no crash in ${share} s"
+    failed=1
+  fi
 done
+exit "$failed"

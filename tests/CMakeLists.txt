@@ -1,6 +1,7 @@
 # GoogleTest suites, run through CTest. One binary links the front end once.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+add_compile_options(${BONDC_TEST_DRIVER_OPTIONS})  # -O0 in the sanitizer build
 
 add_executable(bondc_tests
   unit/source_manager_test.cpp
