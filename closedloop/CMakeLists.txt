@@ -12,6 +12,7 @@ add_library(bondc_closedloop STATIC
   src/controller_library.cpp
   src/environment.cpp
   src/engine.cpp
+  src/controlled_energy.cpp
   src/report.cpp
   src/run_setup.cpp)
 target_include_directories(bondc_closedloop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

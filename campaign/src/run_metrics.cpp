@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "bondc/closedloop/controlled_energy.h"
+
 namespace bondc::campaign {
 
 namespace {
@@ -42,7 +44,7 @@ std::vector<double> run_metrics(const experiments::Table& log, int failed_criter
     const auto settled = std::lower_bound(t.begin(), t.end(), t[k] + 0.5);
     m[4] = extreme(force, true, std::size_t(settled - t.begin()));
   }
-  m[5] = extreme(log.column("tm_l_c"), true);
+  m[5] = extreme(closedloop::controlled_energy(log), true);
   m[6] = extreme(log.column("controller_balance"), false);
   m[7] = extreme(log.column("plant_balance"), false);
   const std::vector<double> saturated = log.column("saturated");

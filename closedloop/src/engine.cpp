@@ -11,9 +11,9 @@ namespace bondc::closedloop {
 
 namespace {
 
-const char* const kPlantColumns[] = {"saturated",    "kinetic",       "potential",     "environment_energy",
-                                     "contact_force", "plant_work",   "external_work", "plant_balance",
-                                     "controller_received"};
+const char* const kPlantColumns[] = {"saturated",          "kinetic",       "potential",     "robot_kinetic",
+                                     "environment_energy", "contact_force", "plant_work",    "external_work",
+                                     "plant_balance",      "controller_received"};
 
 // The trapezoidal integral of a power sampled once per period.
 struct SampledEnergy {
@@ -166,8 +166,8 @@ LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPl
     row.push_back(t);
     for (const Eigen::VectorXd* v : std::initializer_list<const Eigen::VectorXd*>{&q, &qd, &tau})
       row.insert(row.end(), v->data(), v->data() + n);
-    row.insert(row.end(), {saturated ? 1.0 : 0.0, kinetic, potential, env.energy, env.force, work, external.value,
-                           work + external.value - (energy - energy0), received});
+    row.insert(row.end(), {saturated ? 1.0 : 0.0, kinetic, potential, robot.kinetic_energy(q_m, qd_m), env.energy,
+                           env.force, work, external.value, work + external.value - (energy - energy0), received});
     if (stop) {
       row.insert(row.end(), stop->estimate().data(), stop->estimate().data() + n);
       row.insert(row.end(), {stop->estimate().cwiseAbs().maxCoeff(), drives_off ? 1.0 : 0.0,

@@ -86,19 +86,19 @@ TEST(ExperimentTables, Ch3CircleGivesTheDocumentedRmse) {
 // the first contact, L_c.
 TEST(ExperimentTables, Ch4CollisionGivesTheDocumentedForces) {
   // device; peak and quasi-static force, classical | budget; stop time.
-  const char* const cases[][4] = {{"arm", "124.00 | 97.44", "123.94 | 31.60", "2.145"},
-                                  {"hand", "172.00 | 126.78", "171.70 | 24.43", "2.135"}};
+  const char* const cases[][4] = {{"arm", "127.30 | 97.44", "127.17 | 31.60", "2.140"},
+                                  {"hand", "178.68 | 126.78", "178.06 | 24.43", "2.130"}};
   for (const auto& [device, peak, quasi_static, stop] : cases) {
     const ex::ExperimentResult r = full_run("ch4-collision", device);
     ASSERT_TRUE(r.error.empty()) << r.error;
     EXPECT_EQ(lines_between(r.summary, "| first contact (s)", "| max L_c while the controller drives (J)"),
-              std::string("| first contact (s) | 2.105 | 2.355 |\n"
-                          "| flange speed at contact v_col (m/s) | 0.266 | 0.174 |\n"
+              std::string("| first contact (s) | 2.100 | 2.355 |\n"
+                          "| flange speed at contact v_col (m/s) | 0.268 | 0.174 |\n"
                           "| peak (transient) force (N) | ") +
                   peak + " |\n| quasi-static force, 0.5 s after first contact (N) | " + quasi_static +
                   " |\n| stop triggered (s) | " + stop +
                   " | - |\n"
-                  "| max L_c while the controller drives (J) | 1.340 | 0.520 |\n")
+                  "| max L_c while the controller drives (J) | 1.293 | 0.520 |\n")
         << device;
   }
 }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bondc/closedloop/controlled_energy.h"
 #include "bondc/closedloop/run_setup.h"
 #include "bondc/experiments/collision_device.h"
 #include "bondc/experiments/iiwa14_model.h"
@@ -231,7 +232,7 @@ CollisionMetrics collision_metrics(const Table& t) {
   const std::vector<double> time = t.column("t");
   const std::vector<double> force = t.column("contact_force");
   const std::vector<double> stopped = t.column("stopped");
-  const std::vector<double> l_c = t.column("tm_l_c");
+  const std::vector<double> l_c = closedloop::controlled_energy(t);
   const auto contact = static_cast<std::size_t>(
       std::find_if(force.begin(), force.end(), [](double f) { return f > 0.0; }) - force.begin());
   // A run without the collision stop logs no `stopped`: it never stops.
@@ -247,8 +248,7 @@ CollisionMetrics collision_metrics(const Table& t) {
     if (qs < force.size()) m.quasi_static_force = force[qs];
   }
   if (stop < time.size()) m.stop_time = time[stop];
-  // While the controller drives the robot (after a stop its torque is not applied).
-  if (!l_c.empty()) m.max_l_c = *std::max_element(l_c.begin(), l_c.begin() + static_cast<long>(std::min(stop, l_c.size() - 1) + 1));
+  if (!l_c.empty()) m.max_l_c = *std::max_element(l_c.begin(), l_c.end());
   return m;
 }
 

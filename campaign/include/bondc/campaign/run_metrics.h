@@ -31,7 +31,7 @@ inline constexpr MetricSpec kMetrics[] = {
      "the largest contact force from 0.5 s after the first contact on (ISO/TS 15066's quasi-static contact; "
      "nan: no contact, or the run ended before)",
      true},
-    {"max_l_c", "J", "the largest controlled energy T + kappa U of an energy budget (telemetry l_c; nan: none)"},
+    {"max_l_c", "J", "the largest controlled energy L_c while the controller drives: T + kappa U of an energy budget (telemetry l_c), else T + U (robot_kinetic + tm_storage); nan: neither"},
     {"min_controller_balance", "J", "the smallest controller energy balance (nan: the controller logs no storage)"},
     {"min_plant_balance", "J", "the smallest plant energy balance"},
     {"saturated_fraction", "", "the share of control cycles with a torque at its limit"},

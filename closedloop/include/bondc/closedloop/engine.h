@@ -11,6 +11,9 @@
 /// Columns (joints numbered from 1, as bondc experiment's): t; q_i, qd_i,
 /// tau_i (the torque held from t on, after saturation); saturated (1 when
 /// the drives clipped the command); kinetic, potential (plant, J);
+/// robot_kinetic (J, 1/2 qd^T M(q) qd of the robot alone at the measured
+/// state: the kinetic energy a controller's model of the robot sees, no
+/// rotors or payload);
 /// environment_energy (J, stored by planes, devices, joint stops);
 /// contact_force (N, sum over the contact elements); plant_work (J, of
 /// the held torques, exact under zero-order hold); external_work (J, of
