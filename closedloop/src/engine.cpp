@@ -62,7 +62,7 @@ class StopMonitor {
   const Eigen::VectorXd& estimate() const { return observer_.estimate(); }
   // Stops (and engages the brakes) the first time the estimate exceeds the
   // threshold.
-  void check(validation::SimbodyPlant& plant) {
+  void check(Plant& plant) {
     if (stopped_ || !(estimate().cwiseAbs().maxCoeff() > stop_.threshold)) return;
     stopped_ = true;
     if (stop_.brake_torque.size() == estimate().size()) plant.engage_brakes(stop_.brake_torque, stop_.slip_velocity);
@@ -93,7 +93,7 @@ std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& t
   return c;
 }
 
-LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPlant& robot,
+LoopResult run_loop(Plant& plant, const validation::SimbodyPlant& robot,
                     const bondc_controller_abi& abi, void* controller, const LoopSetup& setup) {
   const int n = abi.dof;
   std::vector<std::string> telemetry(abi.telemetry_names, abi.telemetry_names + abi.n_telemetry);

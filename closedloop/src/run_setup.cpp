@@ -9,6 +9,7 @@
 #include "bondc/closedloop/environment.h"
 #include "bondc/closedloop/report.h"
 #include "bondc/closedloop/scenario_loader.h"
+#include "bondc/closedloop/simbody_loop_plant.h"
 #include "support/spelling.h"
 
 namespace bondc::closedloop {
@@ -217,11 +218,12 @@ std::optional<PreparedRun> prepare_one(const Scenario& scenario, const RunOverri
   options.reflected_inertia = armature;
   for (const auto& p : s.payloads) options.payloads.push_back({p.link.value, p.mass, p.com, p.inertia});
   for (const auto& e : setup.environment) options.external_forces.push_back(e);
-  run.plant = SimbodyPlant::create(urdf, options, error);
-  if (!run.plant) {
+  run.simbody = SimbodyPlant::create(urdf, options, error);
+  if (!run.simbody) {
     err << error << "\n";
     return std::nullopt;
   }
+  run.plant = std::make_unique<SimbodyLoopPlant>(*run.simbody);
   return run;
 }
 
@@ -270,7 +272,7 @@ std::optional<PreparedRun> prepare_run(const std::string& path, const RunOverrid
 
 LoopResult execute(PreparedRun& run) {
   const bondc_controller_abi& abi = *run.controller.abi;
-  run.plant->reset(run.q0, run.qd0);
+  run.plant->reset(run.q0, run.qd0, 0.0);
   void* instance = abi.create(run.model.params.data());
   if (instance == nullptr) {
     LoopResult out;

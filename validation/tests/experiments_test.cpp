@@ -29,6 +29,7 @@
 #include "bondc/experiments/iiwa14_model.h"
 #include "bondc/closedloop/engine.h"
 #include "bondc/closedloop/environment.h"
+#include "bondc/closedloop/simbody_loop_plant.h"
 #include "bondc/experiments/metrics.h"
 
 namespace bondc::test {
@@ -171,7 +172,8 @@ ex::Table run_engine(validation::SimbodyPlant& plant, Controller& controller, cl
     Eigen::Map<Vector>{tau} = out;
   };
   setup.period = kPeriod;
-  return closedloop::run_loop(plant, *robot_model(), abi, &controller, setup).table;
+  closedloop::SimbodyLoopPlant loop_plant(plant);
+  return closedloop::run_loop(loop_plant, *robot_model(), abi, &controller, setup).table;
 }
 
 // The observer's columns without a stop (and without brakes).

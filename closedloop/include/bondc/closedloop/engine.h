@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The closed loop of `bondc run`: a controller behind the C interface of
-/// bondc/control/controller_abi.h on the Simbody plant, sampled every
+/// bondc/control/controller_abi.h on a simulated plant (plant.h: Simbody
+/// from the URDF, or the robot's bond graph on CVODE), sampled every
 /// `period` with zero-order hold, as on a robot's torque interface.
 ///
 /// Per cycle k (t_k = k T): read the plant's (q, qd), add the measurement
@@ -46,6 +47,7 @@
 #include <Eigen/Core>
 
 #include "bondc/closedloop/environment.h"
+#include "bondc/closedloop/plant.h"
 #include "bondc/control/controller_abi.h"
 #include "bondc/experiments/table.h"
 #include "bondc/validation/simbody_plant.h"
@@ -90,7 +92,7 @@ std::vector<std::string> loop_columns(int dof, const std::vector<std::string>& t
 /// Runs `abi`'s instance `controller` on `plant` from its current state.
 /// `robot` is a plant of the robot alone (no payload, no rotors): its
 /// gravity torques are the ones the controller compensates.
-LoopResult run_loop(validation::SimbodyPlant& plant, const validation::SimbodyPlant& robot,
+LoopResult run_loop(Plant& plant, const validation::SimbodyPlant& robot,
                     const bondc_controller_abi& abi, void* controller, const LoopSetup& setup);
 
 }  // namespace bondc::closedloop

@@ -18,6 +18,7 @@
 
 #include "bondc/closedloop/controller_library.h"
 #include "bondc/closedloop/engine.h"
+#include "bondc/closedloop/plant.h"
 #include "bondc/closedloop/scenario.h"
 #include "bondc/closedloop/scenario_loader.h"
 #include "bondc/validation/simbody_plant.h"
@@ -41,9 +42,11 @@ struct PreparedRun {
   bool compiled = false;  ///< the C++ compiler ran (a cache miss)
   Eigen::VectorXd q0, qd0;
   /// The robot alone (gravity the controller compensates; kinematics for
-  /// the environment) and the simulated plant.
+  /// the environment) and the simulated plant: the Simbody plant `simbody`
+  /// behind the loop's interface.
   std::shared_ptr<const validation::SimbodyPlant> robot;
-  std::unique_ptr<validation::SimbodyPlant> plant;
+  std::unique_ptr<validation::SimbodyPlant> simbody;
+  std::unique_ptr<Plant> plant;
   LoopSetup setup;
 };
 
