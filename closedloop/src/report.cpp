@@ -99,7 +99,8 @@ std::string write_run(const Scenario& s, const RunFacts& f, const experiments::T
      << "| controller | " << f.controller << " (" << s.controller.value.string() << "), passivity: " << f.passivity
      << " |\n"
      << "| robot | " << f.robot << ", " << f.dof << " joints |\n"
-     << "| plant | Simbody, URDF " << (s.urdf ? s.urdf->value.string() : std::string("of the model")) << " |\n"
+     << "| plant | " << (s.engine.value == PlantEngine::kCvode ? "the robot's bond graph on CVODE" : "Simbody")
+     << ", URDF " << (s.urdf ? s.urdf->value.string() : std::string("of the model")) << " |\n"
      << "| period | " << fmt(s.period * 1e3) << " ms (zero-order hold) |\n"
      << "| simulated | " << fmt(f.simulated_seconds) << " s of " << fmt(s.duration) << " s |\n"
      << "| wall time | " << fmt(std::round(f.wall_seconds * 1e3) / 1e3) << " s (real-time factor "

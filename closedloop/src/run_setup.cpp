@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "bondc/closedloop/cvode_plant.h"
 #include "bondc/closedloop/environment.h"
 #include "bondc/closedloop/report.h"
 #include "bondc/closedloop/scenario_loader.h"
@@ -134,6 +135,34 @@ std::string controller_key(const Scenario& s) {
   return key.str();
 }
 
+// The robot's bond graph on CVODE (the scenario loader has refused what
+// it cannot model): its viscous friction the scenario's, the integrator's
+// tolerance its accuracy. False after printing the error.
+bool make_cvode_plant(PreparedRun& run, const std::string& urdf, bool no_cache, std::ostream& err) {
+  const Scenario& s = run.scenario;
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(urdf, ec);
+  const PlantModelSpec spec{ec ? std::filesystem::absolute(urdf) : canonical, s.gravity, s.urdf_damping};
+  std::string error;
+  std::optional<PlantModel> model = load_plant_model(
+      spec, no_cache,
+      [&] { err << "run: compiling the CVODE plant (once; later runs reuse it from the cache)\n" << std::flush; },
+      error);
+  if (!model) {
+    err << "bondc run: error: " << error << "\n";
+    return false;
+  }
+  run.plant_compiled = model->compiled;
+  Eigen::VectorXd friction = Eigen::VectorXd::Zero(run.robot->dof());
+  if (s.viscous_friction) s.viscous_friction->expand(run.robot->dof(), friction);
+  run.plant = CvodePlant::create(std::move(*model), friction, s.accuracy, error);
+  if (!run.plant) {
+    err << "bondc run: error: " << error << "\n";
+    return false;
+  }
+  return true;
+}
+
 std::optional<PreparedRun> prepare_one(const Scenario& scenario, const RunOverrides& overrides,
                                        DiagnosticEngine& diags, std::ostream& err, ControllerMemo* memo) {
   PreparedRun run;
@@ -209,6 +238,10 @@ std::optional<PreparedRun> prepare_one(const Scenario& scenario, const RunOverri
   setup.collision_stop = collision_stop(s, abi);
   setup.armature = armature;
   if (s.torque_limits) setup.torque_limits = Eigen::Map<const Eigen::VectorXd>(abi.torque_limits, n);
+  if (s.engine.value == PlantEngine::kCvode) {
+    if (!make_cvode_plant(run, urdf, overrides.no_cache, err)) return std::nullopt;
+    return run;
+  }
   setup.environment = make_environment(s, run.robot, n, Eigen::Map<const Eigen::VectorXd>(abi.lower_limits, n),
                                        Eigen::Map<const Eigen::VectorXd>(abi.upper_limits, n));
   validation::PlantOptions options;
@@ -289,7 +322,11 @@ int execute_and_report(PreparedRun& run, std::ostream& out, std::ostream& err) {
   const bondc_controller_abi& abi = *run.controller.abi;
   out << s.name << ": " << run.model.model << " (" << run.model.passivity << ") on " << abi.robot_name << ", "
       << abi.dof << " joints, " << s.duration << " s at " << s.period * 1e3 << " ms"
-      << (run.compiled ? "" : " (controller from the cache)") << "\n"
+      << (run.compiled ? "" : " (controller from the cache)")
+      << (s.engine.value == PlantEngine::kSimbody ? ""
+          : run.plant_compiled                   ? ", the robot's bond graph on CVODE"
+                                                 : ", the robot's bond graph on CVODE (plant from the cache)")
+      << "\n"
       << std::flush;
   const auto start = std::chrono::steady_clock::now();
   auto last = start;

@@ -71,6 +71,13 @@ class Loader : public TomlReader {
   void read_control(Reader& r, Scenario& s);
   void read_environment(Reader& r, Scenario& s);
   void read_criteria(Reader& r, Scenario& s);
+  // An option the CVODE plant (the robot's bond graph) cannot model, at
+  // `where`; `hint` ends the note.
+  void needs_simbody(SourceRange where, const std::string& what, const std::string& hint = {}) {
+    error("scenario-needs-simbody", where, "engine = \"cvode\" cannot model " + what + " (engine = \"simbody\" can)",
+          "the CVODE plant is the robot's own bond graph: the joint torques, gravity, the URDF's damping and "
+          "viscous joint friction only" + hint);
+  }
   Located<std::string> link(Reader& r, const toml::table& t) {
     Located<std::string> l;
     if (!string(r, "link", l)) error("scenario-missing-key", range(t), "this table needs 'link', a URDF link name");
@@ -191,9 +198,14 @@ void Loader::read_plant(Reader& r, Scenario& s) {
   if (t == nullptr) return;
   Reader p(*t, "plant", *this);
   Located<std::string> engine;
-  if (string(p, "engine", engine) && engine.value != "simbody")
-    error("scenario-bad-value", engine.where, "unknown plant engine '" + engine.value + "'",
-          "this version simulates the plant with Simbody from the URDF (engine = \"simbody\")");
+  if (string(p, "engine", engine)) {
+    s.engine.where = engine.where;
+    if (engine.value == "cvode") s.engine.value = PlantEngine::kCvode;
+    else if (engine.value != "simbody")
+      error("scenario-bad-value", engine.where, "unknown plant engine '" + engine.value + "'",
+            "the engines: \"simbody\" (the URDF's multibody model, the independent reference) and \"cvode\" "
+            "(the robot's own bond graph)");
+  }
   Located<fs::path> urdf;
   if (file(p, "urdf", urdf)) s.urdf = urdf;
   vec3(p, "gravity", unit("m/s^2"), s.gravity);
@@ -208,6 +220,16 @@ void Loader::read_plant(Reader& r, Scenario& s) {
   boolean(p, "torque_limits", s.torque_limits);
   if (number(p, "accuracy", Unit::dimensionless(), s.accuracy, true) && s.accuracy >= 0.1)
     error("scenario-bad-value", range(*t->get("accuracy")), "'accuracy' is a relative tolerance below 0.1");
+  if (s.engine.value == PlantEngine::kCvode) {
+    // The stops are on unless the file says otherwise.
+    if (s.joint_limits) {
+      const toml::node* n = t->get("joint_limits");
+      needs_simbody(n != nullptr ? range(*n) : s.engine.where, "the joint stops at the URDF's limits",
+                    n != nullptr ? "" : "; write joint_limits = false");
+    }
+    if (const toml::node* n = t->get("armature")) needs_simbody(range(*n), "rotor inertia ('armature')");
+    if (const toml::node* n = t->get("coulomb_friction")) needs_simbody(range(*n), "'coulomb_friction'");
+  }
   p.finish();
 }
 
@@ -338,6 +360,11 @@ void Loader::read_collision_stop(Reader& r, Scenario& s) {
   boolean(c, "brakes", stop.brakes);
   joints(c, "brake_torque", unit("N*m"), stop.brake_torque);
   number(c, "slip_velocity", unit("1/s"), stop.slip_velocity, true);
+  if (s.engine.value == PlantEngine::kCvode && stop.brakes) {
+    const toml::node* n = t->get("brakes");
+    needs_simbody(n != nullptr ? range(*n) : range(*t), "the collision stop's brakes",
+                  n != nullptr ? "" : "; write brakes = false for the observer and the stop without brakes");
+  }
   if (stop.observer_gain * s.period >= 2.0)
     error("scenario-bad-value", range(*t), "'observer_gain' times the period must stay below 2 (the sampled observer's stability)");
   c.finish();
@@ -376,6 +403,9 @@ Scenario Loader::read(const toml::table& root) {
   read_plant(r, s);
   read_control(r, s);
   read_environment(r, s);
+  if (s.engine.value == PlantEngine::kCvode)
+    for (const char* key : {"wrench", "plane", "device", "payload"})
+      if (const toml::node* n = root.get(key)) needs_simbody(range(*n), std::string("a [[") + key + "]]");
   read_collision_stop(r, s);
   if (const toml::table* t = table(r, "output")) {
     Reader o(*t, "output", *this);

@@ -3,7 +3,9 @@
 // outside the repository. Each run must
 // pass its own criteria (exit 0), write its files and plots, and its log
 // must show what the controllers promise: tracking, energy balances that
-// close, and for the energy budget L_c <= 1.01 L_max (sec. 4.3).
+// close, and for the energy budget L_c <= 1.01 L_max (sec. 4.3). The
+// robot's own bond graph on CVODE (panda_cvode.toml) must agree with its
+// URDF on Simbody.
 
 #include <gtest/gtest.h>
 
@@ -11,12 +13,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bondc/experiments/table.h"
 
@@ -59,14 +65,14 @@ bondc::experiments::Table read_csv(const fs::path& file) {
 
 // From outside the repository, by the scenario's absolute path, with the
 // system's c++: the runs of one model, and the next build tree's tests,
-// share its compiled controller through the user's cache.
-RunOutcome run_scenario(const std::string& name, const std::string& options = "") {
+// share its compiled controller through the user's cache. `name` is the
+// scenario's (its output folder's).
+RunOutcome run_file(const fs::path& scenario, const std::string& name, const std::string& options) {
   RunOutcome r;
   r.dir = work_dir() / name;
   const fs::path log = work_dir() / (name + ".log");
-  const std::string command = "cd '" + work_dir().string() + "' && '" + BONDC_EXE + "' run '" +
-                              BONDC_SOURCE_DIR + "/models/scenarios/" + name + ".toml' " + options + " >'" +
-                              log.string() + "' 2>&1";
+  const std::string command = "cd '" + work_dir().string() + "' && '" + BONDC_EXE + "' run '" + scenario.string() +
+                              "' " + options + " >'" + log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(log);
@@ -75,6 +81,11 @@ RunOutcome run_scenario(const std::string& name, const std::string& options = ""
   r.out = s.str();
   r.table = read_csv(r.dir / "run.csv");
   return r;
+}
+
+// A bundled scenario, models/scenarios/NAME.toml.
+RunOutcome run_scenario(const std::string& name, const std::string& options = "") {
+  return run_file(fs::path(BONDC_SOURCE_DIR) / "models" / "scenarios" / (name + ".toml"), name, options);
 }
 
 double max_of(const bondc::experiments::Table& t, const char* column) {
@@ -153,6 +164,80 @@ TEST(PandaClosedLoop, ReusesTheCompiledControllerAndFailsOnACriterion) {
   EXPECT_EQ(second.out.find("compiling the controller"), std::string::npos) << second.out;
   EXPECT_NE(second.out.find("(controller from the cache)"), std::string::npos) << second.out;
   EXPECT_EQ(second.table.rows.size(), 201u);
+}
+
+// panda_cvode.toml (the robot's own bond graph on CVODE) with engine =
+// "simbody" instead: the same scenario on the URDF's multibody model.
+fs::path simbody_twin_of_panda_cvode() {
+  std::ifstream in(fs::path(BONDC_SOURCE_DIR) / "models" / "scenarios" / "panda_cvode.toml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::vector<std::pair<std::string, std::string>> edits{
+      {"\nengine = \"cvode\"", "\nengine = \"simbody\""},
+      {"\nname = \"panda_cvode\"", "\nname = \"panda_cvode_simbody\""},
+      {"\"../bondgraphs/", "\"" + std::string(BONDC_SOURCE_DIR) + "/models/bondgraphs/"}};
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const fs::path twin = work_dir() / "panda_cvode_simbody.toml";
+  std::ofstream(twin) << text;
+  return twin;
+}
+
+// The largest |a - b| over the rows of two logs, in columns PREFIX1..PREFIX7.
+double max_difference(const bondc::experiments::Table& a, const bondc::experiments::Table& b, const char* prefix) {
+  double worst = 0.0;
+  for (int i = 1; i <= 7; ++i) {
+    const std::string column = prefix + std::to_string(i);
+    const std::vector<double> x = a.column(column), y = b.column(column);
+    EXPECT_EQ(x.size(), y.size()) << column;
+    for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
+  }
+  return worst;
+}
+
+// The Panda's own bond graph on CVODE and its URDF on Simbody under the
+// same controller: both integrators at a relative accuracy of 1e-10 (the
+// scenario's), the joint trajectories agree to 1e-7 rad and the joint
+// velocities to 2e-7 rad/s over 1 s. The difference is the integrators'
+// error, not the models': it scales with the accuracy (in q: 1e-6 rad at
+// 1e-8, 1.3e-8 at 1e-10, 1.2e-10 at 1e-12; in q': 2.3e-8 rad/s at 1e-10),
+// so the bounds leave a factor of about 8. The plant's energy balance
+// closes on CVODE too: friction only dissipates.
+TEST(PandaClosedLoop, CvodePlantAgreesWithSimbody) {
+  const RunOutcome cvode = run_scenario("panda_cvode", "--no-plots");
+  ASSERT_EQ(cvode.status, 0) << cvode.out;
+  EXPECT_NE(cvode.out.find("the robot's bond graph on CVODE"), std::string::npos) << cvode.out;
+  const RunOutcome simbody = run_file(simbody_twin_of_panda_cvode(), "panda_cvode_simbody", "--no-plots");
+  ASSERT_EQ(simbody.status, 0) << simbody.out;
+  EXPECT_EQ(simbody.out.find("CVODE"), std::string::npos) << simbody.out;
+  ASSERT_EQ(cvode.table.rows.size(), 1001u);
+  ASSERT_EQ(simbody.table.rows.size(), 1001u);
+  const double dq = max_difference(cvode.table, simbody.table, "q_");
+  const double dqd = max_difference(cvode.table, simbody.table, "qd_");
+  std::printf("max |q_cvode - q_simbody| = %.3e rad, max |qd_cvode - qd_simbody| = %.3e rad/s over 1 s\n", dq, dqd);
+  EXPECT_LE(dq, 1e-7);
+  EXPECT_LE(dqd, 2e-7);
+  // The arm does move: the stroke is 0.2 m along y.
+  EXPECT_GT(max_of(cvode.table, "qd_1"), 0.05);
+  EXPECT_GE(min_of(cvode.table, "plant_balance"), -1e-9);
+  EXPECT_GT(cvode.table.column("plant_balance").back(), 0.0);
+  EXPECT_GE(min_of(cvode.table, "controller_balance"), -1e-9);
+}
+
+// The plant's bond graph is compiled once per user cache, like the
+// controller.
+TEST(PandaClosedLoop, ReusesTheCompiledCvodePlant) {
+  const RunOutcome first = run_scenario("panda_cvode", "--duration 0.05 --no-plots");
+  ASSERT_EQ(first.status, 0) << first.out;
+  const RunOutcome second = run_scenario("panda_cvode", "--duration 0.05 --no-plots");
+  ASSERT_EQ(second.status, 0) << second.out;
+  EXPECT_EQ(second.out.find("compiling the CVODE plant"), std::string::npos) << second.out;
+  EXPECT_NE(second.out.find("(plant from the cache)"), std::string::npos) << second.out;
+  EXPECT_EQ(second.table.rows.size(), 51u);
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "bondc/closedloop/environment.h"
 #include "bondc/closedloop/quantity.h"
@@ -152,6 +154,71 @@ armature = []
   std::vector<std::string> codes;
   for (const Diagnostic& d : diags.diagnostics()) codes.push_back(d.code);
   EXPECT_EQ(codes, (std::vector<std::string>{"scenario-wrong-type", "scenario-bad-value", "scenario-wrong-unit"}));
+}
+
+// engine = "cvode" takes what the robot's bond graph models: gravity, the
+// URDF's damping, viscous friction, and a collision stop without brakes.
+TEST(ScenarioLoader, CvodeEngineTakesWhatTheBondGraphModels) {
+  const fs::path file = write_scenario("cvode", R"(
+[controller]
+model = "c.bg"
+[plant]
+engine = "cvode"
+gravity = [0, 0, -9.8]
+urdf_damping = true
+viscous_friction = "0.2 N*m*s"
+joint_limits = false
+[collision_stop]
+brakes = false
+)");
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  const std::optional<Scenario> s = load_scenario(file.string(), sources, diags);
+  std::ostringstream printed;
+  diags.print(printed);
+  ASSERT_TRUE(s) << printed.str();
+  EXPECT_EQ(s->engine.value, PlantEngine::kCvode);
+  EXPECT_TRUE(s->urdf_damping);
+  ASSERT_TRUE(s->viscous_friction);
+  EXPECT_DOUBLE_EQ(s->viscous_friction->values.front(), 0.2);
+}
+
+// ... and refuses the rest, each at its key or table (the rotors, the
+// default stops and a [[wrench]] are tests/scenarios/cvode-needs-simbody),
+// also a run's brakes.
+TEST(ScenarioLoader, CvodeEngineRefusesWhatOnlySimbodyModels) {
+  const fs::path file = write_scenario("cvode_refused", R"(
+[controller]
+model = "c.bg"
+[plant]
+engine = "cvode"
+coulomb_friction = 0.5
+joint_limits = true
+[[plane]]
+link = "l"
+[[device]]
+link = "l"
+[[payload]]
+link = "l"
+mass = 1
+[collision_stop]
+brakes = true
+[[run]]
+name = "r"
+[run.controller]
+model = "c.bg"
+[run.collision_stop]
+threshold = 10
+)");
+  SourceManager sources;
+  DiagnosticEngine diags(sources);
+  EXPECT_FALSE(load_scenario(file.string(), sources, diags));
+  std::vector<std::uint32_t> lines;
+  for (const Diagnostic& d : diags.diagnostics()) {
+    EXPECT_EQ(d.code, "scenario-needs-simbody") << d.message;
+    lines.push_back(sources.line_column(d.range.begin).line);
+  }
+  EXPECT_EQ(lines, (std::vector<std::uint32_t>{7, 6, 8, 10, 12, 16, 21}));
 }
 
 // A quantity in a string is checked like a number: "1e400 N/m" is no

@@ -1,5 +1,6 @@
 // bondc-run (`bondc run SCENARIO`): a controller model in closed loop on the
-// Simbody plant of its URDF, as a scenario file says (closedloop/).
+// Simbody plant of its URDF or the robot's own bond graph on CVODE, as a
+// scenario file says (closedloop/).
 
 #include <cmath>
 #include <cstdio>
@@ -25,12 +26,15 @@ const char* const kHelp =
     "scenario's environment (wrenches, planes, the chapter-4 device, payloads,\n"
     "joint friction and stops), and writes DIR/run.csv, DIR/summary.md and the\n"
     "plots (python3-matplotlib); a file of several runs ([[run]]) runs each into\n"
-    "DIR/<name>/. The scenario's keys: docs/scenarios.md.\n"
+    "DIR/<name>/. With [plant] engine = \"cvode\" the plant is the robot's own\n"
+    "bond graph on CVODE instead (compiled and cached like the controller;\n"
+    "joint torques, gravity and viscous friction only). The scenario's keys:\n"
+    "docs/scenarios.md.\n"
     "\n"
     "  --out DIR      output folder (default: the scenario's [output] dir, else\n"
     "                 its name, in the current directory)\n"
     "  --duration S   simulated time instead of the scenario's\n"
-    "  --no-cache     compile the controller anew\n"
+    "  --no-cache     compile the controller (and the CVODE plant) anew\n"
     "  --no-plots     write no plots\n"
     "\n"
     "exit status: 0 every criterion holds, 1 a criterion failed, the run\n"

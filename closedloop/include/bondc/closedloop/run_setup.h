@@ -2,8 +2,10 @@
 /// @file
 /// Everything between a scenario file and the first control cycle: load and
 /// check the scenario, compile the controller (or take it from the cache),
-/// check it against the plant's URDF, build the plant with the joint
-/// physics and environment. `bondc run` and bench/closedloop share it.
+/// check it against the plant's URDF, build the plant: Simbody's with the
+/// joint physics and environment, or the robot's bond graph on CVODE
+/// (compiled, or taken from the cache, like the controller). `bondc run`
+/// and bench/closedloop share it.
 
 #include <functional>
 #include <iosfwd>
@@ -40,10 +42,12 @@ struct PreparedRun {
   ControllerModel model;
   ControllerLibrary controller;
   bool compiled = false;  ///< the C++ compiler ran (a cache miss)
+  bool plant_compiled = false;  ///< engine = "cvode": the plant model's C++ compiler ran
   Eigen::VectorXd q0, qd0;
   /// The robot alone (gravity the controller compensates; kinematics for
-  /// the environment) and the simulated plant: the Simbody plant `simbody`
-  /// behind the loop's interface.
+  /// the environment) and the simulated plant: with engine = "simbody" the
+  /// Simbody plant `simbody` behind the loop's interface, else the CVODE
+  /// plant (and `simbody` is null).
   std::shared_ptr<const validation::SimbodyPlant> robot;
   std::unique_ptr<validation::SimbodyPlant> simbody;
   std::unique_ptr<Plant> plant;

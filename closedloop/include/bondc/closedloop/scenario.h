@@ -104,6 +104,12 @@ inline constexpr std::pair<std::string_view, Criterion::Statistic> kStatistics[]
     {"max_abs", Criterion::Statistic::kMaxAbs}, {"final", Criterion::Statistic::kFinal},
     {"rms", Criterion::Statistic::kRms}};
 
+/// What simulates the plant ([plant] engine): Simbody from the URDF (the
+/// independent reference, with the joint physics and the environment), or
+/// CVODE on the robot's own bond graph (cvode_plant.h: joint torques,
+/// gravity and viscous joint friction only).
+enum class PlantEngine { kSimbody, kCvode };
+
 struct Scenario {
   std::filesystem::path file;  ///< the scenario file itself
   std::string name;            ///< `name`, else the file's stem
@@ -132,6 +138,7 @@ struct Scenario {
   std::vector<Param> params;
 
   // [plant]
+  Located<PlantEngine> engine;      ///< where: the key, when written
   std::optional<Located<std::filesystem::path>> urdf;  ///< default: the controller's robot's
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   bool urdf_damping = false;        ///< the URDF's <dynamics damping>
