@@ -1,8 +1,11 @@
 #include "bondc/closedloop/cvode_plant.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/LU>
@@ -55,9 +58,9 @@ struct CvodePlant::Impl {
   Impl& operator=(const Impl&) = delete;
 
   double* x() const { return N_VGetArrayPointer(y); }
-  // The drive's flow (q') at the state `state`.
-  Eigen::VectorXd joint_velocities(const double* state) {
-    m.port_variables(params.data(), t, state, nullptr, u.data(), effort.data(), flow.data());
+  // The drive's flow: q' at the current state.
+  Eigen::VectorXd joint_velocities() {
+    m.port_variables(params.data(), t, x(), nullptr, u.data(), effort.data(), flow.data());
     Eigen::VectorXd qd(n);
     for (int i = 0; i < n; ++i) qd[i] = flow[std::size_t(i)];
     return qd;
@@ -144,7 +147,7 @@ void CvodePlant::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, doub
   Eigen::MatrixXd inverse_mass(s.n, s.n);
   for (int j = 0; j < s.n; ++j) {
     for (int i = 0; i < s.n; ++i) s.x()[s.p_at[std::size_t(i)]] = i == j ? 1.0 : 0.0;
-    inverse_mass.col(j) = s.joint_velocities(s.x());
+    inverse_mass.col(j) = s.joint_velocities();
   }
   const Eigen::VectorXd p = inverse_mass.partialPivLu().solve(qd);
   for (int i = 0; i < s.n; ++i) s.x()[s.p_at[std::size_t(i)]] = p[i];
@@ -169,7 +172,8 @@ void CvodePlant::advance_to(double t) {
   double reached = s.t;
   const int flag = CVode(s.cvode, t, s.y, &reached, CV_NORMAL);
   if (flag < 0) {
-    // The history is lost either way; the state is CVODE's last good one.
+    // The state is CVODE's at the time it reached; its history is lost.
+    s.t = reached;
     s.restart = true;
     char* name = CVodeGetReturnFlagName(flag);
     const std::string why = name ? name : "unknown flag";
@@ -187,7 +191,7 @@ Eigen::VectorXd CvodePlant::q() const {
   return out;
 }
 
-Eigen::VectorXd CvodePlant::qd() const { return impl_->joint_velocities(impl_->x()); }
+Eigen::VectorXd CvodePlant::qd() const { return impl_->joint_velocities(); }
 
 double CvodePlant::current_kinetic_energy() const { return 0.5 * impl_->p().dot(qd()); }
 
