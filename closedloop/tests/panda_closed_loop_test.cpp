@@ -166,25 +166,26 @@ TEST(PandaClosedLoop, ReusesTheCompiledControllerAndFailsOnACriterion) {
   EXPECT_EQ(second.table.rows.size(), 201u);
 }
 
-// panda_cvode.toml (the robot's own bond graph on CVODE) with engine =
-// "simbody" instead: the same scenario on the URDF's multibody model.
-fs::path simbody_twin_of_panda_cvode() {
+// panda_cvode.toml (the robot's own bond graph on CVODE) as NAME.toml in
+// the work directory, on `engine`, with `control` added to its [control].
+fs::path variant_of_panda_cvode(const std::string& name, const std::string& engine, const std::string& control = "") {
   std::ifstream in(fs::path(BONDC_SOURCE_DIR) / "models" / "scenarios" / "panda_cvode.toml");
   std::ostringstream s;
   s << in.rdbuf();
   std::string text = s.str();
   const std::vector<std::pair<std::string, std::string>> edits{
-      {"\nengine = \"cvode\"", "\nengine = \"simbody\""},
-      {"\nname = \"panda_cvode\"", "\nname = \"panda_cvode_simbody\""},
-      {"\"../bondgraphs/", "\"" + std::string(BONDC_SOURCE_DIR) + "/models/bondgraphs/"}};
+      {"\nengine = \"cvode\"", "\nengine = \"" + engine + "\""},
+      {"\nname = \"panda_cvode\"", "\nname = \"" + name + "\""},
+      {"\"../bondgraphs/", "\"" + std::string(BONDC_SOURCE_DIR) + "/models/bondgraphs/"},
+      {"\n[control]\n", "\n[control]\n" + control}};
   for (const auto& [from, to] : edits) {
     const std::size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
   }
-  const fs::path twin = work_dir() / "panda_cvode_simbody.toml";
-  std::ofstream(twin) << text;
-  return twin;
+  const fs::path file = work_dir() / (name + ".toml");
+  std::ofstream(file) << text;
+  return file;
 }
 
 // The largest |a - b| over the rows of two logs, in columns PREFIX1..PREFIX7.
@@ -211,7 +212,8 @@ TEST(PandaClosedLoop, CvodePlantAgreesWithSimbody) {
   const RunOutcome cvode = run_scenario("panda_cvode", "--no-plots");
   ASSERT_EQ(cvode.status, 0) << cvode.out;
   EXPECT_NE(cvode.out.find("the robot's bond graph on CVODE"), std::string::npos) << cvode.out;
-  const RunOutcome simbody = run_file(simbody_twin_of_panda_cvode(), "panda_cvode_simbody", "--no-plots");
+  const RunOutcome simbody =
+      run_file(variant_of_panda_cvode("panda_cvode_simbody", "simbody"), "panda_cvode_simbody", "--no-plots");
   ASSERT_EQ(simbody.status, 0) << simbody.out;
   EXPECT_EQ(simbody.out.find("CVODE"), std::string::npos) << simbody.out;
   ASSERT_EQ(cvode.table.rows.size(), 1001u);
@@ -226,6 +228,25 @@ TEST(PandaClosedLoop, CvodePlantAgreesWithSimbody) {
   EXPECT_GE(min_of(cvode.table, "plant_balance"), -1e-9);
   EXPECT_GT(cvode.table.column("plant_balance").back(), 0.0);
   EXPECT_GE(min_of(cvode.table, "controller_balance"), -1e-9);
+}
+
+// From a moving state: the CVODE plant starts at p = M(q) qd0 (M(q)^-1
+// read from the model), so its first row is qd0 and its kinetic energy
+// Simbody's, and the runs agree as from rest.
+TEST(PandaClosedLoop, CvodePlantStartsFromAMovingState) {
+  const std::string qd0 = "qd0 = [0.2, -0.1, 0, 0.3, 0, 0, 0.1]\n";
+  const RunOutcome cvode = run_file(variant_of_panda_cvode("panda_cvode_moving", "cvode", qd0), "panda_cvode_moving",
+                                    "--duration 0.2 --no-plots");
+  ASSERT_EQ(cvode.status, 0) << cvode.out;
+  const RunOutcome simbody = run_file(variant_of_panda_cvode("panda_simbody_moving", "simbody", qd0),
+                                      "panda_simbody_moving", "--duration 0.2 --no-plots");
+  ASSERT_EQ(simbody.status, 0) << simbody.out;
+  ASSERT_FALSE(cvode.table.rows.empty());
+  const double expected[] = {0.2, -0.1, 0.0, 0.3, 0.0, 0.0, 0.1};
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(cvode.table.column("qd_" + std::to_string(i + 1)).front(), expected[i], 1e-12);
+  EXPECT_NEAR(cvode.table.column("kinetic").front(), simbody.table.column("kinetic").front(), 1e-12);
+  EXPECT_LE(max_difference(cvode.table, simbody.table, "q_"), 1e-7);
+  EXPECT_LE(max_difference(cvode.table, simbody.table, "qd_"), 2e-7);
 }
 
 // The plant's bond graph is compiled once per user cache, like the
