@@ -10,9 +10,14 @@ writes what the columns allow:
                       finished;
   DIR/safety_map.png  for each dimension swept over points (columns NAME_x,
                       NAME_y, NAME_z): the points seen from above (x, y) and
-                      from the side (x, z), coloured by the largest contact
-                      force of the runs at each point (or L_c when nothing
-                      was touched), failed runs as crosses.
+                      from the side (x, z; a view whose second coordinate
+                      does not vary is left out), coloured by the largest
+                      contact force of the runs at each point (or L_c when
+                      nothing was touched), failed runs as crosses; one map
+                      per combination of the dimensions with 2 to 4 values
+                      (controller variants, body regions), on one colour
+                      scale. Directions (NAME ending in normal or
+                      direction) are not points.
 Exits with status 3 when matplotlib cannot be imported.
 """
 
@@ -67,24 +72,42 @@ def main(directory):
         fig.savefig(os.path.join(directory, "histograms.png"), dpi=120)
         plt.close(fig)
 
-    points = [c[:-2] for c in rows[0] if c.endswith("_x") and c[:-2] + "_y" in rows[0] and c[:-2] + "_z" in rows[0]]
+    # Directions (a contact's normal) are swept like points but are none.
+    points = [c[:-2] for c in rows[0] if c.endswith("_x") and c[:-2] + "_y" in rows[0] and c[:-2] + "_z" in rows[0]
+              and not c[:-2].endswith(("normal", "direction"))]
     if not points:
         return
     touched = any(number(r["max_contact_force"]) > 0 for r in finished)
     metric = "max_contact_force" if touched else "max_l_c"
-    fig, axes = plt.subplots(len(points), 2, figsize=(10, 4.2 * len(points)), squeeze=False)
-    for (top, side), name in zip(axes, points):
+    # One map per combination of the few-valued dimensions (controller
+    # variants, body regions): the worst over them would hide the better one.
+    columns = list(rows[0])
+    dims = columns[columns.index("status") + 1:columns.index("t_end")]
+    in_point = {f"{p}_{a}" for p in points for a in "xyz"}
+    groups = [c for c in dims if c not in in_point and 1 < len({r[c] for r in rows}) <= 4]
+    keys = sorted({tuple(r[c] for c in groups) for r in rows})
+    # A view whose second axis does not vary (points in a plane) is left out.
+    views = [(a, b) for a, b in ((0, 1), (0, 2))
+             if any(len({number(r[f"{p}_{'xyz'[b]}"]) for r in rows}) > 1 for p in points)] or [(0, 1)]
+    panels = [(p, k) for p in points for k in keys]
+    # One colour scale for every map, so that they compare.
+    values = [number(r[metric]) for r in finished if math.isfinite(number(r[metric]))]
+    scale = {"vmin": min(values, default=0.0), "vmax": max(values, default=1.0)}
+    fig, axes = plt.subplots(len(panels), len(views), figsize=(5.4 * len(views), 4.2 * len(panels)), squeeze=False)
+    for line, (name, key) in zip(axes, panels):
+        here = [r for r in rows if tuple(r[c] for c in groups) == key]
+        title = ", ".join(f"{c} = {v}" for c, v in zip(groups, key))
         # The worst run at each point: a map of the largest value there.
         worst = {}
-        for r in finished:
+        for r in here:
             v = number(r[metric])
-            if math.isfinite(v):
+            if r["status"] == "ok" and math.isfinite(v):
                 p = tuple(number(r[f"{name}_{a}"]) for a in "xyz")
                 worst[p] = max(v, worst.get(p, -math.inf))
-        for ax, (a, b) in ((top, (0, 1)), (side, (0, 2))):
+        for ax, (a, b) in zip(line, views):
             scatter = ax.scatter([p[a] for p in worst], [p[b] for p in worst], c=list(worst.values()),
-                                 cmap="viridis", s=18)
-            failed = [r for r in rows if r["status"] != "ok"]
+                                 cmap="viridis", s=28, **scale)
+            failed = [r for r in here if r["status"] != "ok"]
             if failed:
                 ax.scatter([number(r[f"{name}_{'xyz'[a]}"]) for r in failed],
                            [number(r[f"{name}_{'xyz'[b]}"]) for r in failed], marker="x", color="tab:red",
@@ -93,12 +116,13 @@ def main(directory):
             ax.set_xlabel(f"{name} {'xyz'[a]} (m)")
             ax.set_ylabel(f"{name} {'xyz'[b]} (m)")
             ax.set_aspect("equal", adjustable="datalim")
+            if title:
+                ax.set_title(title, fontsize=9)
             fig.colorbar(scatter, ax=ax, label=f"{metric} ({UNITS[metric]})")
-    fig.suptitle(f"safety map: the largest {metric} of the runs at each swept point")
+    fig.suptitle(f"safety map: largest {metric} at each point")
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "safety_map.png"), dpi=120)
     plt.close(fig)
-
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:

@@ -117,7 +117,11 @@ void Loader::read_dimension(const toml::table& t, Campaign& c) {
       error(code("bad-key"), key.value == k ? key.where : range(*t.get("keys")), "'" + k + "' is not a scenario key",
             "keys are dotted names with optional indices of arrays of tables, e.g. plane[0].origin");
   Located<std::string> name;
-  d.name = string(r, "name", name) ? name.value : d.keys.empty() ? "" : d.keys.front();
+  // The run selector's column is not `run`, results.csv's run index.
+  d.name = string(r, "name", name)                          ? name.value
+           : d.keys.empty()                                 ? ""
+           : d.keys.front() == closedloop::kRunSelector ? "scenario_run"
+                                                            : d.keys.front();
   const toml::node* values = r.get("values");
   const toml::node* grid = r.get("grid");
   const toml::node* uniform = r.get("uniform");
@@ -223,6 +227,19 @@ void Loader::read_limit(const toml::table& t, Campaign& c) {
     error(code("missing-key"), range(t), "a limit needs 'at_most' or 'at_least'");
   Located<std::string> scale;
   if (string(r, "scale_by", scale)) l.scale_by = scale.value;
+  Located<std::string> run;
+  if (string(r, "run", run)) {
+    l.run = run.value;
+    const Dimension* d = c.run_dimension();
+    const bool listed = d != nullptr && d->kind == Dimension::Kind::kList &&
+                        std::any_of(d->values.begin(), d->values.end(), [&](const auto& tuple) {
+                          const auto* name = tuple.front()->as_string();
+                          return name != nullptr && name->get() == run.value;
+                        });
+    if (!listed)
+      error(code("bad-value"), run.where, "'" + run.value + "' is not a value of the campaign's run dimension",
+            "a limit's 'run' names one of the values of the dimension with key = \"run\"");
+  }
   r.finish();
   c.limits.push_back(std::move(l));
 }
@@ -252,9 +269,15 @@ Campaign Loader::read(const toml::table& root) {
   }
   r.finish();
   if (c.out_dir.empty()) c.out_dir = c.name;
-  std::vector<std::string> names;
+  std::vector<std::string> names = metric_names();  // and results.csv's own columns
+  names.insert(names.end(), {"run", "status", "reason"});
+  const std::size_t reserved = names.size();
   for (const Dimension& d : c.dimensions) {
-    if (std::find(names.begin(), names.end(), d.name) != names.end())
+    const auto same = std::find(names.begin(), names.end(), d.name);
+    if (same != names.end() && same - names.begin() < std::ptrdiff_t(reserved))
+      error(code("bad-value"), range(*d.where), "a dimension named '" + d.name + "', a column of results.csv",
+            "give it another 'name'");
+    else if (same != names.end())
       error(code("bad-value"), range(*d.where), "two dimensions are named '" + d.name + "'", "give one a 'name'");
     names.push_back(d.name);
   }
@@ -267,6 +290,12 @@ Campaign Loader::read(const toml::table& root) {
 }
 
 }  // namespace
+
+const Dimension* Campaign::run_dimension() const {
+  for (const Dimension& d : dimensions)
+    if (d.keys.size() == 1 && d.keys.front() == closedloop::kRunSelector) return &d;
+  return nullptr;
+}
 
 std::size_t Campaign::run_count() const {
   double runs = samples;

@@ -6,6 +6,7 @@
 
 #include "bondc/campaign/run_metrics.h"
 #include "bondc/closedloop/report.h"
+#include "bondc/closedloop/toml_reader.h"
 
 namespace bondc::campaign {
 
@@ -44,8 +45,20 @@ bool check_dimensions(const Campaign& c, SourceManager& sources, DiagnosticEngin
   }
   bool ok = true;
   for (std::size_t run : runs) {
-    ok = closedloop::load_scenario(c.scenario.string(), sources, diags, run_point(c, run).patches).has_value() && ok;
+    const std::optional<closedloop::Scenario> s =
+        closedloop::load_scenario(c.scenario.string(), sources, diags, run_point(c, run).patches);
+    ok = s.has_value() && ok;
     if (diags.has_errors()) break;
+    if (s->runs.size() > 1) {
+      // A run of a campaign is one controller on one scenario point.
+      std::string names;
+      for (const closedloop::Scenario& r : s->runs) names += (names.empty() ? "\"" : ", \"") + r.name + "\"";
+      closedloop::TomlReader reader(c.file_id, sources, diags, "campaign");
+      reader.error(reader.code("needs-run"), reader.range(*c.document->get("scenario")),
+                   "the scenario has " + std::to_string(s->runs.size()) + " runs ([[run]]); a campaign runs one at a time",
+                   "add a dimension that chooses them: key = \"run\", values = [" + names + "]");
+      return false;
+    }
   }
   return ok;
 }

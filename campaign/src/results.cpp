@@ -101,21 +101,33 @@ double value(const std::string& field) {
 
 // How far one run's metric is past a limit (> 0: exceeded), the bounds
 // scaled by the run's parameter when the limit has one. A metric the run
-// did not log is past any limit, except the contact metrics, which are
-// nan when nothing was touched.
+// did not log, or a parameter its controller does not have, is past any
+// limit, except the contact metrics, which are nan when nothing was
+// touched.
 double excess(const Limit& l, std::size_t param, const RunRow& r) {
   const std::size_t m = *find_metric(l.metric);
   const double v = r.metrics[m];
   if (std::isnan(v)) return kMetrics[m].nan_is_no_contact ? -kInf : kInf;
   const double scale = l.scale_by.empty() ? 1.0 : r.params[param];
+  if (std::isnan(scale)) return kInf;
   double past = -kInf;
   if (l.at_most) past = std::max(past, v - *l.at_most * scale);
   if (l.at_least) past = std::max(past, *l.at_least * scale - v);
   return past;
 }
 
+// The first column in results.csv of dimension `d` (one of c's).
+std::optional<std::size_t> column_of(const Campaign& c, const Dimension* d) {
+  std::vector<std::size_t> widths;
+  dimension_columns(c, &widths);
+  std::size_t column = 0;
+  for (std::size_t i = 0; i < c.dimensions.size(); column += widths[i++])
+    if (&c.dimensions[i] == d) return column;
+  return std::nullopt;
+}
+
 std::string limit_text(const Limit& l) {
-  std::string t = l.metric;
+  std::string t = l.run.empty() ? l.metric : l.metric + " of run " + l.run;
   auto bound = [&](double b) { return shown(b) + (l.scale_by.empty() ? "" : " * " + l.scale_by); };
   if (l.at_most) t += " <= " + bound(*l.at_most);
   if (l.at_least) t += std::string(l.at_most ? " and" : "") + " >= " + bound(*l.at_least);
@@ -242,18 +254,24 @@ int write_results(const Campaign& c, const fs::path& dir, const std::map<std::si
   if (!c.limits.empty()) {
     md << "\n## Limits\n\n| limit | verdict | runs exceeding | worst value | worst run |\n| --- | --- | ---: | ---: | ---: |\n";
     std::size_t param = 0;
+    const std::optional<std::size_t> run_column = column_of(c, c.run_dimension());
     for (const Limit& l : c.limits) {
       std::vector<std::pair<double, std::size_t>> bad;  // by how far past the bound
       double worst = -kInf;
       std::size_t worst_run = 0;
+      bool any = false;  // a run the limit bounds
+      std::vector<std::string> run_text;
+      if (!l.run.empty()) render_value(toml::value<std::string>(l.run), run_text);
       for (const auto& [index, r] : rows) {
         if (r.status != "ok") continue;
+        if (!run_text.empty() && run_column && r.columns.at(*run_column) != run_text.front()) continue;
         const double past = excess(l, param, r);
-        if (past > worst || index == rows.begin()->first) worst = past, worst_run = index;
+        if (past > worst || !any) worst = past, worst_run = index;
+        any = true;
         if (past > 0.0) bad.emplace_back(past, index);
       }
       std::sort(bad.begin(), bad.end(), [](auto a, auto b) { return a.first > b.first; });
-      const RunRow* w = rows.count(worst_run) ? &rows.at(worst_run) : nullptr;
+      const RunRow* w = any ? &rows.at(worst_run) : nullptr;
       const std::string worst_value = w ? shown(w->metrics[*find_metric(l.metric)]) : "-";
       md << "| " << limit_text(l) << " | " << (bad.empty() ? "holds" : "EXCEEDED") << " | " << bad.size() << " | "
          << worst_value << " | " << worst_run << " |\n";

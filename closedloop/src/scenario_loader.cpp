@@ -36,6 +36,8 @@ class Loader : public TomlReader {
   // Puts each patch's value in place of the file's (creating tables on the
   // way), remembering where to report it; false after an error.
   bool apply(toml::table& root, const std::vector<ScenarioPatch>& patches);
+  // Keeps the run that patch `p` (key kRunSelector) names.
+  void select_run(Scenario& s, const ScenarioPatch& p);
 
   bool joints(Reader& r, const std::string& key, const Unit& u, std::optional<JointValues>& out) {
     const toml::node* n = r.get(key);
@@ -67,6 +69,7 @@ class Loader : public TomlReader {
   bool start_coordinate(const toml::table& t, Scenario::Param& param);
   void read_collision_stop(Reader& r, Scenario& s);
   void read_runs(Reader& r, Scenario& s);
+
   void read_plant(Reader& r, Scenario& s);
   void read_control(Reader& r, Scenario& s);
   void read_environment(Reader& r, Scenario& s);
@@ -88,6 +91,7 @@ class Loader : public TomlReader {
 bool Loader::apply(toml::table& root, const std::vector<ScenarioPatch>& patches) {
   bool ok = true;
   for (const ScenarioPatch& p : patches) {
+    if (p.key == kRunSelector) continue;  // not a value: read() keeps that run
     // "a.b[2].c": names, each optionally indexing an array of tables.
     toml::table* table = &root;
     std::string rest = p.key;
@@ -421,6 +425,25 @@ Scenario Loader::read(const toml::table& root) {
   return s;
 }
 
+void Loader::select_run(Scenario& s, const ScenarioPatch& p) {
+  const auto* name = p.value->as_string();
+  if (name == nullptr) {
+    error("scenario-wrong-type", range(*p.where), "'run' names one of the scenario's [[run]] tables, a string");
+    return;
+  }
+  std::string names;
+  for (const Scenario& run : s.runs) names += (names.empty() ? "'" : ", '") + run.name + "'";
+  const auto it = std::find_if(s.runs.begin(), s.runs.end(), [&](const Scenario& run) { return run.name == name->get(); });
+  if (it == s.runs.end()) {
+    error("scenario-bad-value", range(*p.where), "the scenario has no run '" + name->get() + "'",
+          s.runs.empty() ? "it has no [[run]] tables" : "its runs are " + names);
+    return;
+  }
+  Scenario chosen = std::move(*it);
+  s.runs.clear();
+  s.runs.push_back(std::move(chosen));
+}
+
 }  // namespace
 
 bool JointValues::expand(int dof, Eigen::VectorXd& out) const {
@@ -449,6 +472,8 @@ std::optional<Scenario> load_scenario(const std::string& path, SourceManager& so
   std::optional<toml::table> root = loader.parse();
   if (!root || !loader.apply(*root, patches)) return std::nullopt;
   Scenario s = loader.read(*root);
+  for (const ScenarioPatch& p : patches)
+    if (p.key == kRunSelector) loader.select_run(s, p);
   if (diags.has_errors()) return std::nullopt;
   return s;
 }

@@ -52,6 +52,9 @@ struct Limit {
   /// When set, the bounds are multiples of this controller parameter's
   /// value in the run (e.g. at_most = 1.01, scale_by = "L_max").
   std::string scale_by;
+  /// When set, the limit bounds the runs of this [[run]] of the scenario
+  /// only (a value of the campaign's `run` dimension).
+  std::string run;
   const toml::node* where = nullptr;
 };
 
@@ -70,6 +73,8 @@ struct Campaign {
 
   /// Runs: the grid's size (1 without grid dimensions) times `samples`.
   [[nodiscard]] std::size_t run_count() const;
+  /// The dimension that chooses the scenario's [[run]] (key "run"), if any.
+  [[nodiscard]] const Dimension* run_dimension() const;
 };
 
 /// Loads `path` into `sources` (that of `diags`) and reads it; every problem is a

@@ -25,6 +25,11 @@ namespace bondc::closedloop {
 /// of a TOML document parsed from `origin` (loaded into the same
 /// SourceManager, with its path as the document's path), and resolves a
 /// relative path in it from `origin`'s directory.
+/// One key is not a value but a choice: `run` names one of the file's
+/// [[run]] tables, and the scenario keeps that run alone (a campaign's
+/// controller variants).
+inline constexpr const char* kRunSelector = "run";
+
 struct ScenarioPatch {
   std::string key;
   std::shared_ptr<const toml::node> value;
