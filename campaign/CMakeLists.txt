@@ -24,6 +24,10 @@ install(TARGETS bondc-campaign RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plot_campaign.py
      ${PROJECT_BINARY_DIR}/share/bondc/plot_campaign.py SYMBOLIC)
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_campaign.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc)
+# The bundled campaign, next to the experiments' scenario files it runs
+# (validation/CMakeLists.txt installs those).
+install(FILES ${PROJECT_SOURCE_DIR}/models/campaigns/ch4_safety.toml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bondc/models/campaigns)
 
 if(BONDC_BUILD_TESTS)
   add_subdirectory(tests)

@@ -90,39 +90,45 @@ def main(directory):
     views = [(a, b) for a, b in ((0, 1), (0, 2))
              if any(len({number(r[f"{p}_{'xyz'[b]}"]) for r in rows}) > 1 for p in points)] or [(0, 1)]
     panels = [(p, k) for p in points for k in keys]
+    # Two maps to a row when there is one view, else a map's views side by side.
+    cells = [(panel, view) for panel in panels for view in views]
+    per_row = len(views) if len(views) > 1 else min(2, len(cells))
     # One colour scale for every map, so that they compare.
     values = [number(r[metric]) for r in finished if math.isfinite(number(r[metric]))]
     scale = {"vmin": min(values, default=0.0), "vmax": max(values, default=1.0)}
-    fig, axes = plt.subplots(len(panels), len(views), figsize=(5.4 * len(views), 4.2 * len(panels)), squeeze=False)
-    for line, (name, key) in zip(axes, panels):
+    lines = (len(cells) + per_row - 1) // per_row
+    fig, axes = plt.subplots(lines, per_row, figsize=(6.0 * per_row, 4.6 * lines), squeeze=False)
+    for ax in list(axes.flat)[len(cells):]:
+        ax.axis("off")
+    for ax, ((name, key), (a, b)) in zip(axes.flat, cells):
         here = [r for r in rows if tuple(r[c] for c in groups) == key]
-        title = ", ".join(f"{c} = {v}" for c, v in zip(groups, key))
+        title = "\n".join(f"{c} = {v}" for c, v in zip(groups, key))
         # The worst run at each point: a map of the largest value there.
         worst = {}
         for r in here:
             v = number(r[metric])
             if r["status"] == "ok" and math.isfinite(v):
-                p = tuple(number(r[f"{name}_{a}"]) for a in "xyz")
+                p = tuple(number(r[f"{name}_{axis}"]) for axis in "xyz")
                 worst[p] = max(v, worst.get(p, -math.inf))
-        for ax, (a, b) in zip(line, views):
-            scatter = ax.scatter([p[a] for p in worst], [p[b] for p in worst], c=list(worst.values()),
-                                 cmap="viridis", s=28, **scale)
-            failed = [r for r in here if r["status"] != "ok"]
-            if failed:
-                ax.scatter([number(r[f"{name}_{'xyz'[a]}"]) for r in failed],
-                           [number(r[f"{name}_{'xyz'[b]}"]) for r in failed], marker="x", color="tab:red",
-                           label="failed")
-                ax.legend()
-            ax.set_xlabel(f"{name} {'xyz'[a]} (m)")
-            ax.set_ylabel(f"{name} {'xyz'[b]} (m)")
-            ax.set_aspect("equal", adjustable="datalim")
-            if title:
-                ax.set_title(title, fontsize=9)
-            fig.colorbar(scatter, ax=ax, label=f"{metric} ({UNITS[metric]})")
+        scatter = ax.scatter([p[a] for p in worst], [p[b] for p in worst], c=list(worst.values()),
+                             cmap="viridis", s=28, **scale)
+        failed = [r for r in here if r["status"] != "ok"]
+        if failed:
+            ax.scatter([number(r[f"{name}_{'xyz'[a]}"]) for r in failed],
+                       [number(r[f"{name}_{'xyz'[b]}"]) for r in failed], marker="x", color="tab:red",
+                       label="failed")
+            ax.legend()
+        ax.set_xlabel(f"{name} {'xyz'[a]} (m)")
+        ax.set_ylabel(f"{name} {'xyz'[b]} (m)")
+        ax.set_aspect("equal", adjustable="datalim")
+        if title:
+            ax.set_title(title, fontsize=9)
+        fig.colorbar(scatter, ax=ax, label=f"{metric} ({UNITS[metric]})")
     fig.suptitle(f"safety map: largest {metric} at each point")
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "safety_map.png"), dpi=120)
     plt.close(fig)
+
 
 if __name__ == "__main__":
     if len(sys.argv) != 2:

@@ -71,8 +71,7 @@ target_link_libraries(bondc_loop_parts PUBLIC bondc_simbody_plant)
 bondc_target_warnings(bondc_loop_parts)
 
 # The registry of the controllers linked into bondc experiment: the in-tree
-# generated ones (generated/controllers/<stem>_registry.cpp, listed here)
-# and the built-in hand-written ones.
+# generated ones (generated/controllers/<stem>_registry.cpp, listed here).
 file(GLOB registry_entries CONFIGURE_DEPENDS ${BONDC_SOURCE_ROOT}/generated/controllers/*_registry.cpp)
 set(BONDC_REGISTRY_DECLARATIONS "")
 set(BONDC_REGISTRY_ENTRIES "")
@@ -84,8 +83,7 @@ foreach(entry IN LISTS registry_entries)
   string(APPEND BONDC_REGISTRY_ENTRIES "      &bondc_registered_${stem},\n")
 endforeach()
 configure_file(experiments/src/in_tree_controllers.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp @ONLY)
-add_library(bondc_controller_registry STATIC ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp
-            experiments/src/builtin_controllers.cpp)
+add_library(bondc_controller_registry STATIC ${CMAKE_CURRENT_BINARY_DIR}/in_tree_controllers.cpp)
 target_link_libraries(bondc_controller_registry PUBLIC bondc_closedloop bondc::generated_robots
                       bondc::generated_controllers)
 bondc_target_warnings(bondc_controller_registry)

@@ -22,7 +22,7 @@ namespace {
 // A parameter as the overrides are checked against it.
 struct ParamInfo {
   std::string name;
-  std::optional<Unit> unit;  // none: a built-in's (SI)
+  Unit unit;
   double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
   std::string range;
 };
@@ -46,9 +46,9 @@ bool apply_overrides(const Scenario& s, const std::string& model, const std::vec
       continue;
     }
     const ParamInfo& p = params[i];
-    if (o.unit && p.unit && !(*o.unit == *p.unit)) {
+    if (o.unit && !(*o.unit == p.unit)) {
       diags.error("scenario-wrong-unit", o.value_where,
-                  "wrong unit: parameter '" + o.name.value + "' is in " + p.unit->str() + ", not " + o.unit->str());
+                  "wrong unit: parameter '" + o.name.value + "' is in " + p.unit.str() + ", not " + o.unit->str());
       ok = false;
       continue;
     }
@@ -69,52 +69,6 @@ bool apply_overrides(const Scenario& s, const std::string& model, const std::vec
   return ok;
 }
 
-// A registry entry is a built-in when it has no source label.
-bool is_builtin(const control::RegisteredController& e) { return *e.source_label == '\0'; }
-
-// A built-in controller of the registry, described by its C interface.
-std::optional<ControllerModel> prepare_builtin(const Scenario& s, DiagnosticEngine& diags,
-                                               const ControllerRegistry* registry) {
-  // Without a registry this is bondc run (docs/scenarios.md).
-  if (registry == nullptr) {
-    diags.error("scenario-unknown-controller", s.builtin.where,
-                "no built-in controller '" + s.builtin.value + "' in bondc run")
-        .note("bondc run compiles controller models only; the built-ins are linked into bondc experiment, "
-              "which runs the dissertation's scenario files by name: `bondc experiment ch4-collision` runs "
-              "models/scenarios/ch4_collision.toml");
-    return std::nullopt;
-  }
-  const auto found = std::find_if(registry->begin(), registry->end(), [&](const control::RegisteredController* e) {
-    return is_builtin(*e) && e->model == s.builtin.value;
-  });
-  if (found == registry->end()) {
-    std::string names;
-    for (const control::RegisteredController* e : *registry)
-      if (is_builtin(*e)) names += std::string(names.empty() ? "" : ", ") + e->model;
-    diags.error("scenario-unknown-controller", s.builtin.where, "no built-in controller '" + s.builtin.value + "'")
-        .note("the built-ins: " + names);
-    return std::nullopt;
-  }
-  if (!s.urdf) {
-    diags.error("scenario-missing-key", s.builtin.where, "a built-in controller needs the plant's [plant] urdf");
-    return std::nullopt;
-  }
-  const control::RegisteredController* entry = *found;
-  const bondc_controller_abi& abi = *entry->entry();
-  ControllerModel out;
-  out.model = abi.name;
-  out.passivity = "not analysed (built-in)";
-  out.urdf = s.urdf->value;
-  out.dof = abi.dof;
-  out.telemetry.assign(abi.telemetry_names, abi.telemetry_names + abi.n_telemetry);
-  out.params.assign(abi.param_defaults, abi.param_defaults + abi.n_params);
-  out.registered = entry;
-  std::vector<ParamInfo> params;
-  for (int i = 0; i < abi.n_params; ++i) params.push_back({abi.param_names[i], std::nullopt, -HUGE_VAL, HUGE_VAL, ""});
-  if (!apply_overrides(s, out.model, params, diags, out)) return std::nullopt;
-  return out;
-}
-
 // The generated files, named as `bondc generate` or the runner writes them.
 std::vector<std::pair<std::string, std::string>> generated_files(codegen::GeneratedController& gc,
                                                                  const std::string& stem) {
@@ -127,7 +81,6 @@ std::vector<std::pair<std::string, std::string>> generated_files(codegen::Genera
 
 std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Compilation& c,
                                                   DiagnosticEngine& diags, const ControllerRegistry* registry) {
-  if (!scenario.builtin.value.empty()) return prepare_builtin(scenario, diags, registry);
   PipelineOptions po;
   po.top = scenario.top;
   po.last = Stage::kPassivity;
@@ -163,7 +116,7 @@ std::optional<ControllerModel> prepare_controller(const Scenario& scenario, Comp
   // entry's own options writes the code it was compiled from (any of the
   // model's entries: two files may name their models alike).
   for (const control::RegisteredController* entry : registry ? *registry : ControllerRegistry{}) {
-    if (is_builtin(*entry) || g.model != entry->model) continue;
+    if (g.model != entry->model) continue;
     const codegen::ControllerCodegenOptions co = codegen::generate_command_options(entry->source_label, entry->top);
     codegen::GeneratedController gc = codegen::generate_controller(g, *c.equations, co);
     if (gc.error.empty() && code_hash(generated_files(gc, co.stem)) == entry->code_hash) {

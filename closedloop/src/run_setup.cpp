@@ -33,9 +33,6 @@ bool joint_vector(const std::optional<JointValues>& v, int dof, const std::strin
 
 // Every link the environment names is one of the robot's.
 bool check_links(const Scenario& s, const std::vector<std::string>& links, DiagnosticEngine& diags) {
-  // A built-in controller has no robot model: its URDF's links are checked
-  // when the plant is built.
-  if (links.empty()) return true;
   std::vector<const Located<std::string>*> named;
   for (const auto& w : s.wrenches) named.push_back(&w.link);
   for (const auto& p : s.planes) named.push_back(&p.link);

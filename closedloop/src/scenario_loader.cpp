@@ -152,11 +152,9 @@ void Loader::read_controller(Reader& r, Scenario& s, bool required) {
   }
   Reader c(*t, "controller", *this);
   const bool has_model = file(c, "model", s.controller) || c.table().get("model") != nullptr;
-  const bool has_builtin = string(c, "builtin", s.builtin);
   // An experiment's own [controller] may give only the parameters its runs share.
-  if (has_model == has_builtin && (required || has_model))
-    error(has_model ? "scenario-bad-value" : "scenario-missing-key", range(*t),
-          "[controller] needs either 'model', the controller's .bg file, or 'builtin', a built-in controller");
+  if (!has_model && required)
+    error("scenario-missing-key", range(*t), "[controller] needs 'model', the controller's .bg file");
   Located<std::string> top;
   if (string(c, "top", top)) s.top = top.value;
   if (const toml::table* p = table(c, "params")) {
@@ -384,7 +382,6 @@ void Loader::read_runs(Reader& r, Scenario& s) {
     else error("scenario-missing-key", range(*t), "a run needs 'name' (its files' stem)");
     run.label = string(rr, "label", text) ? text.value : run.name;
     run.controller = {};
-    run.builtin = {};
     run.top.clear();
     read_controller(rr, run, true);
     read_collision_stop(rr, run);

@@ -1,11 +1,6 @@
 // The experiments' real-time pieces never allocate: the trajectories of
-// sec. 3.5, the momentum observer and the superposition stand-in's step(),
-// also as the registry's built-in (the allocation counter of tests/support
-// counts operator new calls).
-
-#include <algorithm>
-#include <string_view>
-#include <vector>
+// sec. 3.5, the momentum observer and the superposition stand-in's step()
+// (the allocation counter of tests/support counts operator new calls).
 
 #include <gtest/gtest.h>
 
@@ -14,7 +9,6 @@
 #include "bondc/control/trajectory_circle.h"
 #include "bondc/control/trajectory_line.h"
 #include "bondc/experiments/iiwa14_model.h"
-#include "bondc/experiments/in_tree_controllers.h"
 #include "bondc/experiments/superposition_standin.h"
 
 namespace bondc::test {
@@ -52,31 +46,6 @@ TEST(NoAllocation, TrajectoriesObserverAndStandin) {
   }
   g_sink = g_sink + s;
   EXPECT_EQ(testing::allocation_count() - before, 0);
-}
-
-// The registry's built-in stand-in (bondc experiment's ch4 classical stop)
-// through its C interface: its first step() builds the line from where the
-// robot is, and neither that nor any later step allocates.
-TEST(NoAllocation, BuiltinStandinStepsThroughTheRegistry) {
-  const closedloop::ControllerRegistry& registry = ex::in_tree_controllers();
-  const auto builtin = std::find_if(registry.begin(), registry.end(), [](const control::RegisteredController* e) {
-    return std::string_view(e->model) == "superposition_standin";
-  });
-  ASSERT_NE(builtin, registry.end());
-  const bondc_controller_abi& abi = *(*builtin)->entry();
-  ASSERT_EQ(abi.dof, 7);
-  void* controller = abi.create(abi.param_defaults);
-  ASSERT_NE(controller, nullptr);
-  Vector q;
-  q << 0.3, 0.7, -0.4, -1.2, 0.5, 0.9, -0.2;
-  const Vector qd = Vector::Constant(0.1);
-  Vector tau;
-  std::vector<double> telemetry(static_cast<std::size_t>(abi.n_telemetry));
-  const long before = testing::allocation_count();
-  for (int k = 0; k < 10; ++k) abi.step(controller, 0.37 * k, q.data(), qd.data(), tau.data(), telemetry.data());
-  EXPECT_EQ(testing::allocation_count() - before, 0);
-  g_sink = g_sink + tau.sum();
-  abi.destroy(controller);
 }
 
 }  // namespace

@@ -23,9 +23,9 @@
 
 namespace bondc::closedloop {
 
-/// Controllers linked into the program (bondc/control/controller_abi_export.h):
-/// generated ones, each used for a model only while the front end still
-/// generates the code compiled in, and built-ins, named by `builtin`.
+/// Controllers linked into the program (bondc/control/controller_abi_export.h),
+/// each used for a model only while the front end still generates the code
+/// compiled in.
 using ControllerRegistry = std::vector<const control::RegisteredController*>;
 
 /// The controller model, compiled to C++ (not yet to machine code): what
@@ -48,8 +48,7 @@ struct ControllerModel {
 };
 
 /// Runs the compiler on `scenario.controller` through passivity and
-/// generates its C++, or takes the built-in `scenario.builtin` from
-/// `registry`. A registry entry of the same model whose code hash equals
+/// generates its C++. A registry entry of the same model whose code hash equals
 /// that of what `bondc generate` writes for the model now replaces the
 /// compilation. The model's diagnostics go to `model` (its own source
 /// manager); the scenario's (unknown parameter, wrong unit, out of range,

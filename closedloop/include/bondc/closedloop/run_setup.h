@@ -32,7 +32,7 @@ struct RunOverrides {
   std::string out_dir;
   double duration = -1.0;  ///< s; <= 0: the file's
   bool no_cache = false, no_plots = false;
-  /// Controllers linked into the program (in-tree and built-in); null: none.
+  /// Controllers linked into the program (the in-tree ones); null: none.
   const ControllerRegistry* registry = nullptr;
 };
 

@@ -119,8 +119,6 @@ struct Scenario {
   // [controller]
   Located<std::filesystem::path> controller;  ///< the controller model (.bg), resolved
   std::string top;                            ///< model to take from the file (empty: the last)
-  /// A built-in controller's name ([controller] builtin), instead of a model.
-  Located<std::string> builtin;
   /// A parameter override: SI, or a quantity whose unit is checked against
   /// the model's once it is compiled, or (`start`) a coordinate of a link's
   /// origin at the scenario's q0, in m.

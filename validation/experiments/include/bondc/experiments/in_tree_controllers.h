@@ -3,9 +3,7 @@
 /// The controllers linked into bondc experiment: every in-tree generated
 /// controller (generated/controllers/<stem>_registry.cpp, `bondc generate
 /// --registry-entry`), used for a scenario's model only while the front end
-/// generates the same code from it (closedloop/controller_library.h), and
-/// the built-in `superposition_standin` (a line trajectory from where the
-/// robot starts; superposition_standin.h).
+/// generates the same code from it (closedloop/controller_library.h).
 
 #include "bondc/closedloop/controller_library.h"
 

@@ -1,11 +1,9 @@
 #pragma once
 /// @file
-/// A stand-in for the controllers of issue 5 until they are generated:
-/// simple impedance superposition (dissertation eq. 3.57 and 3.62) with
+/// Simple impedance superposition (dissertation eq. 3.57 and 3.62) with
 /// gravity compensation, written by hand on the generated kinematics and
-/// dynamics. It is a real controller (the experiments' baseline), not a
-/// mock; the experiment runner names it "superposition (hand-written
-/// stand-in)" in every output.
+/// dynamics: the reference the generated superposition controllers are
+/// checked against (validation/tests/controller_test.cpp).
 ///
 /// Tasks, each optional (stiffness 0 switches it off):
 ///  1. flange position on a trajectory: U_1 = 1/2 k_1 |p - p_d(t)|^2;
