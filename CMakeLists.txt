@@ -36,14 +36,15 @@ endif()
 # and its allocation counts. The same templates run under the sanitizers
 # inside the generated controllers, and those tests were a third of the
 # sanitizer build's compile time, so they build in the g++ build only.
-# The test drivers themselves compile at -O0 there (half the compile time
-# of -O1 with UBSan); the code under test keeps -O1.
+# Code those tests barely run compiles at -O0 there (half the compile time
+# of -O1 with UBSan): the test drivers themselves, and the dexterity
+# analysis (one `bondc analyze` test); the code under test keeps -O1.
 if(BONDC_SANITIZE OR BONDC_FUZZ)
   set(BONDC_NUMERIC_UNIT_TESTS OFF)
-  set(BONDC_TEST_DRIVER_OPTIONS -O0)
+  set(BONDC_COLD_CODE_OPTIONS -O0)
 else()
   set(BONDC_NUMERIC_UNIT_TESTS ON)
-  set(BONDC_TEST_DRIVER_OPTIONS "")
+  set(BONDC_COLD_CODE_OPTIONS "")
 endif()
 if(BONDC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -22,6 +22,7 @@ add_library(bondc::dexterity ALIAS bondc_dexterity)
 target_include_directories(bondc_dexterity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # support/ (source manager, diagnostics, spelling) comes from the front end.
 target_link_libraries(bondc_dexterity PUBLIC bondc_robot bondc_frontend Eigen3::Eigen)
+target_compile_options(bondc_dexterity PRIVATE ${BONDC_COLD_CODE_OPTIONS})  # see the top CMakeLists.txt
 bondc_target_warnings(bondc_dexterity)
 # The plot script of `bondc analyze --trajectory`, which bondc runs from
 # <bin>/../share/bondc (support/install_layout.h): installed there, and

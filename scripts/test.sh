@@ -55,7 +55,10 @@ step "tests under ASan + UBSan"
 # Neither the install test nor the numeric tests (the full-length
 # experiment tables among them) are registered in this build (see
 # BONDC_NUMERIC_UNIT_TESTS in CMakeLists.txt): step 1 runs them.
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_'
+# And the property test of the passivity pass on one shard of its four (2500
+# random graphs): the memory it touches is the same in every shard, and
+# step 1 runs all 10^4.
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_|^Shards/PassivityProperty\..*/[123]$'
 
 # The fuzzers run side by side for FUZZ_SECONDS each (a core each): the
 # parser fuzzer on raw bytes, the pipeline fuzzer on the models its bytes

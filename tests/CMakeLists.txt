@@ -1,7 +1,7 @@
 # GoogleTest suites, run through CTest. One binary links the front end once.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_compile_options(${BONDC_TEST_DRIVER_OPTIONS})  # -O0 in the sanitizer build
+add_compile_options(${BONDC_COLD_CODE_OPTIONS})  # -O0 in the sanitizer build
 
 add_executable(bondc_tests
   unit/source_manager_test.cpp
@@ -25,6 +25,9 @@ add_executable(bondc_tests
 )
 target_link_libraries(bondc_tests PRIVATE bondc_frontend bondc_shared_object bondc::test_support GTest::gtest_main)
 target_include_directories(bondc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# GoogleTest and the front end's headers, parsed once for the 18 files
+# (about 2 s of each file's 4-11 s at -O2).
+target_precompile_headers(bondc_tests PRIVATE <gtest/gtest.h> ${CMAKE_CURRENT_SOURCE_DIR}/test_support.h)
 target_compile_definitions(bondc_tests PRIVATE
   BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BONDC_EXE="$<TARGET_FILE:bondc>")

@@ -26,7 +26,7 @@ struct CliRun {
   std::string out;  // stdout and stderr
 };
 
-CliRun bondc(const std::string& args) {
+CliRun run_bondc(const std::string& args) {
   std::string cmd = std::string("cd '") + BONDC_SOURCE_DIR + "' && '" + BONDC_EXE + "' " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   CliRun r{-1, ""};
@@ -40,60 +40,60 @@ CliRun bondc(const std::string& args) {
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
-  EXPECT_EQ(bondc("").status, 2);
-  EXPECT_EQ(bondc("frobnicate x.bg").status, 2);
-  EXPECT_EQ(bondc("check --bogus models/bondgraphs/rc_circuit.bg").status, 2);
-  EXPECT_EQ(bondc("check").status, 2);
-  EXPECT_EQ(bondc("dot models/bondgraphs/rc_circuit.bg").status, 2);  // no -o
-  CliRun r = bondc("check --error-limit lots models/bondgraphs/rc_circuit.bg");
+  EXPECT_EQ(run_bondc("").status, 2);
+  EXPECT_EQ(run_bondc("frobnicate x.bg").status, 2);
+  EXPECT_EQ(run_bondc("check --bogus models/bondgraphs/rc_circuit.bg").status, 2);
+  EXPECT_EQ(run_bondc("check").status, 2);
+  EXPECT_EQ(run_bondc("dot models/bondgraphs/rc_circuit.bg").status, 2);  // no -o
+  CliRun r = run_bondc("check --error-limit lots models/bondgraphs/rc_circuit.bg");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("--error-limit takes a number"), std::string::npos);
 }
 
 TEST(Cli, HelpForEveryCommand) {
   for (const char* cmd : {"", "check ", "causality ", "dot ", "report "}) {
-    CliRun r = bondc(std::string(cmd) + "--help");
+    CliRun r = run_bondc(std::string(cmd) + "--help");
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("usage: bondc"), std::string::npos) << cmd;
   }
-  EXPECT_EQ(bondc("--version").out, "bondc 0.1.0\n");
+  EXPECT_EQ(run_bondc("--version").out, "bondc 0.1.0\n");
 }
 
 TEST(Cli, CheckExitCodes) {
-  CliRun ok = bondc("check models/bondgraphs/rc_circuit.bg");
+  CliRun ok = run_bondc("check models/bondgraphs/rc_circuit.bg");
   EXPECT_EQ(ok.status, 0) << ok.out;
   EXPECT_EQ(ok.out, "");
-  EXPECT_EQ(bondc("check tests/diagnostics/undefined-name.bg").status, 1);
-  CliRun missing = bondc("check no/such/file.bg");
+  EXPECT_EQ(run_bondc("check tests/diagnostics/undefined-name.bg").status, 1);
+  CliRun missing = run_bondc("check no/such/file.bg");
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("bondc: error: cannot open 'no/such/file.bg'"), std::string::npos);
 }
 
 TEST(Cli, PassivityVerdictsAndExitCodes) {
-  CliRun passive = bondc("passivity models/bondgraphs/mass_spring_damper.bg");
+  CliRun passive = run_bondc("passivity models/bondgraphs/mass_spring_damper.bg");
   EXPECT_EQ(passive.status, 0) << passive.out;
   EXPECT_NE(passive.out.find("\nverdict: passive\n"), std::string::npos) << passive.out;
-  CliRun guarded = bondc("passivity --require-passive models/bondgraphs/tank_guarded_spring.bg");
+  CliRun guarded = run_bondc("passivity --require-passive models/bondgraphs/tank_guarded_spring.bg");
   EXPECT_EQ(guarded.status, 0) << guarded.out;
   EXPECT_NE(guarded.out.find("verdict: passive-with-guard (energy tank T)"), std::string::npos) << guarded.out;
   // not-proved is a result, not an error, unless passivity is required.
-  EXPECT_EQ(bondc("passivity tests/passivity/negative-resistance.bg").status, 0);
-  CliRun required = bondc("passivity --require-passive tests/passivity/negative-resistance.bg");
+  EXPECT_EQ(run_bondc("passivity tests/passivity/negative-resistance.bg").status, 0);
+  CliRun required = run_bondc("passivity --require-passive tests/passivity/negative-resistance.bg");
   EXPECT_EQ(required.status, 1);
   EXPECT_NE(required.out.find("[passivity-negative-resistance]"), std::string::npos) << required.out;
-  CliRun json = bondc("passivity --json models/bondgraphs/rc_circuit.bg");
+  CliRun json = run_bondc("passivity --json models/bondgraphs/rc_circuit.bg");
   ASSERT_EQ(json.status, 0) << json.out;
   EXPECT_EQ(json.out.front(), '{');
   EXPECT_NE(json.out.find("\"verdict\": \"passive\""), std::string::npos);
-  EXPECT_EQ(bondc("passivity tests/diagnostics/undefined-name.bg").status, 1);
-  EXPECT_EQ(bondc("passivity").status, 2);
-  CliRun help = bondc("passivity --help");
+  EXPECT_EQ(run_bondc("passivity tests/diagnostics/undefined-name.bg").status, 1);
+  EXPECT_EQ(run_bondc("passivity").status, 2);
+  CliRun help = run_bondc("passivity --help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("--require-passive"), std::string::npos);
 }
 
 TEST(Cli, CausalityJson) {
-  CliRun r = bondc("causality --json models/bondgraphs/rc_circuit.bg");
+  CliRun r = run_bondc("causality --json models/bondgraphs/rc_circuit.bg");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out.front(), '{');
   EXPECT_NE(r.out.find("\"effort_set_by\""), std::string::npos);
@@ -103,30 +103,30 @@ TEST(Cli, CausalityJson) {
 TEST(Cli, DotWritesSourceAndRendersSvg) {
   fs::path dir = fs::temp_directory_path() / ("bondc_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  CliRun dot = bondc("dot models/bondgraphs/rigid_inertias.bg -o " + (dir / "m.dot").string());
+  CliRun dot = run_bondc("dot models/bondgraphs/rigid_inertias.bg -o " + (dir / "m.dot").string());
   ASSERT_EQ(dot.status, 0) << dot.out;
   std::ifstream in(dir / "m.dot");
   std::string first;
   std::getline(in, first);
   EXPECT_EQ(first.rfind("// bond graph of model", 0), 0u);
-  CliRun svg = bondc("dot models/bondgraphs/rigid_inertias.bg -o " + (dir / "m.svg").string());
+  CliRun svg = run_bondc("dot models/bondgraphs/rigid_inertias.bg -o " + (dir / "m.svg").string());
   ASSERT_EQ(svg.status, 0) << svg.out;
   std::ifstream s(dir / "m.svg");
   std::string content((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
   EXPECT_NE(content.find("<svg"), std::string::npos);
-  EXPECT_EQ(bondc("dot models/bondgraphs/rc_circuit.bg -o " + (dir / "m.xyz").string()).status, 1);
+  EXPECT_EQ(run_bondc("dot models/bondgraphs/rc_circuit.bg -o " + (dir / "m.xyz").string()).status, 1);
   fs::remove_all(dir);
 }
 
 TEST(Cli, ReportOnBundledModels) {
   fs::path dir = fs::temp_directory_path() / ("bondc_report_" + std::to_string(::getpid()));
-  CliRun r = bondc("report models/bondgraphs -o " + dir.string());
+  CliRun r = run_bondc("report models/bondgraphs -o " + dir.string());
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("0 with errors"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rigid_inertias.svg [derivative-causality]"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "quarter_car.svg"));
   // A failing model is counted, its errors follow the table, the exit is 1.
-  CliRun bad = bondc("report models/bondgraphs/rc_circuit.bg tests/diagnostics/unit-mismatch.bg -o " + dir.string());
+  CliRun bad = run_bondc("report models/bondgraphs/rc_circuit.bg tests/diagnostics/unit-mismatch.bg -o " + dir.string());
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("unit-mismatch.bg                  errors: 1 (below)"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("1 with errors"), std::string::npos) << bad.out;
@@ -146,7 +146,7 @@ namespace {
 // internal error), exit code 1.
 TEST(Cli, ControllerModelsGenerateTheirRobotsCodeAndAreNotSimulated) {
   const fs::path dir = fs::temp_directory_path() / ("bondc_cli_ctl_" + std::to_string(::getpid()));
-  CliRun g = bondc("generate models/bondgraphs/controllers/ch3_line_superposition.bg -o " + dir.string());
+  CliRun g = run_bondc("generate models/bondgraphs/controllers/ch3_line_superposition.bg -o " + dir.string());
   ASSERT_EQ(g.status, 0) << g.out;
   std::set<std::string> written;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) written.insert(e.path().filename().string());
@@ -155,7 +155,7 @@ TEST(Cli, ControllerModelsGenerateTheirRobotsCodeAndAreNotSimulated) {
                                             "bondc_task_kernels.h", "ch3_line_superposition.cpp",
                                             "ch3_line_superposition.h"}));
   fs::remove_all(dir);
-  CliRun s = bondc("simulate models/bondgraphs/controllers/ch3_line_superposition.bg --t-end 0.1 --dt-out 0.01 "
+  CliRun s = run_bondc("simulate models/bondgraphs/controllers/ch3_line_superposition.bg --t-end 0.1 --dt-out 0.01 "
                    "--out " + (dir / "x.csv").string());
   EXPECT_EQ(s.status, 1) << s.out;
   EXPECT_NE(s.out.find("bondc experiment"), std::string::npos) << s.out;
@@ -177,7 +177,7 @@ TEST(Cli, ControllersOfOneRobotShareItsFiles) {
                                                 "models/bondgraphs/controllers/ch3_circle_shaping.bg",
                                                 "tests/install/arm_gravity.bg"};
   for (std::size_t k = 0; k < controllers.size(); ++k)
-    ASSERT_EQ(bondc("generate " + controllers[k] + " -o " + (base / std::to_string(k)).string()).status, 0);
+    ASSERT_EQ(run_bondc("generate " + controllers[k] + " -o " + (base / std::to_string(k)).string()).status, 0);
   for (const char* file : {"bondc_robot_iiwa14.h", "bondc_robot_iiwa14.cpp"}) {
     const std::string first = slurp_file(base / "0" / file);
     EXPECT_NE(first.find("bondc::controllers::robots::iiwa14"), std::string::npos) << file;
@@ -186,7 +186,7 @@ TEST(Cli, ControllersOfOneRobotShareItsFiles) {
   }
   EXPECT_FALSE(fs::exists(base / "0" / "bondc_kernels_7.h"));  // joint impedance needs none
   EXPECT_TRUE(fs::exists(base / "1" / "bondc_kernels_7.h"));
-  ASSERT_EQ(bondc("generate tests/install/arm6_hold.bg -o " + (base / "6").string()).status, 0);
+  ASSERT_EQ(run_bondc("generate tests/install/arm6_hold.bg -o " + (base / "6").string()).status, 0);
   for (const char* file : {"bondc_kernels_6.h", "bondc_kernels_6.cpp", "bondc_kernels_6_damping.cpp",
                            "bondc_task_kernels.h", "bondc_task_kernels.cpp", "bondc_robot_arm6.h",
                            "bondc_robot_arm6.cpp"})
@@ -201,7 +201,7 @@ TEST(Cli, ControllersOfOneRobotShareItsFiles) {
 TEST(Cli, GenerateListsTheSharedSources) {
   const fs::path dir = fs::temp_directory_path() / ("bondc_cli_list_" + std::to_string(::getpid()));
   const fs::path list = dir / "list.inc";
-  ASSERT_EQ(bondc("generate --shared-sources " + list.string() + " tests/install/arm6_hold.bg -o " + dir.string())
+  ASSERT_EQ(run_bondc("generate --shared-sources " + list.string() + " tests/install/arm6_hold.bg -o " + dir.string())
                 .status,
             0);
   EXPECT_EQ(slurp_file(list),
@@ -213,7 +213,7 @@ TEST(Cli, GenerateListsTheSharedSources) {
 
 TEST(Cli, SimulateWritesTheCsvAndTheEnergyBalance) {
   fs::path csv = fs::temp_directory_path() / ("bondc_cli_sim_" + std::to_string(::getpid()) + ".csv");
-  CliRun r = bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 0.5 --dt-out 0.01 "
+  CliRun r = run_bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 0.5 --dt-out 0.01 "
                    "--input 'F=10*sin(2*pi*t)' --param c=4 --out " + csv.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("energy balance"), std::string::npos) << r.out;
@@ -225,12 +225,12 @@ TEST(Cli, SimulateWritesTheCsvAndTheEnergyBalance) {
   for (std::string line; std::getline(f, line);) ++rows;
   EXPECT_EQ(rows, 51);
   fs::remove(csv);
-  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1 --input G=1 "
+  EXPECT_EQ(run_bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1 --input G=1 "
                   "--out " + csv.string()).status, 1);
-  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1 --input 'F=sin(' "
+  EXPECT_EQ(run_bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1 --input 'F=sin(' "
                   "--out " + csv.string()).status, 1);
-  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end -1 --dt-out 0.1 --out x.csv").status, 2);
-  EXPECT_EQ(bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1").status, 2);
+  EXPECT_EQ(run_bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end -1 --dt-out 0.1 --out x.csv").status, 2);
+  EXPECT_EQ(run_bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 0.1").status, 2);
   fs::remove(csv);
 }
 
@@ -240,12 +240,12 @@ TEST(Cli, SimulateRefusesTimeGridsItCannotIntegrate) {
   for (const char* grid : {"--t-end inf --dt-out 0.1", "--t-end 1 --dt-out inf", "--t-end nan --dt-out 0.1",
                            "--t-end 1 --dt-out 1e-300", "--t-end 1e300 --dt-out 1", "--t-end 1e300 --dt-out 1e-20",
                            "--t-end 1 --dt-out 0.1 --rtol inf"}) {
-    CliRun r = bondc(std::string("simulate models/bondgraphs/mass_spring_damper.bg ") + grid + " --out x.csv");
+    CliRun r = run_bondc(std::string("simulate models/bondgraphs/mass_spring_damper.bg ") + grid + " --out x.csv");
     EXPECT_EQ(r.status, 2) << grid << "\n" << r.out;
     EXPECT_EQ(r.out.find("simulated"), std::string::npos) << grid << "\n" << r.out;
     EXPECT_EQ(r.out.find("energy balance"), std::string::npos) << grid << "\n" << r.out;
   }
-  CliRun r = bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 1e-300 --out x.csv");
+  CliRun r = run_bondc("simulate models/bondgraphs/mass_spring_damper.bg --t-end 1 --dt-out 1e-300 --out x.csv");
   EXPECT_NE(r.out.find("output rows"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists("x.csv"));
 }
@@ -272,14 +272,14 @@ TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
     return n;
   };
   const std::string run = "simulate " + model.string() + " --t-end 0.1 --dt-out 0.01 --out " + (dir / "x.csv").string();
-  EXPECT_EQ(bondc(run).status, 0);
+  EXPECT_EQ(run_bondc(run).status, 0);
   // One build: a compiler call per source (model.cpp, inputs.cpp), one link.
   const int build = calls();
   EXPECT_EQ(build, 3);
-  CliRun again = bondc(run);
+  CliRun again = run_bondc(run);
   EXPECT_EQ(again.status, 0) << again.out;
   EXPECT_NE(again.out.find("energy balance"), std::string::npos) << again.out;
-  EXPECT_EQ(bondc(run + " --param c=4").status, 0);
+  EXPECT_EQ(run_bondc(run + " --param c=4").status, 0);
   EXPECT_EQ(calls(), build);
   {
     std::ifstream in(model);
@@ -287,11 +287,11 @@ TEST(Cli, SimulateReusesTheCompiledModelUntilItChanges) {
     text.replace(text.find("800  in"), 3, "900");  // the default of k
     std::ofstream(model) << text;
   }
-  EXPECT_EQ(bondc(run).status, 0);
+  EXPECT_EQ(run_bondc(run).status, 0);
   // model.cpp holds the default and is compiled again; inputs.cpp, which
   // does not include it, comes from the cache; one link.
   EXPECT_EQ(calls(), build + 2);
-  EXPECT_EQ(bondc(run + " --no-cache").status, 0);
+  EXPECT_EQ(run_bondc(run + " --no-cache").status, 0);
   EXPECT_EQ(calls(), 2 * build + 2);
   ::unsetenv("CXX");
   ::unsetenv("XDG_CACHE_HOME");
@@ -304,27 +304,27 @@ TEST(Cli, GenerateChecksTheExpectedKind) {
   const fs::path dir = fs::temp_directory_path() / ("bondc_cli_expect_" + std::to_string(::getpid()));
   const std::string controller = "models/bondgraphs/controllers/joint_impedance.bg";
   const std::string plant = "models/bondgraphs/rc_circuit.bg";
-  EXPECT_EQ(bondc("generate --expect controller " + controller + " -o " + dir.string()).status, 0);
-  EXPECT_EQ(bondc("generate --expect model " + plant + " -o " + dir.string()).status, 0);
-  CliRun wrong = bondc("generate --expect model " + controller + " -o " + dir.string());
+  EXPECT_EQ(run_bondc("generate --expect controller " + controller + " -o " + dir.string()).status, 0);
+  EXPECT_EQ(run_bondc("generate --expect model " + plant + " -o " + dir.string()).status, 0);
+  CliRun wrong = run_bondc("generate --expect model " + controller + " -o " + dir.string());
   EXPECT_EQ(wrong.status, 1);
   EXPECT_NE(wrong.out.find("is a controller model"), std::string::npos) << wrong.out;
   EXPECT_NE(wrong.out.find("list controllers after the keyword CONTROLLERS"), std::string::npos) << wrong.out;
-  CliRun other = bondc("generate --expect controller " + plant + " -o " + dir.string());
+  CliRun other = run_bondc("generate --expect controller " + plant + " -o " + dir.string());
   EXPECT_EQ(other.status, 1);
   EXPECT_NE(other.out.find("is a plant model"), std::string::npos) << other.out;
-  EXPECT_EQ(bondc("generate --expect robot " + plant + " -o " + dir.string()).status, 2);
+  EXPECT_EQ(run_bondc("generate --expect robot " + plant + " -o " + dir.string()).status, 2);
   fs::remove_all(dir);
 }
 
 TEST(Cli, EquationsAndGenerate) {
-  CliRun eq = bondc("equations models/bondgraphs/rigid_inertias.bg");
+  CliRun eq = run_bondc("equations models/bondgraphs/rigid_inertias.bg");
   EXPECT_EQ(eq.status, 0) << eq.out;
   EXPECT_NE(eq.out.find("'load' is in derivative causality"), std::string::npos) << eq.out;
-  CliRun json = bondc("equations --json models/bondgraphs/mass_spring_damper.bg");
+  CliRun json = run_bondc("equations --json models/bondgraphs/mass_spring_damper.bg");
   EXPECT_EQ(json.status, 0);
   EXPECT_NE(json.out.find("\"form\": \"ode\""), std::string::npos) << json.out;
-  EXPECT_EQ(bondc("generate models/bondgraphs/rc_circuit.bg").status, 2);
+  EXPECT_EQ(run_bondc("generate models/bondgraphs/rc_circuit.bg").status, 2);
 }
 
 }  // namespace
@@ -338,7 +338,7 @@ TEST(Cli, EquationsKeepNonlinearFrictionOutOfR) {
   std::ofstream(bg) << "model Coulomb {\n  param m: kg = 1;\n  param Fc: N = 2;\n  param F0: N = 1;\n"
                        "  Se push { e = F0; }\n  I mass { state p: N*s = 0; H = p^2 / (2 * m); }\n"
                        "  R fric { e = Fc * sign(f); }\n  1 v;\n  bond push -> v -> mass;\n  bond v -> fric;\n}\n";
-  CliRun r = bondc("equations " + bg.string());
+  CliRun r = run_bondc("equations " + bg.string());
   fs::remove(bg);
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("the law of 'fric' is not linear"), std::string::npos) << r.out;
@@ -351,14 +351,14 @@ TEST(Cli, InputsThatAreNoRegularFileAreErrorsNotAborts) {
   // analyze; /dev/zero used to abort analyze with std::bad_alloc.
   for (const char* cmd : {"check /dev/zero", "passivity /dev/zero", "analyze /dev/zero --q 0",
                           "analyze models/robots/planar_2link.urdf --q 0,0 --tasks /dev/zero"}) {
-    const CliRun r = bondc(cmd);
+    const CliRun r = run_bondc(cmd);
     EXPECT_EQ(r.status, 1) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find("/dev/zero"), std::string::npos) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find("not a regular file (a device, a FIFO or a socket)"), std::string::npos) << cmd << "\n"
                                                                                                  << r.out;
   }
   for (const char* cmd : {"check models/robots", "analyze models/robots --q 0"}) {
-    const CliRun r = bondc(cmd);
+    const CliRun r = run_bondc(cmd);
     EXPECT_EQ(r.status, 1) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find("models/robots"), std::string::npos) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find("it is a directory, not a file"), std::string::npos) << cmd << "\n" << r.out;
@@ -368,12 +368,12 @@ TEST(Cli, InputsThatAreNoRegularFileAreErrorsNotAborts) {
 
 TEST(Cli, IndefiniteLinkInertiaIsAnError) {
   // ixx = iyy = izz = 1, ixy = -5: the diagonal alone looks positive.
-  const CliRun passivity = bondc("passivity tests/data/urdf/indefinite_arm.bg");
+  const CliRun passivity = run_bondc("passivity tests/data/urdf/indefinite_arm.bg");
   EXPECT_EQ(passivity.status, 1) << passivity.out;
   EXPECT_EQ(passivity.out.find("passive"), std::string::npos) << passivity.out;
   EXPECT_NE(passivity.out.find("link 'arm' has an inertia that is not positive semi-definite"), std::string::npos)
       << passivity.out;
-  const CliRun analyze = bondc("analyze tests/data/urdf/indefinite_inertia.urdf --q 0");
+  const CliRun analyze = run_bondc("analyze tests/data/urdf/indefinite_inertia.urdf --q 0");
   EXPECT_EQ(analyze.status, 1) << analyze.out;
   EXPECT_NE(analyze.out.find("tests/data/urdf/indefinite_inertia.urdf:8:5: error: link 'arm' has an inertia that "
                              "is not positive semi-definite: its principal moments are -4, 1 and 6 kg m^2"),
@@ -393,7 +393,7 @@ TEST(Cli, AnalyzeNamesTheRealCause) {
        "tests/data/urdf/two_parents.urdf:24:27: error: link 'tip' is the child of two joints, 'left_tip' (line 20) "
        "and 'right_tip'"}};
   for (const auto& [cmd, message] : cases) {
-    const CliRun r = bondc(cmd);
+    const CliRun r = run_bondc(cmd);
     EXPECT_EQ(r.status, 1) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find(message), std::string::npos) << cmd << "\n" << r.out;
   }

@@ -3,7 +3,7 @@
 # campaign killed midway and resumed.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_compile_options(${BONDC_TEST_DRIVER_OPTIONS})  # -O0 in the sanitizer build
+add_compile_options(${BONDC_COLD_CODE_OPTIONS})  # -O0 in the sanitizer build
 
 add_executable(campaign_tests plan_test.cpp campaign_golden_test.cpp results_test.cpp)
 target_link_libraries(campaign_tests PRIVATE bondc_campaign bondc::test_support GTest::gtest_main)

@@ -2,7 +2,7 @@
 # diagnostics of bad scenario files, and the Panda scenarios end to end.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_compile_options(${BONDC_TEST_DRIVER_OPTIONS})  # -O0 in the sanitizer build
+add_compile_options(${BONDC_COLD_CODE_OPTIONS})  # -O0 in the sanitizer build
 
 add_executable(closedloop_tests scenario_test.cpp scenario_golden_test.cpp)
 target_link_libraries(closedloop_tests PRIVATE bondc_closedloop bondc::test_support GTest::gtest_main)

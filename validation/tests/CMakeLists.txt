@@ -4,7 +4,7 @@
 # so that paths in messages are the repository-relative ones.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_compile_options(${BONDC_TEST_DRIVER_OPTIONS})  # -O0 in the sanitizer build
+add_compile_options(${BONDC_COLD_CODE_OPTIONS})  # -O0 in the sanitizer build
 
 set(robot_test_dir ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 
