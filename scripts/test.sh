@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds bondc and runs every test:
 #   1. the GoogleTest suites through CTest (g++, -O2 without debug info,
-#      build/);
+#      build/), but rtcheck's corpus, which step 2 runs;
 #   2. the same suites but the numeric ones (the kernels', dexterity's,
 #      validation's cross-checks and allocation counts, the full-length
-#      experiment tables; see BONDC_NUMERIC_UNIT_TESTS in CMakeLists.txt)
-#      and rtcheck on the generated headers (below) under AddressSanitizer
+#      experiment tables; see BONDC_NUMERIC_UNIT_TESTS in CMakeLists.txt,
+#      and the passivity witnesses) and rtcheck on the generated headers
+#      (below), with rtcheck's corpus, under AddressSanitizer
 #      + UBSan with clang++-14 (build-asan/, -O1 as the sanitizers'
 #      documentation advises, test drivers at -O0, with line tables only:
 #      enough for their stack traces), which also builds the libFuzzer
@@ -15,7 +16,8 @@
 #      diagnostics and passivity tests; any crash fails.
 # Debug information is most of the build time of the Eigen-heavy files
 # (docs/benchmarks.md, "Build time"), and a test run does not need it.
-# BONDC_QUICK=1 runs step 1 only (for a fast edit-test loop).
+# BONDC_QUICK=1 runs step 1 only, all of its tests (for a fast edit-test
+# loop).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -29,11 +31,13 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" >/dev/null
 cmake --build build -j "$jobs"
 step "tests"
-ctest --test-dir build --output-on-failure -j "$jobs"
-
 if [ "${BONDC_QUICK:-0}" = 1 ]; then
+  ctest --test-dir build --output-on-failure -j "$jobs"
   exit 0
 fi
+# But rtcheck's corpus (its golden reports), which step 2 runs with the
+# tool under the sanitizers: the reports are the same.
+ctest --test-dir build --output-on-failure -j "$jobs" -E '^Corpus/RtcheckCorpus\.'
 
 # Sanitizer settings for everything that runs an instrumented binary from
 # here on: the build itself (gtest lists each test binary's tests after
@@ -57,8 +61,11 @@ step "tests under ASan + UBSan"
 # BONDC_NUMERIC_UNIT_TESTS in CMakeLists.txt): step 1 runs them.
 # And the property test of the passivity pass on one shard of its four (2500
 # random graphs): the memory it touches is the same in every shard, and
-# step 1 runs all 10^4.
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^rtcheck_generated_|^Shards/PassivityProperty\..*/[123]$'
+# step 1 runs all 10^4. And the runtime witnesses of the passive verdicts
+# (energy balances of simulated models, numbers that step 1 checks; the
+# simulator runs under the sanitizers in bondc simulate's own tests).
+ctest --test-dir build-asan --output-on-failure -j "$jobs" \
+  -E '^rtcheck_generated_|^Shards/PassivityProperty\..*/[123]$|PassiveModelWitness\.'
 
 # The fuzzers run side by side for FUZZ_SECONDS each (a core each): the
 # parser fuzzer on raw bytes, the pipeline fuzzer on the models its bytes
