@@ -18,7 +18,7 @@ gtest_discover_tests(campaign_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 # (or fewer) need --oversubscribe.
 find_program(BONDC_MPIRUN NAMES mpirun mpiexec REQUIRED)
 add_executable(campaign_run_tests campaign_run_test.cpp)
-target_link_libraries(campaign_run_tests PRIVATE bondc_loop_parts GTest::gtest_main)
+target_link_libraries(campaign_run_tests PRIVATE bondc_loop_parts bondc::test_support GTest::gtest_main)
 target_compile_definitions(campaign_run_tests PRIVATE BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            BONDC_EXE="$<TARGET_FILE:bondc>" BONDC_MPIRUN="${BONDC_MPIRUN}")
 add_dependencies(campaign_run_tests bondc bondc-campaign)

@@ -19,19 +19,14 @@
 #include <thread>
 #include <vector>
 
+#include "scratch_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path work_dir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("bondc_campaigns_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+const bondc::testing::ScratchDir& g_work = bondc::testing::scratch_dir("bondc_campaigns");
+fs::path work_dir() { return g_work.path(); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

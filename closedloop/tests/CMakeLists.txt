@@ -21,7 +21,7 @@ gtest_discover_tests(closedloop_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 # ctest -L matches a regular expression, so -L closedloop and -L panda
 # both select these.
 add_executable(closedloop_panda_tests panda_closed_loop_test.cpp)
-target_link_libraries(closedloop_panda_tests PRIVATE bondc_loop_parts GTest::gtest_main)
+target_link_libraries(closedloop_panda_tests PRIVATE bondc_loop_parts bondc::test_support GTest::gtest_main)
 target_compile_definitions(closedloop_panda_tests PRIVATE
   BONDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BONDC_EXE="$<TARGET_FILE:bondc>")

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "bondc/experiments/table.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -38,14 +39,8 @@ struct RunOutcome {
 };
 
 // Where the runs write, outside the repository.
-fs::path work_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("bondc_panda_runs_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+const bondc::testing::ScratchDir& g_work = bondc::testing::scratch_dir("bondc_panda_runs");
+fs::path work_dir() { return g_work.path(); }
 
 bondc::experiments::Table read_csv(const fs::path& file) {
   bondc::experiments::Table t;
