@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "bondc/campaign/campaign.h"
+#include "bondc/campaign/results.h"
 #include "bondc/campaign/run_metrics.h"
 #include "bondc/campaign/run_plan.h"
 #include "bondc/closedloop/quantity.h"
@@ -269,13 +270,12 @@ Campaign Loader::read(const toml::table& root) {
   }
   r.finish();
   if (c.out_dir.empty()) c.out_dir = c.name;
-  std::vector<std::string> names = metric_names();  // and results.csv's own columns
-  names.insert(names.end(), {"run", "status", "reason"});
+  std::vector<std::string> names = own_columns();
   const std::size_t reserved = names.size();
   for (const Dimension& d : c.dimensions) {
     const auto same = std::find(names.begin(), names.end(), d.name);
     if (same != names.end() && same - names.begin() < std::ptrdiff_t(reserved))
-      error(code("bad-value"), range(*d.where), "a dimension named '" + d.name + "', a column of results.csv",
+      error(code("bad-value"), range(*d.where), "a dimension named '" + d.name + "', a column of the results files",
             "give it another 'name'");
     else if (same != names.end())
       error(code("bad-value"), range(*d.where), "two dimensions are named '" + d.name + "'", "give one a 'name'");

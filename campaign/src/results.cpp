@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -72,13 +73,18 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
+// The files' own columns, around the dimensions' and the parameters'.
+constexpr const char* kLeadingColumns[] = {"run", "status"};
+constexpr const char* kTimingColumns[] = {"rank", "wall_s"};
+constexpr const char* kReasonColumn = "reason";
+
 std::string header(const Campaign& c, bool timing) {
-  std::vector<std::string> h{"run", "status"};
+  std::vector<std::string> h(std::begin(kLeadingColumns), std::end(kLeadingColumns));
   for (const std::string& d : dimension_columns(c)) h.push_back(d);
   for (const MetricSpec& m : kMetrics) h.emplace_back(m.name);
   for (const std::string& p : param_columns(c)) h.push_back(p);
-  if (timing) h.insert(h.end(), {"rank", "wall_s"});
-  h.emplace_back("reason");
+  if (timing) h.insert(h.end(), std::begin(kTimingColumns), std::end(kTimingColumns));
+  h.emplace_back(kReasonColumn);
   return join(h) + "\n";
 }
 
@@ -137,6 +143,14 @@ std::string limit_text(const Limit& l) {
 }  // namespace
 
 std::string rows_header(const Campaign& c) { return header(c, true); }
+
+std::vector<std::string> own_columns() {
+  std::vector<std::string> names(std::begin(kLeadingColumns), std::end(kLeadingColumns));
+  for (const MetricSpec& m : kMetrics) names.emplace_back(m.name);
+  names.insert(names.end(), std::begin(kTimingColumns), std::end(kTimingColumns));
+  names.emplace_back(kReasonColumn);
+  return names;
+}
 
 RowWriter::RowWriter(const Campaign& c, const fs::path& dir, int rank) {
   std::error_code ec;

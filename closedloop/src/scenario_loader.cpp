@@ -69,7 +69,6 @@ class Loader : public TomlReader {
   bool start_coordinate(const toml::table& t, Scenario::Param& param);
   void read_collision_stop(Reader& r, Scenario& s);
   void read_runs(Reader& r, Scenario& s);
-
   void read_plant(Reader& r, Scenario& s);
   void read_control(Reader& r, Scenario& s);
   void read_environment(Reader& r, Scenario& s);

@@ -35,6 +35,12 @@ struct RunRow {
 /// The rows file's header for `c`.
 std::string rows_header(const Campaign& c);
 
+/// The columns of results.csv and the rows files that are no dimension's
+/// nor a limit's parameter (param_NAME): the run index and status, the
+/// metrics, the rows files' rank and wall time, and the reason. No
+/// dimension may take one of these names.
+std::vector<std::string> own_columns();
+
 /// Appends rows to dir/rows/rank-<rank>.csv, one write() per row.
 class RowWriter {
  public:
