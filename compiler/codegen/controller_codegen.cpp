@@ -505,7 +505,7 @@ class Generator {
         }
         case ir::ControllerKind::kGravityCompensation:
           c << "  // GravityCompensation " << el.name << ": g(q) = dU_g/dq, energy -U_g(q).\n";
-          c << "  const robot::Vector " << e << "_e = " << sign << "robot::gravity_torques(q, gravity);\n";
+          c << "  const robot::Vector " << e << "_e = " << sign << "robot::gravity_torques(q_config, gravity);\n";
           gravity_.push_back(t);
           break;
         case ir::ControllerKind::kNone: break;
@@ -651,7 +651,7 @@ class Generator {
       c << "  // The model's gravity (world frame, m/s^2).\n  const Eigen::Vector3d gravity("
         << double_literal(robot_->gravity[0]) << ", " << double_literal(robot_->gravity[1]) << ", "
         << double_literal(robot_->gravity[2]) << ");\n";
-    std::string mass = needs_mass_ || budget_ ? "  const robot::Matrix M = robot::mass_matrix(q);\n" : "";
+    std::string mass = needs_mass_ || budget_ ? "  const robot::Matrix M = robot::mass_matrix(q_config);\n" : "";
     if (needs_mass_)
       mass += "  // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).\n"
               "  const robot::Matrix M_inv = control::spd_inverse<" + std::to_string(n_) + ">(M);\n";
@@ -694,7 +694,7 @@ class Generator {
     }
     for (const ControllerTerms* gc : gravity_) {
       const std::string e = id(gc->element);
-      c << "  tm.U_" << e << " = -robot::potential_energy(q, gravity);\n";
+      c << "  tm.U_" << e << " = -robot::potential_energy(q_config, gravity);\n";
       gravity_torque += " - " + e + "_e";
     }
     for (const ControllerTerms* s : shaped_) {
@@ -730,7 +730,13 @@ class Generator {
     c << "  tm.storage_rate = " << rate << ";\n";
     c << "  tm.supplied_power = -(tau" << gravity_torque << ").dot(qd);\n";
     c << "  tm.flags = static_cast<double>(flags.bits());\n";
-    return c.str();
+    // The sines and cosines of q once for every model function the step calls.
+    std::string code = c.str();
+    const std::string flags_line = "  control::Flags flags;\n";
+    if (code.find("(q_config") != std::string::npos)
+      code.insert(code.find(flags_line) + flags_line.size(),
+                  "  const robot::Configuration q_config = robot::configuration(q);\n");
+    return code;
   }
 
   // The joint torque limits (robot fields torque_limit and
@@ -803,8 +809,8 @@ class Generator {
     const robot::Frame& fr = *robot_->model->find_frame(frame);
     const std::string link = robot::cpp_identifier(fr.link);
     if (fr.is_link) {
-      c << "  const spatial::SE3 X_" << f << " = robot::pose_" << link << "(q);\n";
-      c << "  const robot::Jacobian J_" << f << " = robot::body_jacobian_" << link << "(q);\n";
+      c << "  const spatial::SE3 X_" << f << " = robot::pose_" << link << "(q_config);\n";
+      c << "  const robot::Jacobian J_" << f << " = robot::body_jacobian_" << link << "(q_config);\n";
       return c.str();
     }
     const spatial::SE3& o = fr.link_H_frame;
@@ -814,9 +820,9 @@ class Generator {
       for (int k = 0; k < 3; ++k) c << double_literal(o.R(r, k)) << (r == 2 && k == 2 ? ";\n" : ", ");
     c << "  " << f << "_offset.p << " << double_literal(o.p[0]) << ", " << double_literal(o.p[1]) << ", "
       << double_literal(o.p[2]) << ";\n";
-    c << "  const spatial::SE3 X_" << f << " = robot::pose_" << link << "(q) * " << f << "_offset;\n";
+    c << "  const spatial::SE3 X_" << f << " = robot::pose_" << link << "(q_config) * " << f << "_offset;\n";
     c << "  const robot::Jacobian J_" << f << " = spatial::adjoint_inverse(" << f << "_offset) * robot::body_jacobian_"
-      << link << "(q);\n";
+      << link << "(q_config);\n";
     return c.str();
   }
 

@@ -227,11 +227,13 @@ class Generator {
       c << "  const robot::Vector p = x.segment<" << n << ">(" << r.p_state << ");\n";
       c << "  " << terms << " r;\n";
       if (!reparametrised) {
-        c << "  r.qd = robot::mass_matrix(q).llt().solve(p);  // M(q) is symmetric positive definite\n";
-        c << "  r.dH_dq = robot::gravity_torques(q) - robot::kinetic_energy_gradient(q, r.qd);\n";
-        c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(q);\n";
+        c << "  const robot::Configuration q_config = robot::configuration(q);  // sin, cos once\n";
+        c << "  r.qd = robot::mass_matrix(q_config).llt().solve(p);  // M(q) is symmetric positive definite\n";
+        c << "  r.dH_dq = robot::gravity_torques(q_config) - robot::kinetic_energy_gradient(q_config, r.qd);\n";
+        c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(q_config);\n";
         for (const std::string& f : frames)
-          c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f) << "(q);\n";
+          c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
+            << "(q_config);\n";
       } else {
         // The URDF coordinates theta(q) and Phi = diag(dtheta/dq) (RobotTerms).
         c << "  robot::Vector theta, dtheta, ddtheta;\n";
@@ -243,15 +245,17 @@ class Generator {
         }
         c << w.body("  ");
         for (const std::string& u : w.unbound()) unbound_.push_back(u);
-        c << "  const robot::Matrix M = robot::mass_matrix(theta);\n";
+        c << "  const robot::Configuration theta_config = robot::configuration(theta);  // sin, cos once\n";
+        c << "  const robot::Matrix M = robot::mass_matrix(theta_config);\n";
         c << "  r.qd = (dtheta.asDiagonal() * M * dtheta.asDiagonal()).llt().solve(p);  // M_q = Phi M Phi\n";
         c << "  const robot::Vector theta_dot = dtheta.cwiseProduct(r.qd);\n";
-        c << "  r.dH_dq = dtheta.cwiseProduct(robot::gravity_torques(theta) - robot::kinetic_energy_gradient(theta, "
-             "theta_dot)) -\n           ddtheta.cwiseProduct(r.qd).cwiseProduct(M * theta_dot);\n";
-        c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(theta);\n";
+        c << "  r.dH_dq = dtheta.cwiseProduct(robot::gravity_torques(theta_config) - "
+             "robot::kinetic_energy_gradient(theta_config, theta_dot)) -\n"
+             "           ddtheta.cwiseProduct(r.qd).cwiseProduct(M * theta_dot);\n";
+        c << "  r.H = 0.5 * p.dot(r.qd) + robot::potential_energy(theta_config);\n";
         for (const std::string& f : frames)
           c << "  r.J_" << symbolic::identifier(f) << " = robot::body_jacobian_" << symbolic::identifier(f)
-            << "(theta) * dtheta.asDiagonal();\n";
+            << "(theta_config) * dtheta.asDiagonal();\n";
       }
       c << "  return r;\n}\n\n}  // namespace\n}  // namespace " << o_.cpp_namespace << "\n";
       out += c.str();

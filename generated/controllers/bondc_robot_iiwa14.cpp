@@ -22,21 +22,21 @@
 
 namespace bondc::controllers::robots::iiwa14 {
 
-std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+std::array<spatial::SE3, kNumLinks> link_poses(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -114,16 +114,16 @@ std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
   return world_H_link;
 }
 
-spatial::SE3 pose_iiwa_link_0(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+spatial::SE3 pose_iiwa_link_0(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   spatial::SE3 world_H_frame;
   world_H_frame.R << 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0;
   world_H_frame.p << 0.0, 0.0, 0.0;
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_0(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian hybrid_jacobian_iiwa_link_0(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -135,8 +135,8 @@ Jacobian hybrid_jacobian_iiwa_link_0(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_0(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian body_jacobian_iiwa_link_0(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -148,17 +148,17 @@ Jacobian body_jacobian_iiwa_link_0(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_1(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
+spatial::SE3 pose_iiwa_link_1(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
   spatial::SE3 world_H_frame;
   world_H_frame.R << c0, (-s0), 0.0, s0, c0, 0.0, 0.0, 0.0, 1.0;
   world_H_frame.p << 0.0, 0.0, 0.1575;
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_1(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian hybrid_jacobian_iiwa_link_1(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -170,8 +170,8 @@ Jacobian hybrid_jacobian_iiwa_link_1(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_1(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian body_jacobian_iiwa_link_1(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -183,11 +183,11 @@ Jacobian body_jacobian_iiwa_link_1(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_2(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+spatial::SE3 pose_iiwa_link_2(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -199,9 +199,9 @@ spatial::SE3 pose_iiwa_link_2(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_2(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
+Jacobian hybrid_jacobian_iiwa_link_2(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   J.col(1) << 0.0, 0.0, 0.0, (-s0), c0, 0.0;
@@ -213,11 +213,11 @@ Jacobian hybrid_jacobian_iiwa_link_2(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_2(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+Jacobian body_jacobian_iiwa_link_2(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -238,13 +238,13 @@ Jacobian body_jacobian_iiwa_link_2(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_3(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+spatial::SE3 pose_iiwa_link_3(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -264,11 +264,11 @@ spatial::SE3 pose_iiwa_link_3(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_3(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+Jacobian hybrid_jacobian_iiwa_link_3(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x15 = c0 * s1;
   const double x17 = s0 * s1;
@@ -290,13 +290,13 @@ Jacobian hybrid_jacobian_iiwa_link_3(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_3(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+Jacobian body_jacobian_iiwa_link_3(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -337,15 +337,15 @@ Jacobian body_jacobian_iiwa_link_3(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+spatial::SE3 pose_iiwa_link_4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -373,13 +373,13 @@ spatial::SE3 pose_iiwa_link_4(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+Jacobian hybrid_jacobian_iiwa_link_4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -411,15 +411,15 @@ Jacobian hybrid_jacobian_iiwa_link_4(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+Jacobian body_jacobian_iiwa_link_4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -478,17 +478,17 @@ Jacobian body_jacobian_iiwa_link_4(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_5(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
+spatial::SE3 pose_iiwa_link_5(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -526,15 +526,15 @@ spatial::SE3 pose_iiwa_link_5(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_5(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+Jacobian hybrid_jacobian_iiwa_link_5(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -585,17 +585,17 @@ Jacobian hybrid_jacobian_iiwa_link_5(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_5(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
+Jacobian body_jacobian_iiwa_link_5(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -679,19 +679,19 @@ Jacobian body_jacobian_iiwa_link_5(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_6(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+spatial::SE3 pose_iiwa_link_6(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -739,17 +739,17 @@ spatial::SE3 pose_iiwa_link_6(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_6(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
+Jacobian hybrid_jacobian_iiwa_link_6(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -816,19 +816,19 @@ Jacobian hybrid_jacobian_iiwa_link_6(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_6(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+Jacobian body_jacobian_iiwa_link_6(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -934,21 +934,21 @@ Jacobian body_jacobian_iiwa_link_6(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_7(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+spatial::SE3 pose_iiwa_link_7(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1006,19 +1006,19 @@ spatial::SE3 pose_iiwa_link_7(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_7(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+Jacobian hybrid_jacobian_iiwa_link_7(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1101,21 +1101,21 @@ Jacobian hybrid_jacobian_iiwa_link_7(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_7(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Jacobian body_jacobian_iiwa_link_7(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1243,21 +1243,21 @@ Jacobian body_jacobian_iiwa_link_7(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_iiwa_link_ee(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+spatial::SE3 pose_iiwa_link_ee(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1318,19 +1318,19 @@ spatial::SE3 pose_iiwa_link_ee(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_iiwa_link_ee(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+Jacobian hybrid_jacobian_iiwa_link_ee(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1422,21 +1422,21 @@ Jacobian hybrid_jacobian_iiwa_link_ee(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_iiwa_link_ee(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Jacobian body_jacobian_iiwa_link_ee(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1576,19 +1576,19 @@ Jacobian body_jacobian_iiwa_link_ee(const Vector& q) noexcept {
   return J;
 }
 
-Matrix mass_matrix(const Vector& q) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Matrix mass_matrix(const Configuration& config) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // body 6: composite inertia, column 6
   const double x14 = 0.001 * c4 * s5;
   const double x15 = -0.001 * s4 * s5;
@@ -1771,19 +1771,19 @@ Matrix mass_matrix(const Vector& q) noexcept {
   return M;
 }
 
-double potential_energy(const Vector& q, const Eigen::Vector3d& gravity) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+double potential_energy(const Configuration& config, const Eigen::Vector3d& gravity) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -1849,21 +1849,21 @@ double potential_energy(const Vector& q, const Eigen::Vector3d& gravity) noexcep
   return x77;
 }
 
-Vector gravity_torques(const Vector& q, const Eigen::Vector3d& gravity) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector gravity_torques(const Configuration& config, const Eigen::Vector3d& gravity) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double gx = gravity[0];
   const double gy = gravity[1];
   const double gz = gravity[2];
@@ -1963,19 +1963,19 @@ Vector gravity_torques(const Vector& q, const Eigen::Vector3d& gravity) noexcept
   return tau;
 }
 
-Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector coriolis_torques(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   const double qd2 = qd[2];
@@ -2355,21 +2355,21 @@ Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
   return tau;
 }
 
-Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector inverse_dynamics(const Configuration& config, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qdd0 = qdd[0];
   const double qd1 = qd[1];
@@ -2784,19 +2784,19 @@ Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, co
   return tau;
 }
 
-Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector kinetic_energy_gradient(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   const double qd2 = qd[2];

@@ -51,136 +51,338 @@ inline constexpr std::array<double, kDof> kEffortLimits = {320.0, 320.0, 176.0, 
 /// Viscous joint damping from the URDF, N m s/rad or N s/m.
 inline constexpr std::array<double, kDof> kDamping = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
 
+/// A configuration q with the cosines and sines of its revolute joints' angles
+/// (1 and 0 for prismatic joints). Every function of q below takes one: a
+/// controller that needs poses, Jacobians, M(q) and g(q) at the same q
+/// evaluates the trigonometric functions once (configuration(q)) instead of
+/// once per function.
+struct Configuration {
+  Vector q;
+  std::array<double, kDof> c;
+  std::array<double, kDof> s;
+};
+
+/// The Configuration of q.
+[[nodiscard]] inline Configuration configuration(const Vector& q) noexcept {
+  Configuration config;
+  config.q = q;
+  config.c[0] = std::cos(q[0]);
+  config.s[0] = std::sin(q[0]);
+  config.c[1] = std::cos(q[1]);
+  config.s[1] = std::sin(q[1]);
+  config.c[2] = std::cos(q[2]);
+  config.s[2] = std::sin(q[2]);
+  config.c[3] = std::cos(q[3]);
+  config.s[3] = std::sin(q[3]);
+  config.c[4] = std::cos(q[4]);
+  config.s[4] = std::sin(q[4]);
+  config.c[5] = std::cos(q[5]);
+  config.s[5] = std::sin(q[5]);
+  config.c[6] = std::cos(q[6]);
+  config.s[6] = std::sin(q[6]);
+  return config;
+}
+
 /// Forward kinematics: world_H_link for every URDF link, in the order of
 /// kLinkNames (link frames as in the URDF; links merged by fixed joints
 /// included).
-[[nodiscard]] std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept;
+[[nodiscard]] std::array<spatial::SE3, kNumLinks> link_poses(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
+  return link_poses(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_0 of frame 'iiwa_link_0'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_0(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_0(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_0(const Vector& q) noexcept {
+  return pose_iiwa_link_0(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_0': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_0(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_0(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_0(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_0(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_0' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_0(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_0(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_0(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_0(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_1 of frame 'iiwa_link_1'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_1(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_1(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_1(const Vector& q) noexcept {
+  return pose_iiwa_link_1(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_1': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_1(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_1(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_1(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_1(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_1' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_1(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_1(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_1(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_1(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_2 of frame 'iiwa_link_2'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_2(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_2(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_2(const Vector& q) noexcept {
+  return pose_iiwa_link_2(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_2': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_2(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_2(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_2(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_2(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_2' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_2(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_2(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_2(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_2(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_3 of frame 'iiwa_link_3'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_3(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_3(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_3(const Vector& q) noexcept {
+  return pose_iiwa_link_3(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_3': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_3(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_3(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_3(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_3(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_3' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_3(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_3(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_3(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_3(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_4 of frame 'iiwa_link_4'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_4(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_4(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_4(const Vector& q) noexcept {
+  return pose_iiwa_link_4(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_4': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_4(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_4(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_4(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_4(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_4' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_4(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_4(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_4(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_4(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_5 of frame 'iiwa_link_5'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_5(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_5(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_5(const Vector& q) noexcept {
+  return pose_iiwa_link_5(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_5': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_5(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_5(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_5(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_5(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_5' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_5(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_5(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_5(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_5(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_6 of frame 'iiwa_link_6'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_6(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_6(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_6(const Vector& q) noexcept {
+  return pose_iiwa_link_6(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_6': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_6(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_6(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_6(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_6(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_6' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_6(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_6(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_6(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_6(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_7 of frame 'iiwa_link_7'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_7(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_7(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_7(const Vector& q) noexcept {
+  return pose_iiwa_link_7(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_7': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_7(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_7(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_7(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_7(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_7' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_7(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_7(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_7(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_7(configuration(q));
+}
 
 /// Pose world_H_iiwa_link_ee of frame 'iiwa_link_ee'.
-[[nodiscard]] spatial::SE3 pose_iiwa_link_ee(const Vector& q) noexcept;
+[[nodiscard]] spatial::SE3 pose_iiwa_link_ee(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_ee(const Vector& q) noexcept {
+  return pose_iiwa_link_ee(configuration(q));
+}
 
 /// Hybrid Jacobian of frame 'iiwa_link_ee': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_ee(const Vector& q) noexcept;
+[[nodiscard]] Jacobian hybrid_jacobian_iiwa_link_ee(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_ee(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_ee(configuration(q));
+}
 
 /// Body Jacobian J_b(q) of frame 'iiwa_link_ee' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] Jacobian body_jacobian_iiwa_link_ee(const Vector& q) noexcept;
+[[nodiscard]] Jacobian body_jacobian_iiwa_link_ee(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_ee(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_ee(configuration(q));
+}
 
 /// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body
 /// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.
-[[nodiscard]] Matrix mass_matrix(const Vector& q) noexcept;
+[[nodiscard]] Matrix mass_matrix(const Configuration& config) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {
+  return mass_matrix(configuration(q));
+}
 
 /// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the
 /// world position of body i's centre of mass: zero with every centre of mass
 /// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).
-[[nodiscard]] double potential_energy(const Vector& q, const Eigen::Vector3d& gravity) noexcept;
+[[nodiscard]] double potential_energy(const Configuration& config, const Eigen::Vector3d& gravity) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline double potential_energy(const Vector& q, const Eigen::Vector3d& gravity) noexcept {
+  return potential_energy(configuration(q), gravity);
+}
 
 /// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the
 /// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.
-[[nodiscard]] Vector gravity_torques(const Vector& q, const Eigen::Vector3d& gravity) noexcept;
+[[nodiscard]] Vector gravity_torques(const Configuration& config, const Eigen::Vector3d& gravity) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector gravity_torques(const Vector& q, const Eigen::Vector3d& gravity) noexcept {
+  return gravity_torques(configuration(q), gravity);
+}
 
 /// Centrifugal and Coriolis torques C(q, qd) qd (eq. 3.1), RNEA with qdd = 0
 /// and no gravity.
-[[nodiscard]] Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept;
+[[nodiscard]] Vector coriolis_torques(const Configuration& config, const Vector& qd) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
+  return coriolis_torques(configuration(q), qd);
+}
 
 /// Inverse dynamics by the recursive Newton-Euler algorithm (Featherstone,
 /// RBDA table 5.1, in body frames): tau = M(q) qdd + C(q, qd) qd + g(q).
 /// Joint damping is not included (see kDamping).
-[[nodiscard]] Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept;
+[[nodiscard]] Vector inverse_dynamics(const Configuration& config, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept {
+  return inverse_dynamics(configuration(q), qd, qdd, gravity);
+}
 
 /// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd
 /// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),
 /// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so
 /// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).
-[[nodiscard]] Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept;
+[[nodiscard]] Vector kinetic_energy_gradient(const Configuration& config, const Vector& qd) noexcept;
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
+  return kinetic_energy_gradient(configuration(q), qd);
+}
 
 }  // namespace bondc::controllers::robots::iiwa14

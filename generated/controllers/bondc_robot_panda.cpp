@@ -22,21 +22,21 @@
 
 namespace bondc::controllers::robots::panda {
 
-std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+std::array<spatial::SE3, kNumLinks> link_poses(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -128,16 +128,16 @@ std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
   return world_H_link;
 }
 
-spatial::SE3 pose_panda_link0(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+spatial::SE3 pose_panda_link0(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   spatial::SE3 world_H_frame;
   world_H_frame.R << 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0;
   world_H_frame.p << 0.0, 0.0, 0.0;
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link0(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian hybrid_jacobian_panda_link0(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -149,8 +149,8 @@ Jacobian hybrid_jacobian_panda_link0(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link0(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian body_jacobian_panda_link0(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -162,17 +162,17 @@ Jacobian body_jacobian_panda_link0(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link1(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
+spatial::SE3 pose_panda_link1(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
   spatial::SE3 world_H_frame;
   world_H_frame.R << c0, (-s0), 0.0, s0, c0, 0.0, 0.0, 0.0, 1.0;
   world_H_frame.p << 0.0, 0.0, 0.333;
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link1(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian hybrid_jacobian_panda_link1(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -184,8 +184,8 @@ Jacobian hybrid_jacobian_panda_link1(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link1(const Vector& q) noexcept {
-  static_cast<void>(q);  // the result does not depend on q
+Jacobian body_jacobian_panda_link1(const Configuration& config) noexcept {
+  static_cast<void>(config);  // the result does not depend on config
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   J.col(1) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -197,11 +197,11 @@ Jacobian body_jacobian_panda_link1(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link2(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+spatial::SE3 pose_panda_link2(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -213,9 +213,9 @@ spatial::SE3 pose_panda_link2(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link2(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
+Jacobian hybrid_jacobian_panda_link2(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
   Jacobian J;
   J.col(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   J.col(1) << 0.0, 0.0, 0.0, (-s0), c0, 4.896638650109253e-12;
@@ -227,11 +227,11 @@ Jacobian hybrid_jacobian_panda_link2(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link2(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+Jacobian body_jacobian_panda_link2(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -252,13 +252,13 @@ Jacobian body_jacobian_panda_link2(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link3(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+spatial::SE3 pose_panda_link3(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -281,11 +281,11 @@ spatial::SE3 pose_panda_link3(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link3(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+Jacobian hybrid_jacobian_panda_link3(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
   const double x17 = -s0 * s1 + 4.896638650109253e-12 * c0 * c1;
@@ -310,13 +310,13 @@ Jacobian hybrid_jacobian_panda_link3(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link3(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+Jacobian body_jacobian_panda_link3(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -361,15 +361,15 @@ Jacobian body_jacobian_panda_link3(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+spatial::SE3 pose_panda_link4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -405,13 +405,13 @@ spatial::SE3 pose_panda_link4(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+Jacobian hybrid_jacobian_panda_link4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -457,15 +457,15 @@ Jacobian hybrid_jacobian_panda_link4(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+Jacobian body_jacobian_panda_link4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -535,17 +535,17 @@ Jacobian body_jacobian_panda_link4(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link5(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
+spatial::SE3 pose_panda_link5(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -594,15 +594,15 @@ spatial::SE3 pose_panda_link5(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link5(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+Jacobian hybrid_jacobian_panda_link5(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -667,17 +667,17 @@ Jacobian hybrid_jacobian_panda_link5(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link5(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
+Jacobian body_jacobian_panda_link5(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -772,19 +772,19 @@ Jacobian body_jacobian_panda_link5(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link6(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+spatial::SE3 pose_panda_link6(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -843,17 +843,17 @@ spatial::SE3 pose_panda_link6(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link6(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
+Jacobian hybrid_jacobian_panda_link6(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -925,19 +925,19 @@ Jacobian hybrid_jacobian_panda_link6(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link6(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+Jacobian body_jacobian_panda_link6(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1045,21 +1045,21 @@ Jacobian body_jacobian_panda_link6(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link7(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+spatial::SE3 pose_panda_link7(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1131,19 +1131,19 @@ spatial::SE3 pose_panda_link7(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link7(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+Jacobian hybrid_jacobian_panda_link7(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1240,21 +1240,21 @@ Jacobian hybrid_jacobian_panda_link7(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link7(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Jacobian body_jacobian_panda_link7(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1393,21 +1393,21 @@ Jacobian body_jacobian_panda_link7(const Vector& q) noexcept {
   return J;
 }
 
-spatial::SE3 pose_panda_link8(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+spatial::SE3 pose_panda_link8(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1482,19 +1482,19 @@ spatial::SE3 pose_panda_link8(const Vector& q) noexcept {
   return world_H_frame;
 }
 
-Jacobian hybrid_jacobian_panda_link8(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+Jacobian hybrid_jacobian_panda_link8(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1600,21 +1600,21 @@ Jacobian hybrid_jacobian_panda_link8(const Vector& q) noexcept {
   return J;
 }
 
-Jacobian body_jacobian_panda_link8(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Jacobian body_jacobian_panda_link8(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -1765,19 +1765,19 @@ Jacobian body_jacobian_panda_link8(const Vector& q) noexcept {
   return J;
 }
 
-Matrix mass_matrix(const Vector& q) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Matrix mass_matrix(const Configuration& config) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // body 6: composite inertia, column 6
   const double x14 = -0.00583011 * c6 - 0.005923530000000001 * s6;
   const double x15 = -2.854794196038846e-14 * s6 + 2.9005385943081665e-14 * c6;
@@ -2066,21 +2066,21 @@ Matrix mass_matrix(const Vector& q) noexcept {
   return M;
 }
 
-double potential_energy(const Vector& q, const Eigen::Vector3d& gravity) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+double potential_energy(const Configuration& config, const Eigen::Vector3d& gravity) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'panda_joint2': parent_H_1 = placement * J(q1)
   const double x14 = c0 * c1 - 4.896638650109253e-12 * s0 * s1;
   const double x15 = -c0 * s1 - 4.896638650109253e-12 * s0 * c1;
@@ -2172,21 +2172,21 @@ double potential_energy(const Vector& q, const Eigen::Vector3d& gravity) noexcep
   return x94;
 }
 
-Vector gravity_torques(const Vector& q, const Eigen::Vector3d& gravity) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector gravity_torques(const Configuration& config, const Eigen::Vector3d& gravity) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double gx = gravity[0];
   const double gy = gravity[1];
   const double gz = gravity[2];
@@ -2310,19 +2310,19 @@ Vector gravity_torques(const Vector& q, const Eigen::Vector3d& gravity) noexcept
   return tau;
 }
 
-Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector coriolis_torques(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   const double qd2 = qd[2];
@@ -2777,21 +2777,21 @@ Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
   return tau;
 }
 
-Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector inverse_dynamics(const Configuration& config, const Vector& qd, const Vector& qdd, const Eigen::Vector3d& gravity) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qdd0 = qdd[0];
   const double qd1 = qd[1];
@@ -3284,19 +3284,19 @@ Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd, co
   return tau;
 }
 
-Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+Vector kinetic_energy_gradient(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   const double qd2 = qd[2];

@@ -32,13 +32,14 @@ void Ch3CircleNullspaceDecoupled::step(double t, const Vector& q, const Vector& 
   }
   namespace robot = bondc::controllers::robots::iiwa14;
   control::Flags flags;
-  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q);
-  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
-  const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q);
-  const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q);
+  const robot::Configuration q_config = robot::configuration(q);
+  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q_config);
+  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q_config);
+  const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q_config);
+  const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q_config);
   // The model's gravity (world frame, m/s^2).
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
-  const robot::Matrix M = robot::mass_matrix(q);
+  const robot::Matrix M = robot::mass_matrix(q_config);
   // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
@@ -87,7 +88,7 @@ void Ch3CircleNullspaceDecoupled::step(double t, const Vector& q, const Vector& 
   const Eigen::Matrix<double, 6, 1> orientation_e = -orientation.wrench.vector();
   flags |= orientation.flags;
   // GravityCompensation gravity: g(q) = dU_g/dq, energy -U_g(q).
-  const robot::Vector gravity_e = robot::gravity_torques(q, gravity);
+  const robot::Vector gravity_e = robot::gravity_torques(q_config, gravity);
   // DynamicDecoupling flange_hat of flange's task (Translation rows): F^ = Lambda Lambda_d^-1 F, sec. 3.5.
   const double flange_hat_task_mass = 1.0;
   const double flange_hat_task_inertia = 1.0;
@@ -440,7 +441,7 @@ void Ch3CircleNullspaceDecoupled::step(double t, const Vector& q, const Vector& 
   tm.U_orientation = orientation.energy();
   tm.e_orientation = orientation.dp.norm();
   tm.e_orientation_rotation = 2.0 * std::atan2(orientation.b_Q_e.xyz.norm(), orientation.b_Q_e.w);
-  tm.U_gravity = -robot::potential_energy(q, gravity);
+  tm.U_gravity = -robot::potential_energy(q_config, gravity);
   tm.reference_power = 0.0 + flange_reference_power;
   tm.storage = 0.0 + tm.U_flange + tm.U_elbow + tm.U_orientation;
   tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + flange_reference_power - elbow.wrench.vector().dot(J_iiwa_link_4 * qd) - orientation.wrench.vector().dot(J_iiwa_link_ee * qd);

@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_nullspace_decoupled, bondc::controllers::Ch3CircleNullspaceDecoupled, bondc::controllers::bondc_registered_ch3_circle_nullspace_decoupled::Descriptor,
                           "Ch3CircleNullspaceDecoupled", "models/bondgraphs/controllers/ch3_circle_nullspace_decoupled.bg", "",
-                          "e199e769ef1e389d92ce32e215dbfa1f");
+                          "e136ac5b867c56ebc2d89213c4c8f3c2");

@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_nullspace, bondc::controllers::Ch3CircleNullspace, bondc::controllers::bondc_registered_ch3_circle_nullspace::Descriptor,
                           "Ch3CircleNullspace", "models/bondgraphs/controllers/ch3_circle_nullspace.bg", "",
-                          "8328990ab1ed6097ca83a57d6d16f612");
+                          "f1442a261700ba8e696cdfe1b67e55c2");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping, bondc::controllers::Ch3CircleShaping, bondc::controllers::bondc_registered_ch3_circle_shaping::Descriptor,
                           "Ch3CircleShaping", "models/bondgraphs/controllers/ch3_circle_shaping.bg", "",
-                          "7a89bb20659751d2b8a311d7abf2ac86");
+                          "1c76bf768fdff9106369bdb5290865b7");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping_unchecked, bondc::controllers::Ch3CircleShapingUnchecked, bondc::controllers::bondc_registered_ch3_circle_shaping_unchecked::Descriptor,
                           "Ch3CircleShapingUnchecked", "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg", "",
-                          "5cd3223f81598b35952b28055b5101d9");
+                          "5e91a4dd72fbb59d36eeb17f53af8053");

@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_superposition, bondc::controllers::Ch3CircleSuperposition, bondc::controllers::bondc_registered_ch3_circle_superposition::Descriptor,
                           "Ch3CircleSuperposition", "models/bondgraphs/controllers/ch3_circle_superposition.bg", "",
-                          "448167dafd200234cf53811d51269f9e");
+                          "a9d61cb3c4eca3812b629aa4a9fa69d5");

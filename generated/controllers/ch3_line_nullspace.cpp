@@ -31,13 +31,14 @@ void Ch3LineNullspace::step(double t, const Vector& q, const Vector& qd, Vector&
   }
   namespace robot = bondc::controllers::robots::iiwa14;
   control::Flags flags;
-  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q);
-  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
-  const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q);
-  const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q);
+  const robot::Configuration q_config = robot::configuration(q);
+  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q_config);
+  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q_config);
+  const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q_config);
+  const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q_config);
   // The model's gravity (world frame, m/s^2).
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
-  const robot::Matrix M = robot::mass_matrix(q);
+  const robot::Matrix M = robot::mass_matrix(q_config);
   // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
@@ -72,7 +73,7 @@ void Ch3LineNullspace::step(double t, const Vector& q, const Vector& qd, Vector&
   const Eigen::Matrix<double, 6, 1> elbow_e = -elbow.wrench.vector();
   flags |= elbow.flags;
   // GravityCompensation gravity: g(q) = dU_g/dq, energy -U_g(q).
-  const robot::Vector gravity_e = robot::gravity_torques(q, gravity);
+  const robot::Vector gravity_e = robot::gravity_torques(q_config, gravity);
   // NullspaceProjection below_flange of flange's task (Translation rows): N = I - J^T Jbar^T, eqs. (3.13), (3.15).
   const control::NullspaceProjector<7> below_flange = control::nullspace_projector<7>(J_iiwa_link_ee, M_inv, control::TaskRows::kTranslation);
   flags |= below_flange.flags;
@@ -331,7 +332,7 @@ void Ch3LineNullspace::step(double t, const Vector& q, const Vector& qd, Vector&
   tm.U_elbow = elbow.energy();
   tm.e_elbow = elbow.dp.norm();
   tm.e_elbow_rotation = 2.0 * std::atan2(elbow.b_Q_e.xyz.norm(), elbow.b_Q_e.w);
-  tm.U_gravity = -robot::potential_energy(q, gravity);
+  tm.U_gravity = -robot::potential_energy(q_config, gravity);
   tm.reference_power = 0.0 + flange_reference_power;
   tm.storage = 0.0 + tm.U_flange + tm.U_elbow;
   tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + flange_reference_power - elbow.wrench.vector().dot(J_iiwa_link_4 * qd);

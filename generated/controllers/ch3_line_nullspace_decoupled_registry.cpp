@@ -46,4 +46,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_nullspace_decoupled, bondc::controllers::Ch3LineNullspaceDecoupled, bondc::controllers::bondc_registered_ch3_line_nullspace_decoupled::Descriptor,
                           "Ch3LineNullspaceDecoupled", "models/bondgraphs/controllers/ch3_line_nullspace_decoupled.bg", "",
-                          "a086c8a467b0e4684b7eeb83eb711b63");
+                          "e83acceabab7758e0c2bee06bcefa9ec");

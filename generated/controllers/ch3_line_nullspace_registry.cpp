@@ -44,4 +44,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_nullspace, bondc::controllers::Ch3LineNullspace, bondc::controllers::bondc_registered_ch3_line_nullspace::Descriptor,
                           "Ch3LineNullspace", "models/bondgraphs/controllers/ch3_line_nullspace.bg", "",
-                          "3c592110b69d707f922eb3efc1e53362");
+                          "32b5e3212cefab9db70c3f1f40cfc6ba");

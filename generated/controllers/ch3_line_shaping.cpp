@@ -34,10 +34,11 @@ void Ch3LineShaping::step(double t, const Vector& q, const Vector& qd, Vector& t
   }
   namespace robot = bondc::controllers::robots::iiwa14;
   control::Flags flags;
-  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q);
-  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
-  const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q);
-  const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q);
+  const robot::Configuration q_config = robot::configuration(q);
+  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q_config);
+  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q_config);
+  const spatial::SE3 X_iiwa_link_4 = robot::pose_iiwa_link_4(q_config);
+  const robot::Jacobian J_iiwa_link_4 = robot::body_jacobian_iiwa_link_4(q_config);
   // The model's gravity (world frame, m/s^2).
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
   // The time since the last step (0 at the first).
@@ -45,7 +46,7 @@ void Ch3LineShaping::step(double t, const Vector& q, const Vector& qd, Vector& t
   // The energy the dampers dissipated over the last period (rectangle rule), which pays for
   // stiffness increases this cycle (eq. 3.52).
   const double dissipated = period * dissipated_power_;
-  const robot::Matrix M = robot::mass_matrix(q);
+  const robot::Matrix M = robot::mass_matrix(q_config);
   // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
@@ -102,7 +103,7 @@ void Ch3LineShaping::step(double t, const Vector& q, const Vector& qd, Vector& t
   const Eigen::Matrix<double, 6, 1> elbow_e = -elbow.wrench.vector();
   flags |= elbow.flags;
   // GravityCompensation gravity: g(q) = dU_g/dq, energy -U_g(q).
-  const robot::Vector gravity_e = robot::gravity_torques(q, gravity);
+  const robot::Vector gravity_e = robot::gravity_torques(q_config, gravity);
   // CartesianDamper flange_damper for flange: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
   control::CartesianDampingParams flange_damper_design;
   const Eigen::Vector3d flange_damper_zeta_p(p_.zeta_flange, p_.zeta_flange, p_.zeta_flange);
@@ -310,7 +311,7 @@ void Ch3LineShaping::step(double t, const Vector& q, const Vector& qd, Vector& t
   tm.U_elbow = elbow.energy();
   tm.e_elbow = elbow.dp.norm();
   tm.e_elbow_rotation = 2.0 * std::atan2(elbow.b_Q_e.xyz.norm(), elbow.b_Q_e.w);
-  tm.U_gravity = -robot::potential_energy(q, gravity);
+  tm.U_gravity = -robot::potential_energy(q_config, gravity);
   tm.ctm_elbow_1 = elbow_ctm.values[0];
   tm.gamma_elbow_1 = elbow_ctm.factors[0];
   tm.ctm_elbow_2 = elbow_ctm.values[1];

@@ -31,11 +31,12 @@ void Ch4Classical::step(double t, const Vector& q, const Vector& qd, Vector& tau
   }
   namespace robot = bondc::controllers::robots::iiwa14;
   control::Flags flags;
-  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q);
-  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q);
+  const robot::Configuration q_config = robot::configuration(q);
+  const spatial::SE3 X_iiwa_link_ee = robot::pose_iiwa_link_ee(q_config);
+  const robot::Jacobian J_iiwa_link_ee = robot::body_jacobian_iiwa_link_ee(q_config);
   // The model's gravity (world frame, m/s^2).
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
-  const robot::Matrix M = robot::mass_matrix(q);
+  const robot::Matrix M = robot::mass_matrix(q_config);
   // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
@@ -57,7 +58,7 @@ void Ch4Classical::step(double t, const Vector& q, const Vector& qd, Vector& tau
   const Eigen::Vector3d flange_velocity(flange_velocity_0, flange_velocity_1, flange_velocity_2);
   const double flange_reference_power = flange.wrench.f.dot(X_iiwa_link_ee.R.transpose() * flange_velocity);
   // GravityCompensation gravity: g(q) = dU_g/dq, energy -U_g(q).
-  const robot::Vector gravity_e = robot::gravity_torques(q, gravity);
+  const robot::Vector gravity_e = robot::gravity_torques(q_config, gravity);
   // CartesianDamper flange_damper for flange: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
   control::CartesianDampingParams flange_damper_design;
   const Eigen::Vector3d flange_damper_zeta_p(p_.zeta, p_.zeta, p_.zeta);
@@ -192,7 +193,7 @@ void Ch4Classical::step(double t, const Vector& q, const Vector& qd, Vector& tau
   tm.U_flange = flange.energy();
   tm.e_flange = flange.dp.norm();
   tm.e_flange_rotation = 2.0 * std::atan2(flange.b_Q_e.xyz.norm(), flange.b_Q_e.w);
-  tm.U_gravity = -robot::potential_energy(q, gravity);
+  tm.U_gravity = -robot::potential_energy(q_config, gravity);
   tm.reference_power = 0.0 + flange_reference_power;
   tm.storage = 0.0 + tm.U_flange;
   tm.storage_rate = 0.0 - flange.wrench.vector().dot(J_iiwa_link_ee * qd) + flange_reference_power;

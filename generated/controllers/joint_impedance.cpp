@@ -27,6 +27,7 @@ void JointImpedance::step(double t, const Vector& q, const Vector& qd, Vector& t
   }
   namespace robot = bondc::controllers::robots::iiwa14;
   control::Flags flags;
+  const robot::Configuration q_config = robot::configuration(q);
   // The model's gravity (world frame, m/s^2).
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
   // JointSpring hold: U = 1/2 (q - q_rest)^T K (q - q_rest), torque -K (q - q_rest).
@@ -50,7 +51,7 @@ void JointImpedance::step(double t, const Vector& q, const Vector& qd, Vector& t
   // Its effort in the bond's orientation (the torque on the robot is -K dq).
   const robot::Vector hold_e = hold_K.cwiseProduct(hold_dq);
   // GravityCompensation gravity: g(q) = dU_g/dq, energy -U_g(q).
-  const robot::Vector gravity_e = robot::gravity_torques(q, gravity);
+  const robot::Vector gravity_e = robot::gravity_torques(q_config, gravity);
   // The bond graph in causal order: the controller's torque at the joint port.
   const double f_iiwa_p_0 = qd[0];
   const double f_iiwa_p_1 = qd[1];
@@ -126,7 +127,7 @@ void JointImpedance::step(double t, const Vector& q, const Vector& qd, Vector& t
   if (telemetry == nullptr) return;
   Telemetry& tm = *telemetry;
   tm.U_hold = 0.5 * hold_dq.dot(hold_K.cwiseProduct(hold_dq));
-  tm.U_gravity = -robot::potential_energy(q, gravity);
+  tm.U_gravity = -robot::potential_energy(q_config, gravity);
   tm.storage = 0.0 + tm.U_hold;
   tm.storage_rate = 0.0 + hold_e.dot(qd);
   tm.supplied_power = -(tau - gravity_e).dot(qd);

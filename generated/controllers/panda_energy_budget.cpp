@@ -31,8 +31,9 @@ void PandaEnergyBudget::step(double t, const Vector& q, const Vector& qd, Vector
   }
   namespace robot = bondc::controllers::robots::panda;
   control::Flags flags;
-  const spatial::SE3 X_panda_link8 = robot::pose_panda_link8(q);
-  const robot::Jacobian J_panda_link8 = robot::body_jacobian_panda_link8(q);
+  const robot::Configuration q_config = robot::configuration(q);
+  const spatial::SE3 X_panda_link8 = robot::pose_panda_link8(q_config);
+  const robot::Jacobian J_panda_link8 = robot::body_jacobian_panda_link8(q_config);
   // The model's gravity (world frame, m/s^2).
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
   // The time since the last step (0 at the first).
@@ -48,7 +49,7 @@ void PandaEnergyBudget::step(double t, const Vector& q, const Vector& qd, Vector
     budget_ = control::EnergyBudget<7>(q, budget_params, t);
   }
   const double t_eff = budget_.effective_time();
-  const robot::Matrix M = robot::mass_matrix(q);
+  const robot::Matrix M = robot::mass_matrix(q_config);
   // M(q)^-1 by Cholesky (M(q) is symmetric positive definite).
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on panda_link8: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
@@ -70,7 +71,7 @@ void PandaEnergyBudget::step(double t, const Vector& q, const Vector& qd, Vector
   const Eigen::Vector3d flange_velocity(flange_velocity_0, flange_velocity_1, flange_velocity_2);
   const double flange_reference_power = flange.wrench.f.dot(X_panda_link8.R.transpose() * flange_velocity);
   // GravityCompensation gravity: g(q) = dU_g/dq, energy -U_g(q).
-  const robot::Vector gravity_e = robot::gravity_torques(q, gravity);
+  const robot::Vector gravity_e = robot::gravity_torques(q_config, gravity);
   // CartesianDamper flange_damper for flange: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
   control::CartesianDampingParams flange_damper_design;
   const Eigen::Vector3d flange_damper_zeta_p(p_.zeta, p_.zeta, p_.zeta);
@@ -229,7 +230,7 @@ void PandaEnergyBudget::step(double t, const Vector& q, const Vector& qd, Vector
   tm.U_flange = flange.energy();
   tm.e_flange = flange.dp.norm();
   tm.e_flange_rotation = 2.0 * std::atan2(flange.b_Q_e.xyz.norm(), flange.b_Q_e.w);
-  tm.U_gravity = -robot::potential_energy(q, gravity);
+  tm.U_gravity = -robot::potential_energy(q_config, gravity);
   tm.kinetic_energy = budget_T;
   tm.l_c = budget_T + budget.kappa * (budget.L_c - budget_T);
   tm.kappa = budget.kappa;

@@ -36,4 +36,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_panda_nullspace, bondc::controllers::PandaNullspace, bondc::controllers::bondc_registered_panda_nullspace::Descriptor,
                           "PandaNullspace", "models/bondgraphs/controllers/panda_nullspace.bg", "",
-                          "40129889e47c1c7adf6df5e6f1260078");
+                          "ff9a429f65d3905663ef5779211abaa5");

@@ -53,24 +53,56 @@ inline constexpr std::array<double, kDof> kDamping = {0.5, 0.5, 0.5, 0.5, 0.5, 0
 /// Gravitational acceleration in the world frame, m/s^2.
 inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
 
+/// A configuration q with the cosines and sines of its revolute joints' angles
+/// (1 and 0 for prismatic joints). Every function of q below takes one: a
+/// controller that needs poses, Jacobians, M(q) and g(q) at the same q
+/// evaluates the trigonometric functions once (configuration(q)) instead of
+/// once per function.
+struct Configuration {
+  Vector q;
+  std::array<double, kDof> c;
+  std::array<double, kDof> s;
+};
+
+/// The Configuration of q.
+[[nodiscard]] inline Configuration configuration(const Vector& q) noexcept {
+  Configuration config;
+  config.q = q;
+  config.c[0] = std::cos(q[0]);
+  config.s[0] = std::sin(q[0]);
+  config.c[1] = std::cos(q[1]);
+  config.s[1] = std::sin(q[1]);
+  config.c[2] = std::cos(q[2]);
+  config.s[2] = std::sin(q[2]);
+  config.c[3] = std::cos(q[3]);
+  config.s[3] = std::sin(q[3]);
+  config.c[4] = std::cos(q[4]);
+  config.s[4] = std::sin(q[4]);
+  config.c[5] = std::cos(q[5]);
+  config.s[5] = std::sin(q[5]);
+  config.c[6] = std::cos(q[6]);
+  config.s[6] = std::sin(q[6]);
+  return config;
+}
+
 /// Forward kinematics: world_H_link for every URDF link, in the order of
 /// kLinkNames (link frames as in the URDF; links merged by fixed joints
 /// included).
-[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -148,22 +180,27 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return world_H_link;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
+  return link_poses(configuration(q));
+}
+
 /// Pose world_H_iiwa_link_ee of frame 'iiwa_link_ee'.
-[[nodiscard]] inline spatial::SE3 pose_iiwa_link_ee(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_ee(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -224,21 +261,26 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return world_H_frame;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_ee(const Vector& q) noexcept {
+  return pose_iiwa_link_ee(configuration(q));
+}
+
 /// Hybrid Jacobian of frame 'iiwa_link_ee': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_ee(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_ee(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -330,23 +372,28 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return J;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_ee(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_ee(configuration(q));
+}
+
 /// Body Jacobian J_b(q) of frame 'iiwa_link_ee' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_ee(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_ee(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -486,16 +533,21 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return J;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_ee(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_ee(configuration(q));
+}
+
 /// Pose world_H_iiwa_link_4 of frame 'iiwa_link_4'.
-[[nodiscard]] inline spatial::SE3 pose_iiwa_link_4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -523,15 +575,20 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return world_H_frame;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_iiwa_link_4(const Vector& q) noexcept {
+  return pose_iiwa_link_4(configuration(q));
+}
+
 /// Hybrid Jacobian of frame 'iiwa_link_4': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -563,17 +620,22 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return J;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_iiwa_link_4(const Vector& q) noexcept {
+  return hybrid_jacobian_iiwa_link_4(configuration(q));
+}
+
 /// Body Jacobian J_b(q) of frame 'iiwa_link_4' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_4(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_4(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
   // joint 1 'iiwa_joint_2': parent_H_1 = placement * J(q1)
   const double x14 = -c0 * c1;
   const double x15 = c0 * s1;
@@ -632,21 +694,26 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return J;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_iiwa_link_4(const Vector& q) noexcept {
+  return body_jacobian_iiwa_link_4(configuration(q));
+}
+
 /// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body
 /// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.
-[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline Matrix mass_matrix(const Configuration& config) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // body 6: composite inertia, column 6
   const double x14 = 0.001 * c4 * s5;
   const double x15 = -0.001 * s4 * s5;
@@ -829,20 +896,25 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return M;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {
+  return mass_matrix(configuration(q));
+}
+
 /// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the
 /// world position of body i's centre of mass: zero with every centre of mass
 /// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).
-[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
+[[nodiscard]] inline double potential_energy(const Configuration& config) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
   // joint 2 'iiwa_joint_3': parent_H_2 = placement * J(q2)
   const double x22 = -s1 * c2;
   const double x23 = s1 * s2;
@@ -870,21 +942,26 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return x74;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
+  return potential_energy(configuration(q));
+}
+
 /// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the
 /// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.
-[[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline Vector gravity_torques(const Configuration& config) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   // body 1: velocity, acceleration, net force
   const double x14 = 0.018688049999999998 * c1 - 3.6753165 * s1;
   // body 2: velocity, acceleration, net force
@@ -973,21 +1050,26 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {
+  return gravity_torques(configuration(q));
+}
+
 /// Centrifugal and Coriolis torques C(q, qd) qd (eq. 3.1), RNEA with qdd = 0
 /// and no gravity.
-[[nodiscard]] inline Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline Vector coriolis_torques(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   const double qd2 = qd[2];
@@ -1367,22 +1449,27 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
+  return coriolis_torques(configuration(q), qd);
+}
+
 /// Inverse dynamics by the recursive Newton-Euler algorithm (Featherstone,
 /// RBDA table 5.1, in body frames): tau = M(q) qdd + C(q, qd) qd + g(q).
 /// Joint damping is not included (see kDamping).
-[[nodiscard]] inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline Vector inverse_dynamics(const Configuration& config, const Vector& qd, const Vector& qdd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qdd0 = qdd[0];
   const double qd1 = qd[1];
@@ -1785,23 +1872,28 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+  return inverse_dynamics(configuration(q), qd, qdd);
+}
+
 /// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd
 /// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),
 /// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so
 /// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).
-[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
-  const double c2 = std::cos(q[2]);
-  const double s2 = std::sin(q[2]);
-  const double c3 = std::cos(q[3]);
-  const double s3 = std::sin(q[3]);
-  const double c4 = std::cos(q[4]);
-  const double s4 = std::sin(q[4]);
-  const double c5 = std::cos(q[5]);
-  const double s5 = std::sin(q[5]);
-  const double c6 = std::cos(q[6]);
-  const double s6 = std::sin(q[6]);
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
+  const double c2 = config.c[2];
+  const double s2 = config.s[2];
+  const double c3 = config.c[3];
+  const double s3 = config.s[3];
+  const double c4 = config.c[4];
+  const double s4 = config.s[4];
+  const double c5 = config.c[5];
+  const double s5 = config.s[5];
+  const double c6 = config.c[6];
+  const double s6 = config.s[6];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   const double qd2 = qd[2];
@@ -1975,6 +2067,11 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   Vector dT_dq;
   dT_dq << 0.0, x184, x171, x156, x141, x126, x111;
   return dT_dq;
+}
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
+  return kinetic_energy_gradient(configuration(q), qd);
 }
 
 }  // namespace bondc::robots::iiwa14

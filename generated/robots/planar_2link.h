@@ -53,14 +53,36 @@ inline constexpr std::array<double, kDof> kDamping = {0.1, 0.1};
 /// Gravitational acceleration in the world frame, m/s^2.
 inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
 
+/// A configuration q with the cosines and sines of its revolute joints' angles
+/// (1 and 0 for prismatic joints). Every function of q below takes one: a
+/// controller that needs poses, Jacobians, M(q) and g(q) at the same q
+/// evaluates the trigonometric functions once (configuration(q)) instead of
+/// once per function.
+struct Configuration {
+  Vector q;
+  std::array<double, kDof> c;
+  std::array<double, kDof> s;
+};
+
+/// The Configuration of q.
+[[nodiscard]] inline Configuration configuration(const Vector& q) noexcept {
+  Configuration config;
+  config.q = q;
+  config.c[0] = std::cos(q[0]);
+  config.s[0] = std::sin(q[0]);
+  config.c[1] = std::cos(q[1]);
+  config.s[1] = std::sin(q[1]);
+  return config;
+}
+
 /// Forward kinematics: world_H_link for every URDF link, in the order of
 /// kLinkNames (link frames as in the URDF; links merged by fixed joints
 /// included).
-[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'elbow': parent_H_1 = placement * J(q1)
   const double x4 = c0 * c1 - s0 * s1;
   const double x5 = c0 * s1 + s0 * c1;
@@ -82,12 +104,17 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return world_H_link;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept {
+  return link_poses(configuration(q));
+}
+
 /// Pose world_H_tool of frame 'tool'.
-[[nodiscard]] inline spatial::SE3 pose_tool(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline spatial::SE3 pose_tool(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'elbow': parent_H_1 = placement * J(q1)
   const double x4 = c0 * c1 - s0 * s1;
   const double x5 = c0 * s1 + s0 * c1;
@@ -102,13 +129,18 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return world_H_frame;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline spatial::SE3 pose_tool(const Vector& q) noexcept {
+  return pose_tool(configuration(q));
+}
+
 /// Hybrid Jacobian of frame 'tool': rows (v, w) are the velocity of the frame
 /// origin and the angular velocity of the frame, both in world axes.
-[[nodiscard]] inline Jacobian hybrid_jacobian_tool(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline Jacobian hybrid_jacobian_tool(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'elbow': parent_H_1 = placement * J(q1)
   const double x4 = c0 * c1 - s0 * s1;
   const double x6 = -s0 * c1 - c0 * s1;
@@ -125,13 +157,18 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return J;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian hybrid_jacobian_tool(const Vector& q) noexcept {
+  return hybrid_jacobian_tool(configuration(q));
+}
+
 /// Body Jacobian J_b(q) of frame 'tool' (eq. 3.2): J_b(q) qd is the body
 /// twist (v, w) of the frame relative to the world, expressed in the frame.
-[[nodiscard]] inline Jacobian body_jacobian_tool(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline Jacobian body_jacobian_tool(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'elbow': parent_H_1 = placement * J(q1)
   const double x4 = c0 * c1 - s0 * s1;
   const double x5 = c0 * s1 + s0 * c1;
@@ -154,10 +191,15 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return J;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Jacobian body_jacobian_tool(const Vector& q) noexcept {
+  return body_jacobian_tool(configuration(q));
+}
+
 /// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body
 /// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.
-[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {
-  const double c1 = std::cos(q[1]);
+[[nodiscard]] inline Matrix mass_matrix(const Configuration& config) noexcept {
+  const double c1 = config.c[1];
   // body 1: composite inertia, column 1
   const double x4 = 0.21300000000000002 * c1 + 0.13302000000000003;
   const double x6 = 0.42600000000000005 * c1 + 0.45;
@@ -169,14 +211,19 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return M;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Matrix mass_matrix(const Vector& q) noexcept {
+  return mass_matrix(configuration(q));
+}
+
 /// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the
 /// world position of body i's centre of mass: zero with every centre of mass
 /// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).
-[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline double potential_energy(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // joint 1 'elbow': parent_H_1 = placement * J(q1)
   const double x6 = -s0 * c1 - c0 * s1;
   const double x8 = -0.5 * s0 + 0.1;
@@ -185,13 +232,18 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return x9;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline double potential_energy(const Vector& q) noexcept {
+  return potential_energy(configuration(q));
+}
+
 /// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the
 /// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.
-[[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline Vector gravity_torques(const Configuration& config) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   // body 1: velocity, acceleration, net force
   const double x4 = -9.81 * s0 * c1 - 9.81 * c0 * s1;
   const double x5 = -9.81 * s0 * s1 + 9.81 * c0 * c1;
@@ -204,11 +256,16 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector gravity_torques(const Vector& q) noexcept {
+  return gravity_torques(configuration(q));
+}
+
 /// Centrifugal and Coriolis torques C(q, qd) qd (eq. 3.1), RNEA with qdd = 0
 /// and no gravity.
-[[nodiscard]] inline Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline Vector coriolis_torques(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   // body 1: velocity, acceleration, net force
@@ -232,14 +289,19 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector coriolis_torques(const Vector& q, const Vector& qd) noexcept {
+  return coriolis_torques(configuration(q), qd);
+}
+
 /// Inverse dynamics by the recursive Newton-Euler algorithm (Featherstone,
 /// RBDA table 5.1, in body frames): tau = M(q) qdd + C(q, qd) qd + g(q).
 /// Joint damping is not included (see kDamping).
-[[nodiscard]] inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
-  const double c0 = std::cos(q[0]);
-  const double s0 = std::sin(q[0]);
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline Vector inverse_dynamics(const Configuration& config, const Vector& qd, const Vector& qdd) noexcept {
+  const double c0 = config.c[0];
+  const double s0 = config.s[0];
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   const double qd0 = qd[0];
   const double qdd0 = qdd[0];
   const double qd1 = qd[1];
@@ -276,13 +338,18 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   return tau;
 }
 
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) noexcept {
+  return inverse_dynamics(configuration(q), qd, qdd);
+}
+
 /// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd
 /// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),
 /// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so
 /// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).
-[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
-  const double c1 = std::cos(q[1]);
-  const double s1 = std::sin(q[1]);
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Configuration& config, const Vector& qd) noexcept {
+  const double c1 = config.c[1];
+  const double s1 = config.s[1];
   const double qd0 = qd[0];
   const double qd1 = qd[1];
   // body 1: velocity and momentum
@@ -295,6 +362,11 @@ inline constexpr std::array<double, 3> kGravity = {0.0, 0.0, -9.81};
   Vector dT_dq;
   dT_dq << 0.0, x11;
   return dT_dq;
+}
+
+/// The same for q alone: evaluates configuration(q) first.
+[[nodiscard]] inline Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept {
+  return kinetic_energy_gradient(configuration(q), qd);
 }
 
 }  // namespace bondc::robots::planar_2link

@@ -126,6 +126,7 @@ class Generator {
            "#include <Eigen/Core>\n\n#include \"bondc/spatial/se3.h\"\n\n";
     out << "namespace " << ns() << " {\n\n";
     constants(out);
+    configuration(out);
     link_poses(out);
     for (const Frame* f : frames) {
       frame_functions(out, *f);
@@ -135,17 +136,17 @@ class Generator {
     rnea(out, "gravity_torques",
          "/// Gravity torques g(q) = dU_g/dq (N m or N): the joint torques that hold the\n"
          "/// robot still against gravity (eq. 3.1). RNEA with qd = qdd = 0.\n",
-         "(const Vector& q" + gravity_parameter() + ") noexcept", false, false, true);
+         gravity_parameter(), gravity_argument(), false, false, true);
     rnea(out, "coriolis_torques",
          "/// Centrifugal and Coriolis torques C(q, qd) qd (eq. 3.1), RNEA with qdd = 0\n"
          "/// and no gravity.\n",
-         "(const Vector& q, const Vector& qd) noexcept", true, false, false);
+         ", const Vector& qd", ", qd", true, false, false);
     rnea(out, "inverse_dynamics",
          "/// Inverse dynamics by the recursive Newton-Euler algorithm (Featherstone,\n"
          "/// RBDA table 5.1, in body frames): tau = M(q) qdd + C(q, qd) qd + g(q).\n"
          "/// Joint damping is not included (see kDamping).\n",
-         "(const Vector& q, const Vector& qd, const Vector& qdd" + gravity_parameter() + ") noexcept", true,
-         true, true);
+         ", const Vector& qd, const Vector& qdd" + gravity_parameter(), ", qd, qdd" + gravity_argument(), true, true,
+         true);
     kinetic_energy_gradient(out);
     out << "}  // namespace " << ns() << "\n";
     if (options_.out_of_line_header_name.empty()) {
@@ -188,6 +189,20 @@ class Generator {
     source_ << signature << " {\n" << definition;
   }
 
+  // Emits a function of the configuration, `RESULT NAME(const Configuration&
+  // config PARAMS)` whose body reads config (declare_q()), and its overload
+  // for q alone, which evaluates configuration(q) first. `params` are the
+  // arguments after the configuration (", const Vector& qd"), `args` their
+  // names (", qd").
+  void function_of_q(std::ostringstream& out, const std::string& doc, const std::string& result,
+                     const std::string& name, const std::string& params, const std::string& args,
+                     const std::string& definition) {
+    function(out, doc, result + " " + name + "(const Configuration& config" + params + ") noexcept", definition);
+    out << "/// The same for q alone: evaluates configuration(q) first.\n[[nodiscard]] inline " << result << " "
+        << name << "(const Vector& q" << params << ") noexcept {\n  return " << name << "(configuration(q)" << args
+        << ");\n}\n\n";
+  }
+
   // Gravity in the world frame: the argument's entries, or the constants.
   V3 gravity(Tape& t) const {
     if (!options_.gravity_argument) {
@@ -198,6 +213,7 @@ class Generator {
   [[nodiscard]] std::string gravity_parameter() const {
     return options_.gravity_argument ? ", const Eigen::Vector3d& gravity" : "";
   }
+  [[nodiscard]] std::string gravity_argument() const { return options_.gravity_argument ? ", gravity" : ""; }
   [[nodiscard]] std::vector<std::string> gravity_used(std::vector<std::string> params) const {
     if (options_.gravity_argument) {
       params.emplace_back("gravity");
@@ -307,8 +323,33 @@ class Generator {
     out << "\n";
   }
 
-  // Declares the joint-position inputs: cos/sin of revolute joints, q of
-  // prismatic ones.
+  // The Configuration type and configuration(q): the trigonometric functions
+  // of the joint angles, evaluated once for all functions of one q.
+  void configuration(std::ostringstream& out) const {
+    out << "/// A configuration q with the cosines and sines of its revolute joints' angles\n"
+           "/// (1 and 0 for prismatic joints). Every function of q below takes one: a\n"
+           "/// controller that needs poses, Jacobians, M(q) and g(q) at the same q\n"
+           "/// evaluates the trigonometric functions once (configuration(q)) instead of\n"
+           "/// once per function.\n"
+           "struct Configuration {\n"
+           "  Vector q;\n"
+           "  std::array<double, kDof> c;\n"
+           "  std::array<double, kDof> s;\n"
+           "};\n\n"
+           "/// The Configuration of q.\n"
+           "[[nodiscard]] inline Configuration configuration(const Vector& q) noexcept {\n"
+           "  Configuration config;\n"
+           "  config.q = q;\n";
+    for (int i = 0; i < n_; ++i) {
+      const bool revolute = model_.joints()[static_cast<std::size_t>(i)].type == JointType::kRevolute;
+      out << "  config.c[" << i << "] = " << (revolute ? "std::cos(q[" + idx(i) + "])" : std::string("1.0")) << ";\n"
+          << "  config.s[" << i << "] = " << (revolute ? "std::sin(q[" + idx(i) + "])" : std::string("0.0")) << ";\n";
+    }
+    out << "  return config;\n}\n\n";
+  }
+
+  // Declares the joint-position inputs from the Configuration: cos/sin of
+  // revolute joints, q of prismatic ones.
   void declare_q(Tape& t) {
     c_.assign(static_cast<std::size_t>(n_), constant(0.0));
     s_.assign(static_cast<std::size_t>(n_), constant(0.0));
@@ -316,10 +357,10 @@ class Generator {
     for (int i = 0; i < n_; ++i) {
       const auto u = static_cast<std::size_t>(i);
       if (model_.joints()[u].type == JointType::kRevolute) {
-        c_[u] = t.input("c" + idx(i), "std::cos(q[" + idx(i) + "])");
-        s_[u] = t.input("s" + idx(i), "std::sin(q[" + idx(i) + "])");
+        c_[u] = t.input("c" + idx(i), "config.c[" + idx(i) + "]");
+        s_[u] = t.input("s" + idx(i), "config.s[" + idx(i) + "]");
       } else {
-        q_[u] = t.input("q" + idx(i), "q[" + idx(i) + "]");
+        q_[u] = t.input("q" + idx(i), "config.q[" + idx(i) + "]");
       }
     }
   }
@@ -416,12 +457,11 @@ class Generator {
       tail += assign_se3(t, "world_H_link[" + std::to_string(k) + "]", poses[k]);
     }
     tail += "  return world_H_link;\n}\n\n";
-    function(out,
-             "/// Forward kinematics: world_H_link for every URDF link, in the order of\n"
-             "/// kLinkNames (link frames as in the URDF; links merged by fixed joints\n"
-             "/// included).\n",
-             "std::array<spatial::SE3, kNumLinks> link_poses(const Vector& q) noexcept",
-             body(t, tail, {"q"}));
+    function_of_q(out,
+                  "/// Forward kinematics: world_H_link for every URDF link, in the order of\n"
+                  "/// kLinkNames (link frames as in the URDF; links merged by fixed joints\n"
+                  "/// included).\n",
+                  "std::array<spatial::SE3, kNumLinks>", "link_poses", "", "", body(t, tail, {"config"}));
   }
 
   void frame_functions(std::ostringstream& out, const Frame& f) {
@@ -435,8 +475,8 @@ class Generator {
       const std::string tail = "  spatial::SE3 world_H_frame;\n" +
                                assign_se3(t, "world_H_frame", pose) +
                                "  return world_H_frame;\n}\n\n";
-      function(out, "/// Pose world_H_" + f.name + " of frame '" + f.name + "'.\n",
-               "spatial::SE3 pose_" + id + "(const Vector& q) noexcept", body(t, tail, {"q"}));
+      function_of_q(out, "/// Pose world_H_" + f.name + " of frame '" + f.name + "'.\n", "spatial::SE3",
+                    "pose_" + id, "", "", body(t, tail, {"config"}));
     }
     for (const bool as_body : {false, true}) {
       Tape t;
@@ -475,8 +515,6 @@ class Generator {
                   : "/// Hybrid Jacobian of frame '" + f.name +
                         "': rows (v, w) are the velocity of the frame\n"
                         "/// origin and the angular velocity of the frame, both in world axes.\n";
-      const std::string signature = std::string("Jacobian ") + (as_body ? "body" : "hybrid") +
-                                    "_jacobian_" + id + "(const Vector& q) noexcept";
       std::string tail = "  Jacobian J;\n";
       for (int j = 0; j < n_; ++j) {
         const Six& col = cols[static_cast<std::size_t>(j)];
@@ -485,7 +523,8 @@ class Generator {
                 ", " + t.ref(col.ang[2]) + ";\n";
       }
       tail += "  return J;\n}\n\n";
-      function(out, doc, signature, body(t, tail, {"q"}));
+      function_of_q(out, doc, "Jacobian", std::string(as_body ? "body" : "hybrid") + "_jacobian_" + id, "", "",
+                    body(t, tail, {"config"}));
     }
   }
 
@@ -528,7 +567,7 @@ class Generator {
     const std::string code = t.code(2);
     std::string guards;
     for (const std::string& p : params) {
-      if (code.find(p + "[") == std::string::npos) {
+      if (code.find(p + "[") == std::string::npos && code.find(p + ".") == std::string::npos) {
         guards += "  static_cast<void>(" + p + ");  // the result does not depend on " + p + "\n";
       }
     }
@@ -638,10 +677,10 @@ class Generator {
       }
     }
     tail += "  return M;\n}\n\n";
-    function(out,
-             "/// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body\n"
-             "/// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.\n",
-             "Matrix mass_matrix(const Vector& q) noexcept", body(t, tail, {"q"}));
+    function_of_q(out,
+                  "/// Joint-space mass matrix M(q) (eq. 3.1), by the composite rigid body\n"
+                  "/// algorithm. Symmetric positive definite; kg m^2, kg m or kg by joint types.\n",
+                  "Matrix", "mass_matrix", "", "", body(t, tail, {"config"}));
   }
 
   void potential_energy(std::ostringstream& out) {
@@ -663,12 +702,12 @@ class Generator {
     }
     const Sym u_g = t.lin(0.0, terms);
     const std::string tail = "  return " + t.ref(u_g) + ";\n}\n\n";
-    function(out,
-             "/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the\n"
-             "/// world position of body i's centre of mass: zero with every centre of mass\n"
-             "/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).\n",
-             "double potential_energy(const Vector& q" + gravity_parameter() + ") noexcept",
-             body(t, tail, gravity_used({"q"})));
+    function_of_q(out,
+                  "/// Gravitational potential energy U_g(q) = -sum_i m_i g . c_i(q) (J), c_i the\n"
+                  "/// world position of body i's centre of mass: zero with every centre of mass\n"
+                  "/// at the world origin's height; gravity_torques(q) = dU_g/dq (eq. 3.1).\n",
+                  "double", "potential_energy", gravity_parameter(), gravity_argument(),
+                  body(t, tail, gravity_used({"config"})));
   }
 
   // dT/dq at fixed qd. Moving q_i turns the subtree of joint i by the screw
@@ -718,17 +757,17 @@ class Generator {
       tail += t.ref(grad[static_cast<std::size_t>(i)]) + (i + 1 == n_ ? ";\n" : ", ");
     }
     tail += "  return dT_dq;\n}\n\n";
-    function(out,
-             "/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd\n"
-             "/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),\n"
-             "/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so\n"
-             "/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).\n",
-             "Vector kinetic_energy_gradient(const Vector& q, const Vector& qd) noexcept",
-             body(t, tail, {"q", "qd"}));
+    function_of_q(out,
+                  "/// Gradient dT/dq of the kinetic energy T = 1/2 qd^T M(q) qd at fixed qd\n"
+                  "/// (N m or N), i.e. C(q, qd)^T qd. In the port-Hamiltonian state (q, p),\n"
+                  "/// p = M(q) qd and H = 1/2 p^T M^-1 p + U_g: dH/dq = g(q) - dT/dq, so\n"
+                  "/// p' = tau - g(q) + kinetic_energy_gradient(q, qd) (eq. 3.1).\n",
+                  "Vector", "kinetic_energy_gradient", ", const Vector& qd", ", qd", body(t, tail, {"config", "qd"}));
   }
 
-  void rnea(std::ostringstream& out, const std::string& name, const std::string& doc,
-            const std::string& params, bool use_qd, bool use_qdd, bool use_gravity) {
+  // `params` and `args`: the arguments after the configuration (function_of_q()).
+  void rnea(std::ostringstream& out, const std::string& name, const std::string& doc, const std::string& params,
+            const std::string& args, bool use_qd, bool use_qdd, bool use_gravity) {
     Tape t;
     declare_q(t);
     std::vector<Sym> qd(static_cast<std::size_t>(n_), constant(0.0));
@@ -795,14 +834,14 @@ class Generator {
       tail += t.ref(tau[static_cast<std::size_t>(i)]) + (i + 1 == n_ ? ";\n" : ", ");
     }
     tail += "  return tau;\n}\n\n";
-    std::vector<std::string> used = {"q"};
+    std::vector<std::string> used = {"config"};
     if (use_qd) {
       used.emplace_back("qd");
     }
     if (use_qdd) {
       used.emplace_back("qdd");
     }
-    function(out, doc, "Vector " + name + params, body(t, tail, use_gravity ? gravity_used(used) : used));
+    function_of_q(out, doc, "Vector", name, params, args, body(t, tail, use_gravity ? gravity_used(used) : used));
   }
 
   const RobotModel& model_;
