@@ -8,7 +8,7 @@ gtest_discover_tests(runtime_spatial_test PROPERTIES LABELS robot)
 
 # The fixed-cost 3x3 symmetric eigensolver against Eigen's iterative one
 # (10^6 matrices, about 1 s in Release).
-add_executable(runtime_linalg_test linalg/symmetric_eigen3_test.cpp)
+add_executable(runtime_linalg_test linalg/symmetric_eigen3_test.cpp linalg/cholesky_test.cpp)
 target_link_libraries(runtime_linalg_test PRIVATE bondc::runtime GTest::gtest GTest::gtest_main)
 bondc_target_warnings(runtime_linalg_test)
 gtest_discover_tests(runtime_linalg_test PROPERTIES LABELS robot)

@@ -5,13 +5,13 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
 #include "bondc/control/flags.h"
 #include "bondc/control/precompiled_kernels.h"
 #include "bondc/control/task_inertia.h"
+#include "bondc/linalg/cholesky.h"
 
 namespace bondc::control {
 
@@ -24,35 +24,23 @@ inline constexpr double kDefaultNullspaceDamping = 1.2;
 template <int N>
 void add_task_damping(Eigen::Matrix<double, N, N>& B_q_su, const Eigen::Matrix<double, 6, N>& J,
                       const Eigen::Matrix<double, 6, 6>& B) noexcept {
-  B_q_su.noalias() += J.transpose() * B * J;
-}
-
-namespace detail {
-
-/// trace(B^-1) from B's pivoted factor P B P^T = L D L^T (`ldlt` holds L
-/// below the diagonal and D on it): trace(B^-1) = sum_i ||row i of
-/// L^-1||^2 / D_i, the permutation drops out. L^-1 by forward substitution,
-/// N^3/6 multiply-adds, instead of the N triangular solves of LDLT::solve(I).
-template <int N>
-[[nodiscard]] double ldlt_trace_inverse(const Eigen::Matrix<double, N, N>& ldlt) noexcept {
-  Eigen::Matrix<double, N, N> X = Eigen::Matrix<double, N, N>::Identity();  // L^-1, unit lower triangular
-  double trace = 0.0;
-  for (int i = 0; i < N; ++i) {
-    double row = 1.0;  // X(i, i)^2
-    for (int j = 0; j < i; ++j) {
-      double s = 0.0;
-      for (int k = j; k < i; ++k) {
-        s += ldlt(i, k) * X(k, j);
-      }
-      X(i, j) = -s;
-      row += s * s;
-    }
-    trace += row / ldlt(i, i);
+  // A damper of eq. (3.35) is block diagonal, diag(B_p, B_eps), and a task
+  // without a rotational spring has B_eps = 0: sum J_k^T B_k J_k over the
+  // non-zero blocks (coefficient-wise products: small enough that Eigen's
+  // GEMM path, which it takes from 20 rows + columns + depth, costs more).
+  if (!B.template topRightCorner<3, 3>().isZero(0.0) || !B.template bottomLeftCorner<3, 3>().isZero(0.0)) {
+    B_q_su.noalias() += Eigen::Matrix<double, N, 6>(J.transpose() * B).lazyProduct(J);
+    return;
   }
-  return trace;
+  for (int k = 0; k < 6; k += 3) {
+    const Eigen::Matrix3d Bk = B.template block<3, 3>(k, k);
+    if (Bk.isZero(0.0)) {
+      continue;
+    }
+    const Eigen::Matrix<double, 3, N> Jk = J.template middleRows<3>(k);
+    B_q_su.noalias() += Eigen::Matrix<double, N, 3>(Jk.transpose() * Bk).lazyProduct(Jk);
+  }
 }
-
-}  // namespace detail
 
 /// The completed joint damping.
 template <int N>
@@ -99,12 +87,12 @@ template <int N>
   // The common case needs no eigen-decomposition: when B_q^su is certainly
   // far from singular, no eigenvalue is replaced. Certificate: every
   // eigenvalue lies in [1 / trace(B^-1), trace(B)], so 1 / trace(B^-1) >
-  // tolerance * trace(B) proves beta_min > tolerance * beta_max (LDLT with
-  // pivoting gives B^-1; an indefinite or singular factor fails the test).
-  // rtcheck: allow(heap, exception) reason: Eigen's LDLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (runtime_control_no_allocation_test)
-  const Eigen::LDLT<Eigen::Matrix<double, N, N>> ldlt(B_sym);
-  if (ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0.0).all()) {
-    const double trace_inverse = detail::ldlt_trace_inverse<N>(ldlt.matrixLDLT());
+  // tolerance * trace(B) proves beta_min > tolerance * beta_max. With
+  // B = L L^T (Cholesky; a B that is not positive definite fails it),
+  // trace(B^-1) = ||L^-1||_F^2.
+  Eigen::Matrix<double, N, N> L;
+  if (linalg::cholesky<N>(B_sym, L)) {
+    const double trace_inverse = linalg::lower_triangular_inverse<N>(L).squaredNorm();
     if (std::isfinite(trace_inverse) && trace_inverse > 0.0 && 1.0 / trace_inverse > tolerance * B_sym.trace()) {
       out.B_q = B_sym;
       return out;

@@ -1,21 +1,22 @@
 #pragma once
 /// @file
 /// The inverse of a symmetric positive definite matrix (a mass matrix M(q))
-/// by Cholesky, the one M(q)^-1 generated controllers use.
+/// by Cholesky, the one M(q)^-1 generated controllers use: NaN entries
+/// when M is not positive definite to working precision, which the kernels
+/// that read M^-1 report as kNonFiniteInput.
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "bondc/control/precompiled_kernels.h"
+#include "bondc/linalg/cholesky.h"
 
 namespace bondc::control {
 
-/// M^-1 for a symmetric positive definite M (LLT, then N solves against the
-/// identity). Fixed-size, no heap allocation, noexcept.
+/// M^-1 = L^-T L^-1 for a symmetric positive definite M = L L^T
+/// (bondc/linalg/cholesky.h). Fixed-size, no heap allocation, noexcept.
 template <int N>
 [[nodiscard]] Eigen::Matrix<double, N, N> spd_inverse(const Eigen::Matrix<double, N, N>& M) noexcept {
-  // rtcheck: allow(heap, exception) reason: Eigen's LLT and triangular solves of a fixed-size matrix keep their temporaries on the stack and throw only on size overflow, which fixed sizes rule out (robot_controller_no_allocation_test)
-  return Eigen::LLT<Eigen::Matrix<double, N, N>>(M).solve(Eigen::Matrix<double, N, N>::Identity());
+  return linalg::spd_inverse<N>(M);
 }
 
 #ifdef BONDC_PRECOMPILED_KERNELS
