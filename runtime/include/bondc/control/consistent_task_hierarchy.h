@@ -70,31 +70,34 @@ class ConsistentTaskHierarchy {
   /// The product P of the torque-side projectors of the tasks added so far
   /// (N^1 N^{2c} ...): tau^{ic} = P J^{iT} F^i for the next task.
   [[nodiscard]] Matrix torque_projector() const noexcept {
-    return pending_ ? Matrix(((Matrix::Identity() - pending_J_bar_ * pending_Jc_rows_) * P_T_).transpose())
-                    : Matrix(P_T_.transpose());
+    return pending_ ? Matrix((pending_motion_projector().lazyProduct(P_T_)).transpose()) : Matrix(P_T_.transpose());
   }
 
  private:
   static Eigen::Matrix<double, 6, 6> symmetric(const Eigen::Matrix<double, 6, 6>& A) noexcept {
     return 0.5 * (A + A.transpose());
   }
-  static Eigen::Matrix<double, 6, 6> task_rows_tensor(const Eigen::Matrix<double, 6, 6>& A,
-                                                      TaskRows rows) noexcept {
-    Eigen::Matrix<double, 6, 1> mask = Eigen::Matrix<double, 6, 1>::Ones();
-    if (rows == TaskRows::kTranslation) {
-      mask.tail<3>().setZero();
-    } else if (rows == TaskRows::kRotation) {
-      mask.head<3>().setZero();
+
+  // The last task's motion-side projector I - Jbar^{c} J^{c}_rows with
+  // Jbar^{c} = M^-1 J^{cT}_rows Lambda^{c} (eq. 3.13): Lambda^{c} is zero
+  // outside the task's rows, so a three-row task multiplies its 3 columns of
+  // M^-1 J^{cT} and its 3 rows of J^{c} only.
+  [[nodiscard]] Matrix pending_motion_projector() const noexcept {
+    if (pending_rows_ == TaskRows::kBoth) {
+      const Eigen::Matrix<double, N, 6> J_bar = pending_Y_.lazyProduct(pending_lambda_);
+      return Matrix::Identity() - Matrix(J_bar.lazyProduct(pending_J_c_));
     }
-    return mask.asDiagonal() * A * mask.asDiagonal();
+    const int k = pending_rows_ == TaskRows::kTranslation ? 0 : 3;
+    const Eigen::Matrix<double, N, 3> J_bar =
+        pending_Y_.template middleCols<3>(k).lazyProduct(pending_lambda_.template block<3, 3>(k, k));
+    return Matrix::Identity() - Matrix(J_bar.lazyProduct(pending_J_c_.template middleRows<3>(k)));
   }
 
   void apply_pending() noexcept {
     if (!pending_) {
       return;
     }
-    const Matrix projector = Matrix::Identity() - Matrix(pending_J_bar_.lazyProduct(pending_Jc_rows_));
-    P_T_ = projector.lazyProduct(P_T_).eval();  // eq. (3.15)^T
+    P_T_ = pending_motion_projector().lazyProduct(P_T_).eval();  // eq. (3.15)^T
     P_T_is_identity_ = false;
     pending_ = false;
   }
@@ -102,9 +105,12 @@ class ConsistentTaskHierarchy {
   Matrix M_inv_;
   Matrix P_T_ = Matrix::Identity();  // motion side: P^T = ... (I - Jbar^{2c} J^{2c})(I - Jbar^1 J^1)
   bool P_T_is_identity_ = true;
-  // The last task's (I - Jbar J) factor, not yet multiplied into P_T_.
-  Eigen::Matrix<double, N, 6> pending_J_bar_ = Eigen::Matrix<double, N, 6>::Zero();
-  Jacobian pending_Jc_rows_ = Jacobian::Zero();
+  // The last task, whose projector is not yet multiplied into P_T_: its
+  // rows, J^{c}, M^-1 J^{cT} and Lambda^{c}.
+  TaskRows pending_rows_ = TaskRows::kBoth;
+  Jacobian pending_J_c_ = Jacobian::Zero();
+  Eigen::Matrix<double, N, 6> pending_Y_ = Eigen::Matrix<double, N, 6>::Zero();
+  Eigen::Matrix<double, 6, 6> pending_lambda_ = Eigen::Matrix<double, 6, 6>::Zero();
   bool pending_ = false;
   double tolerance_;
   Flags flags_;
@@ -124,27 +130,32 @@ ConsistentTask<N> ConsistentTaskHierarchy<N>::add(const Jacobian& J, TaskRows ro
   apply_pending();
   // The products are small enough for coefficient-wise evaluation, which
   // costs less than the blocked GEMM path Eigen takes from 20 rows +
-  // columns + depth on (6x7 times 7x7).
+  // columns + depth on (6x7 times 7x7). M^-1 is symmetric, so each tensor
+  // J M^-1 J^T is J (M^-1 J^T), and M^-1 J^{cT} serves the projector too.
   const bool first = P_T_is_identity_;
   out.J_c = first ? J : Jacobian(J.lazyProduct(P_T_));  // eq. (3.44)
-  out.lambda_inv = symmetric(Jacobian(J.lazyProduct(M_inv_)).lazyProduct(J.transpose()));
-  out.lambda_c_inv =
-      first ? out.lambda_inv
-            : symmetric(Jacobian(out.J_c.lazyProduct(M_inv_)).lazyProduct(out.J_c.transpose()));  // eq. (3.45)
-  // The task's own rows, and its projector for the tasks below. The
-  // tensor of its rows, Jc_rows M^-1 Jc_rows^T, is lambda_c_inv with the
-  // other rows and columns zero, which task_inertia() does not read.
-  const Jacobian Jc_rows = task_rows<N>(out.J_c, rows);
-  const Eigen::Matrix<double, 6, 6> reference = task_rows_tensor(out.lambda_inv, rows);
+  const Eigen::Matrix<double, N, 6> Y = M_inv_.lazyProduct(J.transpose());
+  out.lambda_inv = symmetric(J.lazyProduct(Y));
+  const Eigen::Matrix<double, N, 6> Y_c = first ? Y : Eigen::Matrix<double, N, 6>(M_inv_.lazyProduct(out.J_c.transpose()));
+  out.lambda_c_inv = first ? out.lambda_inv : symmetric(out.J_c.lazyProduct(Y_c));  // eq. (3.45)
+  // The task's own rows: task_inertia() reads lambda_c_inv's block of them,
+  // against the diagonal of the unconstrained tensor on those rows.
+  Eigen::Matrix<double, 6, 1> reference = out.lambda_inv.diagonal();
+  if (rows == TaskRows::kTranslation) {
+    reference.tail<3>().setZero();
+  } else if (rows == TaskRows::kRotation) {
+    reference.head<3>().setZero();
+  }
   const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
-  const TaskInertia<6> inertia = task_inertia(out.lambda_c_inv, reference.diagonal(), rows, expected, tolerance_);
+  const TaskInertia<6> inertia = task_inertia(out.lambda_c_inv, reference, rows, expected, tolerance_);
   out.rank = inertia.rank;
   out.flags = inertia.flags;
-  // This task's projector is applied when a task below needs it (the last
-  // task's is never computed).
-  pending_J_bar_ =
-      Eigen::Matrix<double, N, 6>(M_inv_.lazyProduct(Jc_rows.transpose())).lazyProduct(inertia.lambda);  // eq. (3.13)
-  pending_Jc_rows_ = Jc_rows;
+  // This task's projector is formed when a task below needs it (the last
+  // task's never is).
+  pending_rows_ = rows;
+  pending_J_c_ = out.J_c;
+  pending_Y_ = Y_c;
+  pending_lambda_ = inertia.lambda;
   pending_ = true;
   return out;
 }
