@@ -1,5 +1,6 @@
-// step() of every bundled generated controller (generated/controllers) on
-// the iiwa, over 1000 states near the experiments' start configurations.
+// step() of every bundled generated controller (generated/controllers), over
+// 1000 states near its robot's start configuration (the experiments' on the
+// iiwa, the models' q0 on the Panda).
 // Besides Google Benchmark's mean, each run reports the median and the 99th
 // percentile of single calls (steady_clock around each call; its own cost,
 // about 20 ns, is included).
@@ -16,22 +17,32 @@
 #include "ch3_circle_nullspace_decoupled.h"
 #include "ch3_circle_shaping.h"
 #include "ch3_circle_shaping_tank.h"
+#include "ch3_circle_shaping_unchecked.h"
 #include "ch3_circle_superposition.h"
 #include "ch3_line_nullspace.h"
 #include "ch3_line_nullspace_decoupled.h"
 #include "ch3_line_shaping.h"
 #include "ch3_line_superposition.h"
+#include "ch4_classical.h"
 #include "ch4_energy_budget.h"
 #include "joint_impedance.h"
+#include "joint_impedance_limited.h"
+#include "panda_cartesian_impedance.h"
+#include "panda_energy_budget.h"
+#include "panda_nullspace.h"
 
 namespace {
 
-template <class Controller>
+// The start configurations, rad.
+constexpr double kIiwaStart[] = {-0.27, 0.7, 0.42, -1.57, 0.0, -1.1, 0.7};
+constexpr double kPandaStart[] = {0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398};
+
+template <class Controller, const double* kStart>
 void BM_Step(benchmark::State& st) {
   using Vector = typename Controller::Vector;
   std::mt19937_64 rng(20261214u);
   std::uniform_real_distribution<double> u(-0.4, 0.4);
-  const Vector q0 = (Vector() << -0.27, 0.7, 0.42, -1.57, 0.0, -1.1, 0.7).finished();
+  const Vector q0 = Eigen::Map<const Vector>(kStart);
   std::vector<Vector> q(1000), qd(1000);
   for (std::size_t k = 0; k < q.size(); ++k)
     for (int i = 0; i < Controller::kDof; ++i) {
@@ -61,17 +72,23 @@ void BM_Step(benchmark::State& st) {
   }
 }
 
-BENCHMARK(BM_Step<bondc::controllers::Ch3LineSuperposition>)->Name("Ch3LineSuperposition/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3CircleSuperposition>)->Name("Ch3CircleSuperposition/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspace>)->Name("Ch3LineNullspace/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspaceDecoupled>)->Name("Ch3LineNullspaceDecoupled/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspace>)->Name("Ch3CircleNullspace/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspaceDecoupled>)->Name("Ch3CircleNullspaceDecoupled/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3LineShaping>)->Name("Ch3LineShaping/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShaping>)->Name("Ch3CircleShaping/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShapingTank>)->Name("Ch3CircleShapingTank/step");
-BENCHMARK(BM_Step<bondc::controllers::Ch4EnergyBudget>)->Name("Ch4EnergyBudget/step");
-BENCHMARK(BM_Step<bondc::controllers::JointImpedance>)->Name("JointImpedance/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineSuperposition, kIiwaStart>)->Name("Ch3LineSuperposition/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleSuperposition, kIiwaStart>)->Name("Ch3CircleSuperposition/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspace, kIiwaStart>)->Name("Ch3LineNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineNullspaceDecoupled, kIiwaStart>)->Name("Ch3LineNullspaceDecoupled/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspace, kIiwaStart>)->Name("Ch3CircleNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleNullspaceDecoupled, kIiwaStart>)->Name("Ch3CircleNullspaceDecoupled/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3LineShaping, kIiwaStart>)->Name("Ch3LineShaping/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShaping, kIiwaStart>)->Name("Ch3CircleShaping/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShapingTank, kIiwaStart>)->Name("Ch3CircleShapingTank/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch3CircleShapingUnchecked, kIiwaStart>)->Name("Ch3CircleShapingUnchecked/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch4Classical, kIiwaStart>)->Name("Ch4Classical/step");
+BENCHMARK(BM_Step<bondc::controllers::Ch4EnergyBudget, kIiwaStart>)->Name("Ch4EnergyBudget/step");
+BENCHMARK(BM_Step<bondc::controllers::JointImpedance, kIiwaStart>)->Name("JointImpedance/step");
+BENCHMARK(BM_Step<bondc::controllers::JointImpedanceLimited, kIiwaStart>)->Name("JointImpedanceLimited/step");
+BENCHMARK(BM_Step<bondc::controllers::PandaCartesianImpedance, kPandaStart>)->Name("PandaCartesianImpedance/step");
+BENCHMARK(BM_Step<bondc::controllers::PandaNullspace, kPandaStart>)->Name("PandaNullspace/step");
+BENCHMARK(BM_Step<bondc::controllers::PandaEnergyBudget, kPandaStart>)->Name("PandaEnergyBudget/step");
 
 }  // namespace
 

@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_nullspace_decoupled, bondc::controllers::Ch3CircleNullspaceDecoupled, bondc::controllers::bondc_registered_ch3_circle_nullspace_decoupled::Descriptor,
                           "Ch3CircleNullspaceDecoupled", "models/bondgraphs/controllers/ch3_circle_nullspace_decoupled.bg", "",
-                          "e136ac5b867c56ebc2d89213c4c8f3c2");
+                          "138139481860d89bb0ef8359b5860ed6");

@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_nullspace, bondc::controllers::Ch3CircleNullspace, bondc::controllers::bondc_registered_ch3_circle_nullspace::Descriptor,
                           "Ch3CircleNullspace", "models/bondgraphs/controllers/ch3_circle_nullspace.bg", "",
-                          "f1442a261700ba8e696cdfe1b67e55c2");
+                          "631ec29a1d2876fc00b28099c54670d6");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping, bondc::controllers::Ch3CircleShaping, bondc::controllers::bondc_registered_ch3_circle_shaping::Descriptor,
                           "Ch3CircleShaping", "models/bondgraphs/controllers/ch3_circle_shaping.bg", "",
-                          "1c76bf768fdff9106369bdb5290865b7");
+                          "9b238875b4ab3c24fa83029613c625c7");

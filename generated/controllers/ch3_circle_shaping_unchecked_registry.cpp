@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping_unchecked, bondc::controllers::Ch3CircleShapingUnchecked, bondc::controllers::bondc_registered_ch3_circle_shaping_unchecked::Descriptor,
                           "Ch3CircleShapingUnchecked", "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg", "",
-                          "5e91a4dd72fbb59d36eeb17f53af8053");
+                          "cb2419bc05d70c2aa4e0183fce6aa5fb");

@@ -40,4 +40,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch4_classical, bondc::controllers::Ch4Classical, bondc::controllers::bondc_registered_ch4_classical::Descriptor,
                           "Ch4Classical", "models/bondgraphs/controllers/ch4_classical.bg", "",
-                          "f42f4bd264ed3f496b9487095a3a08c9");
+                          "01c025eeb32658a9c22745a84f25cbdd");

@@ -46,4 +46,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch4_energy_budget, bondc::controllers::Ch4EnergyBudget, bondc::controllers::bondc_registered_ch4_energy_budget::Descriptor,
                           "Ch4EnergyBudget", "models/bondgraphs/controllers/ch4_energy_budget.bg", "",
-                          "425a162e014d216533bc6a7299c40100");
+                          "f13e9a62eb80e2e9d611bcfe2f0c2ac8");

@@ -26,4 +26,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_joint_impedance_limited, bondc::controllers::JointImpedanceLimited, bondc::controllers::bondc_registered_joint_impedance_limited::Descriptor,
                           "JointImpedanceLimited", "models/bondgraphs/controllers/joint_impedance_limited.bg", "",
-                          "b29c4e84f8d80583bc6f3c18210fb112");
+                          "afdb052540f45720d213fe9727ea20be");

@@ -26,4 +26,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_joint_impedance, bondc::controllers::JointImpedance, bondc::controllers::bondc_registered_joint_impedance::Descriptor,
                           "JointImpedance", "models/bondgraphs/controllers/joint_impedance.bg", "",
-                          "69fd42a659fe02aad886b98a589494d0");
+                          "fdc4165818c1aa2d257818df58300bc0");

@@ -34,4 +34,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_panda_cartesian_impedance, bondc::controllers::PandaCartesianImpedance, bondc::controllers::bondc_registered_panda_cartesian_impedance::Descriptor,
                           "PandaCartesianImpedance", "models/bondgraphs/controllers/panda_cartesian_impedance.bg", "",
-                          "d74ff2b5c1387793afb5c64effcafa1e");
+                          "7cb1182b06fbe08d5a7bc2ff4bcb1894");

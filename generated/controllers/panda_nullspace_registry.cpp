@@ -36,4 +36,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_panda_nullspace, bondc::controllers::PandaNullspace, bondc::controllers::bondc_registered_panda_nullspace::Descriptor,
                           "PandaNullspace", "models/bondgraphs/controllers/panda_nullspace.bg", "",
-                          "ff9a429f65d3905663ef5779211abaa5");
+                          "8e681917981431b6d21fdb0e2faf116f");

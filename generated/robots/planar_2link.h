@@ -93,14 +93,54 @@ struct Configuration {
   const double x9 = 0.4 * x4 + 0.5 * c0;
   const double x10 = 0.4 * x6 + x8;
   std::array<spatial::SE3, kNumLinks> world_H_link;
-  world_H_link[0].R << 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0;
-  world_H_link[0].p << 0.0, 0.0, 0.0;
-  world_H_link[1].R << c0, 0.0, s0, 0.0, 1.0, 0.0, (-s0), 0.0, c0;
-  world_H_link[1].p << 0.0, 0.0, 0.1;
-  world_H_link[2].R << x4, 0.0, x5, 0.0, 1.0, 0.0, x6, 0.0, x7;
-  world_H_link[2].p << (0.5 * c0), 0.0, x8;
-  world_H_link[3].R << x4, 0.0, x5, 0.0, 1.0, 0.0, x6, 0.0, x7;
-  world_H_link[3].p << x9, 0.0, x10;
+  world_H_link[0].R(0, 0) = 1.0;
+  world_H_link[0].R(0, 1) = 0.0;
+  world_H_link[0].R(0, 2) = 0.0;
+  world_H_link[0].R(1, 0) = 0.0;
+  world_H_link[0].R(1, 1) = 1.0;
+  world_H_link[0].R(1, 2) = 0.0;
+  world_H_link[0].R(2, 0) = 0.0;
+  world_H_link[0].R(2, 1) = 0.0;
+  world_H_link[0].R(2, 2) = 1.0;
+  world_H_link[0].p[0] = 0.0;
+  world_H_link[0].p[1] = 0.0;
+  world_H_link[0].p[2] = 0.0;
+  world_H_link[1].R(0, 0) = c0;
+  world_H_link[1].R(0, 1) = 0.0;
+  world_H_link[1].R(0, 2) = s0;
+  world_H_link[1].R(1, 0) = 0.0;
+  world_H_link[1].R(1, 1) = 1.0;
+  world_H_link[1].R(1, 2) = 0.0;
+  world_H_link[1].R(2, 0) = (-s0);
+  world_H_link[1].R(2, 1) = 0.0;
+  world_H_link[1].R(2, 2) = c0;
+  world_H_link[1].p[0] = 0.0;
+  world_H_link[1].p[1] = 0.0;
+  world_H_link[1].p[2] = 0.1;
+  world_H_link[2].R(0, 0) = x4;
+  world_H_link[2].R(0, 1) = 0.0;
+  world_H_link[2].R(0, 2) = x5;
+  world_H_link[2].R(1, 0) = 0.0;
+  world_H_link[2].R(1, 1) = 1.0;
+  world_H_link[2].R(1, 2) = 0.0;
+  world_H_link[2].R(2, 0) = x6;
+  world_H_link[2].R(2, 1) = 0.0;
+  world_H_link[2].R(2, 2) = x7;
+  world_H_link[2].p[0] = (0.5 * c0);
+  world_H_link[2].p[1] = 0.0;
+  world_H_link[2].p[2] = x8;
+  world_H_link[3].R(0, 0) = x4;
+  world_H_link[3].R(0, 1) = 0.0;
+  world_H_link[3].R(0, 2) = x5;
+  world_H_link[3].R(1, 0) = 0.0;
+  world_H_link[3].R(1, 1) = 1.0;
+  world_H_link[3].R(1, 2) = 0.0;
+  world_H_link[3].R(2, 0) = x6;
+  world_H_link[3].R(2, 1) = 0.0;
+  world_H_link[3].R(2, 2) = x7;
+  world_H_link[3].p[0] = x9;
+  world_H_link[3].p[1] = 0.0;
+  world_H_link[3].p[2] = x10;
   return world_H_link;
 }
 
@@ -124,8 +164,18 @@ struct Configuration {
   const double x9 = 0.4 * x4 + 0.5 * c0;
   const double x10 = 0.4 * x6 + x8;
   spatial::SE3 world_H_frame;
-  world_H_frame.R << x4, 0.0, x5, 0.0, 1.0, 0.0, x6, 0.0, x7;
-  world_H_frame.p << x9, 0.0, x10;
+  world_H_frame.R(0, 0) = x4;
+  world_H_frame.R(0, 1) = 0.0;
+  world_H_frame.R(0, 2) = x5;
+  world_H_frame.R(1, 0) = 0.0;
+  world_H_frame.R(1, 1) = 1.0;
+  world_H_frame.R(1, 2) = 0.0;
+  world_H_frame.R(2, 0) = x6;
+  world_H_frame.R(2, 1) = 0.0;
+  world_H_frame.R(2, 2) = x7;
+  world_H_frame.p[0] = x9;
+  world_H_frame.p[1] = 0.0;
+  world_H_frame.p[2] = x10;
   return world_H_frame;
 }
 
@@ -152,8 +202,18 @@ struct Configuration {
   const double x12 = x9 - 0.5 * c0;
   const double x13 = x10 - x8;
   Jacobian J;
-  J.col(0) << x11, 0.0, (-x9), 0.0, 1.0, 0.0;
-  J.col(1) << x13, 0.0, (-x12), 0.0, 1.0, 0.0;
+  J(0, 0) = x11;
+  J(1, 0) = 0.0;
+  J(2, 0) = (-x9);
+  J(3, 0) = 0.0;
+  J(4, 0) = 1.0;
+  J(5, 0) = 0.0;
+  J(0, 1) = x13;
+  J(1, 1) = 0.0;
+  J(2, 1) = (-x12);
+  J(3, 1) = 0.0;
+  J(4, 1) = 1.0;
+  J(5, 1) = 0.0;
   return J;
 }
 
@@ -186,8 +246,18 @@ struct Configuration {
   const double x16 = x4 * x15 - x6 * x14;
   const double x17 = x5 * x15 - x7 * x14;
   Jacobian J;
-  J.col(0) << x12, 0.0, x13, 0.0, 1.0, 0.0;
-  J.col(1) << x16, 0.0, x17, 0.0, 1.0, 0.0;
+  J(0, 0) = x12;
+  J(1, 0) = 0.0;
+  J(2, 0) = x13;
+  J(3, 0) = 0.0;
+  J(4, 0) = 1.0;
+  J(5, 0) = 0.0;
+  J(0, 1) = x16;
+  J(1, 1) = 0.0;
+  J(2, 1) = x17;
+  J(3, 1) = 0.0;
+  J(4, 1) = 1.0;
+  J(5, 1) = 0.0;
   return J;
 }
 
@@ -206,8 +276,10 @@ struct Configuration {
   const double x11 = x6 + 0.13302000000000003;
   const double x16 = x11 + 0.16666666666666666;
   Matrix M;
-  M.row(0) << x16, x4;
-  M.row(1) << x4, 0.13302000000000003;
+  M(0, 0) = x16;
+  M(0, 1) = x4;
+  M(1, 0) = x4;
+  M(1, 1) = 0.13302000000000003;
   return M;
 }
 
@@ -252,7 +324,8 @@ struct Configuration {
   const double x8 = -0.42600000000000005 * x5 - 0.5 * x7;
   const double x11 = -4.905 * c0 + x8;
   Vector tau;
-  tau << x11, (-0.42600000000000005 * x5);
+  tau[0] = x11;
+  tau[1] = (-0.42600000000000005 * x5);
   return tau;
 }
 
@@ -285,7 +358,8 @@ struct Configuration {
   const double x21 = -s1 * x17 + c1 * x18;
   const double x22 = x19 - 0.5 * x21;
   Vector tau;
-  tau << x22, x19;
+  tau[0] = x22;
+  tau[1] = x19;
   return tau;
 }
 
@@ -334,7 +408,8 @@ struct Configuration {
   const double x35 = x32 - 0.5 * x34;
   const double x38 = x10 + x35;
   Vector tau;
-  tau << x38, x32;
+  tau[0] = x38;
+  tau[1] = x32;
   return tau;
 }
 
@@ -360,7 +435,8 @@ struct Configuration {
   // body 1: subtree momentum, dT/dq1
   const double x11 = -1.8 * x6 * x7 + x6 * x9;
   Vector dT_dq;
-  dT_dq << 0.0, x11;
+  dT_dq[0] = 0.0;
+  dT_dq[1] = x11;
   return dT_dq;
 }
 

@@ -103,16 +103,66 @@ struct Configuration {
   const double x16 = x10 + x14;
   const double x17 = x12 + x15;
   std::array<spatial::SE3, kNumLinks> world_H_link;
-  world_H_link[0].R << 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0;
-  world_H_link[0].p << 0.0, 0.0, 0.0;
-  world_H_link[1].R << c0, (-s0), 0.0, s0, c0, 0.0, 0.0, 0.0, 1.0;
-  world_H_link[1].p << 0.0, 0.0, 0.0;
-  world_H_link[2].R << x6, x7, 0.0, x8, x9, 0.0, 0.0, 0.0, 1.0;
-  world_H_link[2].p << c0, s0, 0.0;
-  world_H_link[3].R << x10, x11, 0.0, x12, x13, 0.0, 0.0, 0.0, 1.0;
-  world_H_link[3].p << x14, x15, 0.0;
-  world_H_link[4].R << x10, x11, 0.0, x12, x13, 0.0, 0.0, 0.0, 1.0;
-  world_H_link[4].p << x16, x17, 0.0;
+  world_H_link[0].R(0, 0) = 1.0;
+  world_H_link[0].R(0, 1) = 0.0;
+  world_H_link[0].R(0, 2) = 0.0;
+  world_H_link[0].R(1, 0) = 0.0;
+  world_H_link[0].R(1, 1) = 1.0;
+  world_H_link[0].R(1, 2) = 0.0;
+  world_H_link[0].R(2, 0) = 0.0;
+  world_H_link[0].R(2, 1) = 0.0;
+  world_H_link[0].R(2, 2) = 1.0;
+  world_H_link[0].p[0] = 0.0;
+  world_H_link[0].p[1] = 0.0;
+  world_H_link[0].p[2] = 0.0;
+  world_H_link[1].R(0, 0) = c0;
+  world_H_link[1].R(0, 1) = (-s0);
+  world_H_link[1].R(0, 2) = 0.0;
+  world_H_link[1].R(1, 0) = s0;
+  world_H_link[1].R(1, 1) = c0;
+  world_H_link[1].R(1, 2) = 0.0;
+  world_H_link[1].R(2, 0) = 0.0;
+  world_H_link[1].R(2, 1) = 0.0;
+  world_H_link[1].R(2, 2) = 1.0;
+  world_H_link[1].p[0] = 0.0;
+  world_H_link[1].p[1] = 0.0;
+  world_H_link[1].p[2] = 0.0;
+  world_H_link[2].R(0, 0) = x6;
+  world_H_link[2].R(0, 1) = x7;
+  world_H_link[2].R(0, 2) = 0.0;
+  world_H_link[2].R(1, 0) = x8;
+  world_H_link[2].R(1, 1) = x9;
+  world_H_link[2].R(1, 2) = 0.0;
+  world_H_link[2].R(2, 0) = 0.0;
+  world_H_link[2].R(2, 1) = 0.0;
+  world_H_link[2].R(2, 2) = 1.0;
+  world_H_link[2].p[0] = c0;
+  world_H_link[2].p[1] = s0;
+  world_H_link[2].p[2] = 0.0;
+  world_H_link[3].R(0, 0) = x10;
+  world_H_link[3].R(0, 1) = x11;
+  world_H_link[3].R(0, 2) = 0.0;
+  world_H_link[3].R(1, 0) = x12;
+  world_H_link[3].R(1, 1) = x13;
+  world_H_link[3].R(1, 2) = 0.0;
+  world_H_link[3].R(2, 0) = 0.0;
+  world_H_link[3].R(2, 1) = 0.0;
+  world_H_link[3].R(2, 2) = 1.0;
+  world_H_link[3].p[0] = x14;
+  world_H_link[3].p[1] = x15;
+  world_H_link[3].p[2] = 0.0;
+  world_H_link[4].R(0, 0) = x10;
+  world_H_link[4].R(0, 1) = x11;
+  world_H_link[4].R(0, 2) = 0.0;
+  world_H_link[4].R(1, 0) = x12;
+  world_H_link[4].R(1, 1) = x13;
+  world_H_link[4].R(1, 2) = 0.0;
+  world_H_link[4].R(2, 0) = 0.0;
+  world_H_link[4].R(2, 1) = 0.0;
+  world_H_link[4].R(2, 2) = 1.0;
+  world_H_link[4].p[0] = x16;
+  world_H_link[4].p[1] = x17;
+  world_H_link[4].p[2] = 0.0;
   return world_H_link;
 }
 
@@ -144,8 +194,18 @@ struct Configuration {
   const double x16 = x10 + x14;
   const double x17 = x12 + x15;
   spatial::SE3 world_H_frame;
-  world_H_frame.R << x10, x11, 0.0, x12, x13, 0.0, 0.0, 0.0, 1.0;
-  world_H_frame.p << x16, x17, 0.0;
+  world_H_frame.R(0, 0) = x10;
+  world_H_frame.R(0, 1) = x11;
+  world_H_frame.R(0, 2) = 0.0;
+  world_H_frame.R(1, 0) = x12;
+  world_H_frame.R(1, 1) = x13;
+  world_H_frame.R(1, 2) = 0.0;
+  world_H_frame.R(2, 0) = 0.0;
+  world_H_frame.R(2, 1) = 0.0;
+  world_H_frame.R(2, 2) = 1.0;
+  world_H_frame.p[0] = x16;
+  world_H_frame.p[1] = x17;
+  world_H_frame.p[2] = 0.0;
   return world_H_frame;
 }
 
@@ -181,9 +241,24 @@ struct Configuration {
   const double x20 = x16 - x14;
   const double x21 = x17 - x15;
   Jacobian J;
-  J.col(0) << (-x17), x16, 0.0, 0.0, 0.0, 1.0;
-  J.col(1) << (-x19), x18, 0.0, 0.0, 0.0, 1.0;
-  J.col(2) << (-x21), x20, 0.0, 0.0, 0.0, 1.0;
+  J(0, 0) = (-x17);
+  J(1, 0) = x16;
+  J(2, 0) = 0.0;
+  J(3, 0) = 0.0;
+  J(4, 0) = 0.0;
+  J(5, 0) = 1.0;
+  J(0, 1) = (-x19);
+  J(1, 1) = x18;
+  J(2, 1) = 0.0;
+  J(3, 1) = 0.0;
+  J(4, 1) = 0.0;
+  J(5, 1) = 1.0;
+  J(0, 2) = (-x21);
+  J(1, 2) = x20;
+  J(2, 2) = 0.0;
+  J(3, 2) = 0.0;
+  J(4, 2) = 0.0;
+  J(5, 2) = 1.0;
   return J;
 }
 
@@ -227,9 +302,24 @@ struct Configuration {
   const double x26 = -x10 * x25 + x12 * x24;
   const double x27 = -x11 * x25 + x13 * x24;
   Jacobian J;
-  J.col(0) << x18, x19, 0.0, 0.0, 0.0, 1.0;
-  J.col(1) << x22, x23, 0.0, 0.0, 0.0, 1.0;
-  J.col(2) << x26, x27, 0.0, 0.0, 0.0, 1.0;
+  J(0, 0) = x18;
+  J(1, 0) = x19;
+  J(2, 0) = 0.0;
+  J(3, 0) = 0.0;
+  J(4, 0) = 0.0;
+  J(5, 0) = 1.0;
+  J(0, 1) = x22;
+  J(1, 1) = x23;
+  J(2, 1) = 0.0;
+  J(3, 1) = 0.0;
+  J(4, 1) = 0.0;
+  J(5, 1) = 1.0;
+  J(0, 2) = x26;
+  J(1, 2) = x27;
+  J(2, 2) = 0.0;
+  J(3, 2) = 0.0;
+  J(4, 2) = 0.0;
+  J(5, 2) = 1.0;
   return J;
 }
 
@@ -262,9 +352,15 @@ struct Configuration {
   const double x40 = x22 + x33;
   const double x44 = x40 + 1.25;
   Matrix M;
-  M.row(0) << x44, x25, x9;
-  M.row(1) << x25, x22, x6;
-  M.row(2) << x9, x6, 1.25;
+  M(0, 0) = x44;
+  M(0, 1) = x25;
+  M(0, 2) = x9;
+  M(1, 0) = x25;
+  M(1, 1) = x22;
+  M(1, 2) = x6;
+  M(2, 0) = x9;
+  M(2, 1) = x6;
+  M(2, 2) = 1.25;
   return M;
 }
 
@@ -291,7 +387,9 @@ struct Configuration {
 [[nodiscard]] inline Vector gravity_torques(const Configuration& config) noexcept {
   static_cast<void>(config);  // the result does not depend on config
   Vector tau;
-  tau << 0.0, 0.0, 0.0;
+  tau[0] = 0.0;
+  tau[1] = 0.0;
+  tau[2] = 0.0;
   return tau;
 }
 
@@ -352,7 +450,9 @@ struct Configuration {
   const double x48 = s1 * x44 + c1 * x45;
   const double x49 = x46 + x48;
   Vector tau;
-  tau << x49, x46, x40;
+  tau[0] = x49;
+  tau[1] = x46;
+  tau[2] = x40;
   return tau;
 }
 
@@ -429,7 +529,9 @@ struct Configuration {
   const double x68 = x62 + x64;
   const double x72 = 1.25 * qdd0 + x68;
   Vector tau;
-  tau << x72, x62, x54;
+  tau[0] = x72;
+  tau[1] = x62;
+  tau[2] = x54;
   return tau;
 }
 
@@ -470,7 +572,9 @@ struct Configuration {
   // body 1: subtree momentum, dT/dq1
   const double x27 = x10 * x24 - x9 * x25;
   Vector dT_dq;
-  dT_dq << 0.0, x27, x20;
+  dT_dq[0] = 0.0;
+  dT_dq[1] = x27;
+  dT_dq[2] = x20;
   return dT_dq;
 }
 

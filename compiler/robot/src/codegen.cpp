@@ -429,15 +429,23 @@ class Generator {
     return detail::se3_mul(t, world[static_cast<std::size_t>(f.body)], placement);
   }
 
+  // `  VAR(r, c) = VALUE;` per entry: plain stores (Eigen's comma
+  // initialiser was a call per entry in perf, 2.5 % of a controller's step();
+  // vectors are filled the same way).
+  static std::string assign(const std::string& var, int r, int c, const std::string& value) {
+    return "  " + var + "(" + idx(r) + ", " + idx(c) + ") = " + value + ";\n";
+  }
+
   static std::string assign_se3(Tape& t, const std::string& var, const SE3S& h) {
-    std::string s = "  " + var + ".R << ";
+    std::string s;
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) {
-        s += t.ref(h.R[r][c]) + (r == 2 && c == 2 ? ";\n" : ", ");
+        s += assign(var + ".R", static_cast<int>(r), static_cast<int>(c), t.ref(h.R[r][c]));
       }
     }
-    s += "  " + var + ".p << " + t.ref(h.p[0]) + ", " + t.ref(h.p[1]) + ", " + t.ref(h.p[2]) +
-         ";\n";
+    for (std::size_t r = 0; r < 3; ++r) {
+      s += "  " + var + ".p[" + std::to_string(r) + "] = " + t.ref(h.p[r]) + ";\n";
+    }
     return s;
   }
 
@@ -518,9 +526,12 @@ class Generator {
       std::string tail = "  Jacobian J;\n";
       for (int j = 0; j < n_; ++j) {
         const Six& col = cols[static_cast<std::size_t>(j)];
-        tail += "  J.col(" + idx(j) + ") << " + t.ref(col.lin[0]) + ", " + t.ref(col.lin[1]) +
-                ", " + t.ref(col.lin[2]) + ", " + t.ref(col.ang[0]) + ", " + t.ref(col.ang[1]) +
-                ", " + t.ref(col.ang[2]) + ";\n";
+        for (std::size_t r = 0; r < 3; ++r) {
+          tail += assign("J", static_cast<int>(r), j, t.ref(col.lin[r]));
+        }
+        for (std::size_t r = 0; r < 3; ++r) {
+          tail += assign("J", static_cast<int>(r) + 3, j, t.ref(col.ang[r]));
+        }
       }
       tail += "  return J;\n}\n\n";
       function_of_q(out, doc, "Jacobian", std::string(as_body ? "body" : "hybrid") + "_jacobian_" + id, "", "",
@@ -670,10 +681,8 @@ class Generator {
     }
     std::string tail = "  Matrix M;\n";
     for (int r = 0; r < n_; ++r) {
-      tail += "  M.row(" + idx(r) + ") << ";
       for (int c = 0; c < n_; ++c) {
-        tail += t.ref(m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]) +
-                (c + 1 == n_ ? ";\n" : ", ");
+        tail += assign("M", r, c, t.ref(m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]));
       }
     }
     tail += "  return M;\n}\n\n";
@@ -752,9 +761,9 @@ class Generator {
         h[pu] = six_add(t, h[pu], force_to_parent(t, x[u], h[u]));
       }
     }
-    std::string tail = "  Vector dT_dq;\n  dT_dq << ";
+    std::string tail = "  Vector dT_dq;\n";
     for (int i = 0; i < n_; ++i) {
-      tail += t.ref(grad[static_cast<std::size_t>(i)]) + (i + 1 == n_ ? ";\n" : ", ");
+      tail += "  dT_dq[" + idx(i) + "] = " + t.ref(grad[static_cast<std::size_t>(i)]) + ";\n";
     }
     tail += "  return dT_dq;\n}\n\n";
     function_of_q(out,
@@ -829,9 +838,9 @@ class Generator {
         f[pu] = six_add(t, f[pu], force_to_parent(t, x[u], f[u]));
       }
     }
-    std::string tail = "  Vector tau;\n  tau << ";
+    std::string tail = "  Vector tau;\n";
     for (int i = 0; i < n_; ++i) {
-      tail += t.ref(tau[static_cast<std::size_t>(i)]) + (i + 1 == n_ ? ";\n" : ", ");
+      tail += "  tau[" + idx(i) + "] = " + t.ref(tau[static_cast<std::size_t>(i)]) + ";\n";
     }
     tail += "  return tau;\n}\n\n";
     std::vector<std::string> used = {"config"};

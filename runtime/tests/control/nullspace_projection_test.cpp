@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -60,6 +61,47 @@ TEST(TaskInertia, SingularTensorIsTruncatedAndFlagged) {
   const TaskInertia<6> nan = task_inertia<6>(bad);
   EXPECT_TRUE(nan.flags.has(Flag::kNonFiniteInput));
   EXPECT_EQ(nan.lambda, (Eigen::Matrix<double, 6, 6>::Zero()));
+}
+
+// task_inertia() inverts by Cholesky when 1 / trace(C^-1) proves that no
+// eigenvalue of the Jacobi-scaled C is truncated, else by its
+// eigen-decomposition: both give S C^+ S of the reference below, with the
+// smallest eigenvalue swept across the tolerance (1e-9).
+TEST(TaskInertia, CertifiedInverseAgreesWithTheEigenDecompositionAcrossTheTolerance) {
+  std::srand(47u);  // Eigen's Random()
+  int certified_region = 0, truncated = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Matrix3d Q = Eigen::HouseholderQR<Eigen::Matrix3d>(Eigen::Matrix3d::Random()).householderQ();
+    const double smallest = std::pow(10.0, -11.0 + 8.0 * (trial % 40) / 39.0);  // 1e-11 to 1e-3
+    const Eigen::Vector3d d(1.0, 0.3, smallest);
+    // A block of three rows of one unit, in 1/kg for kg, g or t.
+    const double unit = std::pow(1e3, trial % 3 - 1);
+    const Eigen::Matrix3d Li = unit * (Q * d.asDiagonal() * Q.transpose());
+    const TaskInertia<3> t = task_inertia<3>(Li);
+    // The reference: Eigen's solver on C = S Li S, S = diag(Li)^-1/2.
+    const Eigen::Vector3d s = Li.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::Matrix3d C = s.asDiagonal() * Li * s.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+    if (std::abs(eig.eigenvalues()[0] / kRankTolerance - 1.0) < 1e-3) continue;  // the threshold itself
+    Eigen::Vector3d inverted = Eigen::Vector3d::Zero();
+    int rank = 0;
+    for (int k = 0; k < 3; ++k)
+      if (eig.eigenvalues()[k] > kRankTolerance) {
+        inverted[k] = 1.0 / eig.eigenvalues()[k];
+        ++rank;
+      }
+    const Eigen::Matrix3d reference =
+        s.asDiagonal() * eig.eigenvectors() * inverted.asDiagonal() * eig.eigenvectors().transpose() * s.asDiagonal();
+    EXPECT_EQ(t.rank, rank) << "smallest eigenvalue of C " << eig.eigenvalues()[0];
+    // Both are inverses of the kept part: forward errors of order its
+    // condition number times eps.
+    const double condition = eig.eigenvalues()[2] / eig.eigenvalues()[3 - rank];
+    EXPECT_LT((t.lambda - reference).norm(), 64.0 * std::numeric_limits<double>::epsilon() * condition * reference.norm());
+    certified_region += eig.eigenvalues()[0] > 3.0 * kRankTolerance;
+    truncated += rank < 3;
+  }
+  EXPECT_GT(certified_region, 100);
+  EXPECT_GT(truncated, 50);
 }
 
 // Configurations: random ones, and three singular ones (stretched; elbow
