@@ -11,6 +11,7 @@
 
 #include "bondc/robot/codegen.h"
 #include "bondc/robot/robot_model.h"
+#include "bondc/spatial/se3.h"
 #include "codegen/cpp_expr_writer.h"
 #include "codegen/params_struct.h"
 #include "codegen/kernel_files.h"
@@ -209,11 +210,29 @@ class Generator {
     c << "  // CartesianSpring " << el.name << " on " << g_.elements[std::size_t(t.frame)].robot_frame
       << ": U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).\n";
     c << vector3(field_or_zeros(t, "position"), e + "_position", "  ");
-    c << vector3(field_or_zeros(t, "orientation"), e + "_orientation", "  ");
+    const std::vector<ex>& rpy = field_or_zeros(t, "orientation");
+    const bool constant_rotation = std::all_of(rpy.begin(), rpy.end(), [](const ex& v) { return GiNaC::is_a<GiNaC::numeric>(v); });
+    if (!constant_rotation) c << vector3(rpy, e + "_orientation", "  ");
     c << vector3(field_or_zeros(t, "K_p"), e + "_K_p", "  ");
     c << vector3(field_or_zeros(t, "K_eps"), e + "_K_eps", "  ");
-    c << "  const spatial::SE3 " << e << "_equilibrium = spatial::SE3::from_xyz_rpy(" << e << "_position, " << e
-      << "_orientation);\n";
+    if (constant_rotation) {
+      // The same rotation from_xyz_rpy() gives, evaluated here: no sine or
+      // cosine per step for an orientation that does not change.
+      const Eigen::Vector3d angles(GiNaC::ex_to<GiNaC::numeric>(rpy[0]).to_double(),
+                                   GiNaC::ex_to<GiNaC::numeric>(rpy[1]).to_double(),
+                                   GiNaC::ex_to<GiNaC::numeric>(rpy[2]).to_double());
+      const Eigen::Matrix3d R = spatial::SE3::from_xyz_rpy(Eigen::Vector3d::Zero(), angles).R;
+      c << "  // Its orientation, rpy (" << double_literal(angles[0]) << ", " << double_literal(angles[1]) << ", "
+        << double_literal(angles[2]) << ") rad, as a rotation matrix.\n";
+      c << "  spatial::SE3 " << e << "_equilibrium;\n";
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k)
+          c << "  " << e << "_equilibrium.R(" << r << ", " << k << ") = " << double_literal(R(r, k)) << ";\n";
+      c << "  " << e << "_equilibrium.p = " << e << "_position;\n";
+    } else {
+      c << "  const spatial::SE3 " << e << "_equilibrium = spatial::SE3::from_xyz_rpy(" << e << "_position, " << e
+        << "_orientation);\n";
+    }
     if (t.shaped_under < 0)
       c << "  const Eigen::Matrix3d " << e << "_Kp(" << e << "_K_p.asDiagonal());\n"
         << "  const Eigen::Matrix3d " << e << "_Keps(" << e << "_K_eps.asDiagonal());\n";

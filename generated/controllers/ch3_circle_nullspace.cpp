@@ -43,26 +43,56 @@ void Ch3CircleNullspace::step(double t, const Vector& q, const Vector& qd, Vecto
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d flange_position(-0.5 * p_.D + 0.5 * p_.D * std::cos(6.283185307179586 * std::fmin(t, p_.period * p_.turns) / p_.period) + p_.x0, 0.5 * p_.D * std::sin(6.283185307179586 * std::fmin(t, p_.period * p_.turns) / p_.period) + p_.y0, p_.z0);
-  const Eigen::Vector3d flange_orientation(1.1351445050928703, 0.5283096975860903, 1.3838225349494366);
   const Eigen::Vector3d flange_K_p(p_.k_flange, p_.k_flange, p_.k_flange);
   const Eigen::Vector3d flange_K_eps(0.0, 0.0, 0.0);
-  const spatial::SE3 flange_equilibrium = spatial::SE3::from_xyz_rpy(flange_position, flange_orientation);
+  // Its orientation, rpy (1.1351445050928703, 0.5283096975860903, 1.3838225349494366) rad, as a rotation matrix.
+  spatial::SE3 flange_equilibrium;
+  flange_equilibrium.R(0, 0) = 0.1605426128725942;
+  flange_equilibrium.R(0, 1) = -0.3296980726310775;
+  flange_equilibrium.R(0, 2) = 0.9303360953738135;
+  flange_equilibrium.R(1, 0) = 0.8486078336813139;
+  flange_equilibrium.R(1, 1) = 0.5274707444964526;
+  flange_equilibrium.R(1, 2) = 0.040488990047488904;
+  flange_equilibrium.R(2, 0) = -0.5040742148401841;
+  flange_equilibrium.R(2, 1) = 0.7829902902359076;
+  flange_equilibrium.R(2, 2) = 0.36446589871967605;
+  flange_equilibrium.p = flange_position;
   const Eigen::Matrix3d flange_Kp(flange_K_p.asDiagonal());
   const Eigen::Matrix3d flange_Keps(flange_K_eps.asDiagonal());
   // CartesianSpring elbow on iiwa_link_4: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d elbow_position(0.3233882013250725, -0.09053519913175104, 0.6122368905650174);
-  const Eigen::Vector3d elbow_orientation(-1.9993582435482757, 0.660578212679523, 2.859280202063397);
   const Eigen::Vector3d elbow_K_p(p_.k_elbow, p_.k_elbow, p_.k_elbow);
   const Eigen::Vector3d elbow_K_eps(0.0, 0.0, 0.0);
-  const spatial::SE3 elbow_equilibrium = spatial::SE3::from_xyz_rpy(elbow_position, elbow_orientation);
+  // Its orientation, rpy (-1.9993582435482757, 0.660578212679523, 2.859280202063397) rad, as a rotation matrix.
+  spatial::SE3 elbow_equilibrium;
+  elbow_equilibrium.R(0, 0) = -0.7583788441475816;
+  elbow_equilibrium.R(0, 1) = 0.6517586174743304;
+  elbow_equilibrium.R(0, 2) = -0.008499017433040379;
+  elbow_equilibrium.R(1, 0) = 0.21997510853323612;
+  elbow_equilibrium.R(1, 1) = 0.24364294205437376;
+  elbow_equilibrium.R(1, 2) = -0.9445893649691807;
+  elbow_equilibrium.R(2, 0) = -0.6135735329813116;
+  elbow_equilibrium.R(2, 1) = -0.7182261630816845;
+  elbow_equilibrium.R(2, 2) = -0.3281443253962999;
+  elbow_equilibrium.p = elbow_position;
   const Eigen::Matrix3d elbow_Kp(elbow_K_p.asDiagonal());
   const Eigen::Matrix3d elbow_Keps(elbow_K_eps.asDiagonal());
   // CartesianSpring orientation on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d orientation_position(0.7013139963319053, 0.012023590435981784, 0.3708691285710227);
-  const Eigen::Vector3d orientation_orientation(1.1351445050928703, 0.5283096975860903, 1.3838225349494366);
   const Eigen::Vector3d orientation_K_p(0.0, 0.0, 0.0);
   const Eigen::Vector3d orientation_K_eps(p_.k_rotation, p_.k_rotation, p_.k_rotation);
-  const spatial::SE3 orientation_equilibrium = spatial::SE3::from_xyz_rpy(orientation_position, orientation_orientation);
+  // Its orientation, rpy (1.1351445050928703, 0.5283096975860903, 1.3838225349494366) rad, as a rotation matrix.
+  spatial::SE3 orientation_equilibrium;
+  orientation_equilibrium.R(0, 0) = 0.1605426128725942;
+  orientation_equilibrium.R(0, 1) = -0.3296980726310775;
+  orientation_equilibrium.R(0, 2) = 0.9303360953738135;
+  orientation_equilibrium.R(1, 0) = 0.8486078336813139;
+  orientation_equilibrium.R(1, 1) = 0.5274707444964526;
+  orientation_equilibrium.R(1, 2) = 0.040488990047488904;
+  orientation_equilibrium.R(2, 0) = -0.5040742148401841;
+  orientation_equilibrium.R(2, 1) = 0.7829902902359076;
+  orientation_equilibrium.R(2, 2) = 0.36446589871967605;
+  orientation_equilibrium.p = orientation_position;
   const Eigen::Matrix3d orientation_Kp(orientation_K_p.asDiagonal());
   const Eigen::Matrix3d orientation_Keps(orientation_K_eps.asDiagonal());
   const control::CartesianImpedance flange = control::cartesian_impedance(X_iiwa_link_ee, flange_equilibrium, flange_Kp, flange_Keps);

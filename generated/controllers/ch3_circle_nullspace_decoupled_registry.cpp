@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_nullspace_decoupled, bondc::controllers::Ch3CircleNullspaceDecoupled, bondc::controllers::bondc_registered_ch3_circle_nullspace_decoupled::Descriptor,
                           "Ch3CircleNullspaceDecoupled", "models/bondgraphs/controllers/ch3_circle_nullspace_decoupled.bg", "",
-                          "138139481860d89bb0ef8359b5860ed6");
+                          "f2c7c3c752f7c336c7dd8fab35cc89bf");

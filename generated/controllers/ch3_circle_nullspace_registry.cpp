@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_nullspace, bondc::controllers::Ch3CircleNullspace, bondc::controllers::bondc_registered_ch3_circle_nullspace::Descriptor,
                           "Ch3CircleNullspace", "models/bondgraphs/controllers/ch3_circle_nullspace.bg", "",
-                          "631ec29a1d2876fc00b28099c54670d6");
+                          "74a14c8934a7c585349444951064b15c");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping, bondc::controllers::Ch3CircleShaping, bondc::controllers::bondc_registered_ch3_circle_shaping::Descriptor,
                           "Ch3CircleShaping", "models/bondgraphs/controllers/ch3_circle_shaping.bg", "",
-                          "9b238875b4ab3c24fa83029613c625c7");
+                          "d944e57b824af25024e776f30cbf7db4");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping_tank, bondc::controllers::Ch3CircleShapingTank, bondc::controllers::bondc_registered_ch3_circle_shaping_tank::Descriptor,
                           "Ch3CircleShapingTank", "models/bondgraphs/controllers/ch3_circle_shaping_tank.bg", "",
-                          "66364d758ae539589de7d02063a551fc");
+                          "8be141724c176c749b4e73c9deb26dc1");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping_unchecked, bondc::controllers::Ch3CircleShapingUnchecked, bondc::controllers::bondc_registered_ch3_circle_shaping_unchecked::Descriptor,
                           "Ch3CircleShapingUnchecked", "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg", "",
-                          "cb2419bc05d70c2aa4e0183fce6aa5fb");
+                          "0b2e617b25fc2585c3deea706ed38799");

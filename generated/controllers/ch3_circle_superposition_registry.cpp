@@ -42,4 +42,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_superposition, bondc::controllers::Ch3CircleSuperposition, bondc::controllers::bondc_registered_ch3_circle_superposition::Descriptor,
                           "Ch3CircleSuperposition", "models/bondgraphs/controllers/ch3_circle_superposition.bg", "",
-                          "44fffb209f4c210afb9a3eb9bd497b81");
+                          "973fef91dd784261d26b0ed63b7069f3");

@@ -44,18 +44,38 @@ void Ch3LineNullspaceDecoupled::step(double t, const Vector& q, const Vector& qd
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d flange_position(-0.5 * p_.A * std::cos(3.141592653589793 * std::fmin(t, 2.0 * p_.T * p_.cycles) / p_.T) + 0.5 * p_.A + p_.x0, p_.y0, p_.z0);
-  const Eigen::Vector3d flange_orientation(0.9785922474011369, 0.49910552499563726, 1.120557211362791);
   const Eigen::Vector3d flange_K_p(p_.k_flange, p_.k_flange, p_.k_flange);
   const Eigen::Vector3d flange_K_eps(0.0, 0.0, 0.0);
-  const spatial::SE3 flange_equilibrium = spatial::SE3::from_xyz_rpy(flange_position, flange_orientation);
+  // Its orientation, rpy (0.9785922474011369, 0.49910552499563726, 1.120557211362791) rad, as a rotation matrix.
+  spatial::SE3 flange_equilibrium;
+  flange_equilibrium.R(0, 0) = 0.3820935774496437;
+  flange_equilibrium.R(0, 1) = -0.32973847525590705;
+  flange_equilibrium.R(0, 2) = 0.8632942928154005;
+  flange_equilibrium.R(1, 0) = 0.7905111593641151;
+  flange_equilibrium.R(1, 1) = 0.6004707900216991;
+  flange_equilibrium.R(1, 2) = -0.12052774473754613;
+  flange_equilibrium.R(2, 0) = -0.47864037125229586;
+  flange_equilibrium.R(2, 1) = 0.7284966494546327;
+  flange_equilibrium.R(2, 2) = 0.4900979766749075;
+  flange_equilibrium.p = flange_position;
   const Eigen::Matrix3d flange_Kp(flange_K_p.asDiagonal());
   const Eigen::Matrix3d flange_Keps(flange_K_eps.asDiagonal());
   // CartesianSpring elbow on iiwa_link_4: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d elbow_position(0.2020663227720384, -0.05717856459852643, 0.7237304124648344);
-  const Eigen::Vector3d elbow_orientation(-1.9877006631047338, 1.0393856608772782, 2.872759919901011);
   const Eigen::Vector3d elbow_K_p(p_.k_elbow, p_.k_elbow, p_.k_elbow);
   const Eigen::Vector3d elbow_K_eps(0.0, 0.0, 0.0);
-  const spatial::SE3 elbow_equilibrium = spatial::SE3::from_xyz_rpy(elbow_position, elbow_orientation);
+  // Its orientation, rpy (-1.9877006631047338, 1.0393856608772782, 2.872759919901011) rad, as a rotation matrix.
+  spatial::SE3 elbow_equilibrium;
+  elbow_equilibrium.R(0, 0) = -0.48854831527315445;
+  elbow_equilibrium.R(0, 1) = 0.8674917752109712;
+  elbow_equilibrium.R(0, 2) = 0.09369398905522525;
+  elbow_equilibrium.R(1, 0) = 0.13459597346174373;
+  elbow_equilibrium.R(1, 1) = 0.1810226731918616;
+  elbow_equilibrium.R(1, 2) = -0.9742251873762853;
+  elbow_equilibrium.R(2, 0) = -0.8620930736130805;
+  elbow_equilibrium.R(2, 1) = -0.46334524032495517;
+  elbow_equilibrium.R(2, 2) = -0.20519922196870377;
+  elbow_equilibrium.p = elbow_position;
   const Eigen::Matrix3d elbow_Kp(elbow_K_p.asDiagonal());
   const Eigen::Matrix3d elbow_Keps(elbow_K_eps.asDiagonal());
   const control::CartesianImpedance flange = control::cartesian_impedance(X_iiwa_link_ee, flange_equilibrium, flange_Kp, flange_Keps);

@@ -46,4 +46,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_nullspace_decoupled, bondc::controllers::Ch3LineNullspaceDecoupled, bondc::controllers::bondc_registered_ch3_line_nullspace_decoupled::Descriptor,
                           "Ch3LineNullspaceDecoupled", "models/bondgraphs/controllers/ch3_line_nullspace_decoupled.bg", "",
-                          "edff7dbeb08799b4131fd98d42d552bc");
+                          "25bdea7a9b21f4ae4c9b2a9686ec0f5b");

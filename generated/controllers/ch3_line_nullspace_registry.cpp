@@ -44,4 +44,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_nullspace, bondc::controllers::Ch3LineNullspace, bondc::controllers::bondc_registered_ch3_line_nullspace::Descriptor,
                           "Ch3LineNullspace", "models/bondgraphs/controllers/ch3_line_nullspace.bg", "",
-                          "8648024c66fd94a7d600ca6485d3cc2e");
+                          "44804415b437ae20b71396edef98b95e");

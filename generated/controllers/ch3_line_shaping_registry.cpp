@@ -48,4 +48,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_shaping, bondc::controllers::Ch3LineShaping, bondc::controllers::bondc_registered_ch3_line_shaping::Descriptor,
                           "Ch3LineShaping", "models/bondgraphs/controllers/ch3_line_shaping.bg", "",
-                          "773600f002532c2fe4df409114a67e30");
+                          "f5443179e620ac6e443552fee51555fa");

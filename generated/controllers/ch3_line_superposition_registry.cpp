@@ -44,4 +44,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_superposition, bondc::controllers::Ch3LineSuperposition, bondc::controllers::bondc_registered_ch3_line_superposition::Descriptor,
                           "Ch3LineSuperposition", "models/bondgraphs/controllers/ch3_line_superposition.bg", "",
-                          "6f552a7a694c4a0cb1aa22e16143fa1a");
+                          "fd0bafa2f5b53c2d3e205d16e5b9d6ca");

@@ -40,4 +40,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch4_classical, bondc::controllers::Ch4Classical, bondc::controllers::bondc_registered_ch4_classical::Descriptor,
                           "Ch4Classical", "models/bondgraphs/controllers/ch4_classical.bg", "",
-                          "01c025eeb32658a9c22745a84f25cbdd");
+                          "c45257bfd7a6fd5e7a056947524f2997");

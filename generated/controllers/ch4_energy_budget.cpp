@@ -54,10 +54,20 @@ void Ch4EnergyBudget::step(double t, const Vector& q, const Vector& qd, Vector& 
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on iiwa_link_ee: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d flange_position(-0.5 * p_.A + 0.5 * p_.A * std::cos(3.141592653589793 * std::fmin(t_eff, p_.T) / p_.T) + p_.x0, p_.y0, p_.z0);
-  const Eigen::Vector3d flange_orientation(0.9785922474011369, 0.49910552499563726, 1.120557211362791);
   const Eigen::Vector3d flange_K_p(p_.k_p, p_.k_p, p_.k_p);
   const Eigen::Vector3d flange_K_eps(p_.k_eps, p_.k_eps, p_.k_eps);
-  const spatial::SE3 flange_equilibrium = spatial::SE3::from_xyz_rpy(flange_position, flange_orientation);
+  // Its orientation, rpy (0.9785922474011369, 0.49910552499563726, 1.120557211362791) rad, as a rotation matrix.
+  spatial::SE3 flange_equilibrium;
+  flange_equilibrium.R(0, 0) = 0.3820935774496437;
+  flange_equilibrium.R(0, 1) = -0.32973847525590705;
+  flange_equilibrium.R(0, 2) = 0.8632942928154005;
+  flange_equilibrium.R(1, 0) = 0.7905111593641151;
+  flange_equilibrium.R(1, 1) = 0.6004707900216991;
+  flange_equilibrium.R(1, 2) = -0.12052774473754613;
+  flange_equilibrium.R(2, 0) = -0.47864037125229586;
+  flange_equilibrium.R(2, 1) = 0.7284966494546327;
+  flange_equilibrium.R(2, 2) = 0.4900979766749075;
+  flange_equilibrium.p = flange_position;
   const Eigen::Matrix3d flange_Kp(flange_K_p.asDiagonal());
   const Eigen::Matrix3d flange_Keps(flange_K_eps.asDiagonal());
   const control::CartesianImpedance flange = control::cartesian_impedance(X_iiwa_link_ee, flange_equilibrium, flange_Kp, flange_Keps);

@@ -46,4 +46,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch4_energy_budget, bondc::controllers::Ch4EnergyBudget, bondc::controllers::bondc_registered_ch4_energy_budget::Descriptor,
                           "Ch4EnergyBudget", "models/bondgraphs/controllers/ch4_energy_budget.bg", "",
-                          "f13e9a62eb80e2e9d611bcfe2f0c2ac8");
+                          "1342de3a88b36e1f4625dedb7375a5e1");

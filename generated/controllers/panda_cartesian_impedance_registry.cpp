@@ -34,4 +34,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_panda_cartesian_impedance, bondc::controllers::PandaCartesianImpedance, bondc::controllers::bondc_registered_panda_cartesian_impedance::Descriptor,
                           "PandaCartesianImpedance", "models/bondgraphs/controllers/panda_cartesian_impedance.bg", "",
-                          "7cb1182b06fbe08d5a7bc2ff4bcb1894");
+                          "66557e93f2851012c1746c60a998b4f4");

@@ -40,4 +40,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_panda_energy_budget, bondc::controllers::PandaEnergyBudget, bondc::controllers::bondc_registered_panda_energy_budget::Descriptor,
                           "PandaEnergyBudget", "models/bondgraphs/controllers/panda_energy_budget.bg", "",
-                          "fc6a799f9d4ba1e37889e97d512376d6");
+                          "e7f89ecd80fc54bd9326b0cc5cd55ed1");

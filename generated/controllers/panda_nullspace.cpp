@@ -43,18 +43,38 @@ void PandaNullspace::step(double t, const Vector& q, const Vector& qd, Vector& t
   const robot::Matrix M_inv = control::spd_inverse<7>(M);
   // CartesianSpring flange on panda_link8: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d flange_position(-0.5 * p_.A * std::cos(6.283185307179586 * std::fmin(t, p_.T) / p_.T) + 0.5 * p_.A + 0.30689058567481214, -5.221966031127642e-12, 0.5902822047705315);
-  const Eigen::Vector3d flange_orientation(3.1415926535848966, -4.89679161801371e-12, -0.785398000006925);
   const Eigen::Vector3d flange_K_p(p_.k_flange, p_.k_flange, p_.k_flange);
   const Eigen::Vector3d flange_K_eps(0.0, 0.0, 0.0);
-  const spatial::SE3 flange_equilibrium = spatial::SE3::from_xyz_rpy(flange_position, flange_orientation);
+  // Its orientation, rpy (3.1415926535848966, -4.89679161801371e-12, -0.785398000006925) rad, as a rotation matrix.
+  spatial::SE3 flange_equilibrium;
+  flange_equilibrium.R(0, 0) = 0.7071068967210852;
+  flange_equilibrium.R(0, 1) = -0.707106665651991;
+  flange_equilibrium.R(0, 2) = 1.0120514070844917e-16;
+  flange_equilibrium.R(1, 0) = -0.707106665651991;
+  flange_equilibrium.R(1, 1) = -0.7071068967210852;
+  flange_equilibrium.R(1, 2) = -6.925009044633581e-12;
+  flange_equilibrium.R(2, 0) = 4.896791618013709e-12;
+  flange_equilibrium.R(2, 1) = 4.896650092486705e-12;
+  flange_equilibrium.R(2, 2) = -1.0;
+  flange_equilibrium.p = flange_position;
   const Eigen::Matrix3d flange_Kp(flange_K_p.asDiagonal());
   const Eigen::Matrix3d flange_Keps(flange_K_eps.asDiagonal());
   // CartesianSpring elbow on panda_link4: U = 1/2 dp^T K_p dp + 2 eps^T K_eps eps (eq. 3.8), wrench eqs. (D.7), (D.14).
   const Eigen::Vector3d elbow_position(-0.16510938736458833, -1.3797850203169415e-12, 0.6147820792812956);
-  const Eigen::Vector3d elbow_orientation(1.570790120286501, 1.5707959999999999, -6.206515320654654e-06);
   const Eigen::Vector3d elbow_K_p(p_.k_elbow, p_.k_elbow, p_.k_elbow);
   const Eigen::Vector3d elbow_K_eps(0.0, 0.0, 0.0);
-  const spatial::SE3 elbow_equilibrium = spatial::SE3::from_xyz_rpy(elbow_position, elbow_orientation);
+  // Its orientation, rpy (1.570790120286501, 1.5707959999999999, -6.206515320654654e-06) rad, as a rotation matrix.
+  spatial::SE3 elbow_equilibrium;
+  elbow_equilibrium.R(0, 0) = 3.2679489669895645e-07;
+  elbow_equilibrium.R(0, 1) = 0.9999999999999467;
+  elbow_equilibrium.R(0, 2) = -6.924960604948183e-12;
+  elbow_equilibrium.R(1, 0) = -2.0282109325364672e-12;
+  elbow_equilibrium.R(1, 1) = -6.9251271384018764e-12;
+  elbow_equilibrium.R(1, 2) = -1.0;
+  elbow_equilibrium.R(2, 0) = -0.9999999999999467;
+  elbow_equilibrium.R(2, 1) = 3.2679489669895645e-07;
+  elbow_equilibrium.R(2, 2) = 2.0282664436876985e-12;
+  elbow_equilibrium.p = elbow_position;
   const Eigen::Matrix3d elbow_Kp(elbow_K_p.asDiagonal());
   const Eigen::Matrix3d elbow_Keps(elbow_K_eps.asDiagonal());
   const control::CartesianImpedance flange = control::cartesian_impedance(X_panda_link8, flange_equilibrium, flange_Kp, flange_Keps);

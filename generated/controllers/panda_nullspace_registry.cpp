@@ -36,4 +36,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_panda_nullspace, bondc::controllers::PandaNullspace, bondc::controllers::bondc_registered_panda_nullspace::Descriptor,
                           "PandaNullspace", "models/bondgraphs/controllers/panda_nullspace.bg", "",
-                          "8e681917981431b6d21fdb0e2faf116f");
+                          "a0a52c1d3fbce02fae85fdc87e3647d5");
