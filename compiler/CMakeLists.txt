@@ -17,6 +17,7 @@ add_library(bondc_frontend STATIC
   support/diagnostics.cpp
   support/units.cpp
   support/spelling.cpp
+  support/huge_pages.cpp
   parse/lexer.cpp
   parse/parser.cpp
   parse/module_loader.cpp

@@ -413,8 +413,8 @@ class Elaborator {
   // --- instantiation ---------------------------------------------------------------
   // Reserves room for `extra` more entries, keeping the growth geometric (a
   // submodel instantiated many times must not reallocate every time).
-  template <typename T>
-  static void grow(std::vector<T>& v, std::size_t extra) {
+  template <typename T, typename Allocator>
+  static void grow(std::vector<T, Allocator>& v, std::size_t extra) {
     if (v.size() + extra > v.capacity()) v.reserve(std::max(v.size() + extra, 2 * v.capacity()));
   }
 

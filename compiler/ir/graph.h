@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ir/expr.h"
+#include "support/huge_pages.h"
 #include "support/source_manager.h"
 #include "support/units.h"
 
@@ -283,8 +284,9 @@ struct Graph {
   std::string model;  ///< the analysed (top) model's name
   std::vector<Param> params;
   std::vector<Input> inputs;
-  std::vector<Element> elements;
-  std::vector<Bond> bonds;
+  // The two tables that grow with the model: on huge pages when large.
+  std::vector<Element, HugePageAllocator<Element>> elements;
+  std::vector<Bond, HugePageAllocator<Bond>> bonds;
   std::vector<Instance> instances;
   std::vector<Guard> guards;
   std::vector<Robot> robots;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/arena.h"
+#include "support/huge_pages.h"
 #include "support/source_manager.h"
 #include "support/units.h"
 
@@ -139,8 +140,9 @@ struct Model {
   std::vector<Param> params;
   std::vector<Input> inputs;
   std::vector<Port> ports;
-  std::vector<Declaration> declarations;
-  std::vector<Bond> bonds;
+  // The two lists that grow with the model: on huge pages when large.
+  std::vector<Declaration, HugePageAllocator<Declaration>> declarations;
+  std::vector<Bond, HugePageAllocator<Bond>> bonds;
   std::vector<Robot> robots;
   std::vector<Guard> guards;
   SourceRange range;
