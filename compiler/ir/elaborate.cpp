@@ -1442,7 +1442,7 @@ class Elaborator {
   // yaw] (m, rad; URDF's fixed-axis order) places the frame in the link.
   std::optional<End> robot_endpoint(const Scope& scope, const ast::Endpoint& ep, int robot_index) {
     ir::Robot& robot = graph_.robots[static_cast<std::size_t>(robot_index)];
-    if (!ep.is_frame) {
+    if (!ep.frame) {
       if (ep.port.text.empty()) return End{robot.junction, -1};
       diags_.error("unknown-port", ep.port.range,
                    "robot '" + ep.node.text + "' has no port '" + ep.port.text + "'")
@@ -1450,28 +1450,29 @@ class Elaborator {
                 ".frame(\"LINK\") for a body twist and wrench");
       return std::nullopt;
     }
+    const ast::Frame& ef = *ep.frame;
     auto& model = const_cast<robot::RobotModel&>(*robot.model);  // frames are added during elaboration only
-    if (!model.find_frame(ep.frame)) {
+    if (!model.find_frame(ef.link)) {
       std::vector<std::string> names;
       for (const robot::Frame& f : model.frames())
         if (f.is_link) names.push_back(f.name);
       auto diag = diags_.error("unknown-frame", ep.range,
-                               "robot '" + ep.node.text + "' has no link '" + ep.frame + "' (URDF " +
+                               "robot '" + ep.node.text + "' has no link '" + ef.link + "' (URDF " +
                                    model.source() + ")");
-      if (auto sp = closest_spelling(ep.frame, names)) diag.note("did you mean '" + *sp + "'?");
+      if (auto sp = closest_spelling(ef.link, names)) diag.note("did you mean '" + *sp + "'?");
       diag.note("frames are named after URDF links: " + join(names));
       return std::nullopt;
     }
-    std::string frame = ep.frame;
-    if (ep.frame_offset) {
+    std::string frame = ef.link;
+    if (ef.offset) {
       double v[6] = {0, 0, 0, 0, 0, 0};
-      const ast::Expr& o = *ep.frame_offset;
+      const ast::Expr& o = *ef.offset;
       std::size_t m = o.kind == ast::Expr::Kind::kList && o.args.size() == 6 ? 6 : 3;
       std::size_t before = diags_.error_count();
-      constant_vector(o, scope, m, ScaledUnit{}, "the offset of frame '" + ep.frame + "'", v);
+      constant_vector(o, scope, m, ScaledUnit{}, "the offset of frame '" + ef.link + "'", v);
       if (diags_.error_count() != before) return std::nullopt;
-      frame = ep.frame + "_offset" + std::to_string(++frame_offsets_);
-      std::string error = model.add_frame(frame, ep.frame,
+      frame = ef.link + "_offset" + std::to_string(++frame_offsets_);
+      std::string error = model.add_frame(frame, ef.link,
                                           spatial::SE3::from_xyz_rpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]}));
       if (!error.empty()) {
         diags_.error("unknown-frame", ep.range, error);
@@ -1479,12 +1480,12 @@ class Elaborator {
       }
     }
     int junction = -1;
-    if (!ep.frame_via.text.empty()) {
-      auto it = scope.names.find(ep.frame_via.text);
+    if (!ef.via.text.empty()) {
+      auto it = scope.names.find(ef.via.text);
       if (it == scope.names.end() || it->second.kind != Symbol::Kind::kElement ||
           graph_.elements[std::size_t(it->second.index)].kind != ElementKind::kOne) {
-        diags_.error("controller-binding", ep.frame_via.range,
-                     "'via = " + ep.frame_via.text + "' must name a 1-junction of this model")
+        diags_.error("controller-binding", ef.via.range,
+                     "'via = " + ef.via.text + "' must name a 1-junction of this model")
             .note("a frame hangs on the joint velocities: the robot's joint port, or a 1-junction on port 2 of a "
                   "NullspaceProjection");
         return std::nullopt;
@@ -1510,7 +1511,7 @@ class Elaborator {
     }
     const Symbol& sym = it->second;
     if (sym.kind == Symbol::Kind::kRobot) return robot_endpoint(scope, ep, sym.index);
-    if (ep.is_frame) {
+    if (ep.frame) {
       diags_.error("unknown-frame", ep.range, "'" + ep.node.text + "' is " + a_symbol_kind(sym.kind) +
                                                   ", not a robot: only robots have frames")
           .note(sym.range, "'" + ep.node.text + "' declared here");

@@ -6,6 +6,7 @@
 /// arena and refer to the source text by views into the SourceManager's
 /// buffers (which outlive every module).
 
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,10 +33,10 @@ struct Expr {
     kError,   // placeholder after a syntax error
   };
   Kind kind = Kind::kError;
+  char op = 0;  // next to kind: a model has hundreds of thousands of nodes
   double number = 0.0;
   std::string_view name;    // kName, kMember (the element), kCall (the function)
   std::string_view member;  // kMember
-  char op = 0;
   std::span<Expr* const> args;  // in the arena too
   SourceRange range;
   int height = 1;  // longest path to a leaf; bounded by the parser
@@ -102,13 +103,19 @@ struct Declaration {
   SourceRange range;
 };
 
+/// `ROBOT.frame("link"[, offset][, via = JUNCTION])`, a bond end on a robot.
+struct Frame {
+  std::string link;
+  ExprPtr offset = nullptr;
+  Name via;  // the joint junction the frame hangs on; empty when not given
+};
+
 struct Endpoint {
   Name node;   // element, instance or port name
   Name port;   // empty, or the port of an instance / two-port element
-  bool is_frame = false;  // node.frame("link") (reserved for robots)
-  std::string frame;
-  ExprPtr frame_offset = nullptr;
-  Name frame_via;  // frame(..., via = JUNCTION): the joint junction the frame hangs on
+  /// Set for node.frame(...) only, which few bonds are: kept out of line,
+  /// since a model has as many ends as twice its bonds.
+  std::unique_ptr<Frame> frame;
   SourceRange range;
 };
 

@@ -163,6 +163,10 @@ class Parser {
       advance();
     }
     model.range = from(begin);
+    // Growth by doubling leaves up to half of each list unused; the lists
+    // stay until elaboration has built the IR, at the front end's peak.
+    model.declarations.shrink_to_fit();
+    model.bonds.shrink_to_fit();
     module.models.push_back(std::move(model));
   }
 
@@ -352,9 +356,10 @@ class Parser {
         advance();
         e.port = {"frame", frame_begin};
         if (expect(TokenKind::kLParen, "after 'frame'")) {
-          e.is_frame = true;
+          e.frame = std::make_unique<ast::Frame>();
+          ast::Frame& frame = *e.frame;
           if (tok_.is(TokenKind::kString)) {
-            e.frame = std::string(tok_.text);
+            frame.link = std::string(tok_.text);
             advance();
           } else {
             fail("expected a quoted link or frame name, found " + describe(tok_));
@@ -363,9 +368,9 @@ class Parser {
           while (!panic_ && accept(TokenKind::kComma)) {
             if (tok_.is_identifier("via")) {
               advance();
-              if (expect(TokenKind::kEqual, "after 'via'")) e.frame_via = take_name("after 'via ='");
-            } else if (!e.frame_offset && e.frame_via.text.empty()) {
-              e.frame_offset = parse_expr();
+              if (expect(TokenKind::kEqual, "after 'via'")) frame.via = take_name("after 'via ='");
+            } else if (!frame.offset && frame.via.text.empty()) {
+              frame.offset = parse_expr();
             } else {
               fail("expected 'via = JUNCTION' or ')' in frame(...), found " + describe(tok_));
             }
