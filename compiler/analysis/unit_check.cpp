@@ -473,7 +473,7 @@ class UnitChecker {
       if (!t) return std::nullopt;
       args.push_back(*t);
     }
-    const std::string& f = e.function;
+    const std::string f(e.function);
     auto need_same = [&]() -> bool {
       if (same_units(args[0], args[1])) return true;
       diags_->error("unit-mismatch", e.range,

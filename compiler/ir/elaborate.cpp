@@ -850,7 +850,7 @@ class Elaborator {
           return std::nullopt;
         }
         out.kind = ir::Expr::Kind::kCall;
-        out.function = e.name;
+        out.function = b->name;
         break;
       }
       case K::kUnary:
@@ -966,7 +966,7 @@ class Elaborator {
         return std::nullopt;
       }
       ir::Expr marker = ir::Expr::constant(0.0, e.range);
-      marker.function = std::string(ir::Expr::kStartPrefix) + std::string(e.member);
+      marker.function = ir::Expr::kStartMarkers[e.member[0] - 'x'];
       return marker;
     }
     if (it == cx.scope->names.end()) {

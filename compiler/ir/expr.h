@@ -29,12 +29,15 @@ struct Expr {
     kList,     // [args...]
   };
   Kind kind = Kind::kNumber;
-  double number = 0.0;
   int index = -1;
-  char op = 0;
-  std::string function;
+  double number = 0.0;
+  /// kCall: the built-in's name (Builtin::name); a start marker (below).
+  /// Always static storage, so that the many nodes of a large model carry
+  /// no string of their own.
+  std::string_view function;
   std::vector<Expr> args;
   SourceRange range;
+  char op = 0;
 
   static Expr constant(double value, SourceRange range = {}) {
     Expr e;
@@ -46,6 +49,7 @@ struct Expr {
   /// frame's position at the robot's q0 in metres, marked by `function` =
   /// "start.x" so that the unit check gives it its unit.
   static constexpr std::string_view kStartPrefix = "start.";
+  static constexpr std::string_view kStartMarkers[3] = {"start.x", "start.y", "start.z"};
   bool is_start_position() const { return kind == Kind::kNumber && function.rfind(kStartPrefix, 0) == 0; }
   /// True when the expression depends on something that varies in time
   /// (a state, an input, t or a port variable): a modulation.

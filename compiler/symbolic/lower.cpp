@@ -158,7 +158,7 @@ class Lowerer {
       if (!v) return std::nullopt;
       args.push_back(std::move(*v));
     }
-    const std::string& f = e.function;
+    const std::string f(e.function);
     if (f == "dot") {
       if (args[0].cols() != 1 || args[1].cols() != 1 || args[0].rows() != args[1].rows())
         return fail(e, "dot takes two vectors of equal length, given " + shape(args[0]) + " and " + shape(args[1]));
