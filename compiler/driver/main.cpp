@@ -3,6 +3,8 @@
 // Exit codes: 0 success, 1 errors in the input, 2 wrong usage.
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -258,6 +260,40 @@ int parse_args(int argc, char** argv, Args& args) {
   return kOk;
 }
 
+// Built with a sanitizer, bondc frees everything before it exits, so that
+// LeakSanitizer checks that it can.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define BONDC_FREE_AT_EXIT 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer) || __has_feature(memory_sanitizer) || \
+    __has_feature(thread_sanitizer)
+#define BONDC_FREE_AT_EXIT 1
+#endif
+#endif
+
+// The compilation of a command on one file. It outlives the command: main
+// ends the process without destroying it (as clang's -disable-free), since
+// freeing a large model's IR node by node costs more than the kernel
+// reclaiming its pages at once.
+Compilation& new_compilation(const Args& args) {
+  static std::vector<std::unique_ptr<Compilation>> compilations;
+  return *compilations.emplace_back(std::make_unique<Compilation>(args.pipeline.error_limit));
+}
+
+// Ends the process with status `rc` once its output is flushed, without
+// running destructors (of new_compilation's compilations in particular);
+// returns `rc` instead when built with a sanitizer.
+int end_process(int rc) {
+#ifdef BONDC_FREE_AT_EXIT
+  return rc;
+#else
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(rc);
+#endif
+}
+
 void print_diagnostics(const Compilation& c) { c.diags.print(std::cerr); }
 
 int finish(const Compilation& c) {
@@ -273,14 +309,14 @@ int one_file(const Args& args) {
 
 int cmd_check(const Args& args) {
   if (int rc = one_file(args)) return rc;
-  Compilation c(args.pipeline.error_limit);
+  Compilation& c = new_compilation(args);
   bondc::run_pipeline(c, args.positional[0], args.pipeline);
   return finish(c);
 }
 
 int cmd_causality(const Args& args) {
   if (int rc = one_file(args)) return rc;
-  Compilation c(args.pipeline.error_limit);
+  Compilation& c = new_compilation(args);
   bondc::run_pipeline(c, args.positional[0], args.pipeline);
   print_diagnostics(c);
   if (!c.ok() || !c.causality) return kUserError;
@@ -316,7 +352,7 @@ bool compile_until(const Args& args, Compilation& c, bondc::Stage last) {
 
 int cmd_passivity(const Args& args) {
   if (int rc = one_file(args)) return rc;
-  Compilation c(args.pipeline.error_limit);
+  Compilation& c = new_compilation(args);
   if (!compile_until(args, c, bondc::Stage::kPassivity) || !c.passivity) return kUserError;
   if (args.json)
     bondc::write_passivity_json(std::cout, c.sources, *c.graph, *c.equations, *c.passivity);
@@ -328,7 +364,7 @@ int cmd_passivity(const Args& args) {
 
 int cmd_equations(const Args& args) {
   if (int rc = one_file(args)) return rc;
-  Compilation c(args.pipeline.error_limit);
+  Compilation& c = new_compilation(args);
   if (!compile_until(args, c, bondc::Stage::kEquations) || !c.equations) return kUserError;
   if (args.json)
     bondc::write_equations_json(std::cout, *c.graph, *c.equations);
@@ -340,7 +376,7 @@ int cmd_equations(const Args& args) {
 int cmd_generate(const Args& args) {
   if (int rc = one_file(args)) return rc;
   if (args.output.empty()) return usage_error("missing '-o DIR' (the output directory)", args.command);
-  Compilation c(args.pipeline.error_limit);
+  Compilation& c = new_compilation(args);
   PipelineOptions options = args.pipeline;
   options.last = bondc::Stage::kEquations;
   bondc::run_pipeline(c, args.positional[0], options);
@@ -421,7 +457,7 @@ int cmd_generate(const Args& args) {
 int cmd_dot(const Args& args) {
   if (int rc = one_file(args)) return rc;
   if (args.output.empty()) return usage_error("missing '-o OUT' (a .dot, .svg, .png or .pdf file)", args.command);
-  Compilation c(args.pipeline.error_limit);
+  Compilation& c = new_compilation(args);
   bondc::run_pipeline(c, args.positional[0], args.pipeline);
   print_diagnostics(c);
   if (!c.graph || (!c.ok() && !c.causality)) return kUserError;
@@ -517,7 +553,7 @@ int run_tool(const std::string& command, int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_bondc(int argc, char** argv) {
   if (argc > 1 && (std::string(argv[1]) == "rtcheck" || std::string(argv[1]) == "experiment" ||
                    std::string(argv[1]) == "run" || std::string(argv[1]) == "campaign"))
     return run_tool(argv[1], argc, argv);
@@ -557,3 +593,5 @@ int main(int argc, char** argv) {
   }
   return usage_error("unknown command '" + args.command + "'", "");
 }
+
+int main(int argc, char** argv) { return end_process(run_bondc(argc, argv)); }
