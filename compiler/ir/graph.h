@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ir/expr.h"
+#include "support/boxed.h"
 #include "support/huge_pages.h"
 #include "support/source_manager.h"
 #include "support/units.h"
@@ -148,9 +149,11 @@ struct Element {
   /// Bonds ending on this element, in port order. Two-ports: [p1, p2]
   /// (-1 while unconnected). One-port elements: at most one.
   std::vector<int> bonds;
-  std::optional<State> state;  ///< C and I
+  // Boxed, not std::optional: most elements of a large model (junctions,
+  // resistors) have no state, junctions no law.
+  Boxed<State> state;  ///< C and I
   LawKind law_kind = LawKind::kNone;
-  std::optional<Expr> law;
+  Boxed<Expr> law;
   SourceRange law_range;
   PortCausality port_causality = PortCausality::kFree;  ///< kPort only
   /// C, I and a shaped CartesianSpring: the runtime guard (index into
