@@ -36,7 +36,7 @@ std::string unit_list(const ir::Bond& b, bool flow) {
 // A bond's effort unit as one string: the unit, "mixed" when its components
 // differ, "?" when some are unknown.
 std::string single_unit(const ir::Bond& b, bool flow) {
-  const std::optional<Unit>& u = flow ? b.flow_unit : b.effort_unit;
+  const Boxed<Unit>& u = flow ? b.flow_unit : b.effort_unit;
   if (u) return u->str();
   return b.effort_units.empty() ? "?" : "mixed";
 }

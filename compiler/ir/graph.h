@@ -269,8 +269,9 @@ struct Bond {
   SourceRange range;
   int dim = 1;
   /// Inferred when every component has the same unit; flow unit is W / effort.
-  std::optional<Unit> effort_unit;
-  std::optional<Unit> flow_unit;
+  /// Boxed: 8 bytes while unknown, as they are until the unit check.
+  Boxed<Unit> effort_unit;
+  Boxed<Unit> flow_unit;
   /// Inferred effort unit of each component (size dim when all are known,
   /// else empty); a multibond may mix units, as a twist (m/s, rad/s) does.
   std::vector<Unit> effort_units;
