@@ -6,7 +6,6 @@
 /// the interface is the part of std::optional's that the IR uses.
 
 #include <memory>
-#include <optional>
 #include <utility>
 
 namespace bondc {
@@ -15,7 +14,6 @@ template <typename T>
 class Boxed {
  public:
   Boxed() = default;
-  Boxed(std::nullopt_t) noexcept {}
   Boxed(const Boxed& other) : value_(other.value_ ? std::make_unique<T>(*other.value_) : nullptr) {}
   Boxed(Boxed&&) noexcept = default;
   Boxed& operator=(const Boxed& other) {
@@ -23,10 +21,6 @@ class Boxed {
     return *this;
   }
   Boxed& operator=(Boxed&&) noexcept = default;
-  Boxed& operator=(std::nullopt_t) noexcept {
-    value_.reset();
-    return *this;
-  }
   Boxed& operator=(T value) {
     if (value_)
       *value_ = std::move(value);
@@ -35,8 +29,7 @@ class Boxed {
     return *this;
   }
 
-  bool has_value() const noexcept { return value_ != nullptr; }
-  explicit operator bool() const noexcept { return has_value(); }
+  explicit operator bool() const noexcept { return value_ != nullptr; }
   void reset() noexcept { value_.reset(); }
   T& operator*() { return *value_; }
   const T& operator*() const { return *value_; }
