@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "ir/expr.h"
+#include "support/boxed.h"
+#include "support/huge_pages.h"
 #include "support/source_manager.h"
 #include "support/units.h"
 
@@ -147,9 +149,11 @@ struct Element {
   /// Bonds ending on this element, in port order. Two-ports: [p1, p2]
   /// (-1 while unconnected). One-port elements: at most one.
   std::vector<int> bonds;
-  std::optional<State> state;  ///< C and I
+  // Boxed, not std::optional: most elements of a large model (junctions,
+  // resistors) have no state, junctions no law.
+  Boxed<State> state;  ///< C and I
   LawKind law_kind = LawKind::kNone;
-  std::optional<Expr> law;
+  Boxed<Expr> law;
   SourceRange law_range;
   PortCausality port_causality = PortCausality::kFree;  ///< kPort only
   /// C, I and a shaped CartesianSpring: the runtime guard (index into
@@ -265,8 +269,9 @@ struct Bond {
   SourceRange range;
   int dim = 1;
   /// Inferred when every component has the same unit; flow unit is W / effort.
-  std::optional<Unit> effort_unit;
-  std::optional<Unit> flow_unit;
+  /// Boxed: 8 bytes while unknown, as they are until the unit check.
+  Boxed<Unit> effort_unit;
+  Boxed<Unit> flow_unit;
   /// Inferred effort unit of each component (size dim when all are known,
   /// else empty); a multibond may mix units, as a twist (m/s, rad/s) does.
   std::vector<Unit> effort_units;
@@ -283,8 +288,9 @@ struct Graph {
   std::string model;  ///< the analysed (top) model's name
   std::vector<Param> params;
   std::vector<Input> inputs;
-  std::vector<Element> elements;
-  std::vector<Bond> bonds;
+  // The two tables that grow with the model: on huge pages when large.
+  std::vector<Element, HugePageAllocator<Element>> elements;
+  std::vector<Bond, HugePageAllocator<Bond>> bonds;
   std::vector<Instance> instances;
   std::vector<Guard> guards;
   std::vector<Robot> robots;
