@@ -463,11 +463,16 @@ class Generator {
               c << scalars({{e + "_" + m, t->field(m)->front()}}, "  ");
               c << "  " << e << "_design." << m << " = " << e << "_" << m << ";\n";
             }
-          // A task of a shaping hierarchy has its Lambda^-1 already (ConsistentTask::lambda_inv).
-          const std::string lambda_inv =
-              std::count(tasks_.begin(), tasks_.end(), &s) ? se + "_task.lambda_inv" : mobility(t->frame, c);
+          // A task of a shaping hierarchy has its Lambda^-1 already (ConsistentTask::lambda_inv), and a
+          // shaped one the decompositions of its blocks (the scalings' references).
+          const bool task = std::count(tasks_.begin(), tasks_.end(), &s) > 0;
+          const std::string lambda_inv = task ? se + "_task.lambda_inv" : mobility(t->frame, c);
+          std::string decompositions;
+          if (task && std::count(shaped_.begin(), shaped_.end(), &s) > 0)
+            decompositions = std::string(", ") + (s.acts("K_p") ? "&" + se + "_ctm.reference" : "nullptr") + ", " +
+                             (s.acts("K_eps") ? "&" + se + "_cti.reference" : "nullptr");
           c << "  const control::CartesianDamping " << e << " = control::cartesian_damping(" << lambda_inv << ", "
-            << se << "_Kp, " << se << "_Keps, " << e << "_design);\n";
+            << se << "_Kp, " << se << "_Keps, " << e << "_design" << decompositions << ");\n";
           c << "  flags |= " << e << ".flags;\n";
           needs_mass_ = true;
           dampers_.push_back(t);

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping, bondc::controllers::Ch3CircleShaping, bondc::controllers::bondc_registered_ch3_circle_shaping::Descriptor,
                           "Ch3CircleShaping", "models/bondgraphs/controllers/ch3_circle_shaping.bg", "",
-                          "d944e57b824af25024e776f30cbf7db4");
+                          "5e0f988725d76d29e65163f0195bfc70");

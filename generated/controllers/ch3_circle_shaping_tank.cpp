@@ -169,7 +169,7 @@ void Ch3CircleShapingTank::step(double t, const Vector& q, const Vector& qd, Vec
   elbow_damper_design.zeta_p = elbow_damper_zeta_p;
   const Eigen::Vector3d elbow_damper_zeta_eps(0.0, 0.0, 0.0);
   elbow_damper_design.zeta_eps = elbow_damper_zeta_eps;
-  const control::CartesianDamping elbow_damper = control::cartesian_damping(elbow_task.lambda_inv, elbow_Kp, elbow_Keps, elbow_damper_design);
+  const control::CartesianDamping elbow_damper = control::cartesian_damping(elbow_task.lambda_inv, elbow_Kp, elbow_Keps, elbow_damper_design, &elbow_ctm.reference, nullptr);
   flags |= elbow_damper.flags;
   // CartesianDamper orientation_damper for orientation: B from eqs. (3.34)-(3.35), Lambda^-1 = J_b M^-1 J_b^T.
   control::CartesianDampingParams orientation_damper_design;
@@ -177,7 +177,7 @@ void Ch3CircleShapingTank::step(double t, const Vector& q, const Vector& qd, Vec
   orientation_damper_design.zeta_p = orientation_damper_zeta_p;
   const Eigen::Vector3d orientation_damper_zeta_eps(p_.zeta, p_.zeta, p_.zeta);
   orientation_damper_design.zeta_eps = orientation_damper_zeta_eps;
-  const control::CartesianDamping orientation_damper = control::cartesian_damping(orientation_task.lambda_inv, orientation_Kp, orientation_Keps, orientation_damper_design);
+  const control::CartesianDamping orientation_damper = control::cartesian_damping(orientation_task.lambda_inv, orientation_Kp, orientation_Keps, orientation_damper_design, nullptr, &orientation_cti.reference);
   flags |= orientation_damper.flags;
   // NullspaceDamper nullspace: beta_ns on the joint velocities that move no task damper, eqs. (3.36)-(3.40).
   robot::Matrix nullspace_B_q_su = robot::Matrix::Zero();

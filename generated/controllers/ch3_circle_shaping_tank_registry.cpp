@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping_tank, bondc::controllers::Ch3CircleShapingTank, bondc::controllers::bondc_registered_ch3_circle_shaping_tank::Descriptor,
                           "Ch3CircleShapingTank", "models/bondgraphs/controllers/ch3_circle_shaping_tank.bg", "",
-                          "8be141724c176c749b4e73c9deb26dc1");
+                          "f0620f84ee47d22033c639b5c58720ea");

@@ -50,4 +50,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_circle_shaping_unchecked, bondc::controllers::Ch3CircleShapingUnchecked, bondc::controllers::bondc_registered_ch3_circle_shaping_unchecked::Descriptor,
                           "Ch3CircleShapingUnchecked", "models/bondgraphs/controllers/ch3_circle_shaping_unchecked.bg", "",
-                          "0b2e617b25fc2585c3deea706ed38799");
+                          "4c8b6f578c3b5eec787d84874b54adf6");

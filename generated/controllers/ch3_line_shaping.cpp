@@ -138,7 +138,7 @@ void Ch3LineShaping::step(double t, const Vector& q, const Vector& qd, Vector& t
   elbow_damper_design.zeta_p = elbow_damper_zeta_p;
   const Eigen::Vector3d elbow_damper_zeta_eps(0.0, 0.0, 0.0);
   elbow_damper_design.zeta_eps = elbow_damper_zeta_eps;
-  const control::CartesianDamping elbow_damper = control::cartesian_damping(elbow_task.lambda_inv, elbow_Kp, elbow_Keps, elbow_damper_design);
+  const control::CartesianDamping elbow_damper = control::cartesian_damping(elbow_task.lambda_inv, elbow_Kp, elbow_Keps, elbow_damper_design, &elbow_ctm.reference, nullptr);
   flags |= elbow_damper.flags;
   // NullspaceDamper nullspace: beta_ns on the joint velocities that move no task damper, eqs. (3.36)-(3.40).
   robot::Matrix nullspace_B_q_su = robot::Matrix::Zero();

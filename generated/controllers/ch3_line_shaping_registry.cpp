@@ -48,4 +48,4 @@ struct Descriptor {
 
 BONDC_REGISTER_CONTROLLER(bondc_registered_ch3_line_shaping, bondc::controllers::Ch3LineShaping, bondc::controllers::bondc_registered_ch3_line_shaping::Descriptor,
                           "Ch3LineShaping", "models/bondgraphs/controllers/ch3_line_shaping.bg", "",
-                          "f5443179e620ac6e443552fee51555fa");
+                          "c0fa9419dc4e55cf6dc0901685ee2990");

@@ -71,6 +71,26 @@ TEST(DampingDesign, MatchesDirectEvaluationWhereSemiDefinite) {
   record("compared_cases", compared);
 }
 
+// A decomposition passed in (a shaped spring's scaling reference) gives the
+// same damper as the one damping_block() computes; a non-finite one is not
+// used.
+TEST(DampingDesign, GivenDecompositionOfTheBlockGivesTheSameDamper) {
+  Random rnd(23u);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Matrix3d Li = rnd.spd<3>(0.05, 2.0);
+    const Eigen::Matrix3d K = rnd.spd<3>(10.0, 3000.0);
+    const Eigen::Vector3d zeta = Eigen::Vector3d::Constant(0.8);
+    const linalg::SymmetricEigen3 eig = linalg::symmetric_eigen3(0.5 * (Li + Li.transpose()));
+    const DampingBlock own = damping_block(Li, K, zeta, 100.0);
+    const DampingBlock given = damping_block(Li, K, zeta, 100.0, &eig);
+    EXPECT_EQ(given.B, own.B);
+    EXPECT_EQ(given.lambda, own.lambda);
+    EXPECT_EQ(given.flags.bits(), own.flags.bits());
+    const linalg::SymmetricEigen3 not_finite = linalg::symmetric_eigen3(Eigen::Matrix3d::Constant(std::nan("")));
+    EXPECT_EQ(damping_block(Li, K, zeta, 100.0, &not_finite).B, own.B);
+  }
+}
+
 // B is symmetric positive semi-definite for every input, and positive
 // definite when eq. (3.34) is (always for an isotropic K = k I, as in every
 // experiment of the dissertation: then B = 2 sqrt(k) sqrt(Lambda) D_zeta for

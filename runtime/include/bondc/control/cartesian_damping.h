@@ -76,9 +76,13 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
 /// `K` the (possibly scaled) stiffness, `zeta` the diagonal of D_zeta and
 /// `max_value` the cap on Lambda's singular values. Lambda = U diag(1/s) U^T
 /// from the eigen-decomposition U diag(s) U^T of the block, each 1/s capped
-/// at `max_value` (s <= 0 gives the cap).
+/// at `max_value` (s <= 0 gives the cap). `mobility`, when given and finite,
+/// is that decomposition, symmetric_eigen3(0.5 (A + A^T)) of the block, as
+/// the caller has it already (a shaped spring's
+/// PrincipalStiffnessScaling::reference): it is not computed again.
 [[nodiscard]] inline DampingBlock damping_block(const Eigen::Matrix3d& lambda_inv_block, const Eigen::Matrix3d& K,
-                                                const Eigen::Vector3d& zeta, double max_value) noexcept {
+                                                const Eigen::Vector3d& zeta, double max_value,
+                                                const linalg::SymmetricEigen3* mobility = nullptr) noexcept {
   DampingBlock out;
   if (!lambda_inv_block.allFinite() || !K.allFinite() || !zeta.allFinite() || !(max_value > 0.0) ||
       !std::isfinite(max_value)) {
@@ -88,7 +92,10 @@ inline Eigen::Matrix3d psd_sqrt(const Eigen::Matrix3d& A, Flags& flags) noexcept
   if (K.isZero(0.0)) {
     return out;  // no spring, no damper (a translational-only task's B_eps)
   }
-  const linalg::SymmetricEigen3 eig = linalg::symmetric_eigen3(0.5 * (lambda_inv_block + lambda_inv_block.transpose()));
+  const linalg::SymmetricEigen3 eig =
+      mobility != nullptr && mobility->finite
+          ? *mobility
+          : linalg::symmetric_eigen3(0.5 * (lambda_inv_block + lambda_inv_block.transpose()));
   Eigen::Vector3d inertia, root;
   for (int i = 0; i < 3; ++i) {
     const double s = eig.values[i];
@@ -141,14 +148,17 @@ struct CartesianDamping {
 /// stiffnesses `K_p`, `K_eps`. A translational-only task passes K_eps = 0,
 /// which gives B_eps = 0 as in experiment 1 (sec. 3.5.1). Scaling both
 /// stiffnesses by kappa scales B by sqrt(kappa) (eq. 4.14).
-[[nodiscard]] inline CartesianDamping cartesian_damping(const Eigen::Matrix<double, 6, 6>& lambda_inv,
-                                                        const Eigen::Matrix3d& K_p, const Eigen::Matrix3d& K_eps,
-                                                        const CartesianDampingParams& params = {}) noexcept {
+/// `translational_mobility` and `rotational_mobility`: the blocks'
+/// decompositions when the caller has them (damping_block()).
+[[nodiscard]] inline CartesianDamping cartesian_damping(
+    const Eigen::Matrix<double, 6, 6>& lambda_inv, const Eigen::Matrix3d& K_p, const Eigen::Matrix3d& K_eps,
+    const CartesianDampingParams& params = {}, const linalg::SymmetricEigen3* translational_mobility = nullptr,
+    const linalg::SymmetricEigen3* rotational_mobility = nullptr) noexcept {
   CartesianDamping out;
-  out.translational =
-      damping_block(lambda_inv.topLeftCorner<3, 3>(), K_p, params.zeta_p, params.max_mass);  // eq. (3.34a)
-  out.rotational = damping_block(lambda_inv.bottomRightCorner<3, 3>(), K_eps, params.zeta_eps,
-                                 params.max_inertia);  // eq. (3.34b)
+  out.translational = damping_block(lambda_inv.topLeftCorner<3, 3>(), K_p, params.zeta_p, params.max_mass,
+                                    translational_mobility);  // eq. (3.34a)
+  out.rotational = damping_block(lambda_inv.bottomRightCorner<3, 3>(), K_eps, params.zeta_eps, params.max_inertia,
+                                 rotational_mobility);  // eq. (3.34b)
   out.B.topLeftCorner<3, 3>() = out.translational.B;
   out.B.bottomRightCorner<3, 3>() = out.rotational.B;
   out.flags = out.translational.flags | out.rotational.flags;

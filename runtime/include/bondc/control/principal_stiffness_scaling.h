@@ -33,6 +33,11 @@ struct PrincipalStiffnessScaling {
   /// Directions whose mobility is at most the tolerance times the largest
   /// mobility of the unconstrained block: no consistent motion, factor 0.
   Eigen::Matrix<bool, 3, 1> unbounded = Eigen::Matrix<bool, 3, 1>::Constant(false);
+  /// The decomposition of the reference block (symmetric part), whose
+  /// largest eigenvalue scales the tolerance: the task's damper designs for
+  /// the same block and reuses it (cartesian_damping()). Not finite when
+  /// the inputs were not.
+  linalg::SymmetricEigen3 reference;
   /// kConflict (a factor below 1), kUnbounded, kNonFiniteInput (K_scaled is
   /// zero: no stiffness rather than an unchecked one).
   Flags flags;
@@ -69,8 +74,8 @@ PrincipalStiffnessScaling principal_scaling(const Eigen::Matrix3d& mobility_bloc
   const Eigen::Matrix3d Ks = 0.5 * (K + K.transpose());
   const linalg::SymmetricEigen3 eig =
       linalg::symmetric_eigen3(0.5 * (mobility_block + mobility_block.transpose()));
-  const double reference_max =
-      linalg::symmetric_eigen3(0.5 * (reference_block + reference_block.transpose())).values[2];
+  out.reference = linalg::symmetric_eigen3(0.5 * (reference_block + reference_block.transpose()));
+  const double reference_max = out.reference.values[2];
   for (int j = 0; j < 3; ++j) {
     // Ascending eigenvalues: the largest mobility (smallest mass) first.
     out.directions.col(j) = eig.vectors.col(2 - j);
