@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -12,6 +13,7 @@
 
 #include "bondc/control/energy_tank.h"
 #include "bondc/control/hierarchical_passivity_check.h"
+#include "bondc/control/tank_guarded_stiffness.h"
 #include "random_inputs.h"
 
 namespace bondc::control::test {
@@ -229,6 +231,35 @@ TEST(EnergyTank, TryPayIsTheGeneratedSampledForm) {
   EXPECT_NEAR(back.spilled, 0.3, 1e-15);
   EXPECT_TRUE(back.flags.has(Flag::kTankFull));
   EXPECT_NEAR(tank.state(), std::sqrt(0.6), 1e-15);
+}
+
+// Increases that want more than the tank holds above T_min get what it
+// holds, lowest priority cut first, and the tank ends at T_min: the rounded
+// sum of the admitted parts never makes the payment fail and suspend all.
+TEST(TankGuardedStiffness, ExhaustingTheTankAdmitsWhatItHolds) {
+  std::mt19937_64 rng(20261225u);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::array<SpringKind, 2> kinds = {SpringKind::kTranslational, SpringKind::kTranslational};
+  const Eigen::Matrix3d K = 100.0 * Eigen::Matrix3d::Identity();
+  const std::array<Eigen::Vector3d, 2> x = {Eigen::Vector3d(0.1, 0.0, 0.0), Eigen::Vector3d(0.0, 0.1, 0.0)};
+  const EnergyTankParams params{0.01, 1.0, 0.0};
+  int exhausted = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double level = 0.01 + 0.05 * u(rng), dissipated = 0.01 * u(rng);
+    TankGuardedStiffness<2> guard(kinds, {K, K}, EnergyTank(level, params));
+    // Increases of 0.5 J per doubling: together more than the tank holds.
+    const std::array<Eigen::Matrix3d, 2> up = {(1.0 + 3.0 * u(rng)) * K, (1.0 + 3.0 * u(rng)) * K};
+    const PassivityCheckStep<2> s = guard.step(up, x, dissipated);
+    const double available = level - 0.01 + dissipated;
+    ASSERT_LE(s.injected, available * (1.0 + 1e-15)) << trial;
+    EXPECT_GE(guard.tank().level(), 0.01) << trial;
+    if (s.flags.has(Flag::kSuspended)) {
+      ++exhausted;
+      EXPECT_GT(s.injected, 0.99 * available) << trial;
+      EXPECT_GT(s.fraction[0] + s.fraction[1], 0.0) << trial;
+    }
+  }
+  EXPECT_GT(exhausted, 10000);
 }
 
 TEST(EnergyTank, NonFiniteInputs) {

@@ -6,7 +6,9 @@
 /// per-period budget.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -38,7 +40,16 @@ class TankGuardedStiffness {
                              const std::array<Eigen::Vector3d, S>& x, double dissipated) noexcept {
     PassivityCheckStep<S> out = springs_.requests(K_candidate, x);
     out.dissipated = credited_dissipation(dissipated, out.flags);
-    detail::ShapedStiffnesses<S>::admit(out, tank_.level() - tank_.lower_limit() + out.dissipated);
+    // Admitted against what the tank holds above T_min less a rounding
+    // margin: the admitted energy is a rounded sum of fractions times
+    // requests, and try_pay() refuses, suspending every spring, a payment
+    // that takes the tank one ulp below T_min (seen on random sequences).
+    double scale = tank_.level() + std::abs(out.dissipated);
+    for (std::size_t s = 0; s < S; ++s) {
+      scale += std::abs(out.requested[s]);
+    }
+    const double margin = 16.0 * std::numeric_limits<double>::epsilon() * scale;
+    detail::ShapedStiffnesses<S>::admit(out, tank_.level() - tank_.lower_limit() + out.dissipated - margin);
     const TankStep paid = tank_.try_pay(out.injected, out.dissipated);
     if (paid.fraction < 1.0) {
       // Rounding left the admitted sum a few ulps above what the tank holds:
