@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <set>
 #include <string>
 #include <utility>
@@ -314,6 +315,27 @@ TEST(Cli, GenerateChecksTheExpectedKind) {
   EXPECT_EQ(other.status, 1);
   EXPECT_NE(other.out.find("is a plant model"), std::string::npos) << other.out;
   EXPECT_EQ(run_bondc("generate --expect robot " + plant + " -o " + dir.string()).status, 2);
+  fs::remove_all(dir);
+}
+
+// A controller element named like a variable of the generated step() (here
+// M, for M(q)) is refused with the reason, instead of generating code that
+// does not compile.
+TEST(Cli, GenerateRefusesAControllerElementNamedLikeAStepVariable) {
+  const fs::path dir = fs::temp_directory_path() / ("bondc_cli_step_name_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in("models/bondgraphs/controllers/ch3_line_nullspace.bg");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = std::regex_replace(text, std::regex("\\bflange\\b"), "M");
+  text = std::regex_replace(text, std::regex("urdf\\(\"[^\"]*\"\\)"),
+                            "urdf(\"" + (fs::current_path() / "models/robots/iiwa14.urdf").string() + "\")");
+  std::ofstream(dir / "m.bg") << text;
+  CliRun g = run_bondc("generate " + (dir / "m.bg").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(g.status, 1) << g.out;
+  EXPECT_NE(g.out.find("element 'M' is spelled 'M' in C++, a name the generated step() declares itself; rename it"),
+            std::string::npos)
+      << g.out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "m.cpp"));
   fs::remove_all(dir);
 }
 

@@ -85,6 +85,25 @@ class Generator {
       if (el.kind == ir::ElementKind::kPort) return "a controller has no ports besides its robot ('" + el.name + "')";
     for (const equations::ResistorPort& rp : eq_.resistors)
       if (rp.torn) return "resistor '" + g_.elements[std::size_t(rp.element)].name + "' closes an algebraic loop";
+    // step() declares these itself (its arguments, the model terms, the
+    // namespaces it names): a controller element or guard spelled the same,
+    // which step() declares under its own name, would be declared a second
+    // time, and the generated code would not compile.
+    static const std::set<std::string, std::less<>> kStepNames = {
+        "t", "q", "qd", "tau", "telemetry", "tm", "robot", "control", "spatial", "std", "Eigen", "flags",
+        "q_config", "gravity", "M", "M_inv", "period", "dissipated", "t_eff"};
+    const auto clash = [&](const std::string& name) -> std::string {
+      const std::string spelled = symbolic::identifier(name);
+      if (!kStepNames.count(spelled)) return {};
+      return "'" + name + "' is spelled '" + spelled +
+             "' in C++, a name the generated step() declares itself; rename it";
+    };
+    for (const ir::Element& el : g_.elements)
+      if (el.controller != ir::ControllerKind::kNone && el.controller != ir::ControllerKind::kGravityCompensation &&
+          el.controller != ir::ControllerKind::kJointSpring)  // these two declare only NAME_... names
+        if (std::string why = clash(el.name); !why.empty()) return "element " + why;
+    for (const ir::Guard& gu : g_.guards)
+      if (std::string why = clash(gu.name); !why.empty()) return "guard " + why;
     return {};
   }
 
