@@ -7,6 +7,7 @@
 #include <random>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
@@ -94,6 +95,28 @@ TEST(Cholesky, NotPositiveDefiniteGivesNaN) {
     EXPECT_FALSE(linalg::cholesky<3>(A, L)) << A;
     EXPECT_TRUE(linalg::spd_inverse<3>(A).array().isNaN().all()) << A;
   }
+}
+
+// 1 / trace(A^-1) lies in [lambda_min / N, lambda_min]; the inverse it hands
+// back is spd_inverse()'s; 0 for a matrix that is not positive definite.
+TEST(Cholesky, SmallestEigenvalueBoundBracketsTheSmallestEigenvalue) {
+  std::mt19937_64 rng(13u);
+  for (const double kappa : {1.0, 1e3, 1e8}) {
+    for (int k = 0; k < 500; ++k) {
+      const Eigen::Matrix<double, 7, 7> A = random_spd<7>(rng, kappa);
+      const double lambda_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>>(A).eigenvalues()[0];
+      Eigen::Matrix<double, 7, 7> inverse;
+      const double bound = linalg::smallest_eigenvalue_bound<7>(A, &inverse);
+      EXPECT_LE(bound, lambda_min * (1.0 + 64.0 * 7.0 * kappa * kEps));
+      EXPECT_GE(bound, lambda_min / 7.0 * (1.0 - 64.0 * 7.0 * kappa * kEps));
+      EXPECT_EQ(inverse, linalg::spd_inverse<7>(A));
+    }
+  }
+  Eigen::Matrix3d singular = Eigen::Vector3d(1.0, 0.0, 2.0).asDiagonal();
+  EXPECT_EQ(linalg::smallest_eigenvalue_bound<3>(singular), 0.0);
+  Eigen::Matrix3d with_nan = Eigen::Matrix3d::Identity();
+  with_nan(1, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(linalg::smallest_eigenvalue_bound<3>(with_nan), 0.0);
 }
 
 TEST(Cholesky, ReadsOnlyTheLowerTriangle) {

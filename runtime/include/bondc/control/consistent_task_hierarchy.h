@@ -140,14 +140,9 @@ ConsistentTask<N> ConsistentTaskHierarchy<N>::add(const Jacobian& J, TaskRows ro
   out.lambda_c_inv = first ? out.lambda_inv : symmetric(out.J_c.lazyProduct(Y_c));  // eq. (3.45)
   // The task's own rows: task_inertia() reads lambda_c_inv's block of them,
   // against the diagonal of the unconstrained tensor on those rows.
-  Eigen::Matrix<double, 6, 1> reference = out.lambda_inv.diagonal();
-  if (rows == TaskRows::kTranslation) {
-    reference.tail<3>().setZero();
-  } else if (rows == TaskRows::kRotation) {
-    reference.head<3>().setZero();
-  }
   const int expected = task_dimension(rows) < N ? task_dimension(rows) : N;
-  const TaskInertia<6> inertia = task_inertia(out.lambda_c_inv, reference, rows, expected, tolerance_);
+  const TaskInertia<6> inertia =
+      task_inertia(out.lambda_c_inv, Eigen::Matrix<double, 6, 1>(out.lambda_inv.diagonal()), rows, expected, tolerance_);
   out.rank = inertia.rank;
   out.flags = inertia.flags;
   // This task's projector is formed when a task below needs it (the last

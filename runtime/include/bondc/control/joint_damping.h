@@ -87,16 +87,11 @@ template <int N>
   // The common case needs no eigen-decomposition: when B_q^su is certainly
   // far from singular, no eigenvalue is replaced. Certificate: every
   // eigenvalue lies in [1 / trace(B^-1), trace(B)], so 1 / trace(B^-1) >
-  // tolerance * trace(B) proves beta_min > tolerance * beta_max. With
-  // B = L L^T (Cholesky; a B that is not positive definite fails it),
-  // trace(B^-1) = ||L^-1||_F^2.
-  Eigen::Matrix<double, N, N> L;
-  if (linalg::cholesky<N>(B_sym, L)) {
-    const double trace_inverse = linalg::lower_triangular_inverse<N>(L).squaredNorm();
-    if (std::isfinite(trace_inverse) && trace_inverse > 0.0 && 1.0 / trace_inverse > tolerance * B_sym.trace()) {
-      out.B_q = B_sym;
-      return out;
-    }
+  // tolerance * trace(B) proves beta_min > tolerance * beta_max (a B that
+  // is not positive definite fails it).
+  if (linalg::smallest_eigenvalue_bound<N>(B_sym) > tolerance * B_sym.trace()) {
+    out.B_q = B_sym;
+    return out;
   }
   // rtcheck: allow(heap, exception) reason: Eigen's tridiagonalisation allocates only for temporaries above EIGEN_STACK_ALLOCATION_LIMIT (128 KiB) and throws only on size overflow; a fixed N of a few dozen joints never does (runtime_control_no_allocation_test)
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(B_sym);

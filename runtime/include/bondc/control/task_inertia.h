@@ -76,18 +76,13 @@ template <int D>
   C = (0.5 * (C + C.transpose())).eval();
   // The common case needs no eigen-decomposition: every eigenvalue of C is
   // at least 1 / trace(C^-1), so 1 / trace(C^-1) > tolerance proves that
-  // none is truncated and C^+ = C^-1 (by Cholesky, C = L L^T,
-  // trace(C^-1) = ||L^-1||_F^2; a C that is not positive definite, e.g.
-  // with a dropped row, fails it).
-  Eigen::Matrix<double, D, D> L;
-  if (linalg::cholesky<D>(C, L)) {
-    const Eigen::Matrix<double, D, D> L_inv = linalg::lower_triangular_inverse<D>(L);
-    const double trace_inverse = L_inv.squaredNorm();
-    if (std::isfinite(trace_inverse) && 1.0 / trace_inverse > tolerance) {
-      out.lambda = s.asDiagonal() * Eigen::Matrix<double, D, D>(L_inv.transpose() * L_inv) * s.asDiagonal();
-      out.rank = D;
-      return out;  // rank D >= expected_rank
-    }
+  // none is truncated and C^+ = C^-1 (a C that is not positive definite,
+  // e.g. with a dropped row, fails it).
+  Eigen::Matrix<double, D, D> C_inv;
+  if (linalg::smallest_eigenvalue_bound<D>(C, &C_inv) > tolerance) {
+    out.lambda = s.asDiagonal() * C_inv * s.asDiagonal();
+    out.rank = D;
+    return out;  // rank D >= expected_rank
   }
   Eigen::Matrix<double, D, 1> values;
   Eigen::Matrix<double, D, D> vectors;

@@ -70,17 +70,11 @@ template <int N>
   return X;
 }
 
-/// A^-1 = L^-T L^-1 of a symmetric positive definite A (its lower triangle is
-/// read), exactly symmetric. Every entry is NaN when A is not positive
-/// definite to working precision (cholesky() fails), so that a caller's
-/// allFinite() check sees it.
+namespace detail {
+
+/// X^T X for a lower triangular X, exactly symmetric.
 template <int N>
-[[nodiscard]] Eigen::Matrix<double, N, N> spd_inverse(const Eigen::Matrix<double, N, N>& A) noexcept {
-  Eigen::Matrix<double, N, N> L;
-  if (!cholesky<N>(A, L)) {
-    return Eigen::Matrix<double, N, N>::Constant(std::numeric_limits<double>::quiet_NaN());
-  }
-  const Eigen::Matrix<double, N, N> X = lower_triangular_inverse<N>(L);
+[[nodiscard]] Eigen::Matrix<double, N, N> lower_gram(const Eigen::Matrix<double, N, N>& X) noexcept {
   Eigen::Matrix<double, N, N> out;
   for (int j = 0; j < N; ++j) {
     for (int i = j; i < N; ++i) {
@@ -93,6 +87,46 @@ template <int N>
     }
   }
   return out;
+}
+
+}  // namespace detail
+
+/// A^-1 = L^-T L^-1 of a symmetric positive definite A (its lower triangle is
+/// read), exactly symmetric. Every entry is NaN when A is not positive
+/// definite to working precision (cholesky() fails), so that a caller's
+/// allFinite() check sees it.
+template <int N>
+[[nodiscard]] Eigen::Matrix<double, N, N> spd_inverse(const Eigen::Matrix<double, N, N>& A) noexcept {
+  Eigen::Matrix<double, N, N> L;
+  if (!cholesky<N>(A, L)) {
+    return Eigen::Matrix<double, N, N>::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
+  return detail::lower_gram<N>(lower_triangular_inverse<N>(L));
+}
+
+/// 1 / trace(A^-1) of a symmetric positive definite A (its lower triangle is
+/// read), a lower bound on its smallest eigenvalue (and at least 1/N of it):
+/// the certificate that lets a caller skip an eigen-decomposition when no
+/// eigenvalue can be below its threshold. trace(A^-1) = ||L^-1||_F^2 for
+/// A = L L^T. 0 when A is not positive definite to working precision.
+/// `inverse`, when given and the result is positive, receives A^-1
+/// (spd_inverse(), from the same factor).
+template <int N>
+[[nodiscard]] double smallest_eigenvalue_bound(const Eigen::Matrix<double, N, N>& A,
+                                               Eigen::Matrix<double, N, N>* inverse = nullptr) noexcept {
+  Eigen::Matrix<double, N, N> L;
+  if (!cholesky<N>(A, L)) {
+    return 0.0;
+  }
+  const Eigen::Matrix<double, N, N> X = lower_triangular_inverse<N>(L);
+  const double trace_inverse = X.squaredNorm();
+  if (!std::isfinite(trace_inverse) || !(trace_inverse > 0.0)) {
+    return 0.0;
+  }
+  if (inverse != nullptr) {
+    *inverse = detail::lower_gram<N>(X);
+  }
+  return 1.0 / trace_inverse;
 }
 
 }  // namespace bondc::linalg
